@@ -1,0 +1,190 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+	xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+	xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 http://maven.apache.org/xsd/maven-4.0.0.xsd">
+	<modelVersion>4.0.0</modelVersion>
+
+	<parent>
+		<groupId>org.scijava</groupId>
+		<artifactId>pom-scijava</artifactId>
+		<version>45.1.0</version>
+		<relativePath />
+	</parent>
+
+	<groupId>org.overlaplens</groupId>
+	<artifactId>Overlap_Lens</artifactId>
+	<version>0.1.0-SNAPSHOT</version>
+
+	<name>Overlap Lens</name>
+	<description>Measures the lens distortion of TEM camera tiles from their overlaps and writes the correction into TrakEM2 projects.</description>
+	<url>https://github.com/overlaplens/overlap-lens</url>
+	<inceptionYear>2026</inceptionYear>
+	<organization>
+		<name>OverlapLens</name>
+		<url>https://github.com/overlaplens</url>
+	</organization>
+	<licenses>
+		<license>
+			<name>GNU General Public License v3+</name>
+			<url>https://www.gnu.org/licenses/gpl-3.0.txt</url>
+			<distribution>repo</distribution>
+		</license>
+	</licenses>
+
+	<developers>
+		<developer>
+			<id>overlaplens</id>
+			<name>OverlapLens developers</name>
+			<roles>
+				<role>founder</role>
+				<role>lead</role>
+				<role>developer</role>
+				<role>maintainer</role>
+			</roles>
+		</developer>
+	</developers>
+	<contributors>
+		<contributor>
+			<name>None</name>
+		</contributor>
+	</contributors>
+
+	<mailingLists>
+		<mailingList>
+			<name>Image.sc Forum</name>
+			<archive>https://forum.image.sc/tag/overlap-lens</archive>
+		</mailingList>
+	</mailingLists>
+
+	<scm>
+		<connection>scm:git:https://github.com/overlaplens/overlap-lens</connection>
+		<developerConnection>scm:git:git@github.com:overlaplens/overlap-lens</developerConnection>
+		<tag>HEAD</tag>
+		<url>https://github.com/overlaplens/overlap-lens</url>
+	</scm>
+	<issueManagement>
+		<system>GitHub Issues</system>
+		<url>https://github.com/overlaplens/overlap-lens/issues</url>
+	</issueManagement>
+	<ciManagement>
+		<system>GitHub Actions</system>
+		<url>https://github.com/overlaplens/overlap-lens/actions</url>
+	</ciManagement>
+
+	<properties>
+		<package-name>org.overlaplens</package-name>
+		<license.licenseName>gpl_v3</license.licenseName>
+		<license.copyrightOwners>OverlapLens developers.</license.copyrightOwners>
+		<project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
+		<boofcv.version>1.1.7</boofcv.version>
+		<!-- tests that read ../shared/data find it relative to the project root -->
+		<skipTests>false</skipTests>
+	</properties>
+
+	<repositories>
+		<!-- Maven Central only: mpicbg and TrakEM2_ are not on it, so we own SIFT and the XML code. -->
+	</repositories>
+
+	<dependencies>
+		<dependency>
+			<groupId>net.imagej</groupId>
+			<artifactId>ij</artifactId>
+			<scope>provided</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.scijava</groupId>
+			<artifactId>scijava-common</artifactId>
+			<scope>provided</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.apache.commons</groupId>
+			<artifactId>commons-math3</artifactId>
+			<scope>provided</scope>
+		</dependency>
+		<!-- The command line only; shaded into overlap-lens.jar, never needed by the Fiji plugin. -->
+		<dependency>
+			<groupId>info.picocli</groupId>
+			<artifactId>picocli</artifactId>
+			<optional>true</optional>
+		</dependency>
+
+		<dependency>
+			<groupId>org.junit.jupiter</groupId>
+			<artifactId>junit-jupiter-api</artifactId>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.junit.jupiter</groupId>
+			<artifactId>junit-jupiter-params</artifactId>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.junit.jupiter</groupId>
+			<artifactId>junit-jupiter-engine</artifactId>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.boofcv</groupId>
+			<artifactId>boofcv-feature</artifactId>
+			<version>${boofcv.version}</version>
+			<scope>test</scope>
+		</dependency>
+	</dependencies>
+
+	<build>
+		<plugins>
+			<plugin>
+				<artifactId>maven-surefire-plugin</artifactId>
+				<configuration>
+					<argLine>-Xmx3g -Djava.awt.headless=true</argLine>
+					<trimStackTrace>true</trimStackTrace>
+				</configuration>
+			</plugin>
+			<plugin>
+				<artifactId>maven-shade-plugin</artifactId>
+				<executions>
+					<execution>
+						<id>cli-jar</id>
+						<phase>package</phase>
+						<goals>
+							<goal>shade</goal>
+						</goals>
+						<configuration>
+							<finalName>overlap-lens</finalName>
+							<shadedArtifactAttached>false</shadedArtifactAttached>
+							<createDependencyReducedPom>false</createDependencyReducedPom>
+							<outputFile>${project.build.directory}/overlap-lens.jar</outputFile>
+							<artifactSet>
+								<includes>
+									<include>org.overlaplens:*</include>
+									<include>net.imagej:ij</include>
+									<include>org.apache.commons:commons-math3</include>
+									<include>info.picocli:picocli</include>
+								</includes>
+							</artifactSet>
+							<filters>
+								<filter>
+									<artifact>*:*</artifact>
+									<excludes>
+										<exclude>META-INF/*.SF</exclude>
+										<exclude>META-INF/*.DSA</exclude>
+										<exclude>META-INF/*.RSA</exclude>
+										<exclude>META-INF/MANIFEST.MF</exclude>
+									</excludes>
+								</filter>
+							</filters>
+							<transformers>
+								<transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+									<mainClass>org.overlaplens.cli.Main</mainClass>
+								</transformer>
+								<transformer implementation="org.apache.maven.plugins.shade.resource.AppendingTransformer">
+									<resource>META-INF/json/org.scijava.plugin.Plugin</resource>
+								</transformer>
+							</transformers>
+						</configuration>
+					</execution>
+				</executions>
+			</plugin>
+		</plugins>
+	</build>
+</project>

@@ -1,0 +1,65 @@
+package org.overlaplens.cli;
+
+import java.io.PrintWriter;
+
+import org.overlaplens.OverlapLensException;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/**
+ * The command line of ../shared/spec/cli.md. Each subcommand only parses options and calls one
+ * pipeline; errors reach the user as one line on stderr (stack traces only with --debug).
+ */
+@Command(name = "overlap-lens", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
+	description = "Measures the lens distortion of TEM camera tiles from their overlaps and writes the " +
+		"correction into TrakEM2 projects.",
+	subcommands = { SynthCommand.class, FeaturesCommand.class, EstimateCommand.class, FitCommand.class,
+		ApplyCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
+public final class Main implements Runnable {
+
+	/** Exit status for bad input or a failed run (picocli uses 2 for bad usage). */
+	public static final int EXIT_FAILURE = 1;
+
+	@Override
+	public void run() {
+		CommandLine.usage(this, System.out);
+	}
+
+	public static void main(final String[] args) {
+		System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+	}
+
+	/** Runs the command line and returns its exit status, writing to the given streams (tests use this). */
+	public static int run(final String[] args, final PrintWriter out, final PrintWriter err) {
+		final boolean debug = java.util.Arrays.asList(args).contains("--debug");
+		final CommandLine cl = new CommandLine(new Main());
+		cl.setOut(out);
+		cl.setErr(err);
+		cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+			if (debug) ex.printStackTrace(err);
+			err.println("overlap-lens " + commandLine.getCommandName() + ": " + message(ex));
+			err.flush();
+			return EXIT_FAILURE;
+		});
+		final int rc = cl.execute(args);
+		out.flush();
+		err.flush();
+		return rc;
+	}
+
+	static String message(final Throwable ex) {
+		if (ex instanceof OverlapLensException) return ex.getMessage();
+		if (ex instanceof OutOfMemoryError) return "out of memory; give Java more heap (e.g. java -Xmx8g -jar ...)";
+		// Anything else is our bug: still one line, and --debug shows where.
+		return "internal error: " + ex + " (rerun with --debug for the stack trace)";
+	}
+
+	static final class Version implements CommandLine.IVersionProvider {
+		@Override
+		public String[] getVersion() {
+			final String v = Main.class.getPackage().getImplementationVersion();
+			return new String[] { "overlap-lens " + (v == null ? "(development build)" : v) };
+		}
+	}
+}
