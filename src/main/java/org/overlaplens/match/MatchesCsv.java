@@ -1,0 +1,92 @@
+package org.overlaplens.match;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
+
+/**
+ * matches.csv of ../shared/spec/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per
+ * pairwise correspondence, raw pixel coordinates. Also the input of {@code fit}, so reading is strict:
+ * any malformed row is refused with its line number.
+ */
+public final class MatchesCsv {
+
+	public static final String HEADER = "tile_a,x_a,y_a,tile_b,x_b,y_b";
+
+	private MatchesCsv() {}
+
+	public static void write(final Path file, final List<PointMatch> matches) {
+		final StringBuilder sb = new StringBuilder(64 * (matches.size() + 1));
+		sb.append(HEADER).append('\n');
+		for (final PointMatch m : matches) {
+			sb.append(m.tileA).append(',').append(m.xa).append(',').append(m.ya).append(',').append(m.tileB)
+				.append(',').append(m.xb).append(',').append(m.yb).append('\n');
+		}
+		AtomicFiles.writeString(file, sb.toString());
+	}
+
+	public static List<PointMatch> read(final Path file) {
+		final String text;
+		try {
+			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
+		}
+		return parse(text, file);
+	}
+
+	public static List<PointMatch> parse(final String text, final Object file) {
+		final List<PointMatch> out = new ArrayList<>();
+		try (BufferedReader r = new BufferedReader(new StringReader(text))) {
+			String line = r.readLine();
+			if (line == null) throw OverlapLensException.inFile(file, "empty file, expected the header " + HEADER);
+			if (line.startsWith("\ufeff")) line = line.substring(1);
+			if (!line.trim().replace(" ", "").equalsIgnoreCase(HEADER))
+				throw OverlapLensException.atLine(file, 1, "expected the header " + HEADER + ", found '" +
+					abbreviate(line) + "'");
+			int n = 1;
+			while ((line = r.readLine()) != null) {
+				n++;
+				if (line.trim().isEmpty()) continue;
+				final String[] f = line.split(",", -1);
+				if (f.length != 6)
+					throw OverlapLensException.atLine(file, n, "expected 6 comma-separated fields, found " + f.length);
+				final String a = f[0].trim(), b = f[3].trim();
+				if (a.isEmpty() || b.isEmpty()) throw OverlapLensException.atLine(file, n, "empty tile id");
+				out.add(new PointMatch(a, number(f[1], file, n), number(f[2], file, n), b, number(f[4], file, n),
+					number(f[5], file, n)));
+			}
+		}
+		catch (final IOException e) {
+			throw new IllegalStateException(e); // reading a String cannot fail
+		}
+		return out;
+	}
+
+	private static double number(final String s, final Object file, final int line) {
+		final double v;
+		try {
+			v = Double.parseDouble(s.trim());
+		}
+		catch (final NumberFormatException e) {
+			throw OverlapLensException.atLine(file, line, "'" + abbreviate(s) + "' is not a number");
+		}
+		if (!Double.isFinite(v)) throw OverlapLensException.atLine(file, line, "coordinate '" + abbreviate(s) +
+			"' is not finite");
+		return v;
+	}
+
+	private static String abbreviate(final String s) {
+		final String t = s.replaceAll("\\p{Cntrl}", "?");
+		return t.length() > 40 ? t.substring(0, 40) + "..." : t;
+	}
+}
