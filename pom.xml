@@ -77,6 +77,7 @@
 		<license.copyrightOwners>OverlapLens developers.</license.copyrightOwners>
 		<project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
 		<boofcv.version>1.1.7</boofcv.version>
+		<jazzer.version>0.30.0</jazzer.version>
 		<!-- tests that read ../shared/data find it relative to the project root -->
 		<skipTests>false</skipTests>
 	</properties>
@@ -121,6 +122,12 @@
 		<dependency>
 			<groupId>org.junit.jupiter</groupId>
 			<artifactId>junit-jupiter-engine</artifactId>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>com.code-intelligence</groupId>
+			<artifactId>jazzer-junit</artifactId>
+			<version>${jazzer.version}</version>
 			<scope>test</scope>
 		</dependency>
 		<dependency>

@@ -1,0 +1,121 @@
+package org.overlaplens.report;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.Base64;
+import java.util.List;
+
+import javax.imageio.ImageIO;
+
+/**
+ * One self-contained HTML page (figures embedded as PNG data URIs, no scripts, no external files), built
+ * section by section in the order the pipeline ran. Everything the user sees is escaped.
+ */
+public final class HtmlReport {
+
+	private final String title;
+	private final StringBuilder body = new StringBuilder();
+	private final List<String> toc = new ArrayList<>();
+
+	public HtmlReport(final String title) {
+		this.title = title;
+	}
+
+	public HtmlReport section(final String heading) {
+		final String id = "s" + toc.size();
+		toc.add("<li><a href=\"#" + id + "\">" + escape(heading) + "</a></li>");
+		body.append("<h2 id=\"").append(id).append("\">").append(escape(heading)).append("</h2>\n");
+		return this;
+	}
+
+	public HtmlReport subsection(final String heading) {
+		body.append("<h3>").append(escape(heading)).append("</h3>\n");
+		return this;
+	}
+
+	public HtmlReport paragraph(final String text) {
+		body.append("<p>").append(escape(text)).append("</p>\n");
+		return this;
+	}
+
+	public HtmlReport code(final String text) {
+		body.append("<pre>").append(escape(text)).append("</pre>\n");
+		return this;
+	}
+
+	public HtmlReport warnings(final List<String> warnings) {
+		if (warnings.isEmpty()) {
+			body.append("<p class=\"ok\">No warnings.</p>\n");
+			return this;
+		}
+		body.append("<ul class=\"warn\">\n");
+		for (final String w : warnings) body.append("<li>").append(escape(w)).append("</li>\n");
+		body.append("</ul>\n");
+		return this;
+	}
+
+	/** A table; header cells are column names, each row as many cells (numbers formatted by the caller). */
+	public HtmlReport table(final List<String> header, final List<List<String>> rows) {
+		body.append("<table>\n<tr>");
+		for (final String h : header) body.append("<th>").append(escape(h)).append("</th>");
+		body.append("</tr>\n");
+		for (final List<String> r : rows) {
+			body.append("<tr>");
+			for (final String c : r) body.append("<td>").append(escape(c)).append("</td>");
+			body.append("</tr>\n");
+		}
+		body.append("</table>\n");
+		return this;
+	}
+
+	public HtmlReport figure(final BufferedImage image, final String caption) {
+		body.append("<figure><img alt=\"").append(escape(caption)).append("\" src=\"data:image/png;base64,")
+			.append(Base64.getEncoder().encodeToString(png(image))).append("\"><figcaption>").append(escape(caption))
+			.append("</figcaption></figure>\n");
+		return this;
+	}
+
+	public String toHtml() {
+		final StringBuilder sb = new StringBuilder(body.length() + 4096);
+		sb.append("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>").append(escape(title))
+			.append("</title>\n<style>\n")
+			.append("body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\n")
+			.append("table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #bbb;padding:2px 8px;")
+			.append("text-align:right;font-variant-numeric:tabular-nums}th{background:#eee}\n")
+			.append("td:first-child,th:first-child{text-align:left}pre{background:#f4f4f4;padding:0.6em;overflow-x:auto;")
+			.append("white-space:pre-wrap}\nfigure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}")
+			.append("figcaption{font-size:90%;color:#555}\n.warn li{color:#a40}.ok{color:#070}\n")
+			.append("</style></head><body>\n<h1>").append(escape(title)).append("</h1>\n<ol>\n");
+		for (final String t : toc) sb.append(t).append('\n');
+		sb.append("</ol>\n").append(body).append("</body></html>\n");
+		return sb.toString();
+	}
+
+	public static byte[] png(final BufferedImage image) {
+		final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+		try {
+			ImageIO.write(image, "png", bytes);
+		}
+		catch (final IOException e) {
+			throw new IllegalStateException("cannot encode PNG in memory", e);
+		}
+		return bytes.toByteArray();
+	}
+
+	public static String escape(final String s) {
+		final StringBuilder sb = new StringBuilder(s.length());
+		for (int i = 0; i < s.length(); i++) {
+			final char c = s.charAt(i);
+			switch (c) {
+				case '<': sb.append("&lt;"); break;
+				case '>': sb.append("&gt;"); break;
+				case '&': sb.append("&amp;"); break;
+				case '"': sb.append("&quot;"); break;
+				default: sb.append(c);
+			}
+		}
+		return sb.toString();
+	}
+}
