@@ -125,6 +125,13 @@
 			<scope>test</scope>
 		</dependency>
 		<dependency>
+			<!-- jazzer-junit brings an older launcher; keep the platform on one version -->
+			<groupId>org.junit.platform</groupId>
+			<artifactId>junit-platform-launcher</artifactId>
+			<version>1.13.4</version>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
 			<groupId>com.code-intelligence</groupId>
 			<artifactId>jazzer-junit</artifactId>
 			<version>${jazzer.version}</version>
