@@ -1,21 +1,160 @@
 package org.overlaplens.cli;
 
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.pipeline.EstimatePipeline;
+import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.Progress;
+import org.overlaplens.pipeline.SweepRange;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
 
-@Command(name = "estimate", mixinStandardHelpOptions = true,
-	description = "Estimates the lens distortion from the overlaps of a TrakEM2 project and writes the corrected project and a report.")
+@Command(name = "estimate", mixinStandardHelpOptions = true, sortOptions = false,
+	description = { "Estimates the lens distortion from the overlaps of a TrakEM2 project and writes the corrected " +
+		"project and a report.",
+		"Outputs in DIR: result.json, matches.csv, corrected.xml, report.html, patch_stats.csv, " +
+			"band_regression.csv, sweep.csv (when swept), figures (PNG), run.json (timings)." })
 public final class EstimateCommand implements Callable<Integer> {
 
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Parameters(index = "0", paramLabel = "PROJECT.xml", description = "TrakEM2 project (.xml or .xml.gz).")
+	Path project;
+
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
+	Path out;
+
+	@Option(names = "--tiles", split = ",", paramLabel = "I", description = "Patch indices in document order " +
+		"within the layer (0 = first t2_patch); the first is the fixed tile. Default: all patches of the layer.")
+	int[] tiles;
+
+	@Option(names = "--layer", paramLabel = "Z", description = "The layer's z. Default: the first layer with two " +
+		"or more patches.")
+	Double layer;
+
+	@Option(names = "--norm", paramLabel = "T", description = "Descriptor L2 distance threshold, OpenCV units " +
+		"(default: ${DEFAULT-VALUE}, the report's t).")
+	double norm = 200;
+
+	@Option(names = "--window", paramLabel = "W", description = "Matching window in px for the fit (default: " +
+		"${DEFAULT-VALUE}).")
+	double window = 10;
+
+	@Option(names = "--analysis-window", paramLabel = "W", description = "Matching window in px for Figure 1 and " +
+		"Table 2 (default: ${DEFAULT-VALUE}, as in the report).")
+	double analysisWindow = 59;
+
+	@Option(names = "--offset-tolerance", paramLabel = "PX", description = "Largest error of the project's offsets " +
+		"to correct before matching (default: ${DEFAULT-VALUE}).")
+	double offsetTolerance = 50;
+
+	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto " +
+		"(default: ${DEFAULT-VALUE}).")
+	String model = "division";
+
+	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
+		"estimated jointly) | paper (the report's eq. 3-6) (default: ${DEFAULT-VALUE}).")
+	String objective = "reprojection";
+
+	@Option(names = "--regularizer", paramLabel = "R", description = "none|r1|r2|r4 for the paper objective " +
+		"(default: ${DEFAULT-VALUE}).")
+	String regularizer = "none";
+
+	@Option(names = "--lambda", paramLabel = "L", description = "Regularizer weight (default: ${DEFAULT-VALUE}).")
+	double lambda = 1;
+
+	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine " +
+		"(default: ${DEFAULT-VALUE}).")
+	String tileModel = "translation";
+
+	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the model and of the " +
+		"NonLinearTransform written to TrakEM2 (default: ${DEFAULT-VALUE}).")
+	int degree = 5;
+
+	@Option(names = "--folds", paramLabel = "K", description = "Folds of the held-out validation (default: " +
+		"${DEFAULT-VALUE}).")
+	int folds = 5;
+
+	@Option(names = "--seed", paramLabel = "N", description = "Seed of every random choice (default: " +
+		"${DEFAULT-VALUE}).")
+	long seed = 1;
+
+	@Option(names = "--sweep-dx", paramLabel = "A:B:S", description = "The report's offset sweep of the second " +
+		"tile's origin in x, e.g. -50:50:5.")
+	String sweepDx;
+
+	@Option(names = "--sweep-dy", paramLabel = "A:B:S", description = "... and in y, e.g. -10:10:5.")
+	String sweepDy;
+
+	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores). Results do not " +
+		"depend on it.")
+	Integer threads;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'estimate' is not yet available in this build");
+		final EstimateOptions o = new EstimateOptions();
+		o.project = project;
+		o.outDir = out;
+		o.tiles = tiles;
+		o.layer = layer;
+		o.norm = positive("--norm", norm);
+		o.window = positive("--window", window);
+		o.analysisWindow = positive("--analysis-window", analysisWindow);
+		o.offsetTolerance = positive("--offset-tolerance", offsetTolerance);
+		o.model = oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
+		o.objective = oneOf("--objective", objective, "reprojection", "paper");
+		o.regularizer = oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
+		o.lambda = lambda;
+		o.tileModel = oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
+		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
+		o.degree = degree;
+		if (folds < 2) throw new OverlapLensException("--folds must be 2 or more");
+		o.folds = folds;
+		o.seed = seed;
+		if ((sweepDx == null) != (sweepDy == null))
+			throw new OverlapLensException("--sweep-dx and --sweep-dy go together");
+		if (sweepDx != null) {
+			o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
+			o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
+		}
+		if (threads != null) {
+			if (threads < 1) throw new OverlapLensException("--threads must be 1 or more");
+			o.threads = threads;
+		}
+		o.commandLine = commandLine();
+		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
+		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
+		return 0;
+	}
+
+	private List<String> commandLine() {
+		final List<String> c = new ArrayList<>(Arrays.asList("java", "-jar", "overlap-lens.jar"));
+		c.addAll(spec.commandLine().getParseResult().originalArgs());
+		return c;
+	}
+
+	static double positive(final String name, final double v) {
+		if (!(v > 0) || !Double.isFinite(v)) throw new OverlapLensException(name + " must be a positive number");
+		return v;
+	}
+
+	static String oneOf(final String name, final String v, final String... allowed) {
+		for (final String a : allowed) if (a.equals(v)) return v;
+		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
 	}
 }
