@@ -1,0 +1,73 @@
+package org.overlaplens.trakem2;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * A coordinate transform as TrakEM2 stores it on a patch: a leaf ({@code <ict_transform>} or
+ * {@code <iict_transform>}, a class name and its data string) or a list ({@code <ict_transform_list>},
+ * {@code <iict_transform_list>}) of such, applied first to last. Kept as text; see
+ * {@link CoordinateTransforms} to evaluate the known classes.
+ */
+public final class CoordinateTransformSpec {
+
+	/** Lower-case element name: ict_transform, iict_transform, ict_transform_list or iict_transform_list. */
+	public final String element;
+	/** Class name and data string of a leaf; null for a list. */
+	public final String className, data;
+	/** Children of a list (empty for a leaf). */
+	public final List<CoordinateTransformSpec> children;
+	/** Index of the element among all start tags of the document (-1 for one not read from a file). */
+	final int elementIndex;
+
+	CoordinateTransformSpec(final String element, final String className, final String data,
+		final List<CoordinateTransformSpec> children, final int elementIndex)
+	{
+		this.element = element;
+		this.className = className;
+		this.data = data;
+		this.children = Collections.unmodifiableList(new ArrayList<>(children));
+		this.elementIndex = elementIndex;
+	}
+
+	/** A new {@code <ict_transform class=".." data=".."/>}. */
+	public static CoordinateTransformSpec ict(final String className, final String data) {
+		return new CoordinateTransformSpec("ict_transform", className, data, Collections.emptyList(), -1);
+	}
+
+	/** A new {@code <ict_transform_list>} of the given transforms. */
+	public static CoordinateTransformSpec list(final List<CoordinateTransformSpec> children) {
+		return new CoordinateTransformSpec("ict_transform_list", null, null, children, -1);
+	}
+
+	public boolean isList() {
+		return element.endsWith("_list");
+	}
+
+	/** The XML of this transform (lists one child per line, indented by one more tab). */
+	public String toXml(final String indent, final String newline) {
+		final StringBuilder b = new StringBuilder();
+		appendXml(b, indent, newline);
+		return b.toString();
+	}
+
+	private void appendXml(final StringBuilder b, final String indent, final String nl) {
+		if (!isList()) {
+			b.append('<').append(element).append(' ').append(XmlText.attribute("class", className)).append(' ')
+				.append(XmlText.attribute("data", data)).append("/>");
+			return;
+		}
+		b.append('<').append(element).append('>');
+		for (final CoordinateTransformSpec c : children) {
+			b.append(nl).append(indent).append('\t');
+			c.appendXml(b, indent + "\t", nl);
+		}
+		b.append(nl).append(indent).append("</").append(element).append('>');
+	}
+
+	@Override
+	public String toString() {
+		return isList() ? element + children : element + "[" + className + "]";
+	}
+}
