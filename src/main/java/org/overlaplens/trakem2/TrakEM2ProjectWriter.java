@@ -1,0 +1,235 @@
+package org.overlaplens.trakem2;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.zip.GZIPOutputStream;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.model.PointMap;
+
+/**
+ * Writes a corrected copy of a TrakEM2 project by editing its original text: for each corrected patch
+ * only width, height, transform (the bounding-box rule of ../shared/spec/trakem2.md), the dropped
+ * ct_id and the new coordinate-transform child change; the DOCTYPE gains missing ict_* declarations and
+ * the project a new unuid and mipmaps folder (so TrakEM2 regenerates its previews). Every other byte -
+ * comments, attribute order and layout, unknown elements - stays as it was. Never overwrites the input.
+ */
+public final class TrakEM2ProjectWriter {
+
+	private TrakEM2ProjectWriter() {}
+
+	/** A replacement of text[start, end) by text (an insertion when start == end). */
+	private static final class Edit {
+		final int start, end, order;
+		final String text;
+
+		Edit(final int start, final int end, final String text, final int order) {
+			this.start = start;
+			this.end = end;
+			this.text = text;
+			this.order = order;
+		}
+	}
+
+	/**
+	 * @param newTransforms patch oid -> the coordinate transform to add (distorted raw source pixels ->
+	 *          corrected pixels); applied after any CT the patch already has
+	 * @param out the corrected project (.xml, or gzipped when it ends in .gz); must not be the input
+	 */
+	public static void writeCorrected(final TrakEM2Project project,
+		final Map<String, CoordinateTransformSpec> newTransforms, final Path out)
+	{
+		refuseInput(project.file, out);
+		final String text = correctedText(project, newTransforms);
+		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
+		final byte[] bytes = text.getBytes(project.charset);
+		AtomicFiles.write(out, o -> {
+			if (gz) {
+				final GZIPOutputStream z = new GZIPOutputStream(o, 1 << 16);
+				z.write(bytes);
+				z.finish();
+			}
+			else o.write(bytes);
+		});
+	}
+
+	static void refuseInput(final Path input, final Path out) {
+		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
+		boolean same = a.equals(b);
+		try {
+			if (!same && Files.exists(b)) same = Files.isSameFile(a, b);
+			if (!same && Files.exists(b, LinkOption.NOFOLLOW_LINKS) && Files.isSymbolicLink(b))
+				same = Files.exists(a) && b.toRealPath().equals(a.toRealPath());
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(out, "cannot check the output path: " + AtomicFiles.describe(e));
+		}
+		if (same) throw OverlapLensException.inFile(out, "is the input project; write the corrected project to a new file");
+	}
+
+	/** The corrected text (the input text itself when newTransforms is empty). */
+	static String correctedText(final TrakEM2Project project, final Map<String, CoordinateTransformSpec> newTransforms) {
+		if (newTransforms.isEmpty()) return project.text;
+		final String t = project.text;
+		final String nl = t.contains("\r\n") ? "\r\n" : "\n";
+		final List<Edit> edits = new ArrayList<>();
+		final TreeMap<String, CoordinateTransformSpec> sorted = new TreeMap<>(newTransforms);
+		final StringBuilder key = new StringBuilder(String.valueOf(project.unuid));
+		for (final Map.Entry<String, CoordinateTransformSpec> e : sorted.entrySet()) {
+			final TrakEM2Patch p = project.patch(e.getKey());
+			if (p == null) throw OverlapLensException.inFile(project.file, "has no patch with oid " + e.getKey());
+			editPatch(project, p, e.getValue(), nl, edits);
+			key.append('|').append(e.getKey()).append(':').append(e.getValue().toXml("", "\n"));
+		}
+		// DOCTYPE: the CT declarations TrakEM2 needs for the new children
+		final List<String> missing = TrakEM2Doctype.missingCtDeclarations(t.substring(project.scan.subsetStart,
+			project.scan.subsetEnd));
+		if (!missing.isEmpty()) {
+			final int at = project.scan.subsetEnd;
+			final StringBuilder b = new StringBuilder();
+			if (at > 0 && t.charAt(at - 1) != '\n') b.append(nl);
+			for (final String d : missing) b.append('\t').append(d).append(nl);
+			edits.add(new Edit(at, at, b.toString(), edits.size()));
+		}
+		// project: new unuid and mipmaps folder, so no stale (uncorrected) mipmaps are shown
+		final String unuid = Unuid.fromKey(key.toString());
+		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
+		setAttribute(t, pe, "unuid", unuid, edits);
+		setAttribute(t, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
+		return apply(t, edits);
+	}
+
+	private static void editPatch(final TrakEM2Project project, final TrakEM2Patch p, final CoordinateTransformSpec ct,
+		final String nl, final List<Edit> edits)
+	{
+		final String t = project.text;
+		if (p.transforms.size() > 1)
+			throw OverlapLensException.atLine(project.file, p.line, "patch " + p.oid +
+				" has " + p.transforms.size() + " coordinate transform children; expected at most one");
+		final CoordinateTransformSpec old = p.transforms.isEmpty() ? null : p.transforms.get(0);
+		final double[] at = p.affine();
+		final PointMap newMap = evaluate(project, p, ct, "the new");
+		final PointMap combined;
+		if (old != null) {
+			// AT_xml already holds the old CT's box: AT0 = AT_xml * T(-box(C0))
+			final PointMap oldMap = evaluate(project, p, old, "the existing");
+			final TransformBoundingBox box0 = box(project, p, oldMap);
+			translate(at, -box0.x, -box0.y);
+			combined = (x, y, o) -> {
+				oldMap.apply(x, y, o);
+				newMap.apply(o[0], o[1], o);
+			};
+		}
+		else combined = newMap;
+		final TransformBoundingBox box = box(project, p, combined);
+		translate(at, box.x, box.y);
+
+		final XmlTextScanner.Element e = project.scan.elements.get(p.elementIndex);
+		setAttribute(t, e, "width", XmlText.number(box.width), edits);
+		setAttribute(t, e, "height", XmlText.number(box.height), edits);
+		setAttribute(t, e, "transform", XmlText.matrix(at), edits);
+		final XmlTextScanner.Attr ctId = e.attr("ct_id");
+		if (ctId != null) edits.add(new Edit(ctId.spaceStart, ctId.valueEnd + 1, "", edits.size()));
+
+		final String tagIndent = indentOf(t, e.start);
+		final String childIndent = tagIndent + (tagIndent.contains(" ") && !tagIndent.contains("\t") ? "  " : "\t");
+		if (old == null) {
+			if (e.selfClosing) {
+				final String name = t.substring(e.start + 1, e.start + 1 + e.name.length());
+				edits.add(new Edit(e.close, e.end, ">" + nl + childIndent + ct.toXml(childIndent, nl) + nl + tagIndent +
+					"</" + name + ">", edits.size()));
+			}
+			else edits.add(new Edit(e.end, e.end, nl + childIndent + ct.toXml(childIndent, nl), edits.size()));
+			return;
+		}
+		final XmlTextScanner.Element oe = project.scan.elements.get(old.elementIndex);
+		final String oldIndent = indentOf(t, oe.start);
+		if (old.element.equals("ict_transform_list") && !oe.selfClosing) {
+			// append to the existing list: [C0..., C]
+			final String endIndent = indentOf(t, oe.endTagStart);
+			final boolean ownLine = endIndent.length() > 0 || (oe.endTagStart > 0 && t.charAt(oe.endTagStart - 1) == '\n');
+			final String inner = endIndent + "\t";
+			edits.add(new Edit(oe.endTagStart, oe.endTagStart, ownLine ? "\t" + ct.toXml(inner, nl) + nl + endIndent :
+				ct.toXml("", ""), edits.size()));
+		}
+		else {
+			// wrap: <ict_transform_list> old new </ict_transform_list>
+			final String inner = oldIndent + "\t";
+			edits.add(new Edit(oe.start, oe.endTagEnd, "<ict_transform_list>" + nl + inner + t.substring(oe.start,
+				oe.endTagEnd) + nl + inner + ct.toXml(inner, nl) + nl + oldIndent + "</ict_transform_list>", edits.size()));
+		}
+	}
+
+	private static PointMap evaluate(final TrakEM2Project project, final TrakEM2Patch p,
+		final CoordinateTransformSpec ct, final String which)
+	{
+		try {
+			return CoordinateTransforms.toPointMap(ct);
+		}
+		catch (final IllegalArgumentException x) {
+			throw OverlapLensException.atLine(project.file, p.line, "patch " + p.oid + ": " + which +
+				" coordinate transform cannot be evaluated: " + x.getMessage());
+		}
+	}
+
+	private static TransformBoundingBox box(final TrakEM2Project project, final TrakEM2Patch p, final PointMap m) {
+		try {
+			return TransformBoundingBox.of(m, p.oWidth, p.oHeight, p.mres);
+		}
+		catch (final IllegalArgumentException x) {
+			throw OverlapLensException.atLine(project.file, p.line, "patch " + p.oid + ": " + x.getMessage());
+		}
+	}
+
+	/** at = at * T(tx, ty): e' = e + a tx + c ty, f' = f + b tx + d ty. */
+	static void translate(final double[] at, final double tx, final double ty) {
+		at[4] += at[0] * tx + at[2] * ty;
+		at[5] += at[1] * tx + at[3] * ty;
+	}
+
+	private static void setAttribute(final String t, final XmlTextScanner.Element e, final String name,
+		final String value, final List<Edit> edits)
+	{
+		final XmlTextScanner.Attr a = e.attr(name);
+		if (a != null) {
+			edits.add(new Edit(a.valueStart, a.valueEnd, XmlText.escapeAttribute(value), edits.size()));
+			return;
+		}
+		// a missing attribute goes after the last one, separated the same way
+		final XmlTextScanner.Attr last = e.attrs.isEmpty() ? null : e.attrs.get(e.attrs.size() - 1);
+		final int at = last == null ? e.start + 1 + e.name.length() : last.valueEnd + 1;
+		final String sep = last == null ? " " : t.substring(last.spaceStart, last.nameStart);
+		edits.add(new Edit(at, at, sep + XmlText.attribute(name, value), edits.size()));
+	}
+
+	/** The whitespace between the start of the line and offset (empty when other text precedes it). */
+	private static String indentOf(final String t, final int offset) {
+		int i = offset;
+		while (i > 0 && (t.charAt(i - 1) == ' ' || t.charAt(i - 1) == '\t')) i--;
+		if (i > 0 && t.charAt(i - 1) != '\n' && t.charAt(i - 1) != '\r') return "";
+		return t.substring(i, offset);
+	}
+
+	private static String apply(final String t, final List<Edit> edits) {
+		// at one offset, insertions come before a replacement starting there
+		edits.sort(Comparator.comparingInt((Edit x) -> x.start).thenComparingInt(x -> x.end > x.start ? 1 : 0)
+			.thenComparingInt(x -> x.order));
+		final StringBuilder b = new StringBuilder(t.length() + 256 * edits.size());
+		int pos = 0;
+		for (final Edit e : edits) {
+			if (e.start < pos) throw new IllegalStateException("overlapping edits at " + e.start);
+			b.append(t, pos, e.start).append(e.text);
+			pos = e.end;
+		}
+		return b.append(t, pos, t.length()).toString();
+	}
+}

@@ -1,0 +1,193 @@
+package org.overlaplens.trakem2;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.PointMap;
+
+class TrakEM2ProjectWriterTest {
+
+	@TempDir
+	Path dir;
+
+	private static CoordinateTransformSpec lens(final int w, final int h) {
+		final NonLinearTransform t = NonLinearTransformFit.fit(new DivisionModel(3e-8, w / 2.0, h / 2.0), w, h, 5).transform;
+		return CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, t.format());
+	}
+
+	private Path copyOfRhizo() throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(TrakEM2ProjectReaderTest.RHIZO), "../shared/data absent: skipping");
+		final Path in = dir.resolve("rhizo.xml");
+		Files.copy(TrakEM2ProjectReaderTest.RHIZO, in);
+		return in;
+	}
+
+	@Test
+	void unchangedRoundTripIsByteIdentical() throws Exception {
+		final Path in = copyOfRhizo();
+		final Path out = dir.resolve("same.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.emptyMap(), out);
+		assertArrayEquals(Files.readAllBytes(in), Files.readAllBytes(out));
+	}
+
+	@Test
+	void correctedRhizoDiffersOnlyWhereAllowed() throws Exception {
+		final Path in = copyOfRhizo();
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
+		for (final TrakEM2Patch patch : p.patches()) cts.put(patch.oid, lens(patch.oWidth, patch.oHeight));
+		final Path out = dir.resolve("corrected.xml");
+		TrakEM2ProjectWriter.writeCorrected(p, cts, out);
+
+		final List<String> a = Arrays.asList(new String(Files.readAllBytes(in), StandardCharsets.ISO_8859_1).split("\n", -1));
+		final List<String> b = Arrays.asList(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).split("\n", -1));
+		// every added line is a new CT child; the remaining lines pair up with the input's
+		int added = 0, changed = 0, transformLines = 0;
+		int i = 0;
+		for (final String lb : b) {
+			if (lb.trim().startsWith("<ict_transform class=\"lenscorrection.NonLinearTransform\" data=\"5 21 ")) {
+				added++;
+				continue;
+			}
+			final String la = a.get(i++);
+			if (la.equals(lb)) continue;
+			changed++;
+			final String key = la.trim().split("=")[0];
+			assertEquals(key, lb.trim().split("=")[0]);
+			assertTrue(Arrays.asList("width", "height", "transform", "unuid", "mipmaps_folder").contains(key),
+				"unexpected change: " + la + " -> " + lb);
+			if (key.equals("transform")) transformLines++;
+		}
+		assertEquals(a.size(), i);
+		assertEquals(5, added);
+		assertEquals(5, transformLines);
+		assertTrue(changed <= 5 * 3 + 2 && changed >= 5 + 2, "changed " + changed);
+
+		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
+		assertNotEquals(p.unuid, q.unuid);
+		assertEquals("trakem2." + q.unuid + "/trakem2.mipmaps/", q.mipmapsFolder);
+		for (int k = 0; k < 5; k++) {
+			final TrakEM2Patch before = p.patches().get(k), after = q.patches().get(k);
+			assertEquals(1, after.transforms.size());
+			assertEquals(cts.get(before.oid).data, after.transforms.get(0).data);
+			final TransformBoundingBox box = TransformBoundingBox.of(CoordinateTransforms.toPointMap(after.transforms.get(0)),
+				before.oWidth, before.oHeight, before.mres);
+			assertEquals(box.width, after.width);
+			assertEquals(box.height, after.height);
+			final double[] a0 = before.affine(), a1 = after.affine();
+			assertEquals(a0[4] + box.x, a1[4]);
+			assertEquals(a0[5] + box.y, a1[5]);
+			// the correction moves the corners inwards by more than a pixel (K > 0 shrinks)
+			assertTrue(box.x >= 1 && box.width < before.oWidth - 2, box.toString());
+		}
+		// same input, same correction -> same bytes (the unuid is derived, not random)
+		final Path again = dir.resolve("again.xml");
+		TrakEM2ProjectWriter.writeCorrected(p, cts, again);
+		assertArrayEquals(Files.readAllBytes(out), Files.readAllBytes(again));
+	}
+
+	@Test
+	void existingCtBecomesAListAndTheBoxIsRecomputed() throws Exception {
+		// patch 5 holds an AffineModel2D that shifts by (20, 10) and scales x by 2; its box is in the XML
+		final String oldCt = "<ict_transform class=\"mpicbg.trakem2.transform.AffineModel2D\" data=\"2.0 0.0 0.0 1.0 20.0 10.0\"/>";
+		final PointMap old = CoordinateTransforms.toPointMap(CoordinateTransformSpec.ict("mpicbg.trakem2.transform.AffineModel2D",
+			"2.0 0.0 0.0 1.0 20.0 10.0"));
+		final TransformBoundingBox box0 = TransformBoundingBox.of(old, 100, 80, 16);
+		assertEquals("(20, 10, 198, 79)", box0.toString());
+		final String text = TrakEM2ProjectReaderTest.small(" ct_id=\"42\"", "\t\t\t\t" + oldCt + "\n")
+			.replace("width=\"100.0\" height=\"80.0\" transform=\"matrix(1.0,0.0,0.0,1.0,10.5,-3.0)\"",
+				"width=\"198.0\" height=\"79.0\" transform=\"matrix(1.0,0.0,0.0,1.0,30.5,7.0)\"");
+		final Path in = dir.resolve("ct.xml");
+		Files.write(in, text.getBytes(StandardCharsets.ISO_8859_1));
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final CoordinateTransformSpec shift = CoordinateTransformSpec.ict("mpicbg.trakem2.transform.TranslationModel2D", "-5.5 2.25");
+		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
+		cts.put("5", shift);
+		cts.put("6", lens(64, 32));
+		final Path out = dir.resolve("ct-corrected.xml");
+		TrakEM2ProjectWriter.writeCorrected(p, cts, out);
+		final String o = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
+		assertTrue(o.contains("\t\t\t\t<ict_transform_list>\n\t\t\t\t\t" + oldCt + "\n\t\t\t\t\t<ict_transform class=\"" +
+			"mpicbg.trakem2.transform.TranslationModel2D\" data=\"-5.5 2.25\"/>\n\t\t\t\t</ict_transform_list>\n"), o);
+		assertFalse(o.contains("ct_id"));
+		final StringBuilder decls = new StringBuilder();
+		for (final String d : TrakEM2Doctype.CT_DECLARATIONS) decls.append('\t').append(d).append('\n');
+		assertTrue(o.contains("\t<!ELEMENT project (anything)>\n" + decls + "] >"), o);
+
+		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
+		final TrakEM2Patch a = q.patch("5");
+		assertNull(a.ctId);
+		// combined box: x from 20 - 5.5 = 14.5 -> 14; y from 10 + 2.25 = 12.25 -> 12
+		assertEquals(198.0, a.width);
+		assertEquals(79.0, a.height);
+		// AT0 = AT_xml * T(-20, -10) = (10.5, -3); then + (14, 12)
+		assertArrayEquals(new double[] { 1, 0, 0, 1, 24.5, 9 }, a.affine());
+		assertEquals(1, a.transforms.size());
+		assertEquals(2, a.transforms.get(0).children.size());
+		// the self-closing patch 6 (scale 2 affine) got children and an end tag
+		final TrakEM2Patch b = q.patch("6");
+		assertEquals(1, b.transforms.size());
+		assertTrue(o.contains("mres=\"8\" width=\"63.0\" height=\"31.0\">\n\t\t\t\t<ict_transform class=\"lenscorrection.NonLinearTransform\""), o);
+		assertTrue(o.contains("\"/>\n\t\t\t</t2_patch>\n\t\t</t2_layer>"), o);
+		final TransformBoundingBox bb = TransformBoundingBox.of(CoordinateTransforms.toPointMap(b.transforms.get(0)), 64, 32, 8);
+		assertArrayEquals(new double[] { 2, 0, 0, 2, 2 * bb.x, 2 * bb.y }, b.affine());
+
+		// correcting the corrected copy appends to the list
+		final Path twice = dir.resolve("twice.xml");
+		final Map<String, CoordinateTransformSpec> again = new LinkedHashMap<>();
+		again.put("5", shift);
+		TrakEM2ProjectWriter.writeCorrected(q, again, twice);
+		final TrakEM2Patch c = TrakEM2ProjectReader.read(twice).patch("5");
+		assertEquals(3, c.transforms.get(0).children.size());
+		// (x-box of [affine, shift, shift]: 20 - 11 = 9) AT0 = (24.5 - 14, 9 - 12) + (9, 14)
+		assertArrayEquals(new double[] { 1, 0, 0, 1, 19.5, 11 }, c.affine());
+	}
+
+	@Test
+	void refusesToOverwriteTheInputAlsoThroughALink() throws Exception {
+		final Path in = dir.resolve("in.xml");
+		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final Map<String, CoordinateTransformSpec> cts = Collections.singletonMap("5", lens(100, 80));
+		final byte[] before = Files.readAllBytes(in);
+		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, in));
+		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, dir.resolve("x/../in.xml")));
+		final Path link = dir.resolve("link.xml");
+		Files.createSymbolicLink(link, in);
+		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, link));
+		assertArrayEquals(before, Files.readAllBytes(in));
+		final OverlapLensException e = assertThrows(OverlapLensException.class,
+			() -> TrakEM2ProjectWriter.writeCorrected(p, Collections.singletonMap("99", lens(100, 80)), dir.resolve("o.xml")));
+		assertTrue(e.getMessage().contains("no patch with oid 99"));
+	}
+
+	@Test
+	void writesGzipWhenAsked() throws Exception {
+		final Path in = dir.resolve("in.xml");
+		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
+		final Path out = dir.resolve("out.xml.gz");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
+		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
+		assertTrue(q.gzipped);
+		assertEquals(1, q.patch("5").transforms.size());
+	}
+}
