@@ -1,11 +1,17 @@
 package org.overlaplens.cli;
 
+import java.io.PrintWriter;
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
-import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.ApplyPipeline;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 @Command(name = "apply", mixinStandardHelpOptions = true,
 	description = "Writes the lens correction of a result.json into every patch of a TrakEM2 project.")
@@ -14,8 +20,29 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Parameters(index = "0", paramLabel = "PROJECT.xml", description = "The TrakEM2 project (.xml or .xml.gz); not modified.")
+	Path project;
+
+	@Option(names = "--model", required = true, paramLabel = "RESULT.json", description = "result.json of estimate or fit (its \"model\").")
+	Path model;
+
+	@Option(names = "--out", required = true, paramLabel = "CORRECTED.xml", description = "The corrected project (a new file; .gz to compress).")
+	Path out;
+
+	@Option(names = "--force-size", description = "Also correct patches whose source size differs from the model's tile size.")
+	boolean forceSize;
+
+	@Option(names = "--degree", defaultValue = "5", paramLabel = "D",
+		description = "Degree of the NonLinearTransform fitted to the model (default: ${DEFAULT-VALUE}).")
+	int degree;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'apply' is not yet available in this build");
+		final PrintWriter log = spec.commandLine().getOut();
+		ApplyPipeline.run(project, model, out, forceSize, degree, log);
+		return 0;
 	}
 }

@@ -242,9 +242,10 @@ public final class TrakEM2ProjectReader {
 		final Map<Integer, PatchBuilder> patchAt = new LinkedHashMap<>();
 		final Map<Integer, CtNode> ctAt = new LinkedHashMap<>();
 		final Path dir = file.toAbsolutePath().getParent();
+		final int[] lineStarts = XmlTextScanner.lineStarts(text);
 		for (int i = 0; i < els.size(); i++) {
 			final Raw r = els.get(i);
-			final int line = XmlTextScanner.lineOf(text, scan.elements.get(i).start);
+			final int line = XmlTextScanner.lineOf(lineStarts, scan.elements.get(i).start);
 			final Attrs a = new Attrs(file, line, r.name, r.attrs);
 			switch (r.name) {
 				case "project":

@@ -62,7 +62,8 @@ public final class TrakEM2ProjectWriter {
 		});
 	}
 
-	static void refuseInput(final Path input, final Path out) {
+	/** Refuses an output path that is the input (also through a link), before any work is done. */
+	public static void refuseInput(final Path input, final Path out) {
 		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
 		boolean same = a.equals(b);
 		try {

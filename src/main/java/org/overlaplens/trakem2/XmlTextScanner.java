@@ -168,6 +168,23 @@ final class XmlTextScanner {
 		return c == ' ' || c == '\t' || c == '\n' || c == '\r';
 	}
 
+	/** Offsets at which lines start (for {@link #lineOf(int[], int)}). */
+	static int[] lineStarts(final String text) {
+		int n = 1;
+		for (int i = 0; i < text.length(); i++) if (text.charAt(i) == '\n') n++;
+		final int[] starts = new int[n];
+		int k = 1;
+		for (int i = 0; i < text.length(); i++) if (text.charAt(i) == '\n') starts[k++] = i + 1;
+		return starts;
+	}
+
+	/** 1-based line of a text offset, by binary search in the line starts. */
+	static int lineOf(final int[] lineStarts, final int offset) {
+		int i = java.util.Arrays.binarySearch(lineStarts, offset);
+		if (i < 0) i = -i - 2;
+		return i + 1;
+	}
+
 	/** 1-based line of a text offset. */
 	static int lineOf(final String text, final int offset) {
 		int line = 1;
