@@ -200,7 +200,8 @@ public final class TrakEM2ProjectReader {
 			f.setFeature("http://xml.org/sax/features/external-parameter-entities", false);
 			f.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
 			final SAXParser parser = f.newSAXParser();
-			parser.parse(new InputSource(new StringReader(text)), h);
+			// a byte-order mark is part of the text (and written back) but not of the XML
+			parser.parse(new InputSource(new StringReader(text.startsWith("\uFEFF") ? text.substring(1) : text)), h);
 		}
 		catch (final SAXParseException e) {
 			final String what = e.getMessage() == null ? "malformed XML" : e.getMessage();

@@ -110,6 +110,19 @@ class TrakEM2ProjectReaderTest {
 	}
 
 	@Test
+	void readsUtf8WithByteOrderMark() throws Exception {
+		final Path f = dir.resolve("bom.xml");
+		final byte[] body = small("", "").replace("ISO-8859-1", "UTF-8").getBytes(StandardCharsets.UTF_8);
+		final byte[] bytes = new byte[body.length + 3];
+		bytes[0] = (byte) 0xef;
+		bytes[1] = (byte) 0xbb;
+		bytes[2] = (byte) 0xbf;
+		System.arraycopy(body, 0, bytes, 3, body.length);
+		Files.write(f, bytes);
+		assertEquals(2, TrakEM2ProjectReader.read(f).patches().size());
+	}
+
+	@Test
 	void readsWhatTheCreatorWrites() throws Exception {
 		final List<TrakEM2ProjectCreator.NewPatch> tiles = Arrays.asList(
 			new TrakEM2ProjectCreator.NewPatch("t \"0\"", "tiles/t0.tif", 512, 384, 0, 0, 255, 0, 0),
@@ -177,6 +190,18 @@ class TrakEM2ProjectReaderTest {
 		final Path gz = write("bad.xml.gz", good);
 		assertTrue(assertThrows(OverlapLensException.class, () -> TrakEM2ProjectReader.read(gz)).getMessage()
 			.contains("not gzip"));
+		final byte[] zipped;
+		try (java.io.ByteArrayOutputStream bo = new java.io.ByteArrayOutputStream();
+			OutputStream o = new GZIPOutputStream(bo))
+		{
+			o.write(good.getBytes(StandardCharsets.ISO_8859_1));
+			o.close();
+			zipped = bo.toByteArray();
+		}
+		final Path cut = dir.resolve("cut.xml.gz");
+		Files.write(cut, Arrays.copyOf(zipped, zipped.length / 2));
+		assertTrue(assertThrows(OverlapLensException.class, () -> TrakEM2ProjectReader.read(cut)).getMessage()
+			.contains("truncated"));
 		final Path missing = dir.resolve("nope.xml");
 		assertTrue(assertThrows(OverlapLensException.class, () -> TrakEM2ProjectReader.read(missing)).getMessage()
 			.contains("no such file"));

@@ -181,6 +181,23 @@ class TrakEM2ProjectWriterTest {
 	}
 
 	@Test
+	void keepsWindowsLineEndings() throws Exception {
+		final Path in = dir.resolve("crlf.xml");
+		final String text = TrakEM2ProjectReaderTest.small("", "").replace("\n", "\r\n");
+		Files.write(in, text.getBytes(StandardCharsets.ISO_8859_1));
+		final Path out = dir.resolve("crlf-out.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
+		final String o = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
+		assertEquals(o.split("\n", -1).length, o.split("\r\n", -1).length, "every line ends in CRLF");
+		assertTrue(o.contains(">\r\n\t\t\t\t<ict_transform class=\"lenscorrection.NonLinearTransform\""), o);
+		// lines that were not edited are all still there
+		final List<String> outLines = Arrays.asList(o.split("\r\n", -1));
+		for (final String line : text.split("\r\n", -1))
+			if (!line.contains("<t2_patch oid=\"5\"") && !line.contains("<project ") && !line.equals("] >"))
+				assertTrue(outLines.contains(line), line);
+	}
+
+	@Test
 	void writesGzipWhenAsked() throws Exception {
 		final Path in = dir.resolve("in.xml");
 		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
