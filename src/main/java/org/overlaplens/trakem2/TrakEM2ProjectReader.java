@@ -1,15 +1,8 @@
 package org.overlaplens.trakem2;
 
-import java.io.ByteArrayInputStream;
-import java.io.EOFException;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.StringReader;
-import java.nio.ByteBuffer;
-import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
-import java.nio.charset.CodingErrorAction;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
@@ -22,8 +15,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import java.util.zip.GZIPInputStream;
-import java.util.zip.ZipException;
 
 import javax.xml.XMLConstants;
 import javax.xml.parsers.ParserConfigurationException;
@@ -49,10 +40,8 @@ public final class TrakEM2ProjectReader {
 
 	private TrakEM2ProjectReader() {}
 
-	private static final Pattern MATRIX = Pattern.compile("\\s*matrix\\s*\\(([^()]*)\\)\\s*");
 	private static final Pattern SLICE = Pattern.compile("^(.*)-----#slice=([0-9]+)$");
 	private static final Pattern ABSOLUTE = Pattern.compile("^[a-zA-Z]*:/.*$|^/.*$|[a-zA-Z]:.*$");
-	private static final Pattern ENCODING = Pattern.compile("^<\\?xml[^>]*encoding\\s*=\\s*[\"']([A-Za-z0-9._-]+)[\"']");
 
 	/** One start tag as the SAX parser reported it. */
 	private static final class Raw {
@@ -78,9 +67,9 @@ public final class TrakEM2ProjectReader {
 		final boolean gz = raw.length >= 2 && (raw[0] & 0xff) == 0x1f && (raw[1] & 0xff) == 0x8b;
 		if (!gz && file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz"))
 			throw OverlapLensException.inFile(file, "is named .gz but is not gzip-compressed");
-		final byte[] bytes = gz ? gunzip(file, raw) : raw;
-		final Charset cs = charsetOf(file, bytes);
-		final String text = decode(file, bytes, cs);
+		final byte[] bytes = gz ? ProjectFileText.gunzip(file, raw) : raw;
+		final Charset cs = ProjectFileText.charsetOf(file, bytes);
+		final String text = ProjectFileText.decode(file, bytes, cs);
 		final List<Raw> elements = saxElements(file, text);
 		final XmlTextScanner.Result scan;
 		try {
@@ -95,69 +84,6 @@ public final class TrakEM2ProjectReader {
 			if (!scan.elements.get(i).name.equals(elements.get(i).name))
 				throw OverlapLensException.inFile(file, "uses entity references that expand to markup; OverlapLens cannot edit such a file");
 		return build(file, text, cs, gz, elements, scan);
-	}
-
-	private static byte[] gunzip(final Path file, final byte[] raw) {
-		try (InputStream in = new GZIPInputStream(new ByteArrayInputStream(raw))) {
-			final java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream(raw.length * 8);
-			final byte[] buf = new byte[1 << 16];
-			for (int n; (n = in.read(buf)) > 0;) out.write(buf, 0, n);
-			return out.toByteArray();
-		}
-		catch (final EOFException e) {
-			throw OverlapLensException.inFile(file, "the gzip data is truncated");
-		}
-		catch (final ZipException e) {
-			throw OverlapLensException.inFile(file, "the gzip data is corrupt (" + e.getMessage() + ")");
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(file, "cannot decompress: " + AtomicFiles.describe(e));
-		}
-	}
-
-	/** The charset the XML declaration names (TrakEM2 writes ISO-8859-1); UTF-8 when none is declared. */
-	private static Charset charsetOf(final Path file, final byte[] bytes) {
-		int off = 0;
-		if (bytes.length >= 3 && (bytes[0] & 0xff) == 0xef && (bytes[1] & 0xff) == 0xbb && (bytes[2] & 0xff) == 0xbf)
-			return StandardCharsets.UTF_8;
-		if (bytes.length >= 2 && ((bytes[0] & 0xff) == 0xfe || (bytes[0] & 0xff) == 0xff) &&
-			((bytes[1] & 0xff) == 0xff || (bytes[1] & 0xff) == 0xfe))
-			throw OverlapLensException.inFile(file, "is UTF-16; TrakEM2 projects are ISO-8859-1 or UTF-8");
-		final String head = new String(bytes, off, Math.min(bytes.length, 300), StandardCharsets.ISO_8859_1);
-		final Matcher m = ENCODING.matcher(head);
-		if (!m.find()) return StandardCharsets.UTF_8;
-		final String name = m.group(1).toUpperCase(Locale.ROOT).replace('_', '-');
-		switch (name) {
-			case "ISO-8859-1":
-			case "ISO8859-1":
-			case "LATIN1":
-			case "LATIN-1":
-			case "US-ASCII":
-			case "ASCII":
-				// ASCII is decoded as ISO-8859-1 too: byte for byte, so an unchanged file round-trips exactly
-				return StandardCharsets.ISO_8859_1;
-			case "UTF-8":
-			case "UTF8":
-				return StandardCharsets.UTF_8;
-			default:
-				throw OverlapLensException.atLine(file, 1, "encoding '" + m.group(1) +
-					"' is not supported (TrakEM2 writes ISO-8859-1; UTF-8 is read too)");
-		}
-	}
-
-	private static String decode(final Path file, final byte[] bytes, final Charset cs) {
-		try {
-			return cs.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
-				.onUnmappableCharacter(CodingErrorAction.REPORT).decode(ByteBuffer.wrap(bytes)).toString();
-		}
-		catch (final CharacterCodingException e) {
-			// find the line of the first bad byte for the message
-			int line = 1;
-			final String lenient = new String(bytes, cs);
-			final int bad = lenient.indexOf('\uFFFD');
-			if (bad >= 0) line = XmlTextScanner.lineOf(lenient, bad);
-			throw OverlapLensException.atLine(file, line, "is not valid " + cs.name() + " text (binary data?)");
-		}
 	}
 
 	private static List<Raw> saxElements(final Path file, final String text) {
@@ -247,7 +173,7 @@ public final class TrakEM2ProjectReader {
 		for (int i = 0; i < els.size(); i++) {
 			final Raw r = els.get(i);
 			final int line = XmlTextScanner.lineOf(lineStarts, scan.elements.get(i).start);
-			final Attrs a = new Attrs(file, line, r.name, r.attrs);
+			final XmlAttributes a = new XmlAttributes(file, line, r.name, r.attrs);
 			switch (r.name) {
 				case "project":
 					if (projectIndex < 0) {
@@ -327,14 +253,14 @@ public final class TrakEM2ProjectReader {
 	}
 
 	private static final class PatchBuilder {
-		final Attrs a;
+		final XmlAttributes a;
 		final int index, line, projectMres;
 		final Path dir;
 		final List<CtNode> cts = new ArrayList<>();
 		TrakEM2Layer layer;
 		int slot;
 
-		PatchBuilder(final Attrs a, final int index, final int line, final Path dir, final int projectMres) {
+		PatchBuilder(final XmlAttributes a, final int index, final int line, final Path dir, final int projectMres) {
 			this.a = a;
 			this.index = index;
 			this.line = line;
@@ -360,81 +286,6 @@ public final class TrakEM2ProjectReader {
 			return new TrakEM2Patch(oid, title, image, slice, ow, oh, a.real("width", ow), a.real("height", oh),
 				a.matrix("transform"), a.get("type") == null ? -1 : a.integer("type"), a.real("min", Double.NaN),
 				a.real("max", Double.NaN), mres, a.get("ct_id"), t, line, index);
-		}
-	}
-
-	/** An element's attributes with typed access and messages that name file, line, element and attribute. */
-	private static final class Attrs {
-		final Path file;
-		final int line;
-		final String element;
-		final Map<String, String> m;
-
-		Attrs(final Path file, final int line, final String element, final Map<String, String> m) {
-			this.file = file;
-			this.line = line;
-			this.element = element;
-			this.m = m;
-		}
-
-		String get(final String name) {
-			return m.get(name);
-		}
-
-		OverlapLensException error(final String what) {
-			return OverlapLensException.atLine(file, line, "<" + element + "> " + what);
-		}
-
-		String required(final String name) {
-			final String v = m.get(name);
-			if (v == null) throw error("has no " + name + " attribute");
-			return v;
-		}
-
-		double real(final String name, final double dflt) {
-			final String v = m.get(name);
-			if (v == null) return dflt;
-			try {
-				final double d = Double.parseDouble(v.trim());
-				if (Double.isFinite(d)) return d;
-			}
-			catch (final NumberFormatException e) {
-				// reported below
-			}
-			throw error(name + "=\"" + v + "\" is not a number");
-		}
-
-		int integer(final String name) {
-			final double d = real(name, Double.NaN);
-			if (Double.isNaN(d)) throw error("has no " + name + " attribute");
-			if (d != Math.rint(d) || Math.abs(d) > Integer.MAX_VALUE) throw error(name + "=\"" + m.get(name) + "\" is not an integer");
-			return (int) d;
-		}
-
-		int positiveInt(final String name) {
-			required(name);
-			final int v = integer(name);
-			if (v < 1) throw error(name + "=\"" + m.get(name) + "\" must be positive");
-			return v;
-		}
-
-		double[] matrix(final String name) {
-			final String v = m.get(name);
-			if (v == null) return new double[] { 1, 0, 0, 1, 0, 0 };
-			final Matcher mm = MATRIX.matcher(v);
-			final String[] parts = mm.matches() ? mm.group(1).split(",", -1) : new String[0];
-			if (parts.length != 6) throw error(name + "=\"" + v + "\" is not matrix(a,b,c,d,e,f) with six numbers");
-			final double[] out = new double[6];
-			for (int i = 0; i < 6; i++) {
-				try {
-					out[i] = Double.parseDouble(parts[i].trim());
-				}
-				catch (final NumberFormatException e) {
-					throw error(name + "=\"" + v + "\" is not matrix(a,b,c,d,e,f) with six numbers");
-				}
-				if (!Double.isFinite(out[i])) throw error(name + "=\"" + v + "\" has a value that is not finite");
-			}
-			return out;
 		}
 	}
 }
