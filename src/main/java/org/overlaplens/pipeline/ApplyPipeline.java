@@ -63,7 +63,22 @@ public final class ApplyPipeline {
 			throw OverlapLensException.inFile(resultJson, "the model folds over within the " + tile[0] + " x " +
 				tile[1] + " tile (K r^2 reaches 1); it cannot be written as a correction");
 
-		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
+		return correct(TrakEM2ProjectReader.read(project), map, String.valueOf(model.get("type")), tile, out,
+			forceSize, degree, log);
+	}
+
+	/**
+	 * The work of apply for a model already in memory (estimate calls this): fits the NonLinearTransform
+	 * over the tile and writes it into every patch of that source size.
+	 *
+	 * @param modelName for the log line only, e.g. "division"
+	 */
+	public static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName,
+		final int[] tile, final Path out, final boolean forceSize, final int degree, final PrintWriter log)
+	{
+		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
+		TrakEM2ProjectWriter.refuseInput(p.file, out);
+		final Path project = p.file;
 		final List<String> corrected = new ArrayList<>(), skipped = new ArrayList<>();
 		final List<TrakEM2Patch> forced = new ArrayList<>();
 		for (final TrakEM2Patch patch : p.patches()) {
@@ -78,7 +93,7 @@ public final class ApplyPipeline {
 
 		final NonLinearTransformFit.Result fit = NonLinearTransformFit.fit(map, tile[0], tile[1], degree);
 		log.println(String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over %d x %d px: " +
-			"max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, model.get("type"), tile[0],
+			"max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
 			tile[1], fit.maxErrorPx, fit.rmsErrorPx));
 		if (fit.maxErrorPx > 0.1)
 			log.println(String.format(Locale.ROOT, "warning: the fit is off by up to %.3g px; try a higher --degree",
