@@ -83,6 +83,13 @@ public final class TrakEM2ProjectWriter {
 		final String t = project.text;
 		final String nl = t.contains("\r\n") ? "\r\n" : "\n";
 		final List<Edit> edits = new ArrayList<>();
+		// TrakEM2 finds a CT kept only in its file (ct_id, no inline child) under trakem2.<unuid>/trakem2.cts/:
+		// the new unuid would lose it, and so would a correction of that patch
+		for (final TrakEM2Patch p : project.patches())
+			if (p.ctId != null && p.transforms.isEmpty())
+				throw OverlapLensException.atLine(project.file, p.line, "patch " + p.oid + " keeps its coordinate " +
+					"transform only in TrakEM2's CT folder (ct_id=" + p.ctId + "), not in the XML; re-save the project " +
+					"in TrakEM2 (File > Save) so the XML includes it, then apply again");
 		final TreeMap<String, CoordinateTransformSpec> sorted = new TreeMap<>(newTransforms);
 		final StringBuilder key = new StringBuilder(String.valueOf(project.unuid));
 		for (final Map.Entry<String, CoordinateTransformSpec> e : sorted.entrySet()) {

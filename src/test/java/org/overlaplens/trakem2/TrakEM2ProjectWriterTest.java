@@ -198,6 +198,20 @@ class TrakEM2ProjectWriterTest {
 	}
 
 	@Test
+	void refusesPatchesWhoseCtLivesOnlyInTheCtFolder() throws Exception {
+		// ct_id without an inline CT: the CT is in trakem2.<unuid>/trakem2.cts/, which a new unuid would orphan
+		final Path in = dir.resolve("ctfile.xml");
+		Files.write(in, TrakEM2ProjectReaderTest.small(" ct_id=\"42\"", "").getBytes(StandardCharsets.ISO_8859_1));
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p,
+			Collections.singletonMap("6", lens(64, 32)), dir.resolve("o.xml")));
+		assertTrue(e.getMessage().contains("patch 5") && e.getMessage().contains("ct_id=42"), e.getMessage());
+		// nothing to change: still a faithful copy
+		TrakEM2ProjectWriter.writeCorrected(p, Collections.emptyMap(), dir.resolve("same.xml"));
+		assertArrayEquals(Files.readAllBytes(in), Files.readAllBytes(dir.resolve("same.xml")));
+	}
+
+	@Test
 	void writesGzipWhenAsked() throws Exception {
 		final Path in = dir.resolve("in.xml");
 		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
