@@ -1,0 +1,116 @@
+package org.overlaplens.match;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.overlaplens.sift.Feature;
+
+class TranslationEstimatorTest {
+
+	private static SyntheticMontage distorted, flat;
+
+	@BeforeAll
+	static void data() {
+		distorted = SyntheticMontage.report(2048, 0.004, 11);
+		flat = new SyntheticMontage(2048, 0, 1024, 1024, 0.004, 0.3, 0.2, 0, 0, 0, 12);
+	}
+
+	/**
+	 * What the correction should be: the offset error undone, plus the mean disagreement the distortion
+	 * leaves between the two tiles' true partners at the true offsets (a translation cannot remove more).
+	 */
+	private static double[] expected(final SyntheticMontage m, final int ta, final int tb, final double ex,
+		final double ey)
+	{
+		final java.util.Map<Integer, Feature> inA = new java.util.HashMap<>();
+		for (int i = 0; i < m.features.get(ta).size(); i++)
+			if (m.pointIds.get(ta)[i] >= 0) inA.put(m.pointIds.get(ta)[i], m.features.get(ta).get(i));
+		double sx = 0, sy = 0;
+		int n = 0;
+		final double[] wa = new double[2], wb = new double[2];
+		for (int j = 0; j < m.features.get(tb).size(); j++) {
+			final Feature a = inA.get(m.pointIds.get(tb)[j]);
+			if (a == null) continue;
+			final Feature b = m.features.get(tb).get(j);
+			m.tiles.get(ta).toWorld(a.x, a.y, wa);
+			m.tiles.get(tb).toWorld(b.x, b.y, wb);
+			sx += wa[0] - wb[0];
+			sy += wa[1] - wb[1];
+			n++;
+		}
+		return new double[] { sx / n - ex, sy / n - ey };
+	}
+
+	@Test
+	void recoversTheReportedOffsetErrorOnAnUndistortedPair() {
+		final TileGeometry wrong = flat.tiles.get(1).shifted(37, -45);
+		final TranslationEstimate e = new TranslationEstimator().estimate(flat.features.get(0), flat.tiles.get(0),
+			flat.features.get(1), wrong);
+		assertEquals(-37, e.dx, 0.1, e.toString());
+		assertEquals(45, e.dy, 0.1, e.toString());
+		assertTrue(e.isReliable(20), e.toString());
+	}
+
+	@Test
+	void recoversTheOffsetErrorToHalfAPixelUnderDistortion() {
+		for (final int[] pair : new int[][] { { 0, 1 }, { 0, 2 }, { 1, 3 } }) {
+			final TileGeometry wrong = distorted.tiles.get(pair[1]).shifted(37, -45);
+			final TranslationEstimate e = new TranslationEstimator().estimate(distorted.features.get(pair[0]),
+				distorted.tiles.get(pair[0]), distorted.features.get(pair[1]), wrong);
+			final double[] want = expected(distorted, pair[0], pair[1], 37, -45);
+			assertEquals(want[0], e.dx, 0.5, "T" + pair[0] + "T" + pair[1] + " " + e);
+			assertEquals(want[1], e.dy, 0.5, "T" + pair[0] + "T" + pair[1] + " " + e);
+			assertTrue(e.isReliable(20), e.toString());
+		}
+	}
+
+	@Test
+	void toleratesFiftyPixelsOnBothAxesButNotBeyondTheTolerance() {
+		final TileGeometry wrong = flat.tiles.get(2).shifted(-50, 50);
+		final TranslationEstimate e = new TranslationEstimator().estimate(flat.features.get(0), flat.tiles.get(0),
+			flat.features.get(2), wrong);
+		assertEquals(50, e.dx, 0.1, e.toString());
+		assertEquals(-50, e.dy, 0.1, e.toString());
+		final TileGeometry tooFar = flat.tiles.get(2).shifted(-90, 0);
+		final TranslationEstimate f = new TranslationEstimator().tolerance(64).estimate(flat.features.get(0), flat.tiles
+			.get(0), flat.features.get(2), tooFar);
+		assertFalse(f.isReliable(20) && Math.abs(f.dx - 90) < 1, "an error beyond the tolerance cannot be found: " + f);
+	}
+
+	@Test
+	void randomDescriptorsGiveNoReliableEstimate() {
+		final List<Feature> a = new ArrayList<>(), b = new ArrayList<>();
+		final java.util.SplittableRandom rnd = new java.util.SplittableRandom(5);
+		for (int i = 0; i < 3000; i++) {
+			a.add(randomFeature(rnd));
+			b.add(randomFeature(rnd));
+		}
+		final TileGeometry ta = TileGeometry.translated("a", 400, 400, 0, 0);
+		final TranslationEstimate e = new TranslationEstimator().norm(400).estimate(a, ta, b, ta);
+		assertFalse(e.isReliable(20), e.toString());
+	}
+
+	private static Feature randomFeature(final java.util.SplittableRandom rnd) {
+		final byte[] d = new byte[128];
+		for (int i = 0; i < 128; i++) d[i] = (byte) rnd.nextInt(120);
+		return new Feature(rnd.nextDouble() * 400, rnd.nextDouble() * 400, 2, 0, d);
+	}
+
+	@Test
+	void isDeterministic() {
+		final TileGeometry wrong = distorted.tiles.get(1).shifted(20, 10);
+		final TranslationEstimate e1 = new TranslationEstimator().estimate(distorted.features.get(0), distorted.tiles
+			.get(0), distorted.features.get(1), wrong);
+		final TranslationEstimate e2 = new TranslationEstimator().estimate(distorted.features.get(0), distorted.tiles
+			.get(0), distorted.features.get(1), wrong);
+		assertEquals(e1.dx, e2.dx, 0);
+		assertEquals(e1.dy, e2.dy, 0);
+		assertEquals(e1.support, e2.support);
+	}
+}
