@@ -26,10 +26,13 @@ public final class BandRegression {
 		public final double start, end;
 		public final int n;
 		public final double slope, intercept, r2;
+		/** Standard error of the slope (residual sd / sqrt(Sxx)); NaN below 3 samples. Not in the CSV. */
+		public final double slopeStdError;
 
 		Band(final String pair, final String direction, final double start, final double end, final int n,
-			final double slope, final double intercept, final double r2)
+			final double slope, final double intercept, final double r2, final double slopeStdError)
 		{
+			this.slopeStdError = slopeStdError;
 			this.pair = pair;
 			this.direction = direction;
 			this.start = start;
@@ -74,7 +77,7 @@ public final class BandRegression {
 				sx += position[i];
 				sy += value[i];
 			}
-		if (n == 0) return new Band(pair, direction, start, end, 0, Double.NaN, Double.NaN, Double.NaN);
+		if (n == 0) return new Band(pair, direction, start, end, 0, Double.NaN, Double.NaN, Double.NaN, Double.NaN);
 		final double mx = sx / n, my = sy / n;
 		double sxx = 0, sxy = 0, syy = 0;
 		for (int i = 0; i < band.length; i++)
@@ -84,10 +87,11 @@ public final class BandRegression {
 				sxy += u * v;
 				syy += v * v;
 			}
-		if (!(sxx > 0)) return new Band(pair, direction, start, end, n, Double.NaN, Double.NaN, Double.NaN);
+		if (!(sxx > 0)) return new Band(pair, direction, start, end, n, Double.NaN, Double.NaN, Double.NaN, Double.NaN);
 		final double slope = sxy / sxx, intercept = my - slope * mx;
 		final double r2 = syy > 0 ? sxy * sxy / (sxx * syy) : Double.NaN;
-		return new Band(pair, direction, start, end, n, slope, intercept, r2);
+		final double se = n > 2 ? Math.sqrt(Math.max(0, syy - slope * sxy) / (n - 2) / sxx) : Double.NaN;
+		return new Band(pair, direction, start, end, n, slope, intercept, r2, se);
 	}
 
 	public static final String HEADER = "pair,direction,band_start,band_end,n,slope,intercept,r2";

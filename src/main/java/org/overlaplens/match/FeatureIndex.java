@@ -16,7 +16,8 @@ public final class FeatureIndex {
 	final int n;
 	final double[] x, y;
 	final byte[] descriptors;
-	private Grid grid;
+	/** Grids by requested cell size (the translation estimate and the matcher use different ones). */
+	private final java.util.Map<Double, Grid> grids = new java.util.HashMap<>();
 
 	public FeatureIndex(final List<Feature> features) {
 		n = features.size();
@@ -51,7 +52,11 @@ public final class FeatureIndex {
 	 * above bound as soon as the partial sum exceeds it (early exit; the exact value is then not needed).
 	 */
 	int distanceSquared(final int i, final FeatureIndex other, final int j, final int bound) {
-		final byte[] a = descriptors, b = other.descriptors;
+		return distanceSquared(descriptors, i, other.descriptors, j, bound);
+	}
+
+	/** Same for descriptor i of array a and j of array b. */
+	static int distanceSquared(final byte[] a, final int i, final byte[] b, final int j, final int bound) {
 		int p = i * DESCRIPTOR_LENGTH, q = j * DESCRIPTOR_LENGTH;
 		int sum = 0;
 		for (int chunk = 0; chunk < 8; chunk++) {
@@ -64,10 +69,9 @@ public final class FeatureIndex {
 		return sum;
 	}
 
-	/** The grid with this cell size (cached; rebuilt when another size is asked for). */
+	/** The grid with this cell size, built on first use and kept. */
 	synchronized Grid grid(final double cell) {
-		if (grid == null || grid.requested != cell) grid = new Grid(cell);
-		return grid;
+		return grids.computeIfAbsent(cell, Grid::new);
 	}
 
 	/**
@@ -79,6 +83,9 @@ public final class FeatureIndex {
 		final double requested, cell, minX, minY;
 		final int cols, rows;
 		final int[] start, order;
+		/** Positions and descriptors in cell order (cache-friendly scans of neighbouring cells). */
+		final double[] sx, sy;
+		final byte[] sd;
 
 		Grid(final double cell) {
 			if (!(cell > 0)) throw new IllegalArgumentException("grid cell must be positive");
@@ -107,6 +114,15 @@ public final class FeatureIndex {
 			final int[] fill = start.clone();
 			order = new int[n];
 			for (int i = 0; i < n; i++) order[fill[cellOf[i]]++] = i;
+			sx = new double[n];
+			sy = new double[n];
+			sd = new byte[n * DESCRIPTOR_LENGTH];
+			for (int k = 0; k < n; k++) {
+				final int i = order[k];
+				sx[k] = x[i];
+				sy[k] = y[i];
+				System.arraycopy(descriptors, i * DESCRIPTOR_LENGTH, sd, k * DESCRIPTOR_LENGTH, DESCRIPTOR_LENGTH);
+			}
 		}
 
 		int col(final double px) {

@@ -73,16 +73,24 @@ public final class WindowMatcher {
 		final TileGeometry tileB)
 	{
 		final int[] best = new int[a.n], dist = new int[a.n];
-		final Search forward = new Search(a, tileA, b, tileB, ratio);
+		final Search forward = new Search(a, tileA, b, tileB);
+		// A's features in its own grid order, so consecutive searches touch neighbouring cells of B
+		final int[] visit = a.grid(window).order;
 		Parallel.forRange(a.n, threads, (from, to) -> {
-			for (int i = from; i < to; i++) best[i] = forward.best(i, dist, i);
+			final double[] p = new double[2];
+			for (int k = from; k < to; k++) {
+				final int i = visit[k];
+				best[i] = forward.best(i, p, dist);
+			}
 		});
 		if (mutual) {
-			final Search backward = new Search(b, tileB, a, tileA, 0);
+			final Search backward = new Search(b, tileB, a, tileA);
 			Parallel.forRange(a.n, threads, (from, to) -> {
-				final int[] ignored = new int[1];
-				for (int i = from; i < to; i++)
-					if (best[i] >= 0 && backward.best(best[i], ignored, 0) != i) best[i] = -1;
+				final double[] p = new double[2];
+				for (int k = from; k < to; k++) {
+					final int i = visit[k];
+					if (best[i] >= 0 && backward.beaten(best[i], i, dist[i], p)) best[i] = -1;
+				}
 			});
 		}
 		final List<FeatureMatch> out = new ArrayList<>();
@@ -114,7 +122,7 @@ public final class WindowMatcher {
 		final double ratio2;
 
 		Search(final FeatureIndex from, final TileGeometry tileFrom, final FeatureIndex to,
-			final TileGeometry tileTo, final double ratio)
+			final TileGeometry tileTo)
 		{
 			this.from = from;
 			this.to = to;
@@ -126,39 +134,67 @@ public final class WindowMatcher {
 			ratio2 = ratio * ratio;
 		}
 
-		/** Index in {@code to} of the closest descriptor within the window, or -1; its d^2 into dist[slot]. */
-		int best(final int i, final int[] dist, final int slot) {
-			final double[] p = new double[2];
+		/** Predicted position of feature i in the other tile, into p; false when no candidate can be near. */
+		private boolean predict(final int i, final double[] p) {
 			tileFrom.toWorld(from.x[i], from.y[i], p);
 			tileTo.toLocal(p[0], p[1], p);
+			return to.n > 0 && grid.touches(p[0], p[1], window);
+		}
+
+		/** Index in {@code to} of the closest descriptor within the window, or -1; its d^2 into dist[i]. */
+		int best(final int i, final double[] p, final int[] dist) {
+			if (!predict(i, p)) return -1;
 			final double px = p[0], py = p[1];
-			if (to.n == 0 || !grid.touches(px, py, window)) return -1;
 			final int c0 = grid.col(px - window), c1 = grid.col(px + window);
 			final int r0 = grid.row(py - window), r1 = grid.row(py + window);
+			final byte[] mine = from.descriptors, theirs = grid.sd;
 			int bestJ = -1, bestD = Integer.MAX_VALUE, second = Integer.MAX_VALUE;
 			for (int r = r0; r <= r1; r++) {
-				for (int c = c0; c <= c1; c++) {
-					final int cell = grid.cellIndex(c, r);
-					for (int k = grid.start[cell]; k < grid.start[cell + 1]; k++) {
-						final int j = grid.order[k];
-						final double dx = to.x[j] - px, dy = to.y[j] - py;
-						if (dx * dx + dy * dy > r2) continue;
-						// without the ratio test only a value below min(best, t^2) matters
-						final int bound = ratio2 > 0 ? second : Math.min(bestD, t2);
-						final int d = from.distanceSquared(i, to, j, bound);
-						if (d < bestD || (d == bestD && j < bestJ)) {
-							second = bestD;
-							bestD = d;
-							bestJ = j;
-						}
-						else if (d < second) second = d;
+				final int k0 = grid.start[grid.cellIndex(c0, r)], k1 = grid.start[grid.cellIndex(c1, r) + 1];
+				for (int k = k0; k < k1; k++) {
+					final double dx = grid.sx[k] - px, dy = grid.sy[k] - py;
+					if (dx * dx + dy * dy > r2) continue;
+					// without the ratio test only a value below min(best, t^2) matters
+					final int bound = ratio2 > 0 ? second : Math.min(bestD, t2);
+					final int d = FeatureIndex.distanceSquared(mine, i, theirs, k, bound);
+					final int j = grid.order[k];
+					if (d < bestD || (d == bestD && j < bestJ)) {
+						second = bestD;
+						bestD = d;
+						bestJ = j;
 					}
+					else if (d < second) second = d;
 				}
 			}
 			if (bestJ < 0 || bestD > t2) return -1;
 			if (ratio2 > 0 && second != Integer.MAX_VALUE && !(bestD < ratio2 * second)) return -1;
-			dist[slot] = bestD;
+			dist[i] = bestD;
 			return bestJ;
+		}
+
+		/**
+		 * Mutual check from the other side: true when some feature of {@code to} other than partner lies within
+		 * the window of feature i's prediction and is closer than d2 (or as close with a smaller index). The
+		 * partner's own distance is known, so only rivals are computed, each stopping at d2.
+		 */
+		boolean beaten(final int i, final int partner, final int d2, final double[] p) {
+			if (!predict(i, p)) return false;
+			final double px = p[0], py = p[1];
+			final int c0 = grid.col(px - window), c1 = grid.col(px + window);
+			final int r0 = grid.row(py - window), r1 = grid.row(py + window);
+			final byte[] mine = from.descriptors, theirs = grid.sd;
+			for (int r = r0; r <= r1; r++) {
+				final int k0 = grid.start[grid.cellIndex(c0, r)], k1 = grid.start[grid.cellIndex(c1, r) + 1];
+				for (int k = k0; k < k1; k++) {
+					final int j = grid.order[k];
+					if (j == partner) continue;
+					final double dx = grid.sx[k] - px, dy = grid.sy[k] - py;
+					if (dx * dx + dy * dy > r2) continue;
+					final int d = FeatureIndex.distanceSquared(mine, i, theirs, k, d2);
+					if (d < d2 || (d == d2 && j < partner)) return true;
+				}
+			}
+			return false;
 		}
 	}
 

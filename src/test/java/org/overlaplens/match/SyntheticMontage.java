@@ -17,25 +17,34 @@ import org.overlaplens.sift.Feature;
  * (near copies of a point's descriptor a few px away, in one tile) make the matching non-trivial.
  * Features of each tile are shuffled, so indices carry no hint.
  */
-final class SyntheticMontage {
+public final class SyntheticMontage {
 
-	static final double[][] TABLE1 = { { 0, 0 }, { 11081.8, -10.1 }, { 90.4, 11012.2 }, { 11027.6, 11019.8 } };
+	public static final double[][] TABLE1 = { { 0, 0 }, { 11081.8, -10.1 }, { 90.4, 11012.2 }, { 11027.6, 11019.8 } };
 
-	final int tile;
-	final DivisionModel model;
-	final List<TileGeometry> tiles = new ArrayList<>();
-	final List<List<Feature>> features = new ArrayList<>();
+	public final int tile;
+	public final DivisionModel model;
+	public final List<TileGeometry> tiles = new ArrayList<>();
+	public final List<List<Feature>> features = new ArrayList<>();
 	/** Specimen point id of each feature per tile, -1 for distractors and confusers. */
-	final List<int[]> pointIds = new ArrayList<>();
-	int points;
+	public final List<int[]> pointIds = new ArrayList<>();
+	public int points;
 
 	/**
 	 * @param density specimen points per world px^2 in the overlaps
 	 * @param confuserMin, confuserMax distance range (px) of confusers, 0 = none
 	 */
-	SyntheticMontage(final int tile, final double k, final double xc, final double yc, final double density,
+	public SyntheticMontage(final int tile, final double k, final double xc, final double yc, final double density,
 		final double noise, final double distractorFraction, final double confuserFraction, final double confuserMin,
 		final double confuserMax, final long seed)
+	{
+		this(tile, k, xc, yc, density, noise, distractorFraction, confuserFraction, confuserMin, confuserMax, seed,
+			null);
+	}
+
+	/** @param box world {x0, y0, x1, y1} to sample specimen points in (null: the whole block) */
+	public SyntheticMontage(final int tile, final double k, final double xc, final double yc, final double density,
+		final double noise, final double distractorFraction, final double confuserFraction, final double confuserMin,
+		final double confuserMax, final long seed, final double[] box)
 	{
 		this.tile = tile;
 		model = new DivisionModel(k, xc, yc);
@@ -56,6 +65,12 @@ final class SyntheticMontage {
 			minY = Math.min(minY, g.offsetY());
 			maxX = Math.max(maxX, g.offsetX() + tile);
 			maxY = Math.max(maxY, g.offsetY() + tile);
+		}
+		if (box != null) {
+			minX = box[0];
+			minY = box[1];
+			maxX = box[2];
+			maxY = box[3];
 		}
 		final long trials = Math.round(density * (maxX - minX) * (maxY - minY));
 		final double[] d = new double[2];
@@ -112,13 +127,13 @@ final class SyntheticMontage {
 	}
 
 	/** The report's geometry at this tile size: K scaled as 2e-11 (12288/tile)^2, centre off the middle. */
-	static SyntheticMontage report(final int tile, final double density, final long seed) {
+	public static SyntheticMontage report(final int tile, final double density, final long seed) {
 		final double k = 2e-11 * Math.pow(12288.0 / tile, 2);
 		return new SyntheticMontage(tile, k, 0.42 * tile, 0.55 * tile, density, 0.3, 0.2, 0, 0, 0, seed);
 	}
 
 	/** Feature index pairs (a, b) that see the same specimen point. */
-	int truePairs(final int ta, final int tb) {
+	public int truePairs(final int ta, final int tb) {
 		final java.util.Set<Integer> inA = new java.util.HashSet<>();
 		for (final int id : pointIds.get(ta))
 			if (id >= 0) inA.add(id);
@@ -128,13 +143,13 @@ final class SyntheticMontage {
 		return n;
 	}
 
-	boolean isTrue(final int ta, final FeatureMatch m, final int tb) {
+	public boolean isTrue(final int ta, final FeatureMatch m, final int tb) {
 		final int a = pointIds.get(ta)[m.indexA];
 		return a >= 0 && a == pointIds.get(tb)[m.indexB];
 	}
 
 	/** Distortion displacement of the model at an undistorted tile pixel: inverse(u) - u. */
-	double[] displacement(final double ux, final double uy) {
+	public double[] displacement(final double ux, final double uy) {
 		final double[] d = new double[2];
 		model.inverse(ux, uy, d);
 		return new double[] { d[0] - ux, d[1] - uy };
