@@ -1,0 +1,48 @@
+package org.overlaplens.plot;
+
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+
+import javax.imageio.ImageIO;
+
+import org.overlaplens.io.AtomicFiles;
+
+/** Figure canvases and PNG output (headless java.awt; written through {@link AtomicFiles}). */
+public final class Png {
+
+	private Png() {}
+
+	/** A white RGB image. */
+	public static BufferedImage canvas(final int width, final int height) {
+		final BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+		final Graphics2D g = img.createGraphics();
+		g.setColor(Color.WHITE);
+		g.fillRect(0, 0, width, height);
+		g.dispose();
+		return img;
+	}
+
+	/** Graphics with antialiased lines and text. */
+	public static Graphics2D graphics(final BufferedImage img) {
+		final Graphics2D g = img.createGraphics();
+		g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+		g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+		g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_NORMALIZE);
+		return g;
+	}
+
+	public static void write(final Path file, final BufferedImage img) {
+		AtomicFiles.write(file, out -> {
+			if (!ImageIO.write(img, "png", out)) throw new java.io.IOException("no PNG writer");
+		});
+	}
+
+	/** "Δ" + rest where the font can show it, "d" + rest otherwise. */
+	public static String delta(final Font font, final String rest) {
+		return (font.canDisplay('\u0394') ? "\u0394" : "d") + rest;
+	}
+}

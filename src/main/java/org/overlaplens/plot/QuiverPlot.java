@@ -1,0 +1,134 @@
+package org.overlaplens.plot;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.Locale;
+
+/**
+ * Residual vectors over a tile (image coordinates, y down): an arrow from each position in the direction
+ * of its residual, magnified so that the longest one spans about a tenth of the tile, with a scale arrow.
+ * Many vectors are averaged on a grid first ({@link #render(int, int)} with cells &gt; 0) so the field
+ * stays readable.
+ */
+public final class QuiverPlot {
+
+	private final String title;
+	private final double tileWidth, tileHeight;
+	private final double[] x, y, u, v;
+	private int cells = 24;
+
+	/** Positions (x, y) in tile pixels and residuals (u, v) in px; arrays are not copied. */
+	public QuiverPlot(final String title, final double tileWidth, final double tileHeight, final double[] x,
+		final double[] y, final double[] u, final double[] v)
+	{
+		if (y.length != x.length || u.length != x.length || v.length != x.length)
+			throw new IllegalArgumentException("arrays of different lengths");
+		this.title = title;
+		this.tileWidth = tileWidth;
+		this.tileHeight = tileHeight;
+		this.x = x;
+		this.y = y;
+		this.u = u;
+		this.v = v;
+	}
+
+	/** Average the vectors in cells x cells bins over the tile (0: draw every vector). Default 24. */
+	public QuiverPlot cells(final int n) {
+		cells = Math.max(0, n);
+		return this;
+	}
+
+	public BufferedImage render(final int width, final int height) {
+		double[] px = x, py = y, pu = u, pv = v;
+		if (cells > 0) {
+			final int nb = cells * cells;
+			final double[] sx = new double[nb], sy = new double[nb], su = new double[nb], sv = new double[nb];
+			final int[] n = new int[nb];
+			for (int i = 0; i < x.length; i++) {
+				if (!(Double.isFinite(u[i]) && Double.isFinite(v[i]))) continue;
+				final int c = (int) Math.floor(x[i] / tileWidth * cells), r = (int) Math.floor(y[i] / tileHeight * cells);
+				if (c < 0 || r < 0 || c >= cells || r >= cells) continue;
+				final int b = r * cells + c;
+				sx[b] += x[i];
+				sy[b] += y[i];
+				su[b] += u[i];
+				sv[b] += v[i];
+				n[b]++;
+			}
+			int m = 0;
+			for (final int k : n)
+				if (k > 0) m++;
+			px = new double[m];
+			py = new double[m];
+			pu = new double[m];
+			pv = new double[m];
+			int j = 0;
+			for (int b = 0; b < nb; b++)
+				if (n[b] > 0) {
+					px[j] = sx[b] / n[b];
+					py[j] = sy[b] / n[b];
+					pu[j] = su[b] / n[b];
+					pv[j] = sv[b] / n[b];
+					j++;
+				}
+		}
+		double longest = 0;
+		for (int i = 0; i < pu.length; i++)
+			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) longest = Math.max(longest, Math.hypot(pu[i], pv[i]));
+		final BufferedImage img = Png.canvas(width, height);
+		final Graphics2D g = Png.graphics(img);
+		// keep the tile's aspect ratio inside the plot area
+		final int availW = width - 110, availH = height - 110;
+		final double s = Math.min(availW / tileWidth, availH / tileHeight);
+		final int pw = (int) Math.round(tileWidth * s), ph = (int) Math.round(tileHeight * s);
+		final Axes ax = new Axes(80, 40, pw, ph).range(0, tileWidth, 0, tileHeight).yDown();
+		ax.draw(g, title, "x (px)", "y (px)");
+		// magnification: the longest arrow spans a tenth of the tile; the scale arrow has a round length
+		final double unit = longest > 0 ? nice(longest / 2) : 1;
+		final double mag = longest > 0 ? 0.1 * Math.max(tileWidth, tileHeight) / longest : 1;
+		ax.clip(g);
+		g.setColor(new Color(31, 119, 180));
+		g.setStroke(new BasicStroke(1.4f));
+		for (int i = 0; i < px.length; i++)
+			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) arrow(g, ax.px(px[i]), ax.py(py[i]), ax.px(px[i] + mag *
+				pu[i]), ax.py(py[i] + mag * pv[i]));
+		g.setClip(null);
+		final double ax0 = ax.left + 10, ay0 = ax.top + ph + 58;
+		g.setColor(Color.BLACK);
+		arrow(g, ax0, ay0, ax0 + mag * unit * s, ay0);
+		g.setFont(Axes.LABEL);
+		g.drawString(String.format(Locale.ROOT, "%s px (arrows magnified %.0fx)", Axes.format(unit, new double[] {
+			unit }), mag), (float) (ax0 + mag * unit * s + 10), (float) ay0 + 5);
+		g.dispose();
+		return img;
+	}
+
+	public void write(final Path file, final int width, final int height) {
+		Png.write(file, render(width, height));
+	}
+
+	private static void arrow(final Graphics2D g, final double x0, final double y0, final double x1, final double y1) {
+		g.draw(new Line2D.Double(x0, y0, x1, y1));
+		final double len = Math.hypot(x1 - x0, y1 - y0);
+		if (len < 2) return;
+		final double head = Math.min(7, len * 0.35), ang = Math.atan2(y1 - y0, x1 - x0);
+		final Path2D.Double h = new Path2D.Double();
+		h.moveTo(x1, y1);
+		h.lineTo(x1 - head * Math.cos(ang - 0.4), y1 - head * Math.sin(ang - 0.4));
+		h.lineTo(x1 - head * Math.cos(ang + 0.4), y1 - head * Math.sin(ang + 0.4));
+		h.closePath();
+		g.fill(h);
+	}
+
+	/** 1, 2 or 5 times a power of ten, not above v. */
+	private static double nice(final double v) {
+		final double mag = Math.pow(10, Math.floor(Math.log10(v)));
+		final double f = v / mag;
+		return (f >= 5 ? 5 : f >= 2 ? 2 : 1) * mag;
+	}
+}

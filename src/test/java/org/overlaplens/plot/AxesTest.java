@@ -1,0 +1,43 @@
+package org.overlaplens.plot;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Color;
+import java.awt.image.BufferedImage;
+
+import org.junit.jupiter.api.Test;
+
+class AxesTest {
+
+	@Test
+	void ticksAreRoundNumbersInsideTheRange() {
+		assertArrayEquals(new double[] { 0, 0.5, 1, 1.5, 2 }, Axes.ticks(-0.1, 2.2, 5), 1e-12);
+		assertArrayEquals(new double[] { -20, -10, 0, 10, 20 }, Axes.ticks(-23, 27, 5), 1e-12);
+		final double[] t = Axes.ticks(0.0012, 0.0068, 4);
+		assertTrue(t.length >= 3 && t[0] >= 0.0012 && t[t.length - 1] <= 0.0068, java.util.Arrays.toString(t));
+		assertEquals("0.002", Axes.format(0.002, t));
+	}
+
+	@Test
+	void mapsDataToPixelsBothWaysUp() {
+		final Axes a = new Axes(100, 50, 200, 100).range(0, 10, 0, 5);
+		assertEquals(100, a.px(0), 1e-12);
+		assertEquals(300, a.px(10), 1e-12);
+		assertEquals(150, a.py(0), 1e-12, "y grows upwards by default");
+		assertEquals(50, a.py(5), 1e-12);
+		assertEquals(50, a.yDown().py(0), 1e-12, "image coordinates on request");
+		final Axes flat = new Axes(0, 0, 10, 10).range(3, 3, Double.NaN, 1);
+		assertTrue(Double.isFinite(flat.px(3)) && Double.isFinite(flat.py(0)), "degenerate ranges stay defined");
+	}
+
+	@Test
+	void drawsAFrameInsideItsRectangle() {
+		final BufferedImage img = Png.canvas(400, 300);
+		final Axes a = new Axes(80, 40, 280, 200).range(-1, 1, -1, 1);
+		a.draw(Png.graphics(img), "title", "x", "y");
+		assertEquals(Color.BLACK.getRGB(), img.getRGB(80, 140), "left edge of the frame");
+		assertEquals(Color.WHITE.getRGB(), img.getRGB(5, 5));
+	}
+}
