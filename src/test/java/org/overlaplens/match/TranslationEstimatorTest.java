@@ -103,6 +103,41 @@ class TranslationEstimatorTest {
 	}
 
 	@Test
+	void correctedOffsetsOfTheWholeBlockLetTheWindowMatcherFindThePairs() {
+		final double[][] err = { { 0, 0 }, { 37, -45 }, { -50, 20 }, { 25, 48 } };
+		final List<TileGeometry> approx = new ArrayList<>();
+		for (int t = 0; t < 4; t++) approx.add(distorted.tiles.get(t).shifted(err[t][0], err[t][1]));
+		final List<FeatureIndex> idx = new ArrayList<>();
+		for (final List<Feature> f : distorted.features) idx.add(new FeatureIndex(f));
+		// overlaps of the approximate placement (off by up to 50 px)
+		final List<Overlap> pairs = OverlapFinder.pairs(approx);
+		assertEquals(6, pairs.size());
+		final int[] a = new int[6], b = new int[6];
+		final List<TranslationEstimate> e = new ArrayList<>();
+		for (int k = 0; k < 6; k++) {
+			a[k] = pairs.get(k).index(0);
+			b[k] = pairs.get(k).index(1);
+			e.add(new TranslationEstimator().estimate(idx.get(a[k]), approx.get(a[k]), idx.get(b[k]), approx.get(b[k])));
+		}
+		final double[][] c = OffsetSolver.solve(4, 0, a, b, e, 20);
+		final List<TileGeometry> fixed = new ArrayList<>();
+		for (int t = 0; t < 4; t++) {
+			fixed.add(approx.get(t).shifted(c[t][0], c[t][1]));
+			// back to the truth up to the distortion's mean disagreement (a pixel or two here)
+			assertEquals(distorted.tiles.get(t).offsetX(), fixed.get(t).offsetX(), 3, "tile " + t + " " + e);
+			assertEquals(distorted.tiles.get(t).offsetY(), fixed.get(t).offsetY(), 3, "tile " + t + " " + e);
+		}
+		for (final PairMatches pm : new WindowMatcher().matchPairs(OverlapFinder.pairs(fixed), fixed, idx)) {
+			int good = 0;
+			for (final FeatureMatch fm : pm.matches)
+				if (distorted.isTrue(pm.indexA, fm, pm.indexB)) good++;
+			final double recall = good / (double) distorted.truePairs(pm.indexA, pm.indexB);
+			assertTrue(recall > 0.95 && good > 0.95 * pm.size(), "T" + pm.indexA + "T" + pm.indexB + ": recall " +
+				recall + ", " + good + " of " + pm.size());
+		}
+	}
+
+	@Test
 	void isDeterministic() {
 		final TileGeometry wrong = distorted.tiles.get(1).shifted(20, 10);
 		final TranslationEstimate e1 = new TranslationEstimator().estimate(distorted.features.get(0), distorted.tiles

@@ -1,0 +1,106 @@
+package org.overlaplens.match;
+
+import java.util.ArrayDeque;
+import java.util.List;
+
+/**
+ * Makes the pairwise translation corrections of a layer consistent: tile shifts c (world px) with the
+ * fixed tile at 0 that best satisfy c_b - c_a = e_ab for every reliable pair estimate, in the
+ * least-squares sense weighted by each estimate's support. With a chain of pairs this is the chain; with
+ * loops (the 2x2 block has six pairs) it spreads the disagreement instead of trusting one path.
+ */
+public final class OffsetSolver {
+
+	private OffsetSolver() {}
+
+	/**
+	 * @param a, b tile indices of each pair (b was shifted by estimate e to fit a)
+	 * @param minSupport estimates with less support (see {@link TranslationEstimate#isReliable}) are ignored
+	 * @return per tile {dx, dy} to apply ({@code tile.shifted(dx, dy)}), null for tiles that no chain of
+	 *         reliable pairs connects to the fixed tile
+	 */
+	public static double[][] solve(final int tiles, final int fixed, final int[] a, final int[] b,
+		final List<TranslationEstimate> e, final int minSupport)
+	{
+		if (a.length != b.length || a.length != e.size()) throw new IllegalArgumentException("pair lists differ");
+		// tiles reachable from the fixed one through reliable pairs
+		final boolean[] reach = new boolean[tiles];
+		final ArrayDeque<Integer> queue = new ArrayDeque<>();
+		reach[fixed] = true;
+		queue.add(fixed);
+		while (!queue.isEmpty()) {
+			final int t = queue.poll();
+			for (int k = 0; k < a.length; k++) {
+				if (!e.get(k).isReliable(minSupport)) continue;
+				final int o = a[k] == t ? b[k] : b[k] == t ? a[k] : -1;
+				if (o >= 0 && !reach[o]) {
+					reach[o] = true;
+					queue.add(o);
+				}
+			}
+		}
+		// unknowns: the reachable tiles other than the fixed one
+		final int[] var = new int[tiles];
+		int n = 0;
+		for (int t = 0; t < tiles; t++) var[t] = reach[t] && t != fixed ? n++ : -1;
+		final double[][] m = new double[n][n];
+		final double[][] rhs = new double[n][2];
+		for (int k = 0; k < a.length; k++) {
+			final TranslationEstimate est = e.get(k);
+			if (!est.isReliable(minSupport) || !reach[a[k]] || !reach[b[k]]) continue;
+			final double w = est.support;
+			final int i = var[a[k]], j = var[b[k]];
+			// residual c_b - c_a - e
+			if (j >= 0) {
+				m[j][j] += w;
+				rhs[j][0] += w * est.dx;
+				rhs[j][1] += w * est.dy;
+			}
+			if (i >= 0) {
+				m[i][i] += w;
+				rhs[i][0] -= w * est.dx;
+				rhs[i][1] -= w * est.dy;
+			}
+			if (i >= 0 && j >= 0) {
+				m[i][j] -= w;
+				m[j][i] -= w;
+			}
+		}
+		final double[][] c = solveLinear(m, rhs);
+		final double[][] out = new double[tiles][];
+		for (int t = 0; t < tiles; t++)
+			out[t] = t == fixed ? new double[] { 0, 0 } : var[t] >= 0 ? c[var[t]] : null;
+		return out;
+	}
+
+	/** Gaussian elimination with partial pivoting; m is symmetric positive definite here. */
+	private static double[][] solveLinear(final double[][] m, final double[][] rhs) {
+		final int n = m.length;
+		for (int col = 0; col < n; col++) {
+			int piv = col;
+			for (int r = col + 1; r < n; r++)
+				if (Math.abs(m[r][col]) > Math.abs(m[piv][col])) piv = r;
+			final double[] tm = m[col];
+			m[col] = m[piv];
+			m[piv] = tm;
+			final double[] tr = rhs[col];
+			rhs[col] = rhs[piv];
+			rhs[piv] = tr;
+			for (int r = col + 1; r < n; r++) {
+				final double f = m[r][col] / m[col][col];
+				if (f == 0) continue;
+				for (int k = col; k < n; k++) m[r][k] -= f * m[col][k];
+				rhs[r][0] -= f * rhs[col][0];
+				rhs[r][1] -= f * rhs[col][1];
+			}
+		}
+		final double[][] x = new double[n][2];
+		for (int r = n - 1; r >= 0; r--)
+			for (int d = 0; d < 2; d++) {
+				double s = rhs[r][d];
+				for (int k = r + 1; k < n; k++) s -= m[r][k] * x[k][d];
+				x[r][d] = s / m[r][r];
+			}
+		return x;
+	}
+}
