@@ -7,9 +7,9 @@ import org.overlaplens.sift.Feature;
 
 /**
  * The report's match filter (section 2): fixing tile A, a feature of tile B matches a feature of A when
- * it lies within {@code window} w px of the position the tiles' affines predict for it (A's pixel ->
- * world -> B's pixel) and its descriptor is the closest one there, with L2 distance below {@code norm}
- * t (OpenCV units). Candidates come from a spatial grid (cell = w), never an all-pairs search.
+ * it lies within {@code window} w px (Euclidean) of the position the tiles' affines predict for it (A's
+ * pixel -> world -> B's pixel) and its descriptor is the closest one there, with L2 distance below
+ * {@code norm} t (OpenCV units). Candidates come from a spatial grid (cell = w), never an all-pairs search.
  * <p>
  * Options: Lowe's ratio test (off by default; best &lt; ratio * second best within the window) and
  * mutual best (on by default: B's feature must also pick A's feature as its closest within the window

@@ -36,20 +36,26 @@ public final class MatchBenchmark {
 		final TileGeometry tb = TileGeometry.translated("1", 12288, 12288, ox, oy);
 		final FeatureIndex ia = new FeatureIndex(a), ib = new FeatureIndex(b);
 		final WindowMatcher matcher = new WindowMatcher().threads(threads);
-		final double[] times = new double[7];
+		final double[] times = new double[9], cpu = new double[9];
+		final java.lang.management.ThreadMXBean bean = java.lang.management.ManagementFactory.getThreadMXBean();
 		int matches = 0;
 		for (int rep = -3; rep < times.length; rep++) {
 			// fresh indices each time, so the grid build is part of what is timed
 			final FeatureIndex fa = new FeatureIndex(a), fb = new FeatureIndex(b);
-			final long t0 = System.nanoTime();
+			final long c0 = bean.getCurrentThreadCpuTime(), t0 = System.nanoTime();
 			matches = matcher.match(fa, ta, fb, tb).size();
-			final double s = (System.nanoTime() - t0) * 1e-9;
-			if (rep >= 0) times[rep] = s;
+			final double s = (System.nanoTime() - t0) * 1e-9, c = (bean.getCurrentThreadCpuTime() - c0) * 1e-9;
+			if (rep >= 0) {
+				times[rep] = s;
+				cpu[rep] = c;
+			}
 		}
 		Arrays.sort(times);
+		Arrays.sort(cpu);
 		System.out.printf(Locale.ROOT, "window matching (w=10, t=200, mutual, %d thread(s)): %d x %d features, %d matches, " +
-			"median %.3f s (min %.3f, max %.3f; grid build included, feature copy not)%n", threads, n, n, matches,
-			times[times.length / 2], times[0], times[times.length - 1]);
+			"median %.3f s wall (min %.3f, max %.3f), %s; grid build included, feature copy not%n", threads, n, n,
+			matches, times[times.length / 2], times[0], times[times.length - 1], threads == 1 ? String.format(Locale.ROOT,
+				"median %.3f s CPU of this thread", cpu[cpu.length / 2]) : "CPU not summed over threads");
 		final double[] reused = new double[7];
 		for (int rep = -3; rep < reused.length; rep++) {
 			final long t0 = System.nanoTime();
