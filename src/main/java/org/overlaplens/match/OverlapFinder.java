@@ -103,10 +103,12 @@ public final class OverlapFinder {
 		grown.sort(Comparator.comparingDouble((Rect r) -> r.y0).thenComparingDouble(r -> r.x0).thenComparingDouble(
 			r -> -r.area()));
 		final List<Rect> out = new ArrayList<>();
-		for (final Rect r : grown) {
+		for (int i = 0; i < grown.size(); i++) {
+			final Rect r = grown.get(i);
 			boolean covered = false;
-			for (final Rect s : grown)
-				if (s != r && s.covers(r) && (!r.covers(s) || grown.indexOf(s) < grown.indexOf(r))) covered = true;
+			// drop r when another rectangle covers it; of equal ones keep the first
+			for (int j = 0; j < grown.size() && !covered; j++)
+				covered = j != i && grown.get(j).covers(r) && (!r.covers(grown.get(j)) || j < i);
 			if (!covered) out.add(r);
 		}
 		return out;

@@ -106,6 +106,10 @@ class OverlapFinderTest {
 		final List<Overlap> reversed = new ArrayList<>(overlaps);
 		java.util.Collections.reverse(reversed);
 		assertEquals(r0, OverlapFinder.featureRegion(0, reversed, 50));
+		// the same overlap twice gives one rectangle
+		final List<Overlap> twice = new ArrayList<>(overlaps);
+		twice.addAll(overlaps);
+		assertEquals(r0, OverlapFinder.featureRegion(0, twice, 50));
 	}
 
 	private static void assertRect(final Rect r, final double x0, final double y0, final double x1,

@@ -13,11 +13,13 @@ import org.overlaplens.sift.Feature;
 
 class TranslationEstimatorTest {
 
-	private static SyntheticMontage distorted, flat;
+	private static SyntheticMontage distorted, flat, decoys;
 
 	@BeforeAll
 	static void data() {
 		distorted = SyntheticMontage.report(2048, 0.004, 11);
+		// half of the points have a near copy 10-60 px away in some tile: wrong votes inside the tolerance
+		decoys = new SyntheticMontage(2048, 2e-11 * 36, 860, 1126, 0.004, 0.3, 0.2, 0.5, 10, 60, 13);
 		flat = new SyntheticMontage(2048, 0, 1024, 1024, 0.004, 0.3, 0.2, 0, 0, 0, 12);
 	}
 
@@ -67,6 +69,20 @@ class TranslationEstimatorTest {
 			assertEquals(want[0], e.dx, 0.5, "T" + pair[0] + "T" + pair[1] + " " + e);
 			assertEquals(want[1], e.dy, 0.5, "T" + pair[0] + "T" + pair[1] + " " + e);
 			assertTrue(e.isReliable(20), e.toString());
+		}
+	}
+
+	@Test
+	void wrongPartnersInsideTheToleranceDoNotBiasTheMode() {
+		for (final int[] pair : new int[][] { { 0, 1 }, { 0, 2 } }) {
+			final TileGeometry wrong = decoys.tiles.get(pair[1]).shifted(37, -45);
+			final TranslationEstimate e = new TranslationEstimator().estimate(decoys.features.get(pair[0]), decoys.tiles
+				.get(pair[0]), decoys.features.get(pair[1]), wrong);
+			final double[] want = expected(decoys, pair[0], pair[1], 37, -45);
+			final String what = "T" + pair[0] + "T" + pair[1] + " " + e + ", want " + java.util.Arrays.toString(want);
+			assertTrue(e.support < e.votes * 0.95, "the decoys must vote: " + what);
+			assertEquals(want[0], e.dx, 0.5, what);
+			assertEquals(want[1], e.dy, 0.5, what);
 		}
 	}
 
