@@ -1,11 +1,20 @@
 package org.overlaplens.cli;
 
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.model.TilePlacement;
+import org.overlaplens.pipeline.FitPipeline;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "fit", mixinStandardHelpOptions = true,
 	description = "Fits a distortion model to correspondences measured by other tools (matches.csv).")
@@ -14,8 +23,83 @@ public final class FitCommand implements Callable<Integer> {
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Parameters(index = "0", paramLabel = "MATCHES.csv", description = "Header tile_a,x_a,y_a,tile_b,x_b,y_b; raw pixels.")
+	Path matches;
+
+	@Option(names = "--tile-size", required = true, paramLabel = "W,H", description = "Tile size in pixels.")
+	String tileSize;
+
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder (result.json).")
+	Path out;
+
+	@Option(names = "--model", defaultValue = "division",
+		description = "division, division2, brown, polynomial or auto (lowest held-out residual). Default: ${DEFAULT-VALUE}.")
+	String model;
+
+	@Option(names = "--objective", defaultValue = "reprojection",
+		description = "reprojection (raw-pixel residuals, offsets estimated) or paper (the report's D, offsets fixed). " +
+			"Default: ${DEFAULT-VALUE}.")
+	String objective;
+
+	@Option(names = "--regularizer", defaultValue = "none", description = "none, r1, r2, r4 (paper objective and sweep).")
+	String regularizer;
+
+	@Option(names = "--lambda", defaultValue = "1", description = "Regulariser weight. Default: ${DEFAULT-VALUE}.")
+	double lambda;
+
+	@Option(names = "--tile-model", defaultValue = "translation",
+		description = "translation, rigid, similarity or affine placement per tile. Default: ${DEFAULT-VALUE}.")
+	String tileModel;
+
+	@Option(names = "--degree", defaultValue = "5", description = "Polynomial degree. Default: ${DEFAULT-VALUE}.")
+	int degree;
+
+	@Option(names = "--folds", defaultValue = "5", description = "k of the k-fold held-out residual. Default: ${DEFAULT-VALUE}.")
+	int folds;
+
+	@Option(names = "--seed", defaultValue = "1", description = "Seed of the fold assignment. Default: ${DEFAULT-VALUE}.")
+	long seed;
+
+	@Option(names = "--sweep-dx", paramLabel = "FROM:TO:STEP", description = "Offset sweep of the second tile (sweep.csv, sweep.png).")
+	String sweepDx;
+
+	@Option(names = "--sweep-dy", paramLabel = "FROM:TO:STEP", description = "Offset sweep in y.")
+	String sweepDy;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'fit' is not yet available in this build");
+		final String[] s = tileSize.split(",");
+		final int w, h;
+		try {
+			if (s.length != 2) throw new NumberFormatException();
+			w = Integer.parseInt(s[0].trim());
+			h = Integer.parseInt(s[1].trim());
+			if (w < 1 || h < 1) throw new NumberFormatException();
+		}
+		catch (final NumberFormatException e) {
+			throw new OverlapLensException("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + tileSize + "')");
+		}
+		final FitOptions o = new FitOptions();
+		o.model = model;
+		o.objective = objective;
+		o.regularizer = regularizer;
+		o.lambda = lambda;
+		o.tileModel = TilePlacement.parse(tileModel);
+		if (o.tileModel == null) throw new OverlapLensException("--tile-model must be translation, rigid, similarity " +
+			"or affine (got '" + tileModel + "')");
+		if (degree < 2 || degree > 12) throw new OverlapLensException("--degree must be 2 to 12");
+		o.degree = degree;
+		o.folds = folds;
+		o.seed = seed;
+		final LensFit fit = FitPipeline.run(matches, w, h, out, o, sweepDx, sweepDy);
+		spec.commandLine().getOut().println(String.format(java.util.Locale.ROOT,
+			"%s model: residual rms %.3f -> %.3f px (held-out %s), %d of %d matches inliers; %s", fit.model.type(),
+			fit.before.rms, fit.after.rms, fit.heldout == null ? "n/a" : String.format(java.util.Locale.ROOT, "%.3f px",
+				fit.heldout.rms), fit.inliers, fit.total, out.resolve("result.json")));
+		for (final String warn : fit.warnings) spec.commandLine().getErr().println("warning: " + warn);
+		return 0;
 	}
 }

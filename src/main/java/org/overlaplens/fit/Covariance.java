@@ -1,0 +1,55 @@
+package org.overlaplens.fit;
+
+import org.apache.commons.math3.linear.Array2DRowRealMatrix;
+import org.apache.commons.math3.linear.EigenDecomposition;
+import org.apache.commons.math3.linear.RealMatrix;
+
+/**
+ * (J^T J)^-1 and the condition number of a least-squares problem. Columns are normalised first (so the
+ * condition number says how well the data separate the parameters, independent of their units), and
+ * the inverse is a pseudo-inverse that drops directions the data do not constrain at all.
+ */
+final class Covariance {
+
+	/** (J^T J)^-1 for unit residual variance. */
+	final double[][] inverse;
+	/** sqrt(lambda_max / lambda_min) of the column-normalised J^T J (the condition number of J). */
+	final double condition;
+
+	Covariance(final double[][] jac) {
+		final int p = jac.length == 0 ? 0 : jac[0].length;
+		final double[][] jtj = new double[p][p];
+		for (final double[] row : jac) for (int a = 0; a < p; a++) {
+			final double ra = row[a];
+			if (ra == 0) continue;
+			for (int b = a; b < p; b++) jtj[a][b] += ra * row[b];
+		}
+		for (int a = 0; a < p; a++) for (int b = 0; b < a; b++) jtj[a][b] = jtj[b][a];
+		final double[] d = new double[p];
+		for (int a = 0; a < p; a++) d[a] = jtj[a][a] > 0 ? 1 / Math.sqrt(jtj[a][a]) : 0;
+		final double[][] m = new double[p][p];
+		for (int a = 0; a < p; a++) for (int b = 0; b < p; b++) m[a][b] = jtj[a][b] * d[a] * d[b];
+		inverse = new double[p][p];
+		if (p == 0) {
+			condition = 1;
+			return;
+		}
+		final EigenDecomposition e = new EigenDecomposition(new Array2DRowRealMatrix(m, false));
+		final double[] ev = e.getRealEigenvalues();
+		double max = 0, min = Double.POSITIVE_INFINITY;
+		for (final double v : ev) {
+			max = Math.max(max, v);
+			min = Math.min(min, v);
+		}
+		condition = min > 0 ? Math.sqrt(max / min) : Double.POSITIVE_INFINITY;
+		final RealMatrix v = e.getV();
+		for (int k = 0; k < p; k++) {
+			if (!(ev[k] > 1e-14 * max)) continue;
+			for (int a = 0; a < p; a++) {
+				final double va = v.getEntry(a, k) / ev[k];
+				for (int b = 0; b < p; b++) inverse[a][b] += va * v.getEntry(b, k);
+			}
+		}
+		for (int a = 0; a < p; a++) for (int b = 0; b < p; b++) inverse[a][b] *= d[a] * d[b];
+	}
+}

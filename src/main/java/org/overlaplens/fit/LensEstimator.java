@@ -1,0 +1,280 @@
+package org.overlaplens.fit;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.SplittableRandom;
+
+import org.apache.commons.math3.exception.TooManyEvaluationsException;
+import org.apache.commons.math3.exception.TooManyIterationsException;
+import org.apache.commons.math3.fitting.leastsquares.LeastSquaresBuilder;
+import org.apache.commons.math3.fitting.leastsquares.LeastSquaresOptimizer;
+import org.apache.commons.math3.fitting.leastsquares.LeastSquaresProblem;
+import org.apache.commons.math3.fitting.leastsquares.LevenbergMarquardtOptimizer;
+import org.apache.commons.math3.fitting.leastsquares.MultivariateJacobianFunction;
+import org.apache.commons.math3.linear.Array2DRowRealMatrix;
+import org.apache.commons.math3.linear.ArrayRealVector;
+import org.apache.commons.math3.util.Pair;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.BrownConradyModel;
+import org.overlaplens.model.LensModel;
+import org.overlaplens.model.PolynomialModel;
+import org.overlaplens.model.RadialDivisionModel;
+
+/**
+ * Estimates a lens correction and the tile placements from pairwise matches. Default: the raw-pixel
+ * reprojection objective ({@link ReprojectionProblem}) with all placements but the fixed tile's
+ * estimated jointly with the model by Levenberg-Marquardt (analytic Jacobian), Huber weights and
+ * MAD-based outlier rejection, then a plain least-squares pass on the inliers for the covariance.
+ * The report's objective ("paper") is available with the offsets held fixed ({@link PaperFit}).
+ */
+public final class LensEstimator {
+
+	private LensEstimator() {}
+
+	/** Rayleigh median / sigma: the median of a 2-D residual's length is 1.1774 sigma per coordinate. */
+	static final double RAYLEIGH_MEDIAN = Math.sqrt(2 * Math.log(2));
+
+	public static LensFit estimate(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
+		final Map<String, double[]> initialOffsets, final String fixedTile, final FitOptions options)
+	{
+		final MatchData data = MatchData.of(matches, tileSizes, initialOffsets, fixedTile);
+		if ("auto".equals(options.model)) return auto(data, options);
+		return fitFamily(data, options, options.model, true);
+	}
+
+	static LensFit auto(final MatchData data, final FitOptions options) {
+		if (!"reprojection".equals(options.objective))
+			throw new OverlapLensException("--model auto needs the reprojection objective");
+		final FitOptions o = copy(options);
+		if (o.folds < 2) o.folds = 5;
+		final List<LensFit.Candidate> cands = new ArrayList<>();
+		final List<LensFit> fits = new ArrayList<>();
+		for (final String family : FitOptions.FAMILIES) {
+			try {
+				final LensFit f = fitFamily(data, o, family, true);
+				fits.add(f);
+				cands.add(new LensFit.Candidate(family, f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
+					null));
+			}
+			catch (final OverlapLensException e) {
+				fits.add(null);
+				cands.add(new LensFit.Candidate(family, template(family, data, o).parameterCount(), Double.NaN,
+					Double.NaN, 0, e.getMessage()));
+			}
+		}
+		double best = Double.POSITIVE_INFINITY;
+		for (final LensFit.Candidate c : cands) if (c.refused == null) best = Math.min(best, c.heldoutRms);
+		int pick = -1;
+		for (int i = 0; i < cands.size(); i++) {
+			final LensFit.Candidate c = cands.get(i);
+			if (c.refused != null || c.heldoutRms > best * (1 + o.autoTie)) continue;
+			if (pick < 0 || c.parameters < cands.get(pick).parameters) pick = i;
+		}
+		if (pick < 0) throw new OverlapLensException("no model family could be fitted: " + cands.get(0).refused);
+		return fits.get(pick).withCandidates(cands);
+	}
+
+	static FitOptions copy(final FitOptions o) {
+		final FitOptions c = new FitOptions();
+		c.model = o.model;
+		c.objective = o.objective;
+		c.regularizer = o.regularizer;
+		c.lambda = o.lambda;
+		c.tileModel = o.tileModel;
+		c.degree = o.degree;
+		c.folds = o.folds;
+		c.seed = o.seed;
+		c.rejectSigma = o.rejectSigma;
+		c.huberSigma = o.huberSigma;
+		c.maxRobustRounds = o.maxRobustRounds;
+		c.autoTie = o.autoTie;
+		return c;
+	}
+
+	/** The identity model of a family. */
+	public static LensModel template(final String family, final int width, final int height, final int degree) {
+		switch (family) {
+			case "division": return new RadialDivisionModel(width, height, 1, new double[3]);
+			case "division2": return new RadialDivisionModel(width, height, 2, new double[4]);
+			case "brown": return new BrownConradyModel(width, height, new double[4]);
+			case "polynomial": return PolynomialModel.identity(width, height, degree);
+			default:
+				throw new OverlapLensException("model '" + family + "' is not known (division, division2, brown, " +
+					"polynomial, auto)");
+		}
+	}
+
+	static LensModel template(final String family, final MatchData d, final FitOptions o) {
+		return template(family, d.width, d.height, o.degree);
+	}
+
+	static LensFit fitFamily(final MatchData d, final FitOptions o, final String family, final boolean validate) {
+		final LensModel t = template(family, d, o);
+		final ReprojectionProblem pr = d.problem(t, o.tileModel);
+		d.requireEnough(pr.parameterCount(), family, o.tileModel.label());
+		if ("paper".equals(o.objective)) return PaperEstimate.fit(d, pr, o);
+		if (!"reprojection".equals(o.objective))
+			throw new OverlapLensException("objective '" + o.objective + "' is not known (reprojection, paper)");
+		final double[] theta0 = pr.pack(t, d.initialPlacements(o.tileModel));
+		final double[] rho = new double[pr.n];
+		pr.evaluate(theta0, new double[4 * pr.n], null, rho);
+		final double[] rhoBefore = rho.clone();
+		// Robust rounds: Huber weights from the current residuals, then (from round 1) rejection.
+		double[] theta = theta0;
+		boolean[] inlier = new boolean[pr.n];
+		Arrays.fill(inlier, true);
+		for (int round = 0; round < o.maxRobustRounds; round++) {
+			final double sigma = robustSigma(rho);
+			final boolean[] next = new boolean[pr.n];
+			for (int i = 0; i < pr.n; i++) {
+				next[i] = round == 0 || rho[i] <= o.rejectSigma * sigma;
+				final double hub = o.huberSigma * sigma;
+				pr.weight[i] = next[i] ? (rho[i] > hub ? hub / rho[i] : 1) : 0;
+			}
+			if (round > 1 && Arrays.equals(next, inlier)) break;
+			inlier = next;
+			theta = solve(pr, theta);
+			pr.evaluate(theta, new double[4 * pr.n], null, rho);
+		}
+		final double sigma = robustSigma(rho);
+		int nIn = 0;
+		for (int i = 0; i < pr.n; i++) {
+			inlier[i] = rho[i] <= o.rejectSigma * sigma;
+			pr.weight[i] = inlier[i] ? 1 : 0;
+			if (inlier[i]) nIn++;
+		}
+		d.requireInliers(nIn, pr.parameterCount(), family);
+		theta = solve(pr, theta);
+		return finish(d, pr, o, theta, inlier, rhoBefore, "reprojection", Double.NaN, validate, true);
+	}
+
+	/** Builds the LensFit: refuses folded/diverged models, residual stats, covariance, k-fold. */
+	static LensFit finish(final MatchData d, final ReprojectionProblem pr, final FitOptions o, final double[] theta,
+		final boolean[] inlier, final double[] rhoBefore, final String objective, final double paperD,
+		final boolean validate, final boolean placementsEstimated)
+	{
+		for (final double v : theta) if (!Double.isFinite(v))
+			throw new OverlapLensException("the " + pr.template.type() + " fit diverged (non-finite parameters)");
+		final int nm = pr.modelCount();
+		final LensModel model = pr.template.withParameters(Arrays.copyOf(theta, nm));
+		final String fold = model.foldProblem();
+		if (fold != null && validate) throw new OverlapLensException("refusing the fitted model: " + fold);
+		for (int i = 0; i < pr.n; i++) pr.weight[i] = inlier[i] ? 1 : 0;
+		final double[] r = new double[4 * pr.n], rho = new double[pr.n];
+		final double[][] jac = new double[4 * pr.n][theta.length];
+		pr.evaluate(theta, r, jac, rho);
+		int nIn = 0;
+		double ss = 0;
+		for (int i = 0; i < pr.n; i++) if (inlier[i]) nIn++;
+		for (final double v : r) ss += v * v;
+		final double[] before = new double[nIn], after = new double[nIn];
+		for (int i = 0, k = 0; i < pr.n; i++) if (inlier[i]) {
+			before[k] = rhoBefore[i];
+			after[k++] = rho[i];
+		}
+		// Covariance: sigma^2 (J^T J)^-1, sigma^2 from 2 scalar residuals per inlier match.
+		final double[][] jUse = placementsEstimated ? jac : modelColumns(jac, nm);
+		final Covariance cov = new Covariance(jUse);
+		final int dof = Math.max(1, 2 * nIn - jUse[0].length);
+		final double s2 = ss / dof;
+		final double[] scale = model.reportScale();
+		final double[] se = new double[nm];
+		for (int j = 0; j < nm; j++) se[j] = Math.sqrt(Math.max(0, cov.inverse[j][j] * s2)) * Math.abs(scale[j]);
+		final double[][] corr = new double[nm][nm];
+		for (int a = 0; a < nm; a++) for (int b = 0; b < nm; b++) {
+			final double den = Math.sqrt(cov.inverse[a][a] * cov.inverse[b][b]);
+			corr[a][b] = den > 0 ? cov.inverse[a][b] / den : (a == b ? 1 : 0);
+		}
+		final double[][] q = pr.placements(theta);
+		final Map<String, double[]> placements = new LinkedHashMap<>(), offsets = new LinkedHashMap<>(),
+			offsetSe = new LinkedHashMap<>();
+		final double[] g = new double[2];
+		for (int t = 0; t < pr.tiles; t++) {
+			final String id = d.ids.get(t);
+			placements.put(id, q[t]);
+			pr.placement.apply(q[t], 0, 0.5 * d.width, 0.5 * d.height, 0.5 * d.width, 0, 0, g);
+			offsets.put(id, g.clone());
+			final int b = pr.base(t);
+			offsetSe.put(id, b < 0 || !placementsEstimated ? new double[2] : new double[] {
+				Math.sqrt(Math.max(0, cov.inverse[b][b] * s2)), Math.sqrt(Math.max(0, cov.inverse[b + 1][b + 1] * s2)) });
+		}
+		final List<String> warnings = new ArrayList<>();
+		if (fold != null) warnings.add(fold);
+		centreWarning(model, se, corr, warnings);
+		if (cov.condition > 1e8) warnings.add(String.format("the problem is badly conditioned (condition number " +
+			"%.3g): some parameters are barely constrained by these overlaps", cov.condition));
+		final ResidualStats held = o.folds >= 2 ? KFold.heldout(d, pr, o, theta, inlier, objective) : null;
+		final LensFit f = new LensFit(model, objective, pr.placement, d.ids, d.ids.get(pr.fixed), placements, offsets,
+			offsetSe, model.reportValues(), se, corr, cov.condition, Math.sqrt(s2), new ResidualStats(before),
+			new ResidualStats(after), held, pr.n, nIn, paperD, warnings, new ArrayList<>());
+		final List<LensFit.Candidate> c = new ArrayList<>();
+		c.add(new LensFit.Candidate(model.type(), nm, held == null ? Double.NaN : held.rms, f.after.rms, nIn, null));
+		return f.withCandidates(c);
+	}
+
+	static double[][] modelColumns(final double[][] jac, final int nm) {
+		final double[][] out = new double[jac.length][];
+		for (int i = 0; i < jac.length; i++) out[i] = Arrays.copyOf(jac[i], nm);
+		return out;
+	}
+
+	/** The centre is pinned when its standard error is below 2% of the tile and it is not tied to K. */
+	static void centreWarning(final LensModel model, final double[] se, final double[][] corr,
+		final List<String> warnings)
+	{
+		if (!(model instanceof RadialDivisionModel)) return;
+		final int c = ((RadialDivisionModel) model).terms();
+		final double sx = se[c], sy = se[c + 1];
+		final double maxCorr = Math.max(Math.abs(corr[0][c]), Math.abs(corr[0][c + 1]));
+		if (sx > 0.02 * model.width || sy > 0.02 * model.height || maxCorr > 0.99 || !Double.isFinite(sx) ||
+			!Double.isFinite(sy))
+		{
+			warnings.add(String.format("the data cannot pin the optical centre (standard error %.1f, %.1f px; " +
+				"correlation with K %.3f): acquire a 4-way overlap (2x2 tiles sharing a corner) or a wider overlap, " +
+				"in both directions", sx, sy, maxCorr));
+		}
+	}
+
+	static double robustSigma(final double[] rho) {
+		return Math.max(1e-9, ResidualStats.median(rho) / RAYLEIGH_MEDIAN);
+	}
+
+	/** Levenberg-Marquardt from theta0 with the problem's current weights. */
+	static double[] solve(final ReprojectionProblem pr, final double[] theta0) {
+		final int rows = 4 * pr.n, p = theta0.length;
+		final MultivariateJacobianFunction f = point -> {
+			final double[] r = new double[rows];
+			final double[][] j = new double[rows][p];
+			pr.evaluate(point.toArray(), r, j, null);
+			return new Pair<>(new ArrayRealVector(r, false), new Array2DRowRealMatrix(j, false));
+		};
+		final LeastSquaresProblem lsp = new LeastSquaresBuilder().start(theta0).model(f).target(new double[rows])
+			.maxEvaluations(2000).maxIterations(500).lazyEvaluation(false).build();
+		try {
+			final LeastSquaresOptimizer.Optimum opt = new LevenbergMarquardtOptimizer().optimize(lsp);
+			return opt.getPoint().toArray();
+		}
+		catch (final TooManyEvaluationsException | TooManyIterationsException e) {
+			throw new OverlapLensException("the " + pr.template.type() + " fit did not converge (" +
+				e.getMessage() + ")");
+		}
+	}
+
+	/** A deterministic permutation for the folds. */
+	static int[] shuffled(final int n, final long seed) {
+		final int[] idx = new int[n];
+		for (int i = 0; i < n; i++) idx[i] = i;
+		final SplittableRandom rnd = new SplittableRandom(seed);
+		for (int i = n - 1; i > 0; i--) {
+			final int j = rnd.nextInt(i + 1);
+			final int t = idx[i];
+			idx[i] = idx[j];
+			idx[j] = t;
+		}
+		return idx;
+	}
+}

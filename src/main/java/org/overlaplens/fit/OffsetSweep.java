@@ -1,0 +1,92 @@
+package org.overlaplens.fit;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
+
+/**
+ * The report's offset sweep (section 4.1, Figures 2-5): the second tile's origin is shifted by (dx, dy)
+ * over a grid; in each cell the offsets stay fixed and the report's objective is minimised. Each cell
+ * starts from the neighbouring cell's optimum and from the undistorted middle, the better end wins.
+ */
+public final class OffsetSweep {
+
+	/** One cell; K in px^-2, centre in px. */
+	public static final class Row {
+		public final double dx, dy, k, xc, yc, d, objective;
+		public final boolean converged;
+		public final int evaluations;
+
+		Row(final double dx, final double dy, final double k, final double xc, final double yc, final double d,
+			final double objective, final boolean converged, final int evaluations)
+		{
+			this.dx = dx;
+			this.dy = dy;
+			this.k = k;
+			this.xc = xc;
+			this.yc = yc;
+			this.d = d;
+			this.objective = objective;
+			this.converged = converged;
+			this.evaluations = evaluations;
+		}
+	}
+
+	private OffsetSweep() {}
+
+	/** "-50:50:5" -> -50, -45, ..., 50. */
+	public static double[] range(final String spec) {
+		final String[] f = spec.split(":");
+		try {
+			if (f.length != 3) throw new NumberFormatException();
+			final double a = Double.parseDouble(f[0]), b = Double.parseDouble(f[1]), s = Double.parseDouble(f[2]);
+			if (!(s > 0) || b < a || (b - a) / s > 10000) throw new NumberFormatException();
+			final int n = (int) Math.floor((b - a) / s + 1e-9) + 1;
+			final double[] v = new double[n];
+			for (int i = 0; i < n; i++) v[i] = a + i * s;
+			return v;
+		}
+		catch (final NumberFormatException e) {
+			throw new OverlapLensException("sweep range '" + spec + "' must be FROM:TO:STEP with STEP > 0, e.g. -50:50:5");
+		}
+	}
+
+	/**
+	 * Sweeps tile index moved of the objective over dxs x dys (rows in dy-major order: all dx for the first
+	 * dy, then the next).
+	 */
+	public static List<Row> run(final PaperObjective base, final int moved, final double[] dxs, final double[] dys) {
+		final List<Row> rows = new ArrayList<>();
+		final double mx = base.mx, my = base.my;
+		double[] warm = { 0, 0, 0 };
+		for (final double dy : dys) for (final double dx : dxs) {
+			final double[] ox = base.ox.clone(), oy = base.oy.clone();
+			ox[moved] += dx;
+			oy[moved] += dy;
+			final PaperObjective f = base.withOffsets(ox, oy);
+			final PaperFit.Result r = PaperFit.minimise(f, new double[][] { warm, { 0, 0, 0 } });
+			warm = new double[] { r.k, r.cx, r.cy };
+			rows.add(new Row(dx, dy, r.k / (mx * mx), mx + r.cx * mx, my + r.cy * my, r.meanD, r.objective,
+				r.converged, r.evaluations));
+		}
+		return rows;
+	}
+
+	public static void writeCsv(final Path file, final List<Row> rows) {
+		final StringBuilder sb = new StringBuilder("dx,dy,K,xc,yc,D,converged,evaluations,objective\n");
+		for (final Row r : rows) sb.append(String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%b,%d,%s%n", r.dx, r.dy, r.k,
+			r.xc, r.yc, r.d, r.converged, r.evaluations, r.objective));
+		AtomicFiles.writeString(file, sb.toString());
+	}
+
+	/** The cell with the lowest objective. */
+	public static Row best(final List<Row> rows) {
+		Row b = null;
+		for (final Row r : rows) if (b == null || r.objective < b.objective) b = r;
+		return b;
+	}
+}

@@ -1,0 +1,52 @@
+package org.overlaplens.fit;
+
+import org.overlaplens.OverlapLensException;
+
+/**
+ * The report's estimator as a whole: tracks from all matches (no outlier rejection, as in the report),
+ * offsets fixed at the given ones, {@link PaperFit} on the division model. Residuals, standard errors
+ * (model columns of the raw-pixel Jacobian, offsets known) and the held-out figure are then computed
+ * exactly as for the default objective, so the two can be compared.
+ */
+final class PaperEstimate {
+
+	private PaperEstimate() {}
+
+	static PaperObjective objective(final MatchData d, final FitOptions o, final boolean[] use) {
+		final int sigma = PaperObjective.sigma(o.regularizer);
+		if (sigma < 0) throw new OverlapLensException("regularizer '" + o.regularizer + "' is not known (none, r1, " +
+			"r2, r4)");
+		final double[] ox = new double[d.ids.size()], oy = new double[d.ids.size()];
+		for (int t = 0; t < ox.length; t++) {
+			ox[t] = d.offsets[t][0];
+			oy[t] = d.offsets[t][1];
+		}
+		return new PaperObjective(d.tracks(use), ox, oy, d.width, d.height, sigma, o.lambda);
+	}
+
+	static LensFit fit(final MatchData d, final ReprojectionProblem pr, final FitOptions o) {
+		if (pr.template.parameterCount() != 3 || !"division".equals(pr.template.type()))
+			throw new OverlapLensException("the paper objective fits the division model only (eq. 1-2)");
+		final boolean[] all = new boolean[pr.n];
+		java.util.Arrays.fill(all, true);
+		final PaperFit.Result r = PaperFit.minimise(objective(d, o, null), PaperFit.defaultStarts());
+		final double[] theta0 = pr.pack(pr.template, d.initialPlacements(pr.placement));
+		final double[] rhoBefore = new double[pr.n];
+		pr.evaluate(theta0, new double[4 * pr.n], null, rhoBefore);
+		final double[] theta = theta0.clone();
+		theta[0] = r.k;
+		theta[1] = r.cx;
+		theta[2] = r.cy;
+		return LensEstimator.finish(d, pr, o, theta, all, rhoBefore, "paper", r.meanD, true, false);
+	}
+
+	/** Refit on a subset (k-fold): the model part changes, the offsets stay. */
+	static double[] refit(final MatchData d, final ReprojectionProblem pr, final FitOptions o, final boolean[] use) {
+		final PaperFit.Result r = PaperFit.minimise(objective(d, o, use), PaperFit.defaultStarts());
+		final double[] theta = pr.pack(pr.template, d.initialPlacements(pr.placement));
+		theta[0] = r.k;
+		theta[1] = r.cx;
+		theta[2] = r.cy;
+		return theta;
+	}
+}

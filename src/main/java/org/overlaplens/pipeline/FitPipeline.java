@@ -1,0 +1,132 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.LensEstimator;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.OffsetSweep;
+import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.ResultJson;
+import org.overlaplens.fit.SweepObjective;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.plot.HeatmapFigure;
+import org.overlaplens.plot.SweepFigure;
+
+/**
+ * The {@code fit} command: correspondences measured by any tool (matches.csv), one tile size, tiles
+ * identified by id. The fixed tile is the first one seen; initial offsets come from the median
+ * displacement per pair, chained over a maximum spanning tree (by match count) from the fixed tile.
+ * Writes DIR/result.json and, with a sweep, DIR/sweep.csv and DIR/sweep.png.
+ */
+public final class FitPipeline {
+
+	private FitPipeline() {}
+
+	public static LensFit run(final Path matchesCsv, final int width, final int height, final Path outDir,
+		final FitOptions options, final String sweepDx, final String sweepDy)
+	{
+		final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
+		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
+		checkInside(matches, width, height, matchesCsv);
+		final String fixed = matches.get(0).tileA;
+		final Map<String, double[]> offsets = initialOffsets(matches, fixed);
+		final Map<String, int[]> sizes = new HashMap<>();
+		for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
+		final LensFit fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
+		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, null)));
+		if (sweepDx != null || sweepDy != null) {
+			final double[] dxs = OffsetSweep.range(sweepDx == null ? "0:0:1" : sweepDx);
+			final double[] dys = OffsetSweep.range(sweepDy == null ? "0:0:1" : sweepDy);
+			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
+			final List<OffsetSweep.Row> rows = OffsetSweep.run(base, 1, dxs, dys);
+			OffsetSweep.writeCsv(outDir.resolve("sweep.csv"), rows);
+			HeatmapFigure.write(outDir.resolve("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
+				fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
+		}
+		return fit;
+	}
+
+	static void checkInside(final List<PointMatch> matches, final int w, final int h, final Path file) {
+		int bad = 0;
+		PointMatch first = null;
+		for (final PointMatch m : matches) {
+			if (m.xa < -1 || m.ya < -1 || m.xa > w + 1 || m.ya > h + 1 || m.xb < -1 || m.yb < -1 || m.xb > w + 1 ||
+				m.yb > h + 1)
+			{
+				if (first == null) first = m;
+				bad++;
+			}
+		}
+		if (bad > 0) throw OverlapLensException.inFile(file, bad + " matches lie outside the " + w + "x" + h +
+			" tile (first: " + first + "); is --tile-size right?");
+	}
+
+	/**
+	 * Offsets (montage position of each tile's origin) from the median displacement per pair: a point at
+	 * a in A and b in B means offset_B = offset_A + (a - b). Chained over the maximum spanning tree by
+	 * match count from the fixed tile (offset 0, 0); pairs with fewer than 3 matches are not used.
+	 */
+	public static Map<String, double[]> initialOffsets(final List<PointMatch> matches, final String fixed) {
+		final Map<String, Map<String, List<double[]>>> pairs = new LinkedHashMap<>();
+		final List<String> tiles = new ArrayList<>();
+		for (final PointMatch m : matches) {
+			if (!tiles.contains(m.tileA)) tiles.add(m.tileA);
+			if (!tiles.contains(m.tileB)) tiles.add(m.tileB);
+			pairs.computeIfAbsent(m.tileA, k -> new LinkedHashMap<>()).computeIfAbsent(m.tileB, k -> new ArrayList<>())
+				.add(new double[] { m.xa - m.xb, m.ya - m.yb });
+			pairs.computeIfAbsent(m.tileB, k -> new LinkedHashMap<>()).computeIfAbsent(m.tileA, k -> new ArrayList<>())
+				.add(new double[] { m.xb - m.xa, m.yb - m.ya });
+		}
+		final Map<String, double[]> off = new LinkedHashMap<>();
+		off.put(fixed, new double[] { 0, 0 });
+		while (off.size() < tiles.size()) {
+			String from = null, to = null;
+			int best = 2;
+			for (final String a : off.keySet()) for (final Map.Entry<String, List<double[]>> e : pairs.get(a).entrySet())
+				if (!off.containsKey(e.getKey()) && e.getValue().size() > best) {
+					best = e.getValue().size();
+					from = a;
+					to = e.getKey();
+				}
+			if (to == null) {
+				for (final String t : tiles) if (!off.containsKey(t)) {
+					int n = 0;
+					String partner = null;
+					for (final Map.Entry<String, List<double[]>> e : pairs.get(t).entrySet())
+						if (e.getValue().size() > n) {
+							n = e.getValue().size();
+							partner = e.getKey();
+						}
+					throw new OverlapLensException("too few matches to place tile '" + t + "': its best pair ('" + t +
+						"', '" + partner + "') has " + n + ", at least 3 needed with a tile connected to '" + fixed + "'");
+				}
+			}
+			final List<double[]> d = pairs.get(from).get(to);
+			final double[] xs = new double[d.size()], ys = new double[d.size()];
+			for (int i = 0; i < xs.length; i++) {
+				xs[i] = d.get(i)[0];
+				ys[i] = d.get(i)[1];
+			}
+			final double[] o = off.get(from);
+			off.put(to, new double[] { o[0] + median(xs), o[1] + median(ys) });
+		}
+		return off;
+	}
+
+	static double median(final double[] v) {
+		final double[] s = v.clone();
+		java.util.Arrays.sort(s);
+		final int n = s.length;
+		return n % 2 == 1 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+	}
+}

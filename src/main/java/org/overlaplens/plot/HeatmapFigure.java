@@ -1,0 +1,120 @@
+package org.overlaplens.plot;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Locale;
+
+import javax.imageio.ImageIO;
+
+import org.overlaplens.io.AtomicFiles;
+
+/**
+ * Heatmap panels over a (dx, dy) grid, as the report's Figures 2-5: one panel per quantity, each with
+ * its colour bar (min and max labelled) and the marked cell outlined. Plain java.awt, headless.
+ */
+public final class HeatmapFigure {
+
+	private static final int CELL = 22, PAD = 46, BAR = 14;
+
+	private HeatmapFigure() {}
+
+	/**
+	 * values[panel][iy][ix] over xs (dx) and ys (dy); mark = {ix, iy} of the cell to outline (or null).
+	 */
+	public static BufferedImage draw(final String title, final String[] names, final double[][][] values,
+		final double[] xs, final double[] ys, final int[] mark)
+	{
+		System.setProperty("java.awt.headless", "true");
+		final int nx = xs.length, ny = ys.length;
+		final int pw = PAD + nx * CELL + 10 + BAR + 70, ph = PAD + ny * CELL + 40;
+		final int cols = Math.min(2, names.length), rows = (names.length + cols - 1) / cols;
+		final BufferedImage img = new BufferedImage(cols * pw, rows * ph + 30, BufferedImage.TYPE_INT_RGB);
+		final Graphics2D g = img.createGraphics();
+		g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+		g.setColor(Color.WHITE);
+		g.fillRect(0, 0, img.getWidth(), img.getHeight());
+		g.setColor(Color.BLACK);
+		g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
+		g.drawString(title, 10, 20);
+		g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11));
+		for (int p = 0; p < names.length; p++) {
+			final int x0 = (p % cols) * pw + PAD, y0 = 30 + (p / cols) * ph + 24;
+			double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+			for (final double[] r : values[p]) for (final double v : r) if (Double.isFinite(v)) {
+				lo = Math.min(lo, v);
+				hi = Math.max(hi, v);
+			}
+			if (!(hi > lo)) hi = lo + (Double.isFinite(lo) ? Math.max(1e-30, Math.abs(lo) * 1e-6) : 1);
+			g.setColor(Color.BLACK);
+			g.drawString(names[p], x0, y0 - 8);
+			for (int iy = 0; iy < ny; iy++) for (int ix = 0; ix < nx; ix++) {
+				final double v = values[p][iy][ix];
+				g.setColor(Double.isFinite(v) ? colour((v - lo) / (hi - lo)) : Color.GRAY);
+				// dy grows upwards, as in the report's heatmaps
+				g.fillRect(x0 + ix * CELL, y0 + (ny - 1 - iy) * CELL, CELL, CELL);
+			}
+			if (mark != null) {
+				g.setColor(Color.RED);
+				g.setStroke(new BasicStroke(2.5f));
+				g.drawRect(x0 + mark[0] * CELL + 1, y0 + (ny - 1 - mark[1]) * CELL + 1, CELL - 2, CELL - 2);
+				g.setStroke(new BasicStroke(1f));
+			}
+			g.setColor(Color.BLACK);
+			for (int ix = 0; ix < nx; ix += Math.max(1, nx / 6))
+				g.drawString(fmt(xs[ix]), x0 + ix * CELL, y0 + ny * CELL + 13);
+			for (int iy = 0; iy < ny; iy += Math.max(1, ny / 5))
+				g.drawString(fmt(ys[iy]), x0 - 30, y0 + (ny - 1 - iy) * CELL + 15);
+			g.drawString("dx", x0 + nx * CELL / 2, y0 + ny * CELL + 27);
+			g.drawString("dy", x0 - 42, y0 + ny * CELL / 2);
+			final int bx = x0 + nx * CELL + 10, bh = ny * CELL;
+			for (int k = 0; k < bh; k++) {
+				g.setColor(colour(1 - (double) k / (bh - 1)));
+				g.fillRect(bx, y0 + k, BAR, 1);
+			}
+			g.setColor(Color.BLACK);
+			g.drawRect(bx, y0, BAR, bh);
+			g.drawString(fmt(hi), bx + BAR + 3, y0 + 10);
+			g.drawString(fmt(lo), bx + BAR + 3, y0 + bh);
+		}
+		g.dispose();
+		return img;
+	}
+
+	public static void write(final Path file, final BufferedImage img) {
+		final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+		try {
+			ImageIO.write(img, "png", bytes);
+		}
+		catch (final IOException e) {
+			throw new IllegalStateException(e); // writing to memory cannot fail
+		}
+		AtomicFiles.writeBytes(file, bytes.toByteArray());
+	}
+
+	/** A perceptually ordered dark-blue -> teal -> yellow ramp (viridis-like), t in [0, 1]. */
+	static Color colour(final double t) {
+		final double u = Math.max(0, Math.min(1, t));
+		final double[][] stops = { { 68, 1, 84 }, { 59, 82, 139 }, { 33, 145, 140 }, { 94, 201, 98 }, { 253, 231, 37 } };
+		final double s = u * (stops.length - 1);
+		final int i = Math.min(stops.length - 2, (int) s);
+		final double f = s - i;
+		return new Color((int) Math.round(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
+			(int) Math.round(stops[i][1] + f * (stops[i + 1][1] - stops[i][1])),
+			(int) Math.round(stops[i][2] + f * (stops[i + 1][2] - stops[i][2])));
+	}
+
+	static String fmt(final double v) {
+		if (v == 0) return "0";
+		final double a = Math.abs(v);
+		if (a >= 1e5 || a < 1e-2) return String.format(Locale.ROOT, "%.2e", v);
+		if (a == Math.rint(a)) return String.format(Locale.ROOT, "%d", (long) v);
+		return String.format(Locale.ROOT, "%.3g", v);
+	}
+}
