@@ -244,11 +244,13 @@ public final class LensEstimator {
 	}
 
 	/** Levenberg-Marquardt from theta0 with the problem's current weights. */
+	static int EVALS;
 	static double[] solve(final ReprojectionProblem pr, final double[] theta0) {
 		final int rows = 4 * pr.n, p = theta0.length;
 		final MultivariateJacobianFunction f = point -> {
 			final double[] r = new double[rows];
 			final double[][] j = new double[rows][p];
+			EVALS++;
 			pr.evaluate(point.toArray(), r, j, null);
 			return new Pair<>(new ArrayRealVector(r, false), new Array2DRowRealMatrix(j, false));
 		};

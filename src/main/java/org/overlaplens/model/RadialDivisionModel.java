@@ -136,6 +136,77 @@ public final class RadialDivisionModel extends LensModel {
 		j[3] = s - g * dy * dy;
 	}
 
+	/** Largest distorted radius up to which r -> r / D(r^2) is increasing with D > 0 (cached). */
+	private double limit = -1;
+
+	private boolean monotoneAt(final double r) {
+		final double r2 = r * r, d = 1 + r2 * (k1 + k2 * r2);
+		return d > 0 && d - 2 * r2 * (k1 + 2 * k2 * r2) > 0;
+	}
+
+	private double monotoneLimit() {
+		if (limit >= 0) return limit;
+		final double far = 8 * Math.hypot(width, height);
+		double lo = 0, hi = -1;
+		for (int i = 1; i <= 512; i++) {
+			final double r = far * i / 512;
+			if (!monotoneAt(r)) {
+				hi = r;
+				break;
+			}
+			lo = r;
+		}
+		if (hi < 0) return limit = far;
+		for (int i = 0; i < 60; i++) {
+			final double mid = 0.5 * (lo + hi);
+			if (monotoneAt(mid)) lo = mid;
+			else hi = mid;
+		}
+		return limit = lo;
+	}
+
+	private double undistorted(final double r) {
+		final double r2 = r * r;
+		return r / (1 + r2 * (k1 + k2 * r2));
+	}
+
+	/**
+	 * Radial inverse: solve r_u = r / D(r^2) for the distorted radius on the monotone branch [0, limit] by
+	 * Newton's method safeguarded by bisection inside that bracket (so it cannot cross a fold or pole).
+	 */
+	@Override
+	public void inverse(final double xu, final double yu, final double x0, final double y0, final double[] out) {
+		final double dx = xu - xc, dy = yu - yc, ru = Math.hypot(dx, dy);
+		if (ru == 0) {
+			out[0] = xu;
+			out[1] = yu;
+			return;
+		}
+		double lo = 0, hi = monotoneLimit();
+		if (ru > undistorted(hi)) {
+			out[0] = Double.NaN;
+			out[1] = Double.NaN;
+			return;
+		}
+		// start from the given raw point's radius (the observed point: within a pixel of the answer)
+		final double r0 = Math.hypot(x0 - xc, y0 - yc);
+		double r = Math.min(Double.isFinite(r0) ? r0 : ru, hi);
+		for (int i = 0; i < 200; i++) {
+			final double f = undistorted(r) - ru;
+			if (Math.abs(f) <= 1e-13 * Math.max(1, ru) || hi - lo <= 1e-14 * Math.max(1, r)) break;
+			if (f > 0) hi = r;
+			else lo = r;
+			final double r2 = r * r, d = 1 + r2 * (k1 + k2 * r2);
+			final double deriv = (d - 2 * r2 * (k1 + 2 * k2 * r2)) / (d * d);
+			double next = r - f / deriv;
+			// Newton only where it stays inside the bracket and shrinks it usefully, else bisect
+			if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+			r = next;
+		}
+		out[0] = xc + dx * r / ru;
+		out[1] = yc + dy * r / ru;
+	}
+
 	/**
 	 * The radial map r -> r / D(r^2) must be increasing (and D > 0) up to the farthest tile corner; for
 	 * division that is K r^2 < 1 when K > 0 and 1 + K r^2 > 0 when K < 0. Checked on a fine radial sampling.

@@ -1,0 +1,133 @@
+package org.overlaplens.fit;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.LensModel;
+import org.overlaplens.model.PolynomialModel;
+import org.overlaplens.model.RadialDivisionModel;
+
+class LensEstimatorTest {
+
+	static final int W = 2048;
+
+	@Test
+	void defaultObjectiveRecoversTheDivisionModelAndOffsets() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final double k = 3e-9, xc = 1060, yc = 990;
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, k, xc, yc);
+		final List<PointMatch> m = s.matches(truth, 2000, 0.3, 0.03, 11);
+		final Map<String, double[]> xml = s.perturbedOffsets(4, 12);
+		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, "T0", new FitOptions());
+		assertEquals("division", f.model.type());
+		assertEquals(k, f.modelValues[0], 0.01 * k, "K");
+		assertEquals(xc, f.modelValues[1], 0.005 * W, "xc");
+		assertEquals(yc, f.modelValues[2], 0.005 * W, "yc");
+		for (final String id : s.ids) {
+			assertEquals(s.offsets.get(id)[0], f.offsets.get(id)[0], 0.3, id + " x");
+			assertEquals(s.offsets.get(id)[1], f.offsets.get(id)[1], 0.3, id + " y");
+		}
+		// about 3% gross outliers, a few of them too small (5 px) to be told from good matches
+		assertTrue(f.inliers < f.total && f.inliers > 0.95 * f.total, f.inliers + " of " + f.total);
+		// residuals: 0.3 px noise in both points -> ~0.6 px per match after, well below before
+		assertTrue(f.after.rms < 0.7 && f.before.rms > 3, f.before + " / " + f.after);
+		assertTrue(f.heldout.rms < 0.7, f.heldout.toString());
+		// the standard error is honest: the truth lies within 4 standard errors
+		assertEquals(k, f.modelValues[0], 4 * f.modelStandardErrors[0]);
+		assertTrue(f.warnings.isEmpty(), f.warnings.toString());
+	}
+
+	static PolynomialModel nonRadialTruth(final int w) {
+		final PolynomialModel id = PolynomialModel.identity(w, w, 3);
+		final double[] p = new double[id.parameterCount()];
+		final String[] names = id.parameterNames();
+		final Object[][] set = { { "a_2_0", 0.003 }, { "a_1_1", -0.002 }, { "b_0_2", 0.004 }, { "b_1_1", 0.002 },
+			{ "a_3_0", 0.004 }, { "a_1_2", -0.003 }, { "b_0_3", -0.003 }, { "b_2_1", 0.005 } };
+		for (final Object[] e : set) for (int i = 0; i < names.length; i++) if (names[i].equals(e[0]))
+			p[i] = (Double) e[1];
+		return (PolynomialModel) id.withParameters(p);
+	}
+
+	@Test
+	void polynomialRecoversANonRadialDistortionAndAutoPicksIt() {
+		final int w = 1024;
+		final SyntheticMatches s = SyntheticMatches.grid(w, 3, 3, 0.25);
+		final PolynomialModel truth = nonRadialTruth(w);
+		final List<PointMatch> m = s.matches(truth, 800, 0.3, 0.02, 21);
+		final Map<String, double[]> xml = s.perturbedOffsets(3, 22);
+		final FitOptions o = new FitOptions();
+		o.degree = 3;
+		o.model = "auto";
+		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, s.ids.get(0), o);
+		assertEquals("polynomial", f.model.type(), "auto's choice");
+		double division = Double.NaN;
+		for (final LensFit.Candidate c : f.candidates) if (c.type.equals("division")) division = c.heldoutRms;
+		assertTrue(f.heldout.rms < 0.7, "polynomial held-out " + f.heldout);
+		assertTrue(division > 1.5 * f.heldout.rms, "division held-out " + division + " vs " + f.heldout.rms);
+		// the correction itself is recovered where the data are (the overlaps)
+		final double[] a = new double[2], b = new double[2];
+		double worst = 0;
+		for (final PointMatch pm : m) {
+			truth.apply(pm.xa, pm.ya, a);
+			f.model.apply(pm.xa, pm.ya, b);
+			worst = Math.max(worst, Math.hypot(a[0] - b[0], a[1] - b[1]));
+		}
+		assertTrue(worst < 0.5, "largest correction error in the overlaps " + worst);
+	}
+
+	@Test
+	void similarityTilePlacementStillRecoversTheModel() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1030, 1010);
+		final List<PointMatch> m = s.matches(truth, 1500, 0.3, 0.02, 31);
+		final FitOptions o = new FitOptions();
+		o.tileModel = org.overlaplens.model.TilePlacement.SIMILARITY;
+		o.folds = 0;
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(3, 32), "T0", o);
+		assertEquals(3e-9, f.modelValues[0], 0.02 * 3e-9);
+		assertEquals(1030, f.modelValues[1], 0.01 * W);
+		assertTrue(f.after.rms < 0.7, f.after.toString());
+		assertEquals(null, f.heldout);
+	}
+
+	/** Per-tile affines absorb what a centre shift does to the overlaps: the fit must say so. */
+	@Test
+	void affineTilesCannotPinTheCentreAndTheFitSaysSo() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 1.2e-8, 515, 505);
+		final List<PointMatch> m = s.matches(truth, 2500, 0.3, 0, 33);
+		final FitOptions o = new FitOptions();
+		o.tileModel = org.overlaplens.model.TilePlacement.AFFINE;
+		o.folds = 0;
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 34), "T0", o);
+		assertTrue(f.after.rms < 0.7, f.after.toString());
+		assertTrue(f.warnings.stream().anyMatch(w -> w.contains("cannot pin the optical centre")), f.warnings.toString());
+	}
+
+	@Test
+	void tooFewMatchesAreRefusedWithTheCounts() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final LensModel truth = RadialDivisionModel.division(W, W, 3e-9, 1024, 1024);
+		final List<PointMatch> m = s.matches(truth, 4, 0.3, 0, 41);
+		final OverlapLensException e = assertThrows(OverlapLensException.class,
+			() -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions()));
+		assertTrue(e.getMessage().contains("too few matches"), e.getMessage());
+		assertTrue(e.getMessage().matches(".*(found \\d+, need at least \\d+|has \\d+).*"), e.getMessage());
+	}
+
+	@Test
+	void unknownModelIsRefused() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final List<PointMatch> m = s.matches(RadialDivisionModel.division(W, W, 0, 1024, 1024), 500, 0.3, 0, 1);
+		final FitOptions o = new FitOptions();
+		o.model = "fisheye";
+		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
+	}
+}

@@ -1,0 +1,54 @@
+package org.overlaplens.fit;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.RadialDivisionModel;
+
+class OffsetSweepTest {
+
+	@Test
+	void rangesParse() {
+		assertEquals(21, OffsetSweep.range("-50:50:5").length);
+		assertArrayEquals(new double[] { -10, -5, 0, 5, 10 }, OffsetSweep.range("-10:10:5"), 0);
+		assertThrows(OverlapLensException.class, () -> OffsetSweep.range("1:0:1"));
+		assertThrows(OverlapLensException.class, () -> OffsetSweep.range("a:b"));
+	}
+
+	/** The report's grid: 21 x 5 = 105 cells; with R2 the best cell sits at the true offset error. */
+	@Test
+	void sweepFindsTheOffsetErrorWithR2(@TempDir final Path dir) throws Exception {
+		final int w = 2048;
+		final SyntheticMatches s = new SyntheticMatches(w, w).tile("T0", 0, 0).tile("T1", 11081.8 / 6, -10.1 / 6);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 3e-9, 1060, 990);
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 4);
+		// the "XML" offset of T1 is 10 px too far left and 5 px too high: the sweep should undo it
+		final java.util.Map<String, double[]> off = new java.util.LinkedHashMap<>(s.offsets);
+		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
+		final FitOptions o = new FitOptions();
+		o.regularizer = "r2";
+		final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
+		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
+		final List<OffsetSweep.Row> rows = OffsetSweep.run(f, 1, dxs, dys);
+		assertEquals(105, rows.size());
+		final OffsetSweep.Row best = OffsetSweep.best(rows);
+		assertEquals(10, best.dx, 0);
+		assertEquals(5, best.dy, 0);
+		assertEquals(3e-9, best.k, 0.1 * 3e-9);
+		for (final OffsetSweep.Row r : rows) assertTrue(r.evaluations > 0 && Double.isFinite(r.d));
+		OffsetSweep.writeCsv(dir.resolve("sweep.csv"), rows);
+		final List<String> lines = Files.readAllLines(dir.resolve("sweep.csv"));
+		assertEquals("dx,dy,K,xc,yc,D,converged,evaluations,objective", lines.get(0));
+		assertEquals(106, lines.size());
+	}
+}
