@@ -56,6 +56,7 @@ public final class FitPipeline {
 		return fit;
 	}
 
+	/** Refuses data where more than 5% of the points lie outside the tile. */
 	static void checkInside(final List<PointMatch> matches, final int w, final int h, final Path file) {
 		int bad = 0;
 		PointMatch first = null;
@@ -67,7 +68,9 @@ public final class FitPipeline {
 				bad++;
 			}
 		}
-		if (bad > 0) throw OverlapLensException.inFile(file, bad + " matches lie outside the " + w + "x" + h +
+		// a few wild matches may fall outside (outliers); many mean the tile size is wrong
+		if (bad > 0.05 * matches.size()) throw OverlapLensException.inFile(file, bad + " of " + matches.size() +
+			" matches lie outside the " + w + "x" + h +
 			" tile (first: " + first + "); is --tile-size right?");
 	}
 

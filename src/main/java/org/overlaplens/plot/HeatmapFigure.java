@@ -72,7 +72,7 @@ public final class HeatmapFigure {
 			for (int iy = 0; iy < ny; iy += Math.max(1, ny / 5))
 				g.drawString(fmt(ys[iy]), x0 - 30, y0 + (ny - 1 - iy) * CELL + 15);
 			g.drawString("dx", x0 + nx * CELL / 2, y0 + ny * CELL + 27);
-			g.drawString("dy", x0 - 42, y0 + ny * CELL / 2);
+			g.drawString("dy", x0 - 44, y0 - 8);
 			final int bx = x0 + nx * CELL + 10, bh = ny * CELL;
 			for (int k = 0; k < bh; k++) {
 				g.setColor(colour(1 - (double) k / (bh - 1)));

@@ -1,0 +1,80 @@
+package org.overlaplens.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.fit.SyntheticMatches;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.RadialDivisionModel;
+
+class FitCommandTest {
+
+	static String[] run(final String... args) {
+		final StringWriter out = new StringWriter(), err = new StringWriter();
+		final int rc = Main.run(args, new PrintWriter(out), new PrintWriter(err));
+		return new String[] { Integer.toString(rc), out.toString(), err.toString() };
+	}
+
+	@SuppressWarnings("unchecked")
+	@Test
+	void fitsMatchesCsvEndToEnd(@TempDir final Path dir) throws Exception {
+		final int w = 1024;
+		final SyntheticMatches s = SyntheticMatches.report(w);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 500);
+		final List<PointMatch> m = s.matches(truth, 1500, 0.3, 0.03, 5);
+		final Path csv = dir.resolve("matches.csv");
+		MatchesCsv.write(csv, m);
+		final byte[] before = Files.readAllBytes(csv);
+		final Path out = dir.resolve("out");
+		final String[] r = run("fit", csv.toString(), "--tile-size", w + "," + w, "--out", out.toString(),
+			"--sweep-dx", "-10:10:5", "--sweep-dy", "-5:5:5");
+		assertEquals("0", r[0], r[2]);
+		assertTrue(r[1].contains("division model"), r[1]);
+		final Map<String, Object> root = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
+			"result.json")), java.nio.charset.StandardCharsets.UTF_8));
+		final Map<String, Object> model = (Map<String, Object>) root.get("model");
+		assertEquals(1.2e-8, (Double) model.get("K"), 0.02 * 1.2e-8);
+		final Map<String, Object> off = (Map<String, Object>) root.get("offsets");
+		final List<Double> t3 = (List<Double>) off.get("T3");
+		assertEquals(s.offsets.get("T3")[0], t3.get(0), 0.3);
+		assertEquals(s.offsets.get("T3")[1], t3.get(1), 0.3);
+		assertTrue(Files.size(out.resolve("sweep.png")) > 1000);
+		assertEquals(16, Files.readAllLines(out.resolve("sweep.csv")).size());
+		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(csv)), "input modified");
+		// the same run gives the same file, byte for byte
+		final Path out2 = dir.resolve("out2");
+		assertEquals("0", run("fit", csv.toString(), "--tile-size", w + "," + w, "--out", out2.toString())[0]);
+		assertEquals(new String(Files.readAllBytes(out.resolve("result.json"))),
+			new String(Files.readAllBytes(out2.resolve("result.json"))));
+	}
+
+	@Test
+	void badInputsGiveOneLine(@TempDir final Path dir) throws Exception {
+		final Path csv = dir.resolve("few.csv");
+		Files.write(csv, ("tile_a,x_a,y_a,tile_b,x_b,y_b\nA,10,10,B,5,5\nA,20,20,B,15,15\n").getBytes("UTF-8"));
+		String[] r = run("fit", csv.toString(), "--tile-size", "100,100", "--out", dir.resolve("o").toString());
+		assertEquals("1", r[0]);
+		assertTrue(r[2].contains("too few matches") && r[2].contains("('B', 'A') has 2"), r[2]);
+		assertEquals(1, r[2].trim().split("\n").length, r[2]);
+		r = run("fit", csv.toString(), "--tile-size", "100", "--out", dir.resolve("o").toString());
+		assertEquals("1", r[0]);
+		assertTrue(r[2].contains("--tile-size"), r[2]);
+		r = run("fit", csv.toString(), "--tile-size", "10,10", "--out", dir.resolve("o").toString());
+		assertTrue(r[2].contains("outside the 10x10 tile"), r[2]);
+		r = run("fit", csv.toString(), "--tile-size", "100,100", "--tile-model", "warp", "--out", dir.toString());
+		assertEquals("1", r[0]);
+		assertFalse(Files.exists(dir.resolve("o")));
+	}
+}

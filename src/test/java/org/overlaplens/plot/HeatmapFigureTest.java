@@ -1,0 +1,38 @@
+package org.overlaplens.plot;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+
+import java.awt.Color;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class HeatmapFigureTest {
+
+	@Test
+	void drawsPanelsWithTheMarkedCell(@TempDir final Path dir) throws Exception {
+		final double[] xs = { -10, -5, 0, 5, 10 }, ys = { -5, 0, 5 };
+		final double[][][] v = new double[4][3][5];
+		for (int p = 0; p < 4; p++) for (int i = 0; i < 3; i++) for (int j = 0; j < 5; j++) v[p][i][j] = p + i * j;
+		final BufferedImage img = HeatmapFigure.draw("test", new String[] { "a", "b", "c", "d" }, v, xs, ys,
+			new int[] { 2, 1 });
+		final Path f = dir.resolve("h.png");
+		HeatmapFigure.write(f, img);
+		final BufferedImage back = ImageIO.read(f.toFile());
+		assertEquals(img.getWidth(), back.getWidth());
+		// colour ramp ends differ and the mark is red
+		assertNotEquals(HeatmapFigure.colour(0), HeatmapFigure.colour(1));
+		boolean red = false;
+		for (int y = 0; y < back.getHeight() && !red; y++) for (int x = 0; x < back.getWidth(); x++)
+			if (back.getRGB(x, y) == Color.RED.getRGB()) {
+				red = true;
+				break;
+			}
+		assertEquals(true, red);
+	}
+}
