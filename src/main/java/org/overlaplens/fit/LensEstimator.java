@@ -13,10 +13,8 @@ import org.apache.commons.math3.fitting.leastsquares.LeastSquaresBuilder;
 import org.apache.commons.math3.fitting.leastsquares.LeastSquaresOptimizer;
 import org.apache.commons.math3.fitting.leastsquares.LeastSquaresProblem;
 import org.apache.commons.math3.fitting.leastsquares.LevenbergMarquardtOptimizer;
-import org.apache.commons.math3.fitting.leastsquares.MultivariateJacobianFunction;
-import org.apache.commons.math3.linear.Array2DRowRealMatrix;
-import org.apache.commons.math3.linear.ArrayRealVector;
-import org.apache.commons.math3.util.Pair;
+import org.apache.commons.math3.analysis.MultivariateMatrixFunction;
+import org.apache.commons.math3.analysis.MultivariateVectorFunction;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.BrownConradyModel;
@@ -43,7 +41,7 @@ public final class LensEstimator {
 	{
 		final MatchData data = MatchData.of(matches, tileSizes, initialOffsets, fixedTile);
 		if ("auto".equals(options.model)) return auto(data, options);
-		return fitFamily(data, options, options.model, true);
+		return fitFamily(data, options, options.model, true, null);
 	}
 
 	static LensFit auto(final MatchData data, final FitOptions options) {
@@ -53,9 +51,18 @@ public final class LensEstimator {
 		if (o.folds < 2) o.folds = 5;
 		final List<LensFit.Candidate> cands = new ArrayList<>();
 		final List<LensFit> fits = new ArrayList<>();
+		LensFit division = null;
 		for (final String family : FitOptions.FAMILIES) {
 			try {
-				final LensFit f = fitFamily(data, o, family, true);
+				// division2 nests division: start it from division's optimum (K2 = 0), which saves
+				// the slow crawl along its nearly degenerate K1-K2 valley
+				double[] start = null;
+				if ("division2".equals(family) && division != null) {
+					final double[] d = division.model.parameters();
+					start = new double[] { d[0], 0, d[1], d[2] };
+				}
+				final LensFit f = fitFamily(data, o, family, true, start);
+				if ("division".equals(family)) division = f;
 				fits.add(f);
 				cands.add(new LensFit.Candidate(family, f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
 					null));
@@ -112,17 +119,23 @@ public final class LensEstimator {
 		return template(family, d.width, d.height, o.degree);
 	}
 
-	static LensFit fitFamily(final MatchData d, final FitOptions o, final String family, final boolean validate) {
+	/** One family; start = the model's initial normalised parameters (null: the identity). */
+	static LensFit fitFamily(final MatchData d, final FitOptions o, final String family, final boolean validate,
+		final double[] start)
+	{
 		final LensModel t = template(family, d, o);
 		final ReprojectionProblem pr = d.problem(t, o.tileModel);
 		d.requireEnough(pr.parameterCount(), family, o.tileModel.label());
 		if ("paper".equals(o.objective)) return PaperEstimate.fit(d, pr, o);
 		if (!"reprojection".equals(o.objective))
 			throw new OverlapLensException("objective '" + o.objective + "' is not known (reprojection, paper)");
-		final double[] theta0 = pr.pack(t, d.initialPlacements(o.tileModel));
+		final double[] theta00 = pr.pack(t, d.initialPlacements(o.tileModel));
 		final double[] rho = new double[pr.n];
-		pr.evaluate(theta0, new double[4 * pr.n], null, rho);
+		pr.evaluate(theta00, new double[4 * pr.n], null, rho);
 		final double[] rhoBefore = rho.clone();
+		final double[] theta0 = start == null ? theta00 : pr.pack(t.withParameters(start), d.initialPlacements(
+			o.tileModel));
+		if (start != null) pr.evaluate(theta0, new double[4 * pr.n], null, rho);
 		// Robust rounds: Huber weights from the current residuals, then (from round 1) rejection.
 		double[] theta = theta0;
 		boolean[] inlier = new boolean[pr.n];
@@ -244,18 +257,22 @@ public final class LensEstimator {
 	}
 
 	/** Levenberg-Marquardt from theta0 with the problem's current weights. */
-	static int EVALS;
 	static double[] solve(final ReprojectionProblem pr, final double[] theta0) {
 		final int rows = 4 * pr.n, p = theta0.length;
-		final MultivariateJacobianFunction f = point -> {
+		// Lazy evaluation: Levenberg-Marquardt asks for the Jacobian only at accepted points, so rejected
+		// trial steps cost one residual pass each.
+		final MultivariateVectorFunction value = point -> {
 			final double[] r = new double[rows];
-			final double[][] j = new double[rows][p];
-			EVALS++;
-			pr.evaluate(point.toArray(), r, j, null);
-			return new Pair<>(new ArrayRealVector(r, false), new Array2DRowRealMatrix(j, false));
+			pr.evaluate(point, r, null, null);
+			return r;
 		};
-		final LeastSquaresProblem lsp = new LeastSquaresBuilder().start(theta0).model(f).target(new double[rows])
-			.maxEvaluations(2000).maxIterations(500).lazyEvaluation(false).build();
+		final MultivariateMatrixFunction jacobian = point -> {
+			final double[][] j = new double[rows][p];
+			pr.evaluate(point, new double[rows], j, null);
+			return j;
+		};
+		final LeastSquaresProblem lsp = new LeastSquaresBuilder().start(theta0).model(value, jacobian)
+			.target(new double[rows]).maxEvaluations(2000).maxIterations(500).lazyEvaluation(true).build();
 		try {
 			final LeastSquaresOptimizer.Optimum opt = new LevenbergMarquardtOptimizer().optimize(lsp);
 			return opt.getPoint().toArray();

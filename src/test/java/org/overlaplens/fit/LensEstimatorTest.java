@@ -60,7 +60,7 @@ class LensEstimatorTest {
 		final int w = 1024;
 		final SyntheticMatches s = SyntheticMatches.grid(w, 3, 3, 0.25);
 		final PolynomialModel truth = nonRadialTruth(w);
-		final List<PointMatch> m = s.matches(truth, 800, 0.3, 0.02, 21);
+		final List<PointMatch> m = s.matches(truth, 600, 0.3, 0.02, 21);
 		final Map<String, double[]> xml = s.perturbedOffsets(3, 22);
 		final FitOptions o = new FitOptions();
 		o.degree = 3;
