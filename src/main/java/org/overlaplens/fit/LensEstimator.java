@@ -148,7 +148,10 @@ public final class LensEstimator {
 				final double hub = o.huberSigma * sigma;
 				pr.weight[i] = next[i] ? (rho[i] > hub ? hub / rho[i] : 1) : 0;
 			}
-			if (round > 1 && Arrays.equals(next, inlier)) break;
+			// settled when (almost) no match changes sides: borderline points may flip forever
+			int changed = 0;
+			for (int i = 0; i < pr.n; i++) if (next[i] != inlier[i]) changed++;
+			if (round > 1 && changed <= Math.max(1, pr.n / 1000)) break;
 			inlier = next;
 			theta = solve(pr, theta);
 			pr.evaluate(theta, new double[4 * pr.n], null, rho);

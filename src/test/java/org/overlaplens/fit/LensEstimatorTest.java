@@ -65,6 +65,7 @@ class LensEstimatorTest {
 		final FitOptions o = new FitOptions();
 		o.degree = 3;
 		o.model = "auto";
+		o.folds = 3;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, s.ids.get(0), o);
 		assertEquals("polynomial", f.model.type(), "auto's choice");
 		double division = Double.NaN;
@@ -109,6 +110,41 @@ class LensEstimatorTest {
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 34), "T0", o);
 		assertTrue(f.after.rms < 0.7, f.after.toString());
 		assertTrue(f.warnings.stream().anyMatch(w -> w.contains("cannot pin the optical centre")), f.warnings.toString());
+	}
+
+	@Test
+	void paperObjectiveThroughTheEstimatorKeepsTheOffsetsFixed() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
+		final List<PointMatch> m = s.matches(truth, 800, 0.3, 0, 51);
+		final FitOptions o = new FitOptions();
+		o.objective = "paper";
+		o.regularizer = "r2";
+		o.folds = 2;
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o);
+		assertEquals("paper", f.objective);
+		assertEquals(3e-9, f.modelValues[0], 0.05 * 3e-9);
+		for (final String id : s.ids) assertEquals(s.offsets.get(id)[0], f.offsets.get(id)[0], 0);
+		assertTrue(f.paperD > 0 && f.heldout != null && f.after.rms < f.before.rms);
+		o.model = "polynomial";
+		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
+	}
+
+	@Test
+	void aFoldingModelIsRefused() {
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1024, 1024);
+		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0, 52);
+		final MatchData d = MatchData.of(m, s.sizes, s.offsets, "T0");
+		final ReprojectionProblem pr = d.problem(truth.identity(), org.overlaplens.model.TilePlacement.TRANSLATION);
+		final double corner = Math.hypot(1024, 1024);
+		final double[] theta = pr.pack(RadialDivisionModel.division(W, W, 1.2 / (corner * corner), 1024, 1024),
+			d.initialPlacements(org.overlaplens.model.TilePlacement.TRANSLATION));
+		final boolean[] all = new boolean[pr.n];
+		java.util.Arrays.fill(all, true);
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.finish(d, pr,
+			new FitOptions(), theta, all, new double[pr.n], "reprojection", Double.NaN, true, true));
+		assertTrue(e.getMessage().startsWith("refusing the fitted model: division model folds"), e.getMessage());
 	}
 
 	@Test
