@@ -17,4 +17,18 @@ public final class SweepObjective {
 		final MatchData d = MatchData.of(matches, tileSizes, offsets, fixedTile);
 		return PaperEstimate.objective(d, options, null);
 	}
+
+	/**
+	 * Index of a tile in the objective's offset arrays (the fixed tile is 0, then tiles in order of
+	 * first appearance in the matches), for {@link OffsetSweep#run}; -1 when the tile has no matches.
+	 */
+	public static int tileIndex(final List<PointMatch> matches, final String fixedTile, final String tile) {
+		final java.util.List<String> order = new java.util.ArrayList<>();
+		order.add(fixedTile);
+		for (final PointMatch m : matches) {
+			if (!order.contains(m.tileA)) order.add(m.tileA);
+			if (!order.contains(m.tileB)) order.add(m.tileB);
+		}
+		return order.indexOf(tile);
+	}
 }

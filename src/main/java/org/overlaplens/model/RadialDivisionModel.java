@@ -137,7 +137,7 @@ public final class RadialDivisionModel extends LensModel {
 	}
 
 	/** Largest distorted radius up to which r -> r / D(r^2) is increasing with D > 0 (cached). */
-	private double limit = -1;
+	private volatile double limit = -1;
 
 	private boolean monotoneAt(final double r) {
 		final double r2 = r * r, d = 1 + r2 * (k1 + k2 * r2);

@@ -39,7 +39,8 @@ class OffsetSweepTest {
 		o.regularizer = "r2";
 		final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
-		final List<OffsetSweep.Row> rows = OffsetSweep.run(f, 1, dxs, dys);
+		assertEquals(1, SweepObjective.tileIndex(m, "T0", "T1"));
+		final List<OffsetSweep.Row> rows = OffsetSweep.run(f, SweepObjective.tileIndex(m, "T0", "T1"), dxs, dys);
 		assertEquals(105, rows.size());
 		final OffsetSweep.Row best = OffsetSweep.best(rows);
 		assertEquals(10, best.dx, 0);
