@@ -36,6 +36,17 @@ public final class LensEstimator {
 	/** Rayleigh median / sigma: the median of a 2-D residual's length is 1.1774 sigma per coordinate. */
 	static final double RAYLEIGH_MEDIAN = Math.sqrt(2 * Math.log(2));
 
+	/**
+	 * Fits options.model (or every family under "auto") to the matches.
+	 *
+	 * @param matches pairwise correspondences in raw pixels; gross outliers are expected
+	 * @param tileSizes {w, h} per tile id (one camera: all equal)
+	 * @param initialOffsets montage position of each tile's origin (e.g. from the TrakEM2 project); the
+	 *          paper objective keeps them, the default estimates all but the fixed tile's
+	 * @param fixedTile the tile whose placement fixes the gauge
+	 * @throws OverlapLensException for too few matches (with counts and the pair that lacks them), an
+	 *           unknown option, a folding or diverged model
+	 */
 	public static LensFit estimate(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> initialOffsets, final String fixedTile, final FitOptions options)
 	{
