@@ -1,0 +1,269 @@
+package org.overlaplens.synth;
+
+/**
+ * A synthetic EM specimen: a continuous, deterministic function of world coordinates (pixels of the
+ * stitched montage) giving an intensity in [0, 1], so that every tile samples the same tissue.
+ * <p>
+ * Layers, all with soft profiles (at least ~0.7 px wide) so that sampling once per pixel does not alias:
+ * <ul>
+ * <li>smooth background (two octaves of value noise, 100-300 px) and a fine grain (2-5 px);</li>
+ * <li>cell membranes: dark thin lines along the edges of two Voronoi tessellations (cells ~150 px and,
+ * in patches, ~50 px), with the plane warped by smooth noise so the edges curve; each cell has its own
+ * cytoplasm tone;</li>
+ * <li>mitochondria: elongated ellipses (25-80 px long) with a dark outer membrane and striped cristae;</li>
+ * <li>vesicles: small dark rings and dense-core dots (2-5 px radius) in clusters;</li>
+ * <li>optionally a detail layer of real EM texture ({@link TextureLayer}).</li>
+ * </ul>
+ * Every object is found from a hashed lattice cell around the sample, so a sample costs a fixed few
+ * dozen operations whatever the size of the montage. Thread-safe; each thread takes its own {@link #sampler()}.
+ */
+public final class Specimen {
+
+	/** Cell sizes of the two tessellations, the mitochondria and the vesicle lattices (px). */
+	static final double BIG_CELL = 150, SMALL_CELL = 48, MITO_CELL = 256, VESICLE_CELL = 16;
+	/** Membrane half-width profiles (Gaussian sigma, px) and how far they matter. */
+	static final double BIG_MEMBRANE = 1.5, SMALL_MEMBRANE = 1.1, MEMBRANE_CUTOFF = 6;
+
+	private final long seed;
+	/** Single-channel noise (grain, vesicle clusters); 3-channel at 170 px (warp x, warp y, tone);
+	 * 2-channel at 640 px (background, where thin neurites are); 2-channel at 41 px (their fine warp). */
+	private final LatticeNoise noise, low3, coarse2, fine2;
+	private final TextureLayer texture;
+	private final double textureStrength;
+
+	public Specimen(final long seed) {
+		this(seed, null, 0);
+	}
+
+	/**
+	 * @param texture optional detail layer (null for none)
+	 * @param textureStrength relative contrast of the detail layer (e.g. 0.25)
+	 */
+	public Specimen(final long seed, final TextureLayer texture, final double textureStrength) {
+		this.seed = seed;
+		this.noise = new LatticeNoise(LatticeNoise.mix(seed ^ 0x5EED5EEDL), 1);
+		this.low3 = new LatticeNoise(LatticeNoise.mix(seed ^ 0x10A3L), 3);
+		this.coarse2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xC0A2L), 2);
+		this.fine2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xF1E2L), 2);
+		this.texture = texture;
+		this.textureStrength = texture == null ? 0 : textureStrength;
+	}
+
+	public long seed() {
+		return seed;
+	}
+
+	public boolean hasTexture() {
+		return texture != null;
+	}
+
+	/** A sampler for one thread (it holds scratch space). */
+	public Sampler sampler() {
+		return new Sampler();
+	}
+
+	/** Evaluates the specimen; not thread-safe, one per thread. */
+	public final class Sampler {
+
+		private final Tessellation big = new Tessellation(BIG_CELL, seed * 31 + 11);
+		private final Tessellation small = new Tessellation(SMALL_CELL, seed * 31 + 13);
+		private final double[] ch = new double[3];
+		// results of the last tessellation query
+		private double edge, tone;
+
+		private Sampler() {}
+
+		/** The specimen's intensity at world point (x, y), in [0, 1] (bright background, dark membranes). */
+		public double value(final double x, final double y) {
+			final LatticeNoise n = noise;
+			final double[] c = ch;
+			// smooth warp: curved membranes instead of straight Voronoi edges
+			low3.values(x * (1 / 170.0), y * (1 / 170.0), 0, c);
+			final double wx = x + 38 * c[0], wy = y + 38 * c[1];
+			double v = 0.68 + 0.035 * c[2];
+			coarse2.values(x * (1 / 640.0), y * (1 / 640.0), 0, c);
+			v += 0.06 * c[0];
+			final double patch = c[1];
+			// fine grain of the cytoplasm
+			v += 0.045 * n.value(x * (1 / 2.3), y * (1 / 2.3), 5) + 0.06 * n.value(x * (1 / 8.7), y * (1 / 8.7), 6);
+
+			// big cells: membrane and cytoplasm tone
+			tessellate(big, wx, wy);
+			v += 0.08 * tone;
+			double membrane = 0.62 * bump(edge * (1 / BIG_MEMBRANE));
+
+			// small cells (bundles of thin neurites) only in patches of the plane
+			if (patch > -0.1) {
+				final double w = Math.min(1, (patch + 0.1) * 5);
+				// a finer warp of its own, so thin neurites curve too
+				fine2.values(x * (1 / 41.0), y * (1 / 41.0), 0, c);
+				tessellate(small, wx + 9 * c[0], wy + 9 * c[1]);
+				v += 0.05 * w * tone;
+				membrane = Math.max(membrane, 0.5 * w * bump(edge * (1 / SMALL_MEMBRANE)));
+			}
+
+			// mitochondria replace the cytoplasm (and the membranes) inside them
+			final double inside = mitochondrion(x, y);
+			if (inside > 0) {
+				membrane *= 1 - mitoInside;
+				v = v * (1 - mitoInside) + mitoValue * mitoInside;
+				v *= 1 - mitoMembrane;
+			}
+			v *= 1 - membrane;
+			v *= 1 - vesicles(x, y, n);
+
+			if (texture != null) v *= 1 + textureStrength * texture.value(x, y);
+			return v < 0 ? 0 : v > 1 ? 1 : v;
+		}
+
+		/** Sets {@link #edge} and {@link #tone} from one of the two tessellations at (x, y). */
+		private void tessellate(final Tessellation t, final double x, final double y) {
+			t.query(x, y);
+			edge = t.edge;
+			tone = t.tone;
+		}
+
+		private double mitoInside, mitoValue, mitoMembrane;
+
+		/** Sets mitoInside/mitoValue/mitoMembrane for (x, y); returns mitoInside + mitoMembrane (0 if none). */
+		private double mitochondrion(final double x, final double y) {
+			final int cx = (int) Math.floor(x * (1 / MITO_CELL)), cy = (int) Math.floor(y * (1 / MITO_CELL));
+			final long h = LatticeNoise.cell(cx, cy, seed * 31 + 17);
+			if (LatticeNoise.unit(h, 48) > 0.45) return 0;
+			final long h2 = LatticeNoise.mix(h);
+			final double a = 25 + 55 * LatticeNoise.unit(h2, 0), b = 11 + 0.2 * a * LatticeNoise.unit(h2, 16) + 4;
+			final double margin = a + 6;
+			final double mx = cx * MITO_CELL + margin + (MITO_CELL - 2 * margin) * LatticeNoise.unit(h, 0);
+			final double my = cy * MITO_CELL + margin + (MITO_CELL - 2 * margin) * LatticeNoise.unit(h, 16);
+			final double dx = x - mx, dy = y - my;
+			if (Math.abs(dx) > margin || Math.abs(dy) > margin) return 0;
+			// long-axis direction: a random unit vector (no trigonometry per pixel)
+			final double ax = LatticeNoise.unit(h2, 32) - 0.5, ay = 0.25 + 0.5 * LatticeNoise.unit(h2, 48);
+			final double norm = 1 / Math.sqrt(ax * ax + ay * ay);
+			final double c = ax * norm, s = ay * norm;
+			final double u = dx * c + dy * s, w = -dx * s + dy * c;
+			final double q2 = (u * u) / (a * a) + (w * w) / (b * b);
+			final double outer = 1 + 5 / b;
+			if (q2 > outer * outer) return 0;
+			final double rho = (Math.sqrt(q2) - 1) * b; // ~ signed distance to the outline (px)
+			mitoInside = smoothstep((2 - rho) * 0.25);
+			mitoMembrane = 0.5 * bump(rho * (1 / 1.3));
+			// cristae: wavy lamellae across the long axis
+			final double phase = LatticeNoise.unit(h, 32);
+			final double cristae = wave(u * (1 / 7.5) + 0.3 * wave(w * (1 / 31.0) + phase) + phase);
+			mitoValue = 0.47 + 0.12 * cristae;
+			return mitoInside + mitoMembrane;
+		}
+
+		/** Darkening (0..~0.55) by vesicles near (x, y): rings and dense-core dots, clustered. */
+		private double vesicles(final double x, final double y, final LatticeNoise n) {
+			final int cx = (int) Math.floor(x * (1 / VESICLE_CELL)), cy = (int) Math.floor(y * (1 / VESICLE_CELL));
+			final long h = LatticeNoise.cell(cx, cy, seed * 31 + 19);
+			// cluster density from smooth noise at the cell centre (so a cell's vesicle never flickers)
+			final double cluster = n.value((cx + 0.5) * (VESICLE_CELL / 230.0), (cy + 0.5) * (VESICLE_CELL / 230.0), 8);
+			final double p = 0.09 + Math.max(0, Math.min(0.8, (cluster - 0.15) * 2.2));
+			if (LatticeNoise.unit(h, 48) >= p) return 0;
+			final double r = 2.2 + 2.3 * LatticeNoise.unit(h, 32);
+			final double margin = r + 1.8;
+			final double vx = cx * VESICLE_CELL + margin + (VESICLE_CELL - 2 * margin) * LatticeNoise.unit(h, 0);
+			final double vy = cy * VESICLE_CELL + margin + (VESICLE_CELL - 2 * margin) * LatticeNoise.unit(h, 16);
+			final double dx = x - vx, dy = y - vy, d = Math.sqrt(dx * dx + dy * dy);
+			if (d > r + 3) return 0;
+			if ((h & 7) == 0) return 0.5 * smoothstep((r + 1.2 - d) * (1 / 2.4)); // dense core
+			return 0.55 * bump((d - r) * (1 / 0.75));
+		}
+	}
+
+	/**
+	 * A Voronoi tessellation with one jittered seed per lattice cell of size L. A query sets {@link #edge}
+	 * to the distance (px of the input frame) to the nearest cell boundary, capped at MEMBRANE_CUTOFF,
+	 * and {@link #tone} to the cell's tone in [-1, 1], blended with the neighbour's across the boundary
+	 * so the function stays continuous. The 3x3 seeds around the last lattice cell are cached (with the
+	 * inverse distances between them), since consecutive samples mostly fall in the same cell.
+	 */
+	private static final class Tessellation {
+		private final double cellSize, inv;
+		private final long salt;
+		private final double[] px = new double[9], py = new double[9], tones = new double[9], d = new double[9];
+		private final double[] invLen = new double[81];
+		private int cx = Integer.MIN_VALUE, cy = Integer.MIN_VALUE;
+		double edge, tone;
+
+		Tessellation(final double cellSize, final long salt) {
+			this.cellSize = cellSize;
+			this.inv = 1 / cellSize;
+			this.salt = salt;
+		}
+
+		private void load(final int cx, final int cy) {
+			this.cx = cx;
+			this.cy = cy;
+			int k = 0;
+			for (int j = -1; j <= 1; j++) for (int i = -1; i <= 1; i++, k++) {
+				final long h = LatticeNoise.cell(cx + i, cy + j, salt);
+				px[k] = (cx + i + 0.12 + 0.76 * LatticeNoise.unit(h, 0)) * cellSize;
+				py[k] = (cy + j + 0.12 + 0.76 * LatticeNoise.unit(h, 16)) * cellSize;
+				tones[k] = 2 * LatticeNoise.unit(h, 32) - 1;
+			}
+			for (int a = 0; a < 9; a++) for (int b = 0; b < 9; b++) {
+				final double lx = px[a] - px[b], ly = py[a] - py[b];
+				invLen[a * 9 + b] = a == b ? 0 : 1 / Math.sqrt(lx * lx + ly * ly);
+			}
+		}
+
+		void query(final double x, final double y) {
+			final int qx = (int) Math.floor(x * inv), qy = (int) Math.floor(y * inv);
+			if (qx != cx || qy != cy) load(qx, qy);
+			int best = 0;
+			double d1 = Double.MAX_VALUE;
+			for (int k = 0; k < 9; k++) {
+				final double dx = x - px[k], dy = y - py[k], dk = dx * dx + dy * dy;
+				d[k] = dk;
+				if (dk < d1) {
+					d1 = dk;
+					best = k;
+				}
+			}
+			// distance to the bisector with seed k is (d_k^2 - d_1^2) / (2 |p_k - p_1|); it can only be
+			// below the cutoff when d_k < d_1 + 2 cutoff (triangle inequality)
+			final double r1 = Math.sqrt(d1) + 2 * MEMBRANE_CUTOFF;
+			final double reach = r1 * r1;
+			double e = MEMBRANE_CUTOFF;
+			int near = -1;
+			final int row = best * 9;
+			for (int k = 0; k < 9; k++) {
+				final double dk = d[k];
+				if (k == best || dk >= reach) continue;
+				final double ek = (dk - d1) * 0.5 * invLen[row + k];
+				if (ek < e) {
+					e = ek;
+					near = k;
+				}
+			}
+			edge = e;
+			final double t1 = tones[best];
+			tone = near < 0 ? t1 : t1 + (tones[near] - t1) * 0.5 * (1 - e / MEMBRANE_CUTOFF);
+		}
+	}
+
+	/** A Gaussian-like bump exp(-t^2/2) ~ (1 - t^2/8)^4, exactly 0 beyond |t| = 2.83 (and C3 there). */
+	static double bump(final double t) {
+		final double u = 1 - t * t * 0.125;
+		if (u <= 0) return 0;
+		final double u2 = u * u;
+		return u2 * u2;
+	}
+
+	/** 0 below 0, 1 above 1, smooth (C1) in between. */
+	static double smoothstep(final double t) {
+		if (t <= 0) return 0;
+		if (t >= 1) return 1;
+		return t * t * (3 - 2 * t);
+	}
+
+	/** A smooth periodic wave of period 1 in [-1, 1] (a smoothed triangle; cheaper than a cosine). */
+	static double wave(final double t) {
+		final double tri = Math.abs(2 * (t - Math.floor(t)) - 1);
+		return 2 * tri * tri * (3 - 2 * tri) - 1;
+	}
+}
