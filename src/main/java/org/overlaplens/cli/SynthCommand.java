@@ -1,11 +1,16 @@
 package org.overlaplens.cli;
 
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.SynthPipeline;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "synth", mixinStandardHelpOptions = true,
 	description = "Writes a synthetic montage with known distortion and offsets (tiles, TrakEM2 project, truth.json).")
@@ -14,8 +19,94 @@ public final class SynthCommand implements Callable<Integer> {
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
+	Path out;
+
+	@Option(names = "--tile", paramLabel = "PX", defaultValue = "2048", description = "Tile width = height (default: ${DEFAULT-VALUE}).")
+	int tile;
+
+	@Option(names = "--layout", paramLabel = "CxR", defaultValue = "2x2",
+		description = "Columns x rows; 2x2 is the report's Table 1 scaled to the tile (default: ${DEFAULT-VALUE}).")
+	String layout;
+
+	@Option(names = "--k", paramLabel = "K", description = "Division-model K in px^-2 (default: 2e-11 (12288/tile)^2).")
+	Double k;
+
+	@Option(names = "--center", paramLabel = "X,Y", description = "Distortion centre in tile pixels (default: 0.52,0.48 x tile).")
+	String center;
+
+	@Option(names = "--noise", paramLabel = "SIGMA", defaultValue = "0.02",
+		description = "Gaussian noise sd as a fraction of the full grey range (default: ${DEFAULT-VALUE}).")
+	double noise;
+
+	@Option(names = "--offset-error", paramLabel = "PX", defaultValue = "0",
+		description = "Perturb the offsets written to project.xml by up to +-PX per axis (truth keeps the true ones).")
+	double offsetError;
+
+	@Option(names = "--bit-depth", paramLabel = "8|16", defaultValue = "8", description = "Bits per pixel (default: ${DEFAULT-VALUE}).")
+	int bitDepth;
+
+	@Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed of specimen, noise and offsets (default: ${DEFAULT-VALUE}).")
+	long seed;
+
+	@Option(names = "--threads", paramLabel = "N", description = "Rendering threads (default: all cores).")
+	Integer threads;
+
+	@Option(names = "--supersample", paramLabel = "N", defaultValue = "1",
+		description = "Samples per pixel along each axis (default: ${DEFAULT-VALUE}).")
+	int supersample;
+
+	@Option(names = "--texture", paramLabel = "DIR", description = "Folder of real EM images (PNG/TIFF) used as a detail layer.")
+	Path texture;
+
+	@Option(names = "--force", description = "Overwrite an existing project in the output folder.")
+	boolean force;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'synth' is not yet available in this build");
+		final SynthPipeline.Options o = new SynthPipeline.Options();
+		o.out = out;
+		o.tile = tile;
+		final int[] cr = parseLayout(layout);
+		o.columns = cr[0];
+		o.rows = cr[1];
+		o.k = k;
+		if (center != null) o.center = parsePair(center, "--center");
+		o.noise = noise;
+		o.offsetError = offsetError;
+		o.bitDepth = bitDepth;
+		o.seed = seed;
+		if (threads != null) o.threads = threads;
+		o.supersampling = supersample;
+		o.texture = texture;
+		o.force = force;
+		final SynthPipeline.Result r = SynthPipeline.run(o);
+		spec.commandLine().getOut().println("synth: " + r.summary());
+		return 0;
+	}
+
+	static int[] parseLayout(final String s) {
+		final String[] p = s.trim().toLowerCase(java.util.Locale.ROOT).split("x");
+		try {
+			if (p.length == 2) return new int[] { Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()) };
+		}
+		catch (final NumberFormatException e) {
+			// falls through to the message
+		}
+		throw new OverlapLensException("--layout must be CxR, e.g. 2x2 or 3x2 (got '" + s + "')");
+	}
+
+	static double[] parsePair(final String s, final String option) {
+		final String[] p = s.split(",");
+		try {
+			if (p.length == 2) return new double[] { Double.parseDouble(p[0].trim()), Double.parseDouble(p[1].trim()) };
+		}
+		catch (final NumberFormatException e) {
+			// falls through to the message
+		}
+		throw new OverlapLensException(option + " must be X,Y (got '" + s + "')");
 	}
 }

@@ -1,0 +1,172 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.SplittableRandom;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.io.TextureImages;
+import org.overlaplens.io.TiffStripWriter;
+import org.overlaplens.model.DivisionModel;
+import org.overlaplens.synth.MontageGeometry;
+import org.overlaplens.synth.MontageSynthesizer;
+import org.overlaplens.synth.Specimen;
+import org.overlaplens.synth.TextureLayer;
+import org.overlaplens.synth.Truth;
+import org.overlaplens.trakem2.TrakEM2ProjectCreator;
+
+/**
+ * The work of `synth`: renders a synthetic montage with known distortion and offsets into a folder:
+ * one TIFF per tile (tile_rR_cC.tif), truth.json ({@link Truth}) and a TrakEM2 project.xml placing the
+ * tiles at the (optionally perturbed) offsets. project.xml is written last, so its presence means the
+ * montage is complete.
+ */
+public final class SynthPipeline {
+
+	public static final String PROJECT = "project.xml", TRUTH = "truth.json";
+
+	/** The report's regime: K = 2e-11 px^-2 for 12288 px tiles (about 13 px shift at a corner). */
+	public static final double REPORT_K = 2e-11;
+	/** Default centre as a fraction of the tile: a few percent off the middle. */
+	public static final double CENTER_X = 0.52, CENTER_Y = 0.48;
+	/** Contrast of the texture layer when --texture is given, and its scale (world px per image px). */
+	public static final double TEXTURE_STRENGTH = 0.3, TEXTURE_SCALE = 1.0;
+
+	/** What to make; the defaults are the CLI's. */
+	public static final class Options {
+		public Path out;
+		public int tile = 2048;
+		public int columns = 2, rows = 2;
+		/** null: {@link #defaultK}. */
+		public Double k;
+		/** null: (0.52, 0.48) x tile. */
+		public double[] center;
+		/** Gaussian noise sd as a fraction of the full grey range. */
+		public double noise = 0.02;
+		/** Largest perturbation (px, each axis, uniform) of the offsets written to project.xml. */
+		public double offsetError = 0;
+		public int bitDepth = 8;
+		public long seed = 1;
+		public int threads = Runtime.getRuntime().availableProcessors();
+		public int supersampling = 1;
+		/** Folder of real EM images for the detail layer, or null. */
+		public Path texture;
+		/** Overwrite an existing project.xml in the output folder. */
+		public boolean force;
+	}
+
+	/** What was written. */
+	public static final class Result {
+		public final Path folder, project, truthFile;
+		public final List<Path> tiles;
+		public final Truth truth;
+		public final double seconds;
+
+		Result(final Path folder, final Path project, final Path truthFile, final List<Path> tiles, final Truth truth,
+			final double seconds)
+		{
+			this.folder = folder;
+			this.project = project;
+			this.truthFile = truthFile;
+			this.tiles = tiles;
+			this.truth = truth;
+			this.seconds = seconds;
+		}
+
+		/** The console line. */
+		public String summary() {
+			return String.format(Locale.ROOT, "wrote %d tiles of %dx%d px (%d-bit, layout %s, K=%.4g, centre=(%.1f, %.1f)), " +
+				"%s and %s to %s in %.1f s", tiles.size(), truth.tileWidth, truth.tileHeight, truth.bitDepth,
+				truth.layout(), truth.k, truth.centerX, truth.centerY, PROJECT, TRUTH, folder, seconds);
+		}
+	}
+
+	private SynthPipeline() {}
+
+	/** K = 2e-11 (12288 / tile)^2: the same relative distortion as the report's tiles. */
+	public static double defaultK(final int tile) {
+		final double s = MontageGeometry.REPORT_TILE / tile;
+		return REPORT_K * s * s;
+	}
+
+	/** Oid TrakEM2ProjectCreator gives the i-th patch (the layer set and layer come first; checked by a test). */
+	static String patchOid(final int index) {
+		return Integer.toString(5 + index);
+	}
+
+	public static Result run(final Options o) {
+		final long start = System.nanoTime();
+		check(o);
+		final Path dir = o.out;
+		final Path project = dir.resolve(PROJECT);
+		if (Files.exists(project) && !o.force)
+			throw OverlapLensException.inFile(project, "exists already; choose another --out folder or pass --force");
+		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "is not a folder");
+
+		final double k = o.k != null ? o.k : defaultK(o.tile);
+		final double cx = o.center != null ? o.center[0] : CENTER_X * o.tile;
+		final double cy = o.center != null ? o.center[1] : CENTER_Y * o.tile;
+		final DivisionModel model = new DivisionModel(k, cx, cy);
+		if (!model.isMonotoneOver(o.tile - 1, o.tile - 1))
+			throw new OverlapLensException(String.format(Locale.ROOT,
+				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
+
+		final TextureLayer texture = o.texture == null ? null : TextureImages.load(o.texture, TEXTURE_SCALE);
+		final Specimen specimen = new Specimen(o.seed, texture, TEXTURE_STRENGTH);
+		final MontageGeometry geometry = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed);
+		final MontageSynthesizer synth = new MontageSynthesizer(specimen, model, o.tile, o.noise, o.bitDepth,
+			o.supersampling, o.seed);
+
+		// offsets written to the XML: the first tile stays exact, the others move by up to +-offsetError
+		final SplittableRandom random = new SplittableRandom(o.seed ^ 0x0FF5E7L);
+		final List<Truth.TileTruth> tiles = new ArrayList<>();
+		final List<TrakEM2ProjectCreator.NewPatch> patches = new ArrayList<>();
+		final List<Path> files = new ArrayList<>();
+		for (final MontageGeometry.Tile t : geometry.tiles()) {
+			double ex = 0, ey = 0;
+			if (o.offsetError > 0 && t.index > 0) {
+				ex = o.offsetError * (2 * random.nextDouble() - 1);
+				ey = o.offsetError * (2 * random.nextDouble() - 1);
+			}
+			final String file = t.name + ".tif";
+			tiles.add(new Truth.TileTruth(patchOid(t.index), t.name, file, t.row, t.column, t.x, t.y, t.x + ex, t.y + ey));
+			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, o.tile, o.bitDepth == 8 ? 0 : 1, 0,
+				synth.maxValue(), t.x + ex, t.y + ey));
+			final Path path = dir.resolve(file);
+			files.add(path);
+			AtomicFiles.write(path, out -> {
+				final TiffStripWriter tiff = new TiffStripWriter(out, o.tile, o.tile, o.bitDepth, MontageSynthesizer.STRIP_ROWS);
+				synth.renderTile(t, o.threads, tiff::strip);
+				tiff.finish();
+			});
+		}
+		final Truth truth = new Truth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
+			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles);
+		final Path truthFile = dir.resolve(TRUTH);
+		truth.write(truthFile);
+		TrakEM2ProjectCreator.write(project, "synthetic montage " + geometry.layout() + " seed " + o.seed, patches);
+		return new Result(dir, project, truthFile, files, truth, (System.nanoTime() - start) * 1e-9);
+	}
+
+	private static void check(final Options o) {
+		if (o.out == null) throw new OverlapLensException("--out is required");
+		if (o.tile < 64 || o.tile > 32768) throw new OverlapLensException("--tile must be 64 to 32768 px");
+		if (o.columns < 1 || o.rows < 1 || (long) o.columns * o.rows > 10000)
+			throw new OverlapLensException("--layout must be CxR with 1 to 10000 tiles");
+		if (o.bitDepth != 8 && o.bitDepth != 16) throw new OverlapLensException("--bit-depth must be 8 or 16");
+		if (!(o.noise >= 0 && o.noise <= 1))
+			throw new OverlapLensException("--noise must be in [0, 1] (a fraction of the full grey range)");
+		if (!(o.offsetError >= 0) || !Double.isFinite(o.offsetError))
+			throw new OverlapLensException("--offset-error must be a non-negative number of pixels");
+		if (o.k != null && !Double.isFinite(o.k)) throw new OverlapLensException("--k must be a finite number");
+		if (o.center != null && (o.center.length != 2 || !Double.isFinite(o.center[0]) || !Double.isFinite(o.center[1])))
+			throw new OverlapLensException("--center must be X,Y in tile pixels");
+		if (o.threads < 1) throw new OverlapLensException("--threads must be at least 1");
+		if (o.supersampling < 1 || o.supersampling > 8) throw new OverlapLensException("--supersample must be 1 to 8");
+		if (Math.abs(o.seed) > (1L << 53)) throw new OverlapLensException("--seed must be below 2^53 in magnitude");
+	}
+}
