@@ -41,7 +41,8 @@ public final class TiffStripWriter {
 		final int ifdSize = 2 + 12 * ENTRIES + 4;
 		final int offsetsAt = 8 + ifdSize;
 		final int countsAt = offsetsAt + 4 * strips;
-		final int dataAt = countsAt + 4 * strips;
+		// with one strip its offset and byte count sit in the IFD entries, and there are no tables
+		final int dataAt = strips == 1 ? offsetsAt : countsAt + 4 * strips;
 		final Bytes b = new Bytes(dataAt);
 		b.raw('I').raw('I').short16(42).int32(8);
 		b.short16(ENTRIES);

@@ -1,0 +1,94 @@
+package org.overlaplens.synth;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.Json;
+import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.ModelJson;
+
+class TruthTest {
+
+	static Truth sample(final String texture) {
+		return new Truth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, texture,
+			Arrays.asList(new Truth.TileTruth("5", "tile_r0_c0", "tile_r0_c0.tif", 0, 0, 0, 0, 0, 0),
+				new Truth.TileTruth("6", "tile_r0_c1", "tile_r0_c1.tif", 0, 1, 1846.9666666666667, -1.6833333333333333,
+					1848.1, -3.25)));
+	}
+
+	@Test
+	void roundTripsThroughTruthJson(@TempDir final Path dir) throws Exception {
+		for (final String texture : new String[] { null, "/data/em" }) {
+			final Truth t = sample(texture);
+			final Path file = dir.resolve("truth.json");
+			t.write(file);
+			final Truth back = Truth.read(file);
+			assertEquals(t.k, back.k);
+			assertEquals(t.centerX, back.centerX);
+			assertEquals(t.centerY, back.centerY);
+			assertEquals(2048, back.tileWidth);
+			assertEquals(2048, back.tileHeight);
+			assertEquals("2x2", back.layout());
+			assertEquals(16, back.bitDepth);
+			assertEquals(2, back.supersampling);
+			assertEquals(0.025, back.noise);
+			assertEquals(3.5, back.offsetError);
+			assertEquals(123456789L, back.seed);
+			if (texture == null) assertNull(back.texture);
+			else assertEquals(texture, back.texture);
+			assertEquals(2, back.tiles().size());
+			for (int i = 0; i < 2; i++) {
+				final Truth.TileTruth a = t.tiles().get(i), b = back.tiles().get(i);
+				assertEquals(a.id, b.id);
+				assertEquals(a.title, b.title);
+				assertEquals(a.file, b.file);
+				assertEquals(a.row, b.row);
+				assertEquals(a.column, b.column);
+				assertEquals(a.x, b.x);
+				assertEquals(a.y, b.y);
+				assertEquals(a.xmlX, b.xmlX);
+				assertEquals(a.xmlY, b.xmlY);
+			}
+			assertArrayEquals(new double[] { 1848.1, -3.25 }, back.xmlOffsets().get("6"));
+			assertArrayEquals(new double[] { 1846.9666666666667, -1.6833333333333333 }, back.offsets().get("6"));
+			// writing what was read gives the same bytes
+			final Path again = dir.resolve("again.json");
+			back.write(again);
+			assertArrayEquals(Files.readAllBytes(file), Files.readAllBytes(again));
+		}
+	}
+
+	@Test
+	@SuppressWarnings("unchecked")
+	void modelObjectIsTheResultJsonSchema() throws Exception {
+		final Map<String, Object> m = (Map<String, Object>) Json.parse(Json.write(sample(null).toJson()));
+		final Map<String, Object> model = (Map<String, Object>) m.get("model");
+		final DivisionModel d = (DivisionModel) ModelJson.fromJson(model, "truth.json");
+		assertEquals(7.2e-10, d.k, 1e-24);
+		assertEquals(1065.0, d.xc);
+		assertArrayEquals(new int[] { 2048, 2048 }, ModelJson.tileSize(model, "truth.json"));
+		assertTrue(m.containsKey("offsets") && m.containsKey("xml_offsets"));
+	}
+
+	@Test
+	void malformedTruthIsRefusedNamingTheFile(@TempDir final Path dir) throws Exception {
+		final Path file = dir.resolve("truth.json");
+		Files.write(file, "{\"model\": {\"type\": \"division\"}}".getBytes(StandardCharsets.UTF_8));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> Truth.read(file));
+		assertTrue(e.getMessage().startsWith(file.toString()), e.getMessage());
+		Files.write(file, "not json".getBytes(StandardCharsets.UTF_8));
+		assertThrows(OverlapLensException.class, () -> Truth.read(file));
+	}
+}
