@@ -137,10 +137,9 @@ public final class Specimen {
 			final double my = cy * MITO_CELL + margin + (MITO_CELL - 2 * margin) * LatticeNoise.unit(h, 16);
 			final double dx = x - mx, dy = y - my;
 			if (Math.abs(dx) > margin || Math.abs(dy) > margin) return 0;
-			// long-axis direction: a random unit vector (no trigonometry per pixel)
-			final double ax = LatticeNoise.unit(h2, 32) - 0.5, ay = 0.25 + 0.5 * LatticeNoise.unit(h2, 48);
-			final double norm = 1 / Math.sqrt(ax * ax + ay * ay);
-			final double c = ax * norm, s = ay * norm;
+			// long-axis direction, any angle in (-90, 90] degrees: (cos, sin) = ((1 - t^2), 2t) / (1 + t^2)
+			final double tt = 2 * LatticeNoise.unit(h2, 32) - 1, norm = 1 / (1 + tt * tt);
+			final double c = (1 - tt * tt) * norm, s = 2 * tt * norm;
 			final double u = dx * c + dy * s, w = -dx * s + dy * c;
 			final double q2 = (u * u) / (a * a) + (w * w) / (b * b);
 			final double outer = 1 + 5 / b;
@@ -155,22 +154,33 @@ public final class Specimen {
 			return mitoInside + mitoMembrane;
 		}
 
-		/** Darkening (0..~0.55) by vesicles near (x, y): rings and dense-core dots, clustered. */
+		/**
+		 * Darkening (0..~0.55) by vesicles near (x, y): rings and dense-core dots, clustered. Each lattice
+		 * cell may hold one vesicle centred anywhere in it; a vesicle reaches at most half a cell, so only
+		 * the 2x2 cells nearest to the sample matter. A vesicle shows where the smooth cluster density at its
+		 * cell exceeds the cell's random threshold (fading in over a narrow band of density).
+		 */
 		private double vesicles(final double x, final double y, final LatticeNoise n) {
-			final int cx = (int) Math.floor(x * (1 / VESICLE_CELL)), cy = (int) Math.floor(y * (1 / VESICLE_CELL));
-			final long h = LatticeNoise.cell(cx, cy, seed * 31 + 19);
-			// cluster density from smooth noise at the cell centre (so a cell's vesicle never flickers)
-			final double cluster = n.value((cx + 0.5) * (VESICLE_CELL / 230.0), (cy + 0.5) * (VESICLE_CELL / 230.0), 8);
-			final double p = 0.09 + Math.max(0, Math.min(0.8, (cluster - 0.15) * 2.2));
-			if (LatticeNoise.unit(h, 48) >= p) return 0;
-			final double r = 2.2 + 2.3 * LatticeNoise.unit(h, 32);
-			final double margin = r + 1.8;
-			final double vx = cx * VESICLE_CELL + margin + (VESICLE_CELL - 2 * margin) * LatticeNoise.unit(h, 0);
-			final double vy = cy * VESICLE_CELL + margin + (VESICLE_CELL - 2 * margin) * LatticeNoise.unit(h, 16);
-			final double dx = x - vx, dy = y - vy, d = Math.sqrt(dx * dx + dy * dy);
-			if (d > r + 3) return 0;
-			if ((h & 7) == 0) return 0.5 * smoothstep((r + 1.2 - d) * (1 / 2.4)); // dense core
-			return 0.55 * bump((d - r) * (1 / 0.75));
+			final double gx = x * (1 / VESICLE_CELL) - 0.5, gy = y * (1 / VESICLE_CELL) - 0.5;
+			final int cx = (int) Math.floor(gx), cy = (int) Math.floor(gy);
+			double dark = 0;
+			for (int j = 0; j <= 1; j++) for (int i = 0; i <= 1; i++) {
+				final long h = LatticeNoise.cell(cx + i, cy + j, seed * 31 + 19);
+				final double vx = (cx + i + LatticeNoise.unit(h, 0)) * VESICLE_CELL;
+				final double vy = (cy + j + LatticeNoise.unit(h, 16)) * VESICLE_CELL;
+				final double dx = x - vx, dy = y - vy, d2 = dx * dx + dy * dy;
+				final double r = 2.2 + 2.3 * LatticeNoise.unit(h, 32);
+				if (d2 > (r + 3) * (r + 3)) continue;
+				final double density = 0.09 + Math.max(0, Math.min(0.8,
+					(n.value((cx + i + 0.5) * (VESICLE_CELL / 230.0), (cy + j + 0.5) * (VESICLE_CELL / 230.0), 8) - 0.15) * 2.2));
+				final double show = smoothstep((density - LatticeNoise.unit(h, 48)) * (1 / 0.03));
+				if (show <= 0) continue;
+				final double d = Math.sqrt(d2);
+				final double v = (h & 7) == 0 ? 0.5 * smoothstep((r + 1.2 - d) * (1 / 2.4)) // dense core
+					: 0.55 * bump((d - r) * (1 / 0.75));
+				dark = Math.max(dark, show * v);
+			}
+			return dark;
 		}
 	}
 
