@@ -28,6 +28,8 @@ public final class Specimen {
 	/** Single-channel noise (grain, vesicle clusters); 3-channel at 170 px (warp x, warp y, tone);
 	 * 2-channel at 640 px (background, where thin neurites are); 2-channel at 41 px (their fine warp). */
 	private final LatticeNoise noise, low3, coarse2, fine2;
+	/** The cytoplasm's fine grain (octaves of 2.3 and 8.7 px) baked into one table at 1 px. */
+	private final LatticeNoise grain;
 	private final TextureLayer texture;
 	private final double textureStrength;
 
@@ -45,6 +47,7 @@ public final class Specimen {
 		this.low3 = new LatticeNoise(LatticeNoise.mix(seed ^ 0x10A3L), 3);
 		this.coarse2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xC0A2L), 2);
 		this.fine2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xF1E2L), 2);
+		this.grain = LatticeNoise.baked(noise, new double[] { 2.3, 8.7 }, new double[] { 0.045, 0.06 });
 		this.texture = texture;
 		this.textureStrength = texture == null ? 0 : textureStrength;
 	}
@@ -68,6 +71,8 @@ public final class Specimen {
 		private final Tessellation big = new Tessellation(BIG_CELL, seed * 31 + 11);
 		private final Tessellation small = new Tessellation(SMALL_CELL, seed * 31 + 13);
 		private final double[] ch = new double[3];
+		private final LatticeNoise.Cursor low3At = low3.new Cursor(), coarse2At = coarse2.new Cursor(),
+			fine2At = fine2.new Cursor();
 		// results of the last tessellation query
 		private double edge, tone;
 
@@ -78,14 +83,14 @@ public final class Specimen {
 			final LatticeNoise n = noise;
 			final double[] c = ch;
 			// smooth warp: curved membranes instead of straight Voronoi edges
-			low3.values(x * (1 / 170.0), y * (1 / 170.0), 0, c);
+			low3At.values(x * (1 / 170.0), y * (1 / 170.0), c);
 			final double wx = x + 38 * c[0], wy = y + 38 * c[1];
 			double v = 0.68 + 0.035 * c[2];
-			coarse2.values(x * (1 / 640.0), y * (1 / 640.0), 0, c);
+			coarse2At.values(x * (1 / 640.0), y * (1 / 640.0), c);
 			v += 0.06 * c[0];
 			final double patch = c[1];
 			// fine grain of the cytoplasm
-			v += 0.045 * n.value(x * (1 / 2.3), y * (1 / 2.3), 5) + 0.06 * n.value(x * (1 / 8.7), y * (1 / 8.7), 6);
+			v += grain.linear(x, y);
 
 			// big cells: membrane and cytoplasm tone
 			tessellate(big, wx, wy);
@@ -96,7 +101,7 @@ public final class Specimen {
 			if (patch > -0.1) {
 				final double w = Math.min(1, (patch + 0.1) * 5);
 				// a finer warp of its own, so thin neurites curve too
-				fine2.values(x * (1 / 41.0), y * (1 / 41.0), 0, c);
+				fine2At.values(x * (1 / 41.0), y * (1 / 41.0), c);
 				tessellate(small, wx + 9 * c[0], wy + 9 * c[1]);
 				v += 0.05 * w * tone;
 				membrane = Math.max(membrane, 0.5 * w * bump(edge * (1 / SMALL_MEMBRANE)));
@@ -128,30 +133,47 @@ public final class Specimen {
 		/** Sets mitoInside/mitoValue/mitoMembrane for (x, y); returns mitoInside + mitoMembrane (0 if none). */
 		private double mitochondrion(final double x, final double y) {
 			final int cx = (int) Math.floor(x * (1 / MITO_CELL)), cy = (int) Math.floor(y * (1 / MITO_CELL));
-			final long h = LatticeNoise.cell(cx, cy, seed * 31 + 17);
-			if (LatticeNoise.unit(h, 48) > 0.45) return 0;
-			final long h2 = LatticeNoise.mix(h);
-			final double a = 25 + 55 * LatticeNoise.unit(h2, 0), b = 11 + 0.2 * a * LatticeNoise.unit(h2, 16) + 4;
-			final double margin = a + 6;
-			final double mx = cx * MITO_CELL + margin + (MITO_CELL - 2 * margin) * LatticeNoise.unit(h, 0);
-			final double my = cy * MITO_CELL + margin + (MITO_CELL - 2 * margin) * LatticeNoise.unit(h, 16);
-			final double dx = x - mx, dy = y - my;
-			if (Math.abs(dx) > margin || Math.abs(dy) > margin) return 0;
-			// long-axis direction, any angle in (-90, 90] degrees: (cos, sin) = ((1 - t^2), 2t) / (1 + t^2)
-			final double tt = 2 * LatticeNoise.unit(h2, 32) - 1, norm = 1 / (1 + tt * tt);
-			final double c = (1 - tt * tt) * norm, s = 2 * tt * norm;
-			final double u = dx * c + dy * s, w = -dx * s + dy * c;
-			final double q2 = (u * u) / (a * a) + (w * w) / (b * b);
-			final double outer = 1 + 5 / b;
-			if (q2 > outer * outer) return 0;
-			final double rho = (Math.sqrt(q2) - 1) * b; // ~ signed distance to the outline (px)
+			if (cx != mitoCellX || cy != mitoCellY) loadMitochondrion(cx, cy);
+			if (!mitoHere) return 0;
+			final double dx = x - mX, dy = y - mY;
+			if (Math.abs(dx) > mMargin || Math.abs(dy) > mMargin) return 0;
+			final double u = dx * mCos + dy * mSin, w = -dx * mSin + dy * mCos;
+			final double q2 = u * u * mInvA2 + w * w * mInvB2;
+			if (q2 > mOuter2) return 0;
+			final double rho = (Math.sqrt(q2) - 1) * mB; // ~ signed distance to the outline (px)
 			mitoInside = smoothstep((2 - rho) * 0.25);
 			mitoMembrane = 0.5 * bump(rho * (1 / 1.3));
 			// cristae: wavy lamellae across the long axis
-			final double phase = LatticeNoise.unit(h, 32);
-			final double cristae = wave(u * (1 / 7.5) + 0.3 * wave(w * (1 / 31.0) + phase) + phase);
+			final double cristae = wave(u * (1 / 7.5) + 0.3 * wave(w * (1 / 31.0) + mPhase) + mPhase);
 			mitoValue = 0.47 + 0.12 * cristae;
 			return mitoInside + mitoMembrane;
+		}
+
+		// the mitochondrion of the last query's cell (at most one per cell, inside it)
+		private int mitoCellX = Integer.MIN_VALUE, mitoCellY = Integer.MIN_VALUE;
+		private boolean mitoHere;
+		private double mX, mY, mMargin, mCos, mSin, mInvA2, mInvB2, mB, mOuter2, mPhase;
+
+		private void loadMitochondrion(final int cx, final int cy) {
+			mitoCellX = cx;
+			mitoCellY = cy;
+			final long h = LatticeNoise.cell(cx, cy, seed * 31 + 17);
+			mitoHere = LatticeNoise.unit(h, 48) <= 0.45;
+			final long h2 = LatticeNoise.mix(h);
+			final double a = 25 + 55 * LatticeNoise.unit(h2, 0), b = 11 + 0.2 * a * LatticeNoise.unit(h2, 16) + 4;
+			mMargin = a + 6;
+			mX = cx * MITO_CELL + mMargin + (MITO_CELL - 2 * mMargin) * LatticeNoise.unit(h, 0);
+			mY = cy * MITO_CELL + mMargin + (MITO_CELL - 2 * mMargin) * LatticeNoise.unit(h, 16);
+			// long-axis direction, any angle in (-90, 90] degrees: (cos, sin) = ((1 - t^2), 2t) / (1 + t^2)
+			final double tt = 2 * LatticeNoise.unit(h2, 32) - 1, norm = 1 / (1 + tt * tt);
+			mCos = (1 - tt * tt) * norm;
+			mSin = 2 * tt * norm;
+			mInvA2 = 1 / (a * a);
+			mInvB2 = 1 / (b * b);
+			mB = b;
+			final double outer = 1 + 5 / b;
+			mOuter2 = outer * outer;
+			mPhase = LatticeNoise.unit(h, 32);
 		}
 
 		/**
@@ -161,26 +183,41 @@ public final class Specimen {
 		 * cell exceeds the cell's random threshold (fading in over a narrow band of density).
 		 */
 		private double vesicles(final double x, final double y, final LatticeNoise n) {
-			final double gx = x * (1 / VESICLE_CELL) - 0.5, gy = y * (1 / VESICLE_CELL) - 0.5;
-			final int cx = (int) Math.floor(gx), cy = (int) Math.floor(gy);
+			final int cx = (int) Math.floor(x * (1 / VESICLE_CELL) - 0.5), cy = (int) Math.floor(y * (1 / VESICLE_CELL) - 0.5);
+			if (cx != vesicleX || cy != vesicleY) loadVesicles(cx, cy, n);
 			double dark = 0;
-			for (int j = 0; j <= 1; j++) for (int i = 0; i <= 1; i++) {
-				final long h = LatticeNoise.cell(cx + i, cy + j, seed * 31 + 19);
-				final double vx = (cx + i + LatticeNoise.unit(h, 0)) * VESICLE_CELL;
-				final double vy = (cy + j + LatticeNoise.unit(h, 16)) * VESICLE_CELL;
-				final double dx = x - vx, dy = y - vy, d2 = dx * dx + dy * dy;
-				final double r = 2.2 + 2.3 * LatticeNoise.unit(h, 32);
-				if (d2 > (r + 3) * (r + 3)) continue;
-				final double density = 0.09 + Math.max(0, Math.min(0.8,
-					(n.value((cx + i + 0.5) * (VESICLE_CELL / 230.0), (cy + j + 0.5) * (VESICLE_CELL / 230.0), 8) - 0.15) * 2.2));
-				final double show = smoothstep((density - LatticeNoise.unit(h, 48)) * (1 / 0.03));
+			for (int k = 0; k < 4; k++) {
+				final double show = vShow[k];
 				if (show <= 0) continue;
+				final double dx = x - vX[k], dy = y - vY[k], d2 = dx * dx + dy * dy;
+				final double r = vR[k];
+				if (d2 > (r + 3) * (r + 3)) continue;
 				final double d = Math.sqrt(d2);
-				final double v = (h & 7) == 0 ? 0.5 * smoothstep((r + 1.2 - d) * (1 / 2.4)) // dense core
+				final double v = vCore[k] ? 0.5 * smoothstep((r + 1.2 - d) * (1 / 2.4)) // dense core
 					: 0.55 * bump((d - r) * (1 / 0.75));
 				dark = Math.max(dark, show * v);
 			}
 			return dark;
+		}
+
+		// the 2x2 vesicle cells of the last query: centre, radius, visibility, kind
+		private int vesicleX = Integer.MIN_VALUE, vesicleY = Integer.MIN_VALUE;
+		private final double[] vX = new double[4], vY = new double[4], vR = new double[4], vShow = new double[4];
+		private final boolean[] vCore = new boolean[4];
+
+		private void loadVesicles(final int cx, final int cy, final LatticeNoise n) {
+			vesicleX = cx;
+			vesicleY = cy;
+			for (int j = 0, k = 0; j <= 1; j++) for (int i = 0; i <= 1; i++, k++) {
+				final long h = LatticeNoise.cell(cx + i, cy + j, seed * 31 + 19);
+				vX[k] = (cx + i + LatticeNoise.unit(h, 0)) * VESICLE_CELL;
+				vY[k] = (cy + j + LatticeNoise.unit(h, 16)) * VESICLE_CELL;
+				vR[k] = 2.2 + 2.3 * LatticeNoise.unit(h, 32);
+				vCore[k] = (h & 7) == 0;
+				final double density = 0.09 + Math.max(0, Math.min(0.8,
+					(n.value((cx + i + 0.5) * (VESICLE_CELL / 230.0), (cy + j + 0.5) * (VESICLE_CELL / 230.0), 8) - 0.15) * 2.2));
+				vShow[k] = smoothstep((density - LatticeNoise.unit(h, 48)) * (1 / 0.03));
+			}
 		}
 	}
 
@@ -188,14 +225,13 @@ public final class Specimen {
 	 * A Voronoi tessellation with one jittered seed per lattice cell of size L. A query sets {@link #edge}
 	 * to the distance (px of the input frame) to the nearest cell boundary, capped at MEMBRANE_CUTOFF,
 	 * and {@link #tone} to the cell's tone in [-1, 1], blended with the neighbour's across the boundary
-	 * so the function stays continuous. The 3x3 seeds around the last lattice cell are cached (with the
-	 * inverse distances between them), since consecutive samples mostly fall in the same cell.
+	 * so the function stays continuous. The 3x3 seeds around the last lattice cell are cached, since
+	 * consecutive samples mostly fall in the same cell.
 	 */
 	private static final class Tessellation {
 		private final double cellSize, inv;
 		private final long salt;
 		private final double[] px = new double[9], py = new double[9], tones = new double[9], d = new double[9];
-		private final double[] invLen = new double[81];
 		private int cx = Integer.MIN_VALUE, cy = Integer.MIN_VALUE;
 		double edge, tone;
 
@@ -214,10 +250,6 @@ public final class Specimen {
 				px[k] = (cx + i + 0.12 + 0.76 * LatticeNoise.unit(h, 0)) * cellSize;
 				py[k] = (cy + j + 0.12 + 0.76 * LatticeNoise.unit(h, 16)) * cellSize;
 				tones[k] = 2 * LatticeNoise.unit(h, 32) - 1;
-			}
-			for (int a = 0; a < 9; a++) for (int b = 0; b < 9; b++) {
-				final double lx = px[a] - px[b], ly = py[a] - py[b];
-				invLen[a * 9 + b] = a == b ? 0 : 1 / Math.sqrt(lx * lx + ly * ly);
 			}
 		}
 
@@ -240,11 +272,12 @@ public final class Specimen {
 			final double reach = r1 * r1;
 			double e = MEMBRANE_CUTOFF;
 			int near = -1;
-			final int row = best * 9;
+			final double bx = px[best], by = py[best];
 			for (int k = 0; k < 9; k++) {
 				final double dk = d[k];
 				if (k == best || dk >= reach) continue;
-				final double ek = (dk - d1) * 0.5 * invLen[row + k];
+				final double lx = px[k] - bx, ly = py[k] - by;
+				final double ek = (dk - d1) * 0.5 / Math.sqrt(lx * lx + ly * ly);
 				if (ek < e) {
 					e = ek;
 					near = k;
