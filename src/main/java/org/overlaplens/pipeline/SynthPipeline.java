@@ -79,8 +79,8 @@ public final class SynthPipeline {
 
 		/** The console line. */
 		public String summary() {
-			return String.format(Locale.ROOT, "wrote %d tiles of %dx%d px (%d-bit, layout %s, K=%.4g, centre=(%.1f, %.1f)), " +
-				"%s and %s to %s in %.1f s", tiles.size(), truth.tileWidth, truth.tileHeight, truth.bitDepth,
+			return String.format(Locale.ROOT, "wrote %d tile%s of %dx%d px (%d-bit, layout %s, K=%.4g, centre=(%.1f, %.1f)), " +
+				"%s and %s to %s in %.1f s", tiles.size(), tiles.size() == 1 ? "" : "s", truth.tileWidth, truth.tileHeight, truth.bitDepth,
 				truth.layout(), truth.k, truth.centerX, truth.centerY, PROJECT, TRUTH, folder, seconds);
 		}
 	}

@@ -12,6 +12,7 @@ package org.overlaplens.synth;
  * cytoplasm tone;</li>
  * <li>mitochondria: elongated ellipses (25-80 px long) with a dark outer membrane and striped cristae;</li>
  * <li>vesicles: small dark rings and dense-core dots (2-5 px radius) in clusters;</li>
+ * <li>granules: scattered dark dots of ~1 px (ribosome-like), sharp blobs for feature detectors;</li>
  * <li>optionally a detail layer of real EM texture ({@link TextureLayer}).</li>
  * </ul>
  * Every object is found from a hashed lattice cell around the sample, so a sample costs a fixed few
@@ -20,7 +21,8 @@ package org.overlaplens.synth;
 public final class Specimen {
 
 	/** Cell sizes of the two tessellations, the mitochondria and the vesicle lattices (px). */
-	static final double BIG_CELL = 150, SMALL_CELL = 48, MITO_CELL = 256, VESICLE_CELL = 16;
+	static final double BIG_CELL = 150, SMALL_CELL = 48, MITO_CELL = 256, VESICLE_CELL = 16,
+		GRANULE_CELL = 8;
 	/** Membrane half-width profiles (Gaussian sigma, px) and how far they matter. */
 	static final double BIG_MEMBRANE = 1.5, SMALL_MEMBRANE = 1.1, MEMBRANE_CUTOFF = 6;
 
@@ -47,7 +49,7 @@ public final class Specimen {
 		this.low3 = new LatticeNoise(LatticeNoise.mix(seed ^ 0x10A3L), 3);
 		this.coarse2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xC0A2L), 2);
 		this.fine2 = new LatticeNoise(LatticeNoise.mix(seed ^ 0xF1E2L), 2);
-		this.grain = LatticeNoise.baked(noise, new double[] { 2.3, 8.7 }, new double[] { 0.045, 0.06 });
+		this.grain = LatticeNoise.baked(noise, new double[] { 2.3, 8.7 }, new double[] { 0.07, 0.1 });
 		this.texture = texture;
 		this.textureStrength = texture == null ? 0 : textureStrength;
 	}
@@ -116,6 +118,7 @@ public final class Specimen {
 			}
 			v *= 1 - membrane;
 			v *= 1 - vesicles(x, y, n);
+			v *= 1 - granules(x, y);
 
 			if (texture != null) v *= 1 + textureStrength * texture.value(x, y);
 			return v < 0 ? 0 : v > 1 ? 1 : v;
@@ -175,6 +178,39 @@ public final class Specimen {
 			mOuter2 = outer * outer;
 			mPhase = LatticeNoise.unit(h, 32);
 		}
+
+		/**
+		 * Darkening by granules (ribosome-like dark dots, Gaussian sigma 0.8-1.2 px) scattered over the
+		 * plane: sharp blobs that SIFT localises well. One possible granule per lattice cell of
+		 * GRANULE_CELL px, anywhere in it; a granule reaches under half a cell, so 2x2 cells suffice.
+		 */
+		private double granules(final double x, final double y) {
+			final int cx = (int) Math.floor(x * (1 / GRANULE_CELL) - 0.5), cy = (int) Math.floor(y * (1 / GRANULE_CELL) - 0.5);
+			if (cx != granuleX || cy != granuleY) {
+				granuleX = cx;
+				granuleY = cy;
+				for (int j = 0, k = 0; j <= 1; j++) for (int i = 0; i <= 1; i++, k++) {
+					final long h = LatticeNoise.cell(cx + i, cy + j, seed * 31 + 23);
+					gX[k] = (cx + i + LatticeNoise.unit(h, 0)) * GRANULE_CELL;
+					gY[k] = (cy + j + LatticeNoise.unit(h, 16)) * GRANULE_CELL;
+					gInvSigma[k] = 1 / (0.8 + 0.4 * LatticeNoise.unit(h, 32));
+					gDepth[k] = LatticeNoise.unit(h, 48) < 0.3 ? 0.15 + 0.25 * LatticeNoise.unit(h, 40) : 0;
+				}
+			}
+			double dark = 0;
+			for (int k = 0; k < 4; k++) {
+				if (gDepth[k] == 0) continue;
+				final double dx = (x - gX[k]) * gInvSigma[k], dy = (y - gY[k]) * gInvSigma[k];
+				final double t2 = dx * dx + dy * dy;
+				if (t2 >= 8) continue;
+				final double u = 1 - t2 * 0.125, u2 = u * u; // bump() of the distance
+				dark = Math.max(dark, gDepth[k] * u2 * u2);
+			}
+			return dark;
+		}
+
+		private int granuleX = Integer.MIN_VALUE, granuleY = Integer.MIN_VALUE;
+		private final double[] gX = new double[4], gY = new double[4], gInvSigma = new double[4], gDepth = new double[4];
 
 		/**
 		 * Darkening (0..~0.55) by vesicles near (x, y): rings and dense-core dots, clustered. Each lattice
