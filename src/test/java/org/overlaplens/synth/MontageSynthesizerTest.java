@@ -11,6 +11,11 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.overlaplens.model.DivisionModel;
 
+import boofcv.abst.feature.detdesc.DetectDescribePoint;
+import boofcv.factory.feature.detdesc.FactoryDetectDescribe;
+import boofcv.struct.feature.TupleDesc_F64;
+import boofcv.struct.image.GrayF32;
+
 class MontageSynthesizerTest {
 
 	static final int TILE = 320;
@@ -116,6 +121,68 @@ class MontageSynthesizerTest {
 		final double sd = Math.sqrt(s2 / clean.length) / 65535;
 		assertEquals(0.02, sd, 0.002);
 		assertEquals(0, cross / s2, 0.02, "noise of two exposures must be uncorrelated");
+	}
+
+	/**
+	 * The specimen must give SIFT plenty of distinctive features in an overlap (the whole method relies on
+	 * it): BoofCV's SIFT on the T0/T1 overlap of 1024 px tiles with the default distortion and noise,
+	 * matched by descriptor (ratio test) inside a 15 px window; most matches must land where the true
+	 * model and offsets put them.
+	 */
+	@Test
+	void siftFindsManyTrueMatchesInTheOverlap() {
+		final int tile = 1024;
+		final double k = 2e-11 * Math.pow(12288.0 / tile, 2);
+		final DivisionModel model = new DivisionModel(k, 0.52 * tile, 0.48 * tile);
+		final MontageGeometry g = MontageGeometry.grid(tile, 2, 2, 1);
+		final MontageSynthesizer s = new MontageSynthesizer(new Specimen(1), model, tile, 0.02, 8, 1, 1);
+		final MontageGeometry.Tile a = tile(g, 0), b = tile(g, 1);
+		final short[] pa = s.renderTile(a, 2), pb = s.renderTile(b, 2);
+		final int x0 = (int) Math.floor(b.x - a.x) - 10, w = tile - x0;
+		final GrayF32 ia = new GrayF32(w, tile), ib = new GrayF32(w, tile);
+		for (int y = 0; y < tile; y++) for (int x = 0; x < w; x++) {
+			ia.set(x, y, pa[y * tile + x0 + x]);
+			ib.set(x, y, pb[y * tile + x]);
+		}
+		final DetectDescribePoint<GrayF32, TupleDesc_F64> sift = FactoryDetectDescribe.sift(null, GrayF32.class);
+		sift.detect(ia);
+		final int na = sift.getNumberOfFeatures();
+		final double[][] fa = new double[na][];
+		final double[][] da = new double[na][];
+		for (int i = 0; i < na; i++) {
+			fa[i] = new double[] { sift.getLocation(i).x + x0, sift.getLocation(i).y };
+			da[i] = sift.getDescription(i).data.clone();
+		}
+		sift.detect(ib);
+		final int nb = sift.getNumberOfFeatures();
+		assertTrue(na > 500 && nb > 500, "features per strip " + na + ", " + nb);
+		final double[] p = new double[2], q = new double[2];
+		int matches = 0, right = 0;
+		for (int i = 0; i < na; i++) {
+			final double px = fa[i][0] + a.x - b.x, py = fa[i][1] + a.y - b.y;
+			double best = Double.MAX_VALUE, second = Double.MAX_VALUE;
+			int bj = -1;
+			for (int j = 0; j < nb; j++) {
+				final double bx = sift.getLocation(j).x, by = sift.getLocation(j).y;
+				if (Math.abs(bx - px) > 15 || Math.abs(by - py) > 15) continue;
+				final double[] db = sift.getDescription(j).data;
+				double d = 0;
+				for (int t = 0; t < db.length; t++) d += sq(da[i][t] - db[t]);
+				if (d < best) {
+					second = best;
+					best = d;
+					bj = j;
+				}
+				else if (d < second) second = d;
+			}
+			if (bj < 0 || best > 0.64 * second) continue;
+			matches++;
+			model.apply(fa[i][0], fa[i][1], p);
+			model.inverse(p[0] + a.x - b.x, p[1] + a.y - b.y, q);
+			if (Math.hypot(sift.getLocation(bj).x - q[0], sift.getLocation(bj).y - q[1]) < 1.5) right++;
+		}
+		assertTrue(matches > 350, matches + " matches");
+		assertTrue(right > 0.75 * matches, right + " of " + matches + " matches within 1.5 px of the truth");
 	}
 
 	static boolean inside(final double x, final double y) {
