@@ -114,6 +114,26 @@ class SynthPipelineTest {
 	}
 
 	@Test
+	void usesRealEmTextureWhenAsked(@TempDir final Path dir) {
+		final Path isbi = java.nio.file.Paths.get("../shared/data/isbi2012-sstem");
+		org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(isbi), "../shared/data/isbi2012-sstem is absent; skipping");
+		final SynthPipeline.Options plain = options(dir.resolve("plain"));
+		plain.tile = 96;
+		final SynthPipeline.Options textured = options(dir.resolve("textured"));
+		textured.tile = 96;
+		textured.texture = isbi;
+		SynthPipeline.run(plain);
+		final SynthPipeline.Result r = SynthPipeline.run(textured);
+		assertEquals(isbi.toString(), r.truth.texture);
+		assertEquals(isbi.toString(), Truth.read(r.truthFile).texture);
+		final short[] a = (short[]) IJ.openImage(plain.out.resolve("tile_r0_c0.tif").toString()).getProcessor().convertToShort(false).getPixels();
+		final short[] b = (short[]) IJ.openImage(textured.out.resolve("tile_r0_c0.tif").toString()).getProcessor().convertToShort(false).getPixels();
+		int differ = 0;
+		for (int i = 0; i < a.length; i++) if (Math.abs(a[i] - b[i]) > 8) differ++;
+		assertTrue(differ > a.length / 4, "the texture must change the tiles: " + differ);
+	}
+
+	@Test
 	void refusesBadOptions(@TempDir final Path dir) {
 		final SynthPipeline.Options fold = options(dir);
 		fold.k = 1e-4; // folds inside a 256 px tile
