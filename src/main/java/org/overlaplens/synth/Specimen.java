@@ -6,7 +6,7 @@ package org.overlaplens.synth;
  * <p>
  * Layers, all with soft profiles (at least ~0.7 px wide) so that sampling once per pixel does not alias:
  * <ul>
- * <li>smooth background (two octaves of value noise, 100-300 px) and a fine grain (2-5 px);</li>
+ * <li>smooth background (value noise at 170 and 640 px) and a fine grain of the cytoplasm (2-9 px);</li>
  * <li>cell membranes: dark thin lines along the edges of two Voronoi tessellations (cells ~150 px and,
  * in patches, ~50 px), with the plane warped by smooth noise so the edges curve; each cell has its own
  * cytoplasm tone;</li>
@@ -15,12 +15,13 @@ package org.overlaplens.synth;
  * <li>granules: scattered dark dots of ~1 px (ribosome-like), sharp blobs for feature detectors;</li>
  * <li>optionally a detail layer of real EM texture ({@link TextureLayer}).</li>
  * </ul>
- * Every object is found from a hashed lattice cell around the sample, so a sample costs a fixed few
- * dozen operations whatever the size of the montage. Thread-safe; each thread takes its own {@link #sampler()}.
+ * Every object is found from a hashed lattice cell around the sample (and a sampler caches the cells it
+ * read last), so a sample costs a fixed few dozen operations whatever the size of the montage. Immutable
+ * and thread-safe; each thread evaluates it through its own {@link #sampler()}.
  */
 public final class Specimen {
 
-	/** Cell sizes of the two tessellations, the mitochondria and the vesicle lattices (px). */
+	/** Cell sizes of the two tessellations and of the mitochondria, vesicle and granule lattices (px). */
 	static final double BIG_CELL = 150, SMALL_CELL = 48, MITO_CELL = 256, VESICLE_CELL = 16,
 		GRANULE_CELL = 8;
 	/** Membrane half-width profiles (Gaussian sigma, px) and how far they matter. */
@@ -70,8 +71,8 @@ public final class Specimen {
 	/** Evaluates the specimen; not thread-safe, one per thread. */
 	public final class Sampler {
 
-		private final Tessellation big = new Tessellation(BIG_CELL, seed * 31 + 11);
-		private final Tessellation small = new Tessellation(SMALL_CELL, seed * 31 + 13);
+		private final VoronoiCells big = new VoronoiCells(BIG_CELL, MEMBRANE_CUTOFF, seed * 31 + 11);
+		private final VoronoiCells small = new VoronoiCells(SMALL_CELL, MEMBRANE_CUTOFF, seed * 31 + 13);
 		private final double[] ch = new double[3];
 		private final LatticeNoise.Cursor low3At = low3.new Cursor(), coarse2At = coarse2.new Cursor(),
 			fine2At = fine2.new Cursor();
@@ -125,7 +126,7 @@ public final class Specimen {
 		}
 
 		/** Sets {@link #edge} and {@link #tone} from one of the two tessellations at (x, y). */
-		private void tessellate(final Tessellation t, final double x, final double y) {
+		private void tessellate(final VoronoiCells t, final double x, final double y) {
 			t.query(x, y);
 			edge = t.edge;
 			tone = t.tone;
@@ -254,74 +255,6 @@ public final class Specimen {
 					(n.value((cx + i + 0.5) * (VESICLE_CELL / 230.0), (cy + j + 0.5) * (VESICLE_CELL / 230.0), 8) - 0.15) * 2.2));
 				vShow[k] = smoothstep((density - LatticeNoise.unit(h, 48)) * (1 / 0.03));
 			}
-		}
-	}
-
-	/**
-	 * A Voronoi tessellation with one jittered seed per lattice cell of size L. A query sets {@link #edge}
-	 * to the distance (px of the input frame) to the nearest cell boundary, capped at MEMBRANE_CUTOFF,
-	 * and {@link #tone} to the cell's tone in [-1, 1], blended with the neighbour's across the boundary
-	 * so the function stays continuous. The 3x3 seeds around the last lattice cell are cached, since
-	 * consecutive samples mostly fall in the same cell.
-	 */
-	private static final class Tessellation {
-		private final double cellSize, inv;
-		private final long salt;
-		private final double[] px = new double[9], py = new double[9], tones = new double[9], d = new double[9];
-		private int cx = Integer.MIN_VALUE, cy = Integer.MIN_VALUE;
-		double edge, tone;
-
-		Tessellation(final double cellSize, final long salt) {
-			this.cellSize = cellSize;
-			this.inv = 1 / cellSize;
-			this.salt = salt;
-		}
-
-		private void load(final int cx, final int cy) {
-			this.cx = cx;
-			this.cy = cy;
-			int k = 0;
-			for (int j = -1; j <= 1; j++) for (int i = -1; i <= 1; i++, k++) {
-				final long h = LatticeNoise.cell(cx + i, cy + j, salt);
-				px[k] = (cx + i + 0.12 + 0.76 * LatticeNoise.unit(h, 0)) * cellSize;
-				py[k] = (cy + j + 0.12 + 0.76 * LatticeNoise.unit(h, 16)) * cellSize;
-				tones[k] = 2 * LatticeNoise.unit(h, 32) - 1;
-			}
-		}
-
-		void query(final double x, final double y) {
-			final int qx = (int) Math.floor(x * inv), qy = (int) Math.floor(y * inv);
-			if (qx != cx || qy != cy) load(qx, qy);
-			int best = 0;
-			double d1 = Double.MAX_VALUE;
-			for (int k = 0; k < 9; k++) {
-				final double dx = x - px[k], dy = y - py[k], dk = dx * dx + dy * dy;
-				d[k] = dk;
-				if (dk < d1) {
-					d1 = dk;
-					best = k;
-				}
-			}
-			// distance to the bisector with seed k is (d_k^2 - d_1^2) / (2 |p_k - p_1|); it can only be
-			// below the cutoff when d_k < d_1 + 2 cutoff (triangle inequality)
-			final double r1 = Math.sqrt(d1) + 2 * MEMBRANE_CUTOFF;
-			final double reach = r1 * r1;
-			double e = MEMBRANE_CUTOFF;
-			int near = -1;
-			final double bx = px[best], by = py[best];
-			for (int k = 0; k < 9; k++) {
-				final double dk = d[k];
-				if (k == best || dk >= reach) continue;
-				final double lx = px[k] - bx, ly = py[k] - by;
-				final double ek = (dk - d1) * 0.5 / Math.sqrt(lx * lx + ly * ly);
-				if (ek < e) {
-					e = ek;
-					near = k;
-				}
-			}
-			edge = e;
-			final double t1 = tones[best];
-			tone = near < 0 ? t1 : t1 + (tones[near] - t1) * 0.5 * (1 - e / MEMBRANE_CUTOFF);
 		}
 	}
 
