@@ -190,17 +190,19 @@ public final class Specimen {
 			if (cx != granuleX || cy != granuleY) {
 				granuleX = cx;
 				granuleY = cy;
-				for (int j = 0, k = 0; j <= 1; j++) for (int i = 0; i <= 1; i++, k++) {
+				granules = 0; // keep only the cells that hold a granule
+				for (int j = 0; j <= 1; j++) for (int i = 0; i <= 1; i++) {
 					final long h = LatticeNoise.cell(cx + i, cy + j, seed * 31 + 23);
+					if (LatticeNoise.unit(h, 48) >= 0.3) continue;
+					final int k = granules++;
 					gX[k] = (cx + i + LatticeNoise.unit(h, 0)) * GRANULE_CELL;
 					gY[k] = (cy + j + LatticeNoise.unit(h, 16)) * GRANULE_CELL;
 					gInvSigma[k] = 1 / (0.8 + 0.4 * LatticeNoise.unit(h, 32));
-					gDepth[k] = LatticeNoise.unit(h, 48) < 0.3 ? 0.15 + 0.25 * LatticeNoise.unit(h, 40) : 0;
+					gDepth[k] = 0.15 + 0.25 * LatticeNoise.unit(h, 40);
 				}
 			}
 			double dark = 0;
-			for (int k = 0; k < 4; k++) {
-				if (gDepth[k] == 0) continue;
+			for (int k = 0; k < granules; k++) {
 				final double dx = (x - gX[k]) * gInvSigma[k], dy = (y - gY[k]) * gInvSigma[k];
 				final double t2 = dx * dx + dy * dy;
 				if (t2 >= 8) continue;
@@ -210,7 +212,7 @@ public final class Specimen {
 			return dark;
 		}
 
-		private int granuleX = Integer.MIN_VALUE, granuleY = Integer.MIN_VALUE;
+		private int granuleX = Integer.MIN_VALUE, granuleY = Integer.MIN_VALUE, granules;
 		private final double[] gX = new double[4], gY = new double[4], gInvSigma = new double[4], gDepth = new double[4];
 
 		/**
