@@ -1,0 +1,112 @@
+package org.overlaplens.sift;
+
+/**
+ * Lowe's descriptor: fdSize x fdSize histograms of fdBins gradient directions (relative to the
+ * keypoint's orientation) over a window of 3 sigma per histogram, trilinear interpolation, a Gaussian
+ * weight of half the window. Output in OpenCV's units: clip at 0.2 of the L2 norm, rescale to norm
+ * 512, round and saturate to 0..255. One instance per thread (it keeps scratch).
+ */
+final class DescriptorBuilder {
+
+	private static final double HIST_SIGMAS = 3, CLIP = 0.2, NORM = 512;
+
+	private final int d, n;
+	private final float[] hist;
+	private final float[] desc;
+	private float[] weight = new float[128];
+
+	DescriptorBuilder(final int fdSize, final int fdBins) {
+		d = fdSize;
+		n = fdBins;
+		hist = new float[(d + 2) * (d + 2) * (n + 2)];
+		desc = new float[d * d * n];
+	}
+
+	byte[] describe(final GradientField g, final Keypoint k, final double orientation) {
+		final double histWidth = HIST_SIGMAS * k.sigma;
+		int radius = (int) Math.round(histWidth * Math.sqrt(2) * (d + 1) * 0.5);
+		radius = (int) Math.min(radius, Math.sqrt((double) g.width * g.width + (double) g.height * g.height));
+		if (weight.length < radius + 1) weight = new float[2 * radius + 2];
+		// Gaussian of sigma d/2 histogram widths; separable in pixel offsets because rotation keeps radii.
+		final double s = 0.5 * d * histWidth;
+		for (int i = 0; i <= radius; i++)
+			weight[i] = (float) Math.exp(-0.5 * i * i / (s * s));
+		java.util.Arrays.fill(hist, 0);
+		final float cos = (float) (Math.cos(orientation) / histWidth), sin = (float) (Math.sin(orientation) / histWidth);
+		final float half = d / 2f - 0.5f;
+		final float binsPerRad = (float) (n / (2 * Math.PI));
+		final float ori = (float) orientation;
+		final int w = g.width, h = g.height, stride = n + 2, rowStride = (d + 2) * stride;
+		final int y0 = Math.max(1, k.py - radius), y1 = Math.min(h - 2, k.py + radius);
+		final int x0 = Math.max(1, k.px - radius), x1 = Math.min(w - 2, k.px + radius);
+		final boolean upright = orientation == 0;
+		for (int y = y0; y <= y1; y++) {
+			final int i = y - k.py;
+			final float wy = weight[Math.abs(i)];
+			final int row = y * w;
+			int xa = x0, xb = x1;
+			if (upright) {
+				// Without rotation the window is a square: clip the column range once per row.
+				final float rb = i * cos + half;
+				if (rb <= -1 || rb >= d) continue;
+				xa = Math.max(x0, k.px + (int) Math.floor((-1 - half) / cos) );
+				xb = Math.min(x1, k.px + (int) Math.ceil((d - half) / cos));
+			}
+			for (int x = xa; x <= xb; x++) {
+				final int j = x - k.px;
+				final float cRot = j * cos + i * sin, rRot = -j * sin + i * cos;
+				final float rbin = rRot + half, cbin = cRot + half;
+				if (rbin <= -1 || rbin >= d || cbin <= -1 || cbin >= d) continue;
+				final float mag = g.magnitude[row + x] * wy * weight[Math.abs(j)];
+				float obin = (g.angle[row + x] - ori) * binsPerRad;
+				if (obin < 0) obin += n;
+				if (obin < 0) obin += n;
+				if (obin >= n) obin -= n;
+				final int r0 = (int) Math.floor(rbin), c0 = (int) Math.floor(cbin);
+				int o0 = (int) obin;
+				if (o0 >= n) o0 = n - 1;
+				final float fr = rbin - r0, fc = cbin - c0, fo = obin - o0;
+				final float v1 = mag * fr, v0 = mag - v1;
+				final float v11 = v1 * fc, v10 = v1 - v11, v01 = v0 * fc, v00 = v0 - v01;
+				final float v111 = v11 * fo, v110 = v11 - v111, v101 = v10 * fo, v100 = v10 - v101;
+				final float v011 = v01 * fo, v010 = v01 - v011, v001 = v00 * fo, v000 = v00 - v001;
+				final int idx = (r0 + 1) * rowStride + (c0 + 1) * stride + o0;
+				hist[idx] += v000;
+				hist[idx + 1] += v001;
+				hist[idx + stride] += v010;
+				hist[idx + stride + 1] += v011;
+				hist[idx + rowStride] += v100;
+				hist[idx + rowStride + 1] += v101;
+				hist[idx + rowStride + stride] += v110;
+				hist[idx + rowStride + stride + 1] += v111;
+			}
+		}
+		// Fold the circular orientation bins and drop the spatial padding.
+		double norm2 = 0;
+		for (int r = 0; r < d; r++)
+			for (int c = 0; c < d; c++) {
+				final int idx = (r + 1) * rowStride + (c + 1) * stride;
+				hist[idx] += hist[idx + n];
+				hist[idx + 1] += hist[idx + n + 1];
+				for (int o = 0; o < n; o++) {
+					final float v = hist[idx + o];
+					desc[(r * d + c) * n + o] = v;
+					norm2 += (double) v * v;
+				}
+			}
+		final float clip = (float) (CLIP * Math.sqrt(norm2));
+		norm2 = 0;
+		for (int i = 0; i < desc.length; i++) {
+			final float v = Math.min(desc[i], clip);
+			desc[i] = v;
+			norm2 += (double) v * v;
+		}
+		final double scale = NORM / Math.max(Math.sqrt(norm2), 1e-12);
+		final byte[] out = new byte[desc.length];
+		for (int i = 0; i < desc.length; i++) {
+			final long q = Math.round(desc[i] * scale);
+			out[i] = (byte) Math.max(0, Math.min(255, q));
+		}
+		return out;
+	}
+}

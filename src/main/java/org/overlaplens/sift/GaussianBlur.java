@@ -1,0 +1,93 @@
+package org.overlaplens.sift;
+
+/**
+ * Separable Gaussian blur of a row-major float image with mirrored borders (OpenCV's REFLECT_101).
+ * Both passes are written as long "row += k * (row shifted left + row shifted right)" loops that the
+ * JIT vectorises; the vertical pass works on column blocks that stay in L1 cache.
+ */
+final class GaussianBlur {
+
+	/** Kernel half-width in sigmas; the tail beyond holds < 0.05% of the weight. */
+	static final double RADIUS_SIGMAS = 3.5;
+	private static final int BLOCK = 1024;
+
+	private GaussianBlur() {}
+
+	/** Half kernel k[0..r], normalised so that k[0] + 2 * sum k[1..r] = 1. */
+	static float[] kernel(final double sigma) {
+		final int r = Math.max(1, (int) Math.ceil(RADIUS_SIGMAS * sigma));
+		final double[] k = new double[r + 1];
+		double sum = 0;
+		for (int i = 0; i <= r; i++) {
+			k[i] = Math.exp(-0.5 * i * i / (sigma * sigma));
+			sum += i == 0 ? k[i] : 2 * k[i];
+		}
+		final float[] f = new float[r + 1];
+		for (int i = 0; i <= r; i++)
+			f[i] = (float) (k[i] / sum);
+		return f;
+	}
+
+	/** dst = src blurred by sigma; tmp is scratch of the same size; src may be dst. */
+	static void blur(final float[] src, final float[] dst, final float[] tmp, final int w, final int h,
+		final double sigma, final Parallel par)
+	{
+		final float[] k = kernel(sigma);
+		par.forEach(h, 16, (y0, y1) -> horizontal(src, tmp, w, k, y0, y1));
+		par.forEach(h, 16, (y0, y1) -> vertical(tmp, dst, w, h, k, y0, y1));
+	}
+
+	private static void horizontal(final float[] src, final float[] dst, final int w, final float[] k,
+		final int y0, final int y1)
+	{
+		final int r = k.length - 1;
+		final float[] pad = new float[w + 2 * r];
+		for (int y = y0; y < y1; y++) {
+			final int row = y * w;
+			System.arraycopy(src, row, pad, r, w);
+			for (int i = 1; i <= r; i++) {
+				pad[r - i] = src[row + mirror(i, w)];
+				pad[r + w - 1 + i] = src[row + mirror(w - 1 + i, w)];
+			}
+			final float k0 = k[0];
+			for (int x = 0; x < w; x++)
+				dst[row + x] = k0 * pad[r + x];
+			for (int i = 1; i <= r; i++) {
+				final float ki = k[i];
+				final int a = r - i, b = r + i;
+				for (int x = 0; x < w; x++)
+					dst[row + x] += ki * (pad[a + x] + pad[b + x]);
+			}
+		}
+	}
+
+	private static void vertical(final float[] src, final float[] dst, final int w, final int h, final float[] k,
+		final int y0, final int y1)
+	{
+		final int r = k.length - 1;
+		final float k0 = k[0];
+		for (int y = y0; y < y1; y++) {
+			final int row = y * w;
+			for (int bx = 0; bx < w; bx += BLOCK) {
+				final int ex = Math.min(w, bx + BLOCK);
+				final int s0 = row;
+				for (int x = bx; x < ex; x++)
+					dst[row + x] = k0 * src[s0 + x];
+				for (int i = 1; i <= r; i++) {
+					final float ki = k[i];
+					final int a = mirror(y - i, h) * w, b = mirror(y + i, h) * w;
+					for (int x = bx; x < ex; x++)
+						dst[row + x] += ki * (src[a + x] + src[b + x]);
+				}
+			}
+		}
+	}
+
+	/** Index i reflected into [0, n) without repeating the edge pixel (REFLECT_101). */
+	static int mirror(int i, final int n) {
+		if (n == 1) return 0;
+		final int period = 2 * (n - 1);
+		i = Math.floorMod(i, period);
+		return i < n ? i : period - i;
+	}
+}

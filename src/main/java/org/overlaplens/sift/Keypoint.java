@@ -1,0 +1,19 @@
+package org.overlaplens.sift;
+
+/** A refined DoG extremum in its octave's pixels, before orientation and descriptor. */
+final class Keypoint {
+
+	/** Integer pixel and level the refinement converged at. */
+	final int px, py, layer;
+	/** Sub-pixel position (octave pixels) and blur (octave pixels). */
+	final double x, y, sigma;
+
+	Keypoint(final int px, final int py, final int layer, final double x, final double y, final double sigma) {
+		this.px = px;
+		this.py = py;
+		this.layer = layer;
+		this.x = x;
+		this.y = y;
+		this.sigma = sigma;
+	}
+}

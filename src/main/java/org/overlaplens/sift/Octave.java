@@ -1,0 +1,77 @@
+package org.overlaplens.sift;
+
+/**
+ * One octave of Lowe's scale space: steps + 3 Gaussian levels with blur initialSigma * 2^(s / steps)
+ * (in this octave's pixels) and their steps + 2 differences. The next octave starts from level
+ * {@code steps} (twice the first blur) taken at every other pixel, so its pixel i sits on pixel 2i.
+ */
+final class Octave {
+
+	final int index, width, height;
+	/** Source pixels per octave pixel (2^index, halved when the input was upsampled). */
+	final double pixelSize;
+	final float[][] gauss, dog;
+
+	private Octave(final int index, final int width, final int height, final double pixelSize,
+		final float[][] gauss, final float[][] dog)
+	{
+		this.index = index;
+		this.width = width;
+		this.height = height;
+		this.pixelSize = pixelSize;
+		this.gauss = gauss;
+		this.dog = dog;
+	}
+
+	/**
+	 * Builds an octave from a base image that already carries blur initialSigma. The base array becomes
+	 * level 0 (it is not copied).
+	 */
+	static Octave build(final int index, final float[] base, final int w, final int h, final double pixelSize,
+		final SiftParameters p, final Parallel par)
+	{
+		final int steps = p.steps;
+		final float[][] g = new float[steps + 3][];
+		final float[][] d = new float[steps + 2][];
+		g[0] = base;
+		final float[] tmp = new float[w * h];
+		final double k = Math.pow(2, 1.0 / steps);
+		for (int s = 1; s < steps + 3; s++) {
+			// Incremental blur: sigma_s^2 = sigma_{s-1}^2 + inc^2.
+			final double prev = p.initialSigma * Math.pow(k, s - 1);
+			final double inc = prev * Math.sqrt(k * k - 1);
+			g[s] = new float[w * h];
+			GaussianBlur.blur(g[s - 1], g[s], tmp, w, h, inc, par);
+		}
+		for (int s = 0; s < steps + 2; s++) {
+			final float[] a = g[s], b = g[s + 1];
+			final float[] out = new float[w * h];
+			d[s] = out;
+			par.forEach(h, 16, (y0, y1) -> {
+				for (int i = y0 * w, e = y1 * w; i < e; i++)
+					out[i] = b[i] - a[i];
+			});
+		}
+		return new Octave(index, w, h, pixelSize, g, d);
+	}
+
+	/** The base of the next octave (every other pixel of level steps), or null below minOctaveSize. */
+	float[] nextBase(final int steps, final int minOctaveSize) {
+		final int nw = width / 2, nh = height / 2;
+		if (Math.min(nw, nh) < minOctaveSize) return null;
+		final float[] src = gauss[steps];
+		final float[] out = new float[nw * nh];
+		for (int y = 0; y < nh; y++) {
+			final int s = 2 * y * width, o = y * nw;
+			for (int x = 0; x < nw; x++)
+				out[o + x] = src[s + 2 * x];
+		}
+		return out;
+	}
+
+	/** Drops the levels no longer needed once extrema are found (keeps levels 1..steps for gradients). */
+	void releaseDog() {
+		for (int s = 0; s < dog.length; s++)
+			dog[s] = null;
+	}
+}

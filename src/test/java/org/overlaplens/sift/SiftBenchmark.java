@@ -1,0 +1,66 @@
+package org.overlaplens.sift;
+
+import java.util.List;
+
+/**
+ * scripts/bench-sift.sh: times our SIFT on a full-resolution EM-like 1200 x 12288 strip with 1 and 2
+ * threads and BoofCV's SIFT on the same strip. A benchmark main, not a test.
+ */
+public final class SiftBenchmark {
+
+	public static void main(final String[] args) {
+		final int w = args.length > 0 ? Integer.parseInt(args[0]) : 1200;
+		final int h = args.length > 1 ? Integer.parseInt(args[1]) : 12288;
+		final boolean boof = args.length <= 2 || !args[2].equals("noboof");
+		long t = System.nanoTime();
+		final float[] img = SyntheticTexture.random(7, w, h).render(w, h, 0, 0, 1, 0.03, 11);
+		System.out.printf("strip %d x %d rendered in %.1f s%n", w, h, (System.nanoTime() - t) * 1e-9);
+		final SiftParameters p = new SiftParameters();
+		for (final int threads : new int[] { 1, 1, 2 }) {
+			final Runtime rt = Runtime.getRuntime();
+			System.gc();
+			final long before = rt.totalMemory() - rt.freeMemory();
+			final HeapWatch watch = new HeapWatch();
+			t = System.nanoTime();
+			final List<Feature> f = Sift.extract(img, w, h, null, p, threads);
+			final double sec = (System.nanoTime() - t) * 1e-9;
+			watch.stop();
+			System.out.printf("overlaplens SIFT threads=%d: %.2f s, %d features, peak heap %.0f MB (image %.0f MB)%n",
+				threads, sec, f.size(), watch.peakMb(), before / 1e6);
+		}
+		if (boof) BoofSift.benchmark(img, w, h);
+	}
+
+	/** Samples used heap every 5 ms on a daemon thread. */
+	static final class HeapWatch {
+
+		private volatile boolean running = true;
+		private volatile long peak;
+		private final Thread thread;
+
+		HeapWatch() {
+			thread = new Thread(() -> {
+				final Runtime rt = Runtime.getRuntime();
+				while (running) {
+					peak = Math.max(peak, rt.totalMemory() - rt.freeMemory());
+					try {
+						Thread.sleep(5);
+					}
+					catch (final InterruptedException e) {
+						return;
+					}
+				}
+			});
+			thread.setDaemon(true);
+			thread.start();
+		}
+
+		void stop() {
+			running = false;
+		}
+
+		double peakMb() {
+			return peak / 1e6;
+		}
+	}
+}
