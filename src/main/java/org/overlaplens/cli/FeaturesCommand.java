@@ -1,21 +1,82 @@
 package org.overlaplens.cli;
 
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.FeaturesPipeline;
+import org.overlaplens.sift.Region;
+import org.overlaplens.sift.SiftParameters;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 @Command(name = "features", mixinStandardHelpOptions = true,
-	description = "Extracts SIFT features from one image (optionally inside a rectangle) into a CSV file.")
+	description = "Extracts SIFT features from one image (optionally inside a rectangle) into a CSV file " +
+		"(header x,y,scale,orientation,d0..d127; coordinates in the image's pixels, descriptors in OpenCV units).")
 public final class FeaturesCommand implements Callable<Integer> {
 
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Parameters(index = "0", paramLabel = "IMAGE", description = "8-, 16- or 32-bit grey image (TIFF or anything ImageJ opens).")
+	Path image;
+
+	@Option(names = "--out", required = true, paramLabel = "FEATURES.csv", description = "Output CSV.")
+	Path out;
+
+	@Option(names = "--roi", paramLabel = "X,Y,W,H", description = "Only features inside this rectangle (pixels).")
+	String roi;
+
+	@Option(names = "--slice", defaultValue = "1", description = "Stack slice, 1-based (default ${DEFAULT-VALUE}).")
+	int slice;
+
+	@Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: all cores).")
+	Integer threads;
+
+	@Option(names = "--upright", negatable = true, defaultValue = "true", fallbackValue = "true",
+		description = "All orientations 0 (tiles of one camera share orientation; default on). --no-upright " +
+			"assigns Lowe's dominant orientations.")
+	boolean upright;
+
+	@Option(names = "--upsample", description = "Double the image first (more, finer features; slower).")
+	boolean upsample;
+
+	@Option(names = "--contrast-threshold", defaultValue = "0.04",
+		description = "OpenCV-style contrast threshold on [0,1] intensities (default ${DEFAULT-VALUE}).")
+	double contrastThreshold;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'features' is not yet available in this build");
+		final SiftParameters p = new SiftParameters();
+		p.upright = upright;
+		p.upsample = upsample;
+		p.contrastThreshold = contrastThreshold;
+		final int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+		if (n < 1) throw new OverlapLensException("--threads must be at least 1, got " + n);
+		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out);
+		spec.commandLine().getOut().println(count + " features -> " + out);
+		return 0;
+	}
+
+	static Region parseRoi(final String s) {
+		final String[] f = s.split(",");
+		if (f.length != 4) throw new OverlapLensException("--roi must be X,Y,W,H, got '" + s + "'");
+		try {
+			final int x = Integer.parseInt(f[0].trim()), y = Integer.parseInt(f[1].trim());
+			final int w = Integer.parseInt(f[2].trim()), h = Integer.parseInt(f[3].trim());
+			if (w <= 0 || h <= 0) throw new OverlapLensException("--roi width and height must be positive, got '" + s + "'");
+			return new Region(x, y, w, h);
+		}
+		catch (final NumberFormatException e) {
+			throw new OverlapLensException("--roi must be four integers X,Y,W,H, got '" + s + "'");
+		}
 	}
 }

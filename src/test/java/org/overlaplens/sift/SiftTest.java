@@ -180,6 +180,39 @@ class SiftTest {
 	}
 
 	@Test
+	void agreesWithBoofCvSift() {
+		final float[] a = TEXTURE.render(N, N, 0, 0, 1, 0.01, 11);
+		final List<Feature> ours = Sift.extract(a, N, N, null, params(true), 2);
+		final List<double[]> boof = BoofSift.detect(a, N, N);
+		int near = 0;
+		double sx = 0, sy = 0;
+		for (final Feature f : ours) {
+			double best = Double.MAX_VALUE, bx = 0, by = 0;
+			for (final double[] q : boof) {
+				final double d = Math.hypot(q[0] - f.x, q[1] - f.y);
+				if (d < best) {
+					best = d;
+					bx = q[0] - f.x;
+					by = q[1] - f.y;
+				}
+			}
+			if (best < 1) {
+				near++;
+				sx += bx;
+				sy += by;
+			}
+		}
+		System.out.printf("BoofCV: %d keypoints, ours %d, %d of ours within 1 px of one of BoofCV's, mean offset " +
+			"(%.3f, %.3f) px%n", boof.size(), ours.size(), near, sx / near, sy / near);
+		final double ratio = (double) boof.size() / ours.size();
+		assertTrue(ratio > 0.25 && ratio < 4, "keypoint counts differ by " + ratio);
+		assertTrue(near > 0.4 * ours.size(), "keypoints at BoofCV's places: " + near);
+		// Same pixel-centre convention: no systematic offset.
+		assertEquals(0, sx / near, 0.1);
+		assertEquals(0, sy / near, 0.1);
+	}
+
+	@Test
 	void refusesRegionOutsideImageAndBadParameters() {
 		final float[] a = new float[64 * 64];
 		assertThrows(IllegalArgumentException.class, () -> Sift.extract(a, 64, 64, new Region(10, 10, 60, 20),

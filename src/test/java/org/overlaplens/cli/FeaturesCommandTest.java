@@ -1,0 +1,78 @@
+package org.overlaplens.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.sift.Feature;
+import org.overlaplens.sift.FeaturesCsv;
+
+import ij.ImagePlus;
+import ij.io.FileSaver;
+import ij.process.ByteProcessor;
+
+class FeaturesCommandTest {
+
+	@TempDir
+	Path dir;
+
+	private Path image() {
+		final ByteProcessor bp = new ByteProcessor(160, 120);
+		final java.util.SplittableRandom rnd = new java.util.SplittableRandom(3);
+		for (int b = 0; b < 150; b++) {
+			final int cx = rnd.nextInt(160), cy = rnd.nextInt(120), r = 2 + rnd.nextInt(5);
+			bp.setValue(rnd.nextInt(256));
+			bp.fillOval(cx - r, cy - r, 2 * r, 2 * r);
+		}
+		final Path file = dir.resolve("tile.tif");
+		assertTrue(new FileSaver(new ImagePlus("t", bp)).saveAsTiff(file.toString()));
+		return file;
+	}
+
+	private int run(final StringWriter out, final StringWriter err, final String... args) {
+		return Main.run(args, new PrintWriter(out), new PrintWriter(err));
+	}
+
+	@Test
+	void writesFeaturesInsideTheRegion() throws Exception {
+		final Path img = image();
+		final byte[] before = Files.readAllBytes(img);
+		final Path csv = dir.resolve("out/f.csv");
+		final StringWriter out = new StringWriter(), err = new StringWriter();
+		assertEquals(0, run(out, err, "features", img.toString(), "--roi", "20,10,100,90", "--threads", "2", "--out",
+			csv.toString()), err.toString());
+		final List<Feature> f = FeaturesCsv.read(csv);
+		assertFalse(f.isEmpty());
+		for (final Feature g : f)
+			assertTrue(g.x >= 19.5 && g.x < 119.5 && g.y >= 9.5 && g.y < 99.5, "outside the region: " + g.x + "," + g.y);
+		assertTrue(out.toString().contains(f.size() + " features"));
+		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(img)), "input modified");
+		// Upright off: orientations are not all 0.
+		assertEquals(0, run(out, err, "features", img.toString(), "--no-upright", "--out", csv.toString()));
+		assertTrue(FeaturesCsv.read(csv).stream().anyMatch(g -> g.orientation != 0));
+	}
+
+	@Test
+	void badInputIsOneLineAndExitOne() {
+		final Path img = image();
+		final StringWriter out = new StringWriter(), err = new StringWriter();
+		assertEquals(1, run(out, err, "features", img.toString(), "--roi", "100,100,200,20", "--out",
+			dir.resolve("f.csv").toString()));
+		assertTrue(err.toString().contains("not inside"), err.toString());
+		assertEquals(1, err.toString().trim().split("\n").length);
+		final StringWriter err2 = new StringWriter();
+		assertEquals(1, run(out, err2, "features", img.toString(), "--roi", "1,2,3", "--out", "x.csv"));
+		assertTrue(err2.toString().contains("X,Y,W,H"), err2.toString());
+		final StringWriter err3 = new StringWriter();
+		assertEquals(1, run(out, err3, "features", dir.resolve("missing.tif").toString(), "--out", "x.csv"));
+		assertTrue(err3.toString().contains("missing.tif"), err3.toString());
+	}
+}
