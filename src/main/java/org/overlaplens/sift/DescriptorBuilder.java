@@ -39,46 +39,19 @@ final class DescriptorBuilder {
 		final int w = g.width, h = g.height, stride = n + 2, rowStride = (d + 2) * stride;
 		final int y0 = Math.max(1, k.py - radius), y1 = Math.min(h - 2, k.py + radius);
 		final int x0 = Math.max(1, k.px - radius), x1 = Math.min(w - 2, k.px + radius);
-		final boolean upright = orientation == 0;
-		for (int y = y0; y <= y1; y++) {
-			final int i = y - k.py;
-			final float wy = weight[Math.abs(i)];
-			final int row = y * w;
-			int xa = x0, xb = x1;
-			if (upright) {
-				// Without rotation the window is a square: clip the column range once per row.
-				final float rb = i * cos + half;
-				if (rb <= -1 || rb >= d) continue;
-				xa = Math.max(x0, k.px + (int) Math.floor((-1 - half) / cos) );
-				xb = Math.min(x1, k.px + (int) Math.ceil((d - half) / cos));
-			}
-			for (int x = xa; x <= xb; x++) {
-				final int j = x - k.px;
-				final float cRot = j * cos + i * sin, rRot = -j * sin + i * cos;
-				final float rbin = rRot + half, cbin = cRot + half;
-				if (rbin <= -1 || rbin >= d || cbin <= -1 || cbin >= d) continue;
-				final float mag = g.magnitude[row + x] * wy * weight[Math.abs(j)];
-				float obin = (g.angle[row + x] - ori) * binsPerRad;
-				if (obin < 0) obin += n;
-				if (obin < 0) obin += n;
-				if (obin >= n) obin -= n;
-				final int r0 = (int) Math.floor(rbin), c0 = (int) Math.floor(cbin);
-				int o0 = (int) obin;
-				if (o0 >= n) o0 = n - 1;
-				final float fr = rbin - r0, fc = cbin - c0, fo = obin - o0;
-				final float v1 = mag * fr, v0 = mag - v1;
-				final float v11 = v1 * fc, v10 = v1 - v11, v01 = v0 * fc, v00 = v0 - v01;
-				final float v111 = v11 * fo, v110 = v11 - v111, v101 = v10 * fo, v100 = v10 - v101;
-				final float v011 = v01 * fo, v010 = v01 - v011, v001 = v00 * fo, v000 = v00 - v001;
-				final int idx = (r0 + 1) * rowStride + (c0 + 1) * stride + o0;
-				hist[idx] += v000;
-				hist[idx + 1] += v001;
-				hist[idx + stride] += v010;
-				hist[idx + stride + 1] += v011;
-				hist[idx + rowStride] += v100;
-				hist[idx + rowStride + 1] += v101;
-				hist[idx + rowStride + stride] += v110;
-				hist[idx + rowStride + stride + 1] += v111;
+		if (orientation == 0) accumulateUpright(g, k, x0, x1, y0, y1, (float) (1 / histWidth), half, binsPerRad);
+		else {
+			for (int y = y0; y <= y1; y++) {
+				final int i = y - k.py;
+				final float wy = weight[Math.abs(i)];
+				final int row = y * w;
+				for (int x = x0; x <= x1; x++) {
+					final int j = x - k.px;
+					final float rbin = -j * sin + i * cos + half, cbin = j * cos + i * sin + half;
+					if (rbin <= -1 || rbin >= d || cbin <= -1 || cbin >= d) continue;
+					add(rbin, cbin, (g.angle[row + x] - ori) * binsPerRad, g.magnitude[row + x] * wy * weight[Math.abs(j)],
+						stride, rowStride);
+				}
 			}
 		}
 		// Fold the circular orientation bins and drop the spatial padding.
@@ -108,5 +81,97 @@ final class DescriptorBuilder {
 			out[i] = (byte) Math.max(0, Math.min(255, q));
 		}
 		return out;
+	}
+
+	private int[] col0 = new int[128];
+	private float[] colFrac = new float[128], colWeight = new float[128];
+
+	/**
+	 * Without rotation the window is axis-aligned and a pixel's spatial bins depend on its row or its
+	 * column only: tabulate the columns once per keypoint.
+	 */
+	private void accumulateUpright(final GradientField g, final Keypoint k, final int x0, final int x1, final int y0,
+		final int y1, final float perPixel, final float half, final float binsPerRad)
+	{
+		final int stride = n + 2, rowStride = (d + 2) * stride, w = g.width;
+		// Columns whose bin coordinate lies in (-1, d).
+		final int xa = Math.max(x0, k.px + (int) Math.floor((-1 - half) / perPixel) + 1);
+		final int xb = Math.min(x1, k.px + (int) Math.ceil((d - half) / perPixel) - 1);
+		if (xb < xa) return;
+		final int nc = xb - xa + 1;
+		if (col0.length < nc) {
+			col0 = new int[2 * nc];
+			colFrac = new float[2 * nc];
+			colWeight = new float[2 * nc];
+		}
+		int kept = 0;
+		for (int x = xa; x <= xb; x++) {
+			final int c = x - xa;
+			final float cbin = (x - k.px) * perPixel + half;
+			final int c0 = (int) (cbin + 1) - 1; // floor, as cbin > -1
+			col0[c] = (cbin <= -1 || cbin >= d) ? Integer.MIN_VALUE : c0;
+			colFrac[c] = cbin - c0;
+			colWeight[c] = weight[Math.abs(x - k.px)];
+			kept++;
+		}
+		if (kept == 0) return;
+		final float[] mag = g.magnitude, ang = g.angle;
+		for (int y = y0; y <= y1; y++) {
+			final float rbin = (y - k.py) * perPixel + half;
+			if (rbin <= -1 || rbin >= d) continue;
+			final int r0 = (int) (rbin + 1) - 1;
+			final float fr = rbin - r0, wy = weight[Math.abs(y - k.py)];
+			final int rowBase = (r0 + 1) * rowStride, row = y * w;
+			for (int c = 0; c < nc; c++) {
+				final int c0 = col0[c];
+				if (c0 == Integer.MIN_VALUE) continue;
+				final int x = xa + c;
+				float obin = ang[row + x] * binsPerRad;
+				if (obin < 0) obin += n;
+				int o0 = (int) obin;
+				if (o0 >= n) o0 = n - 1;
+				final float fo = obin - o0, fc = colFrac[c];
+				final float m = mag[row + x] * wy * colWeight[c];
+				final float v1 = m * fr, v0 = m - v1;
+				final float v11 = v1 * fc, v10 = v1 - v11, v01 = v0 * fc, v00 = v0 - v01;
+				final float v111 = v11 * fo, v110 = v11 - v111, v101 = v10 * fo, v100 = v10 - v101;
+				final float v011 = v01 * fo, v010 = v01 - v011, v001 = v00 * fo, v000 = v00 - v001;
+				final int idx = rowBase + (c0 + 1) * stride + o0;
+				hist[idx] += v000;
+				hist[idx + 1] += v001;
+				hist[idx + stride] += v010;
+				hist[idx + stride + 1] += v011;
+				hist[idx + rowStride] += v100;
+				hist[idx + rowStride + 1] += v101;
+				hist[idx + rowStride + stride] += v110;
+				hist[idx + rowStride + stride + 1] += v111;
+			}
+		}
+	}
+
+	/** Trilinear interpolation of one weighted gradient into the padded histogram. */
+	private void add(final float rbin, final float cbin, float obin, final float mag, final int stride,
+		final int rowStride)
+	{
+		if (obin < 0) obin += n;
+		if (obin < 0) obin += n;
+		if (obin >= n) obin -= n;
+		final int r0 = (int) (rbin + 1) - 1, c0 = (int) (cbin + 1) - 1; // floor, as both are > -1
+		int o0 = (int) obin;
+		if (o0 >= n) o0 = n - 1;
+		final float fr = rbin - r0, fc = cbin - c0, fo = obin - o0;
+		final float v1 = mag * fr, v0 = mag - v1;
+		final float v11 = v1 * fc, v10 = v1 - v11, v01 = v0 * fc, v00 = v0 - v01;
+		final float v111 = v11 * fo, v110 = v11 - v111, v101 = v10 * fo, v100 = v10 - v101;
+		final float v011 = v01 * fo, v010 = v01 - v011, v001 = v00 * fo, v000 = v00 - v001;
+		final int idx = (r0 + 1) * rowStride + (c0 + 1) * stride + o0;
+		hist[idx] += v000;
+		hist[idx + 1] += v001;
+		hist[idx + stride] += v010;
+		hist[idx + stride + 1] += v011;
+		hist[idx + rowStride] += v100;
+		hist[idx + rowStride + 1] += v101;
+		hist[idx + rowStride + stride] += v110;
+		hist[idx + rowStride + stride + 1] += v111;
 	}
 }

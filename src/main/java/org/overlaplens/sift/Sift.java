@@ -18,7 +18,16 @@ public final class Sift {
 	/** Region reads start on multiples of this, so octave grids match the whole image's (6 octaves). */
 	static final int ALIGN = 32;
 
+	/** -Doverlaplens.sift.profile=true prints time per stage to stderr (for benchmarks). */
+	private static final boolean PROFILE = Boolean.getBoolean("overlaplens.sift.profile");
+
 	private Sift() {}
+
+	private static long lap(final String stage, final long since) {
+		final long now = System.nanoTime();
+		if (PROFILE) System.err.printf("  sift %-22s %7.3f s%n", stage, (now - since) * 1e-9);
+		return now;
+	}
 
 	public static List<Feature> extract(final float[] pixels, final int width, final int height, final Region roi,
 		final SiftParameters params, final int threads)
@@ -51,7 +60,9 @@ public final class Sift {
 		int w = ex1 - ex0, h = ey1 - ey0;
 		final List<Feature> features = new ArrayList<>();
 		try (Parallel par = new Parallel(threads)) {
+			long t = System.nanoTime();
 			float[] base = read(source, ex0, ey0, w, h, par);
+			t = lap("read", t);
 			double pixelSize = 1, assumed = params.inputSigma;
 			if (params.upsample) {
 				base = ScaleSpaceInput.upsample(base, w, h);
@@ -63,13 +74,17 @@ public final class Sift {
 			final double s0 = params.initialSigma;
 			GaussianBlur.blur(base, base, new float[w * h], w, h, Math.sqrt(Math.max(s0 * s0 - assumed * assumed,
 				0.01)), par);
+			t = lap("initial blur", t);
 			for (int o = 0; base != null; o++) {
 				final Octave oct = Octave.build(o, base, w, h, pixelSize, params, par);
+				t = lap("octave " + o + " scale space", t);
 				final boolean search = Math.max(w, h) <= params.maxOctaveSize;
 				final List<Keypoint> kps = search ? ExtremaDetector.detect(oct, params, par) : new ArrayList<>();
 				oct.releaseDog();
 				base = oct.nextBase(params.steps, params.minOctaveSize);
+				t = lap("octave " + o + " extrema (" + kps.size() + ")", t);
 				describe(oct, kps, params, par, ex0, ey0, roi, features);
+				t = lap("octave " + o + " descriptors", t);
 				w /= 2;
 				h /= 2;
 				pixelSize *= 2;
@@ -112,7 +127,9 @@ public final class Sift {
 			for (final Keypoint k : kps)
 				if (k.layer == s) layer.add(k);
 			if (layer.isEmpty()) continue;
+			long t = System.nanoTime();
 			final GradientField g = GradientField.of(oct.gauss[s], w, h, mag, ang, par);
+			t = lap("  gradients level " + s, t);
 			final List<List<Feature>> parts = par.map(layer.size(), 64, (from, to) -> {
 				final OrientationHistogram oh = new OrientationHistogram();
 				final DescriptorBuilder db = new DescriptorBuilder(p.fdSize, p.fdBins);
@@ -132,6 +149,7 @@ public final class Sift {
 			});
 			for (final List<Feature> f : parts)
 				out.addAll(f);
+			lap("  descriptors level " + s, t);
 		}
 	}
 }

@@ -1,0 +1,45 @@
+package org.overlaplens.sift;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import org.junit.jupiter.api.Test;
+
+class GaussianBlurTest {
+
+	@Test
+	void kernelIsNormalisedAndMirrorReflects() {
+		final float[] k = GaussianBlur.kernel(2.0);
+		double sum = k[0];
+		for (int i = 1; i < k.length; i++)
+			sum += 2 * k[i];
+		assertEquals(1, sum, 1e-6);
+		assertEquals(1, GaussianBlur.mirror(-1, 10));
+		assertEquals(8, GaussianBlur.mirror(10, 10));
+		assertEquals(0, GaussianBlur.mirror(-5, 1));
+	}
+
+	@Test
+	void blurOfAnImpulseHasTheRequestedVarianceAndSameResultOnAnyThreadCount() {
+		final int w = 81, h = 61;
+		final float[] img = new float[w * h];
+		img[30 * w + 40] = 1;
+		final float[] one = new float[w * h], three = new float[w * h];
+		try (Parallel p1 = new Parallel(1); Parallel p3 = new Parallel(3)) {
+			GaussianBlur.blur(img, one, new float[w * h], w, h, 3.0, p1);
+			GaussianBlur.blur(img, three, new float[w * h], w, h, 3.0, p3);
+		}
+		double s = 0, vx = 0, vy = 0;
+		for (int y = 0; y < h; y++)
+			for (int x = 0; x < w; x++) {
+				final double v = one[y * w + x];
+				s += v;
+				vx += v * (x - 40) * (x - 40);
+				vy += v * (y - 30) * (y - 30);
+				assertEquals(Float.floatToIntBits(one[y * w + x]), Float.floatToIntBits(three[y * w + x]));
+			}
+		assertEquals(1, s, 1e-5);
+		// Truncation at 3.5 sigma removes a little of the variance.
+		assertEquals(9, vx / s, 0.1);
+		assertEquals(9, vy / s, 0.1);
+	}
+}
