@@ -48,12 +48,14 @@ final class BoofSift {
 			final DetectDescribePoint<GrayF32, TupleDesc_F64> d = create();
 			System.gc();
 			final SiftBenchmark.HeapWatch watch = new SiftBenchmark.HeapWatch();
+			final long cpu0 = SiftBenchmark.processCpuNanos();
 			final long t = System.nanoTime();
 			d.detect(g);
 			final double sec = (System.nanoTime() - t) * 1e-9;
+			final double cpu = (SiftBenchmark.processCpuNanos() - cpu0) * 1e-9;
 			watch.stop();
-			System.out.printf("BoofCV SIFT (first octave 0, 3 scales): %.2f s, %d features, peak heap %.0f MB%n", sec,
-				d.getNumberOfFeatures(), watch.peakMb());
+			System.out.printf("BoofCV SIFT (first octave 0, 3 scales): %.2f s wall, %.2f s process CPU, %d features, " +
+				"peak heap %.0f MB%n", sec, cpu, d.getNumberOfFeatures(), watch.peakMb());
 		}
 	}
 }

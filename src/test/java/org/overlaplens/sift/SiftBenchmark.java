@@ -11,24 +11,39 @@ public final class SiftBenchmark {
 	public static void main(final String[] args) {
 		final int w = args.length > 0 ? Integer.parseInt(args[0]) : 1200;
 		final int h = args.length > 1 ? Integer.parseInt(args[1]) : 12288;
-		final boolean boof = args.length <= 2 || !args[2].equals("noboof");
+		final String which = args.length > 2 ? args[2] : "both";
+		final boolean ours = !which.equals("boof"), boof = !which.equals("ours");
 		long t = System.nanoTime();
-		final float[] img = SyntheticTexture.random(7, w, h).render(w, h, 0, 0, 1, 0.03, 11);
+		// Density 5: about as many features per strip as mpicbg found on real EM strips (~100k).
+		final double density = args.length > 3 ? Double.parseDouble(args[3]) : 5;
+		final float[] img = SyntheticTexture.random(7, w, h, density).render(w, h, 0, 0, 1, 0.03, 11);
 		System.out.printf("strip %d x %d rendered in %.1f s%n", w, h, (System.nanoTime() - t) * 1e-9);
 		final SiftParameters p = new SiftParameters();
-		for (final int threads : new int[] { 1, 1, 2 }) {
+		System.out.printf("max heap %.0f MB; runs 1 and 3 warm the JIT%n", Runtime.getRuntime().maxMemory() / 1e6);
+		for (final int threads : ours ? new int[] { 1, 1, 2, 2 } : new int[0]) {
 			final Runtime rt = Runtime.getRuntime();
 			System.gc();
 			final long before = rt.totalMemory() - rt.freeMemory();
 			final HeapWatch watch = new HeapWatch();
+			final long cpu0 = processCpuNanos();
 			t = System.nanoTime();
 			final List<Feature> f = Sift.extract(img, w, h, null, p, threads);
 			final double sec = (System.nanoTime() - t) * 1e-9;
+			final double cpu = (processCpuNanos() - cpu0) * 1e-9;
 			watch.stop();
-			System.out.printf("overlaplens SIFT threads=%d: %.2f s, %d features, peak heap %.0f MB (image %.0f MB)%n",
-				threads, sec, f.size(), watch.peakMb(), before / 1e6);
+			System.out.printf("overlaplens SIFT threads=%d: %.2f s wall, %.2f s process CPU, %d features, peak heap " +
+				"%.0f MB (image %.0f MB)%n", threads, sec, cpu, f.size(), watch.peakMb(), before / 1e6);
 		}
 		if (boof) BoofSift.benchmark(img, w, h);
+	}
+
+	/** CPU time of the whole JVM (all threads, GC included): a fairer figure than wall time on a busy machine. */
+	static long processCpuNanos() {
+		final java.lang.management.OperatingSystemMXBean os = java.lang.management.ManagementFactory
+			.getOperatingSystemMXBean();
+		if (os instanceof com.sun.management.OperatingSystemMXBean)
+			return ((com.sun.management.OperatingSystemMXBean) os).getProcessCpuTime();
+		return 0;
 	}
 
 	/** Samples used heap every 5 ms on a daemon thread. */

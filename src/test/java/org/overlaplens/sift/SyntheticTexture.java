@@ -19,8 +19,13 @@ final class SyntheticTexture {
 
 	/** Structures covering [0, width) x [0, height) in texture units, about one blob per 80 unit^2. */
 	static SyntheticTexture random(final long seed, final double width, final double height) {
+		return random(seed, width, height, 1);
+	}
+
+	/** As {@link #random(long, double, double)} with density times as many structures. */
+	static SyntheticTexture random(final long seed, final double width, final double height, final double density) {
 		final SplittableRandom rnd = new SplittableRandom(seed);
-		final int nb = (int) (width * height / 80), nl = (int) (width * height / 1500);
+		final int nb = (int) (density * width * height / 80), nl = (int) (density * width * height / 1500);
 		final double[] b = new double[4 * nb];
 		for (int i = 0; i < nb; i++) {
 			b[4 * i] = rnd.nextDouble() * width;
