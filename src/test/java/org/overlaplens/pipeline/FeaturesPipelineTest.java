@@ -1,0 +1,68 @@
+package org.overlaplens.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.sift.ArrayPixelSource;
+import org.overlaplens.sift.Feature;
+import org.overlaplens.sift.FeaturesCsv;
+import org.overlaplens.sift.Region;
+import org.overlaplens.sift.Sift;
+import org.overlaplens.sift.SiftParameters;
+
+import ij.ImagePlus;
+import ij.io.FileSaver;
+import ij.process.ShortProcessor;
+
+class FeaturesPipelineTest {
+
+	@TempDir
+	Path dir;
+
+	@Test
+	void fileFeaturesEqualArrayFeaturesAndAreWritten() {
+		final int w = 180, h = 150;
+		final ShortProcessor sp = new ShortProcessor(w, h);
+		final SplittableRandom rnd = new SplittableRandom(8);
+		for (int b = 0; b < 200; b++) {
+			final int cx = rnd.nextInt(w), cy = rnd.nextInt(h), r = 2 + rnd.nextInt(6);
+			sp.setValue(300 + rnd.nextInt(3000));
+			sp.fillOval(cx - r, cy - r, 2 * r, 2 * r);
+		}
+		final Path img = dir.resolve("t.tif");
+		assertTrue(new FileSaver(new ImagePlus("t", sp)).saveAsTiff(img.toString()));
+		final float[] px = new float[w * h];
+		double min = Double.MAX_VALUE, max = -Double.MAX_VALUE;
+		for (int i = 0; i < px.length; i++) {
+			px[i] = sp.get(i);
+			min = Math.min(min, px[i]);
+			max = Math.max(max, px[i]);
+		}
+		final Region roi = new Region(10, 20, 120, 100);
+		final SiftParameters p = new SiftParameters();
+		final List<Feature> expected = Sift.extract(new ArrayPixelSource(px, w, h, min, max), roi, p, 1);
+		final Path out = dir.resolve("f.csv");
+		final int n = FeaturesPipeline.run(img, 1, roi, p, 2, out);
+		final List<Feature> got = FeaturesCsv.read(out);
+		assertTrue(n > 10, "features " + n);
+		assertEquals(expected.size(), n);
+		assertEquals(n, got.size());
+		for (int i = 0; i < n; i++) {
+			assertEquals(expected.get(i).x, got.get(i).x);
+			assertEquals(expected.get(i).y, got.get(i).y);
+			assertArrayEquals(expected.get(i).descriptor, got.get(i).descriptor);
+		}
+		final OverlapLensException e = assertThrows(OverlapLensException.class,
+			() -> FeaturesPipeline.extract(img, 1, new Region(100, 0, 100, 10), p, 1));
+		assertTrue(e.getMessage().startsWith(img.toString()), e.getMessage());
+	}
+}
