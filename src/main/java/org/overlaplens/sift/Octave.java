@@ -34,7 +34,7 @@ final class Octave {
 		final float[][] g = new float[steps + 3][];
 		final float[][] d = new float[steps + 2][];
 		g[0] = base;
-		final float[] tmp = new float[w * h];
+		final float[][] tmp = GaussianBlur.scratch(w, h);
 		final double k = Math.pow(2, 1.0 / steps);
 		for (int s = 1; s < steps + 3; s++) {
 			// Incremental blur: sigma_s^2 = sigma_{s-1}^2 + inc^2.

@@ -18,13 +18,21 @@ public final class Sift {
 	/** Region reads start on multiples of this, so octave grids match the whole image's (6 octaves). */
 	static final int ALIGN = 32;
 
-	/** -Doverlaplens.sift.profile=true prints time per stage to stderr (for benchmarks). */
+	/**
+	 * -Doverlaplens.sift.profile=true prints the calling thread's CPU time per stage to stderr (with one
+	 * thread that is all the work, and it is not inflated by other processes on a busy machine).
+	 */
 	private static final boolean PROFILE = Boolean.getBoolean("overlaplens.sift.profile");
 
 	private Sift() {}
 
+	private static long now() {
+		return PROFILE ? java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime() : 0;
+	}
+
 	private static long lap(final String stage, final long since) {
-		final long now = System.nanoTime();
+		if (!PROFILE) return 0;
+		final long now = now();
 		if (PROFILE) System.err.printf("  sift %-22s %7.3f s%n", stage, (now - since) * 1e-9);
 		return now;
 	}
@@ -60,7 +68,7 @@ public final class Sift {
 		int w = ex1 - ex0, h = ey1 - ey0;
 		final List<Feature> features = new ArrayList<>();
 		try (Parallel par = new Parallel(threads)) {
-			long t = System.nanoTime();
+			long t = now();
 			float[] base = read(source, ex0, ey0, w, h, par);
 			t = lap("read", t);
 			double pixelSize = 1, assumed = params.inputSigma;
@@ -72,7 +80,7 @@ public final class Sift {
 				assumed *= 2;
 			}
 			final double s0 = params.initialSigma;
-			GaussianBlur.blur(base, base, new float[w * h], w, h, Math.sqrt(Math.max(s0 * s0 - assumed * assumed,
+			GaussianBlur.blur(base, base, GaussianBlur.scratch(w, h), w, h, Math.sqrt(Math.max(s0 * s0 - assumed * assumed,
 				0.01)), par);
 			t = lap("initial blur", t);
 			for (int o = 0; base != null; o++) {
@@ -127,7 +135,7 @@ public final class Sift {
 			for (final Keypoint k : kps)
 				if (k.layer == s) layer.add(k);
 			if (layer.isEmpty()) continue;
-			long t = System.nanoTime();
+			long t = now();
 			final GradientField g = GradientField.of(oct.gauss[s], w, h, mag, ang, par);
 			t = lap("  gradients level " + s, t);
 			final List<List<Feature>> parts = par.map(layer.size(), 64, (from, to) -> {

@@ -25,8 +25,8 @@ class GaussianBlurTest {
 		img[30 * w + 40] = 1;
 		final float[] one = new float[w * h], three = new float[w * h];
 		try (Parallel p1 = new Parallel(1); Parallel p3 = new Parallel(3)) {
-			GaussianBlur.blur(img, one, new float[w * h], w, h, 3.0, p1);
-			GaussianBlur.blur(img, three, new float[w * h], w, h, 3.0, p3);
+			GaussianBlur.blur(img, one, GaussianBlur.scratch(w, h), w, h, 3.0, p1);
+			GaussianBlur.blur(img, three, GaussianBlur.scratch(w, h), w, h, 3.0, p3);
 		}
 		double s = 0, vx = 0, vy = 0;
 		for (int y = 0; y < h; y++)
