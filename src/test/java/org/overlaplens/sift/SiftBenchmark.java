@@ -16,7 +16,10 @@ public final class SiftBenchmark {
 		long t = System.nanoTime();
 		// Density 5: about as many features per strip as mpicbg found on real EM strips (~100k).
 		final double density = args.length > 3 ? Double.parseDouble(args[3]) : 5;
-		final float[] img = SyntheticTexture.random(7, w, h, density).render(w, h, 0, 0, 1, 0.03, 11);
+		final String em = System.getProperty("overlaplens.bench.em");
+		final float[] img = em != null ? mirrorTiled(em, w, h) : SyntheticTexture.random(7, w, h, density).render(w, h,
+			0, 0, 1, 0.03, 11);
+		if (em != null) System.out.println("strip: " + em + " mirror-tiled");
 		System.out.printf("strip %d x %d rendered in %.1f s%n", w, h, (System.nanoTime() - t) * 1e-9);
 		final SiftParameters p = new SiftParameters();
 		System.out.printf("max heap %.0f MB; runs 1 and 3 warm the JIT%n", Runtime.getRuntime().maxMemory() / 1e6);
@@ -35,6 +38,22 @@ public final class SiftBenchmark {
 				"%.0f MB (image %.0f MB)%n", threads, sec, cpu, f.size(), watch.peakMb(), before / 1e6);
 		}
 		if (boof) BoofSift.benchmark(img, w, h);
+	}
+
+	/** A real EM image (e.g. ../shared/data/isbi2012-sstem/0.png) tiled with mirroring (no seams), 0..1. */
+	static float[] mirrorTiled(final String file, final int w, final int h) {
+		final ij.ImagePlus imp = ij.IJ.openImage(file);
+		if (imp == null) throw new IllegalArgumentException("cannot open " + file);
+		final ij.process.ImageProcessor ip = imp.getProcessor().convertToFloat();
+		final float[] src = (float[]) ip.getPixels();
+		final int sw = ip.getWidth(), sh = ip.getHeight();
+		final float[] out = new float[w * h];
+		for (int y = 0; y < h; y++) {
+			final int sy = GaussianBlur.mirror(y, sh);
+			for (int x = 0; x < w; x++)
+				out[y * w + x] = src[sy * sw + GaussianBlur.mirror(x, sw)] / 255f;
+		}
+		return out;
 	}
 
 	/** CPU time of the whole JVM (all threads, GC included): a fairer figure than wall time on a busy machine. */

@@ -213,6 +213,40 @@ class SiftTest {
 	}
 
 	@Test
+	void realEmImageMatchesItsShiftedCrop() {
+		final java.nio.file.Path file = java.nio.file.Paths.get("..", "shared", "data", "isbi2012-sstem", "0.png");
+		org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isRegularFile(file),
+			"../shared/data/isbi2012-sstem/0.png is absent: real-EM check skipped");
+		final float[] em = SiftBenchmark.mirrorTiled(file.toString(), 512, 512);
+		// Two crops 7 px right and 4 px down of each other, independent noise (sd 2 grey levels).
+		final int n = 440, ox = 7, oy = 4;
+		final float[] a = new float[n * n], b = new float[n * n];
+		final java.util.Random rnd = new java.util.Random(12);
+		for (int y = 0; y < n; y++)
+			for (int x = 0; x < n; x++) {
+				a[y * n + x] = em[(y + oy) * 512 + x + ox] + (float) (rnd.nextGaussian() * 2 / 255);
+				b[y * n + x] = em[y * 512 + x] + (float) (rnd.nextGaussian() * 2 / 255);
+			}
+		final List<Feature> fa = Sift.extract(new ArrayPixelSource(a, n, n, 0, 1), null, params(true), 2);
+		final List<Feature> fb = Sift.extract(new ArrayPixelSource(b, n, n, 0, 1), null, params(true), 2);
+		final WindowMatcher.Map shift = (x, y) -> new double[] { x + ox, y + oy };
+		final List<int[]> pairs = WindowMatcher.match(fa, fb, shift, 10, 200);
+		int good = 0;
+		double ss = 0;
+		for (final double[] e : WindowMatcher.errors(fa, fb, pairs, shift)) {
+			final double r = Math.hypot(e[0], e[1]);
+			if (r > 2) continue;
+			good++;
+			ss += r * r;
+		}
+		System.out.printf("real EM (ISBI 0): %d / %d features, %d matches, %d within 2 px, rms %.3f px%n", fa.size(),
+			fb.size(), pairs.size(), good, Math.sqrt(ss / good));
+		assertTrue(good > 0.5 * Math.min(fa.size(), fb.size()), "correct matches " + good);
+		assertTrue(good > 0.95 * pairs.size(), "wrong matches " + (pairs.size() - good));
+		assertTrue(Math.sqrt(ss / good) < 0.3);
+	}
+
+	@Test
 	void refusesRegionOutsideImageAndBadParameters() {
 		final float[] a = new float[64 * 64];
 		assertThrows(IllegalArgumentException.class, () -> Sift.extract(a, 64, 64, new Region(10, 10, 60, 20),
