@@ -1,5 +1,8 @@
 package org.overlaplens.sift;
 
+import java.util.ArrayList;
+import java.util.List;
+
 /**
  * One octave of Lowe's scale space: steps + 3 Gaussian levels with blur initialSigma * 2^(s / steps)
  * (in this octave's pixels) and their steps + 2 differences. The next octave starts from level
@@ -34,19 +37,36 @@ final class Octave {
 		final float[][] g = new float[steps + 3][];
 		final float[][] d = new float[steps + 2][];
 		g[0] = base;
-		final float[][] tmp = GaussianBlur.scratch(w, h);
+		// Java zeroes new arrays in the allocating thread: allocate the ~2 * steps + 4 images in parallel
+		// (serially they cost about a tenth of a strip's time).
+		final int levels = 2 * steps + 4;
+		final List<float[]> buffers = new ArrayList<>();
+		for (final List<float[]> part : par.map(levels, 1, (from, to) -> {
+			final List<float[]> out = new ArrayList<>();
+			for (int i = from; i < to; i++)
+				out.add(new float[w * h]);
+			return out;
+		}))
+			buffers.addAll(part);
+		for (int s = 1; s < steps + 3; s++)
+			g[s] = buffers.get(s - 1);
+		for (int s = 0; s < steps + 2; s++)
+			d[s] = buffers.get(steps + 2 + s);
+		final float[][] tmp = new float[h][];
+		par.forEach(h, 64, (y0, y1) -> {
+			for (int y = y0; y < y1; y++)
+				tmp[y] = new float[w];
+		});
 		final double k = Math.pow(2, 1.0 / steps);
 		for (int s = 1; s < steps + 3; s++) {
 			// Incremental blur: sigma_s^2 = sigma_{s-1}^2 + inc^2.
 			final double prev = p.initialSigma * Math.pow(k, s - 1);
 			final double inc = prev * Math.sqrt(k * k - 1);
-			g[s] = new float[w * h];
 			GaussianBlur.blur(g[s - 1], g[s], tmp, w, h, inc, par);
 		}
 		for (int s = 0; s < steps + 2; s++) {
 			final float[] a = g[s], b = g[s + 1];
-			final float[] out = new float[w * h];
-			d[s] = out;
+			final float[] out = d[s];
 			par.forEach(h, 16, (y0, y1) -> {
 				for (int i = y0 * w, e = y1 * w; i < e; i++)
 					out[i] = b[i] - a[i];
