@@ -155,46 +155,26 @@
 				</configuration>
 			</plugin>
 			<plugin>
-				<artifactId>maven-shade-plugin</artifactId>
+				<artifactId>maven-assembly-plugin</artifactId>
 				<executions>
 					<execution>
 						<id>cli-jar</id>
 						<phase>package</phase>
 						<goals>
-							<goal>shade</goal>
+							<goal>single</goal>
 						</goals>
 						<configuration>
 							<finalName>overlap-lens</finalName>
-							<shadedArtifactAttached>false</shadedArtifactAttached>
-							<createDependencyReducedPom>false</createDependencyReducedPom>
-							<outputFile>${project.build.directory}/overlap-lens.jar</outputFile>
-							<artifactSet>
-								<includes>
-									<include>org.overlaplens:*</include>
-									<include>net.imagej:ij</include>
-									<include>org.apache.commons:commons-math3</include>
-									<include>info.picocli:picocli</include>
-								</includes>
-							</artifactSet>
-							<filters>
-								<filter>
-									<artifact>*:*</artifact>
-									<excludes>
-										<exclude>META-INF/*.SF</exclude>
-										<exclude>META-INF/*.DSA</exclude>
-										<exclude>META-INF/*.RSA</exclude>
-										<exclude>META-INF/MANIFEST.MF</exclude>
-									</excludes>
-								</filter>
-							</filters>
-							<transformers>
-								<transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+							<appendAssemblyId>false</appendAssemblyId>
+							<attach>false</attach>
+							<descriptors>
+								<descriptor>src/assembly/cli.xml</descriptor>
+							</descriptors>
+							<archive>
+								<manifest>
 									<mainClass>org.overlaplens.cli.Main</mainClass>
-								</transformer>
-								<transformer implementation="org.apache.maven.plugins.shade.resource.AppendingTransformer">
-									<resource>META-INF/json/org.scijava.plugin.Plugin</resource>
-								</transformer>
-							</transformers>
+								</manifest>
+							</archive>
 						</configuration>
 					</execution>
 				</executions>

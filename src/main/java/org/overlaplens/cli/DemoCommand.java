@@ -1,21 +1,44 @@
 package org.overlaplens.cli;
 
+import java.nio.file.Path;
+import java.nio.file.Paths;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.DemoPipeline;
+import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.Progress;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
 
-@Command(name = "demo", mixinStandardHelpOptions = true,
-	description = "Makes a small synthetic montage and runs estimate on it.")
+@Command(name = "demo", mixinStandardHelpOptions = true, description = { "Makes a small synthetic montage with " +
+	"known distortion (DIR/montage) and runs estimate on it (DIR/estimate).",
+	"Prints where report.html is and how close the estimate came to the truth." })
 public final class DemoCommand implements Callable<Integer> {
 
 	@Mixin
 	CommonOptions common;
 
+	@Spec
+	CommandSpec spec;
+
+	@Option(names = "--out", paramLabel = "DIR", defaultValue = "overlap-lens-demo", description = "Output folder " +
+		"(default: ${DEFAULT-VALUE}).")
+	Path out = Paths.get("overlap-lens-demo");
+
+	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores).")
+	Integer threads;
+
 	@Override
 	public Integer call() {
-		throw new OverlapLensException("'demo' is not yet available in this build");
+		if (threads != null && threads < 1) throw new OverlapLensException("--threads must be 1 or more");
+		final EstimateResult r = DemoPipeline.run(out, threads == null ? Runtime.getRuntime().availableProcessors()
+			: threads, Progress.console(spec.commandLine().getOut()));
+		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
+		return 0;
 	}
 }

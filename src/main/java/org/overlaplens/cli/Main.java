@@ -42,7 +42,17 @@ public final class Main implements Runnable {
 			err.flush();
 			return EXIT_FAILURE;
 		});
-		final int rc = cl.execute(args);
+		int rc;
+		try {
+			rc = cl.execute(args);
+		}
+		catch (final Error e) {
+			// picocli hands only Exceptions to the handler; an Error (out of memory, a missing class) still
+			// deserves one line
+			if (debug) e.printStackTrace(err);
+			err.println("overlap-lens: " + message(e));
+			rc = EXIT_FAILURE;
+		}
 		out.flush();
 		err.flush();
 		return rc;

@@ -31,6 +31,9 @@ public final class AtomicFiles {
 		try {
 			Files.createDirectories(dir);
 			tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
+			// createTempFile makes the file private (0600); outputs are ordinary files others may read
+			if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) Files.setPosixFilePermissions(tmp,
+				java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--"));
 			try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
 				content.writeTo(out);
 			}

@@ -1,19 +1,345 @@
 package org.overlaplens.pipeline;
 
-import org.overlaplens.OverlapLensException;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
 
-/** The whole estimate job: read, features, matching, analyses, fit, corrected project, report. */
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.analysis.BandRegression;
+import org.overlaplens.analysis.PairDifferences;
+import org.overlaplens.analysis.PatchStatistics;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.LensEstimator;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.OffsetSweep;
+import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.ResultJson;
+import org.overlaplens.fit.SweepObjective;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.FeatureIndex;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.OffsetSolver;
+import org.overlaplens.match.Overlap;
+import org.overlaplens.match.OverlapFinder;
+import org.overlaplens.match.PairMatches;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.match.TileGeometry;
+import org.overlaplens.match.TranslationEstimate;
+import org.overlaplens.match.TranslationEstimator;
+import org.overlaplens.match.WindowMatcher;
+import org.overlaplens.model.TilePlacement;
+import org.overlaplens.sift.Feature;
+import org.overlaplens.sift.SiftParameters;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.trakem2.TrakEM2ProjectWriter;
+
+/**
+ * The whole estimate job: read the project, SIFT in the overlaps, the translation pre-estimate, the report's
+ * window matching, the report's analyses (Figure 1, Table 2), the fit (joint estimator by default, the
+ * report's objective and offset sweep on request), the corrected project and the report. Outputs are
+ * written only once everything has been computed, result.json last, so a failed run leaves no
+ * result.json or corrected.xml (only error.txt saying why).
+ */
 public final class EstimatePipeline {
 
-	private final EstimateOptions options;
+	/** Pairs whose translation pre-estimate has less support are not trusted. */
+	static final int MIN_SUPPORT = 12;
+
+	private final EstimateOptions o;
 	private final Progress progress;
+	private final StageTimer timer = new StageTimer();
 
 	public EstimatePipeline(final EstimateOptions options, final Progress progress) {
-		this.options = options;
+		this.o = options;
 		this.progress = progress;
 	}
 
 	public EstimateResult run() {
-		throw new OverlapLensException("'estimate' is not yet available in this build");
+		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
+		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
+		final Path out = o.outDir;
+		prepareOutputFolder(out);
+		try {
+			final EstimateResult r = estimate(out);
+			return r;
+		}
+		catch (final RuntimeException | Error e) {
+			// no result.json or corrected.xml from a failed run; say why in a clearly named file
+			deleteQuietly(out.resolve("result.json"));
+			deleteQuietly(out.resolve("corrected.xml"));
+			try {
+				AtomicFiles.writeString(out.resolve("error.txt"), "estimate failed: " +
+					(e instanceof OverlapLensException ? e.getMessage() : e.toString()) + "\n");
+			}
+			catch (final RuntimeException ignored) {
+				// the folder itself is the problem; the original error says more
+			}
+			throw e;
+		}
+	}
+
+	private EstimateResult estimate(final Path out) {
+		// 1. the project, the layer, the tiles
+		timer.start("read");
+		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
+		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
+		final List<TrakEM2Patch> patches = sel.patches;
+		final int n = patches.size();
+		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
+			.getFileName(), fmt(sel.layer.z), n, sel.describe(), patches.get(0).oid));
+		final List<TileGeometry> tiles = new ArrayList<>();
+		for (final TrakEM2Patch p : patches) tiles.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
+		final List<Overlap> overlaps = OverlapFinder.pairs(tiles, 16 * 16);
+		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
+			") of layer z=" + fmt(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
+		timer.stop();
+
+		// 2. SIFT once per tile, only in its overlaps plus a margin that covers the offset tolerance
+		final SiftParameters sift = new SiftParameters();
+		final double margin = o.offsetTolerance + Math.max(o.window, o.analysisWindow) + 8;
+		final List<List<Feature>> features = new ArrayList<>();
+		final List<FeatureIndex> indices = new ArrayList<>();
+		for (int i = 0; i < n; i++) {
+			timer.start("features " + patches.get(i).oid);
+			final List<Feature> f = TileFeatures.extract(patches.get(i), OverlapFinder.featureRegion(i, overlaps,
+				margin), sift, o.threads);
+			features.add(f);
+			indices.add(new FeatureIndex(f));
+			timer.stop();
+			progress.stage("features", String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", patches
+				.get(i).oid, patches.get(i).imagePath.getFileName(), f.size()));
+		}
+
+		// 3. the project's offsets are approximate: correct them per pair, consistently over the layer
+		timer.start("offsets");
+		final TranslationEstimator te = new TranslationEstimator().tolerance(o.offsetTolerance).norm(o.norm);
+		final int[] pa = new int[overlaps.size()], pb = new int[overlaps.size()];
+		final List<TranslationEstimate> estimates = new ArrayList<>();
+		for (int k = 0; k < overlaps.size(); k++) {
+			final Overlap ov = overlaps.get(k);
+			pa[k] = ov.index(0);
+			pb[k] = ov.index(1);
+			estimates.add(te.estimate(indices.get(pa[k]), tiles.get(pa[k]), indices.get(pb[k]), tiles.get(pb[k])));
+		}
+		final double[][] shift = OffsetSolver.solve(n, 0, pa, pb, estimates, MIN_SUPPORT);
+		final List<TileGeometry> placed = new ArrayList<>();
+		for (int i = 0; i < n; i++) {
+			if (shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + patches.get(i).oid + " (" +
+				patches.get(i).title + "): no overlap with reliable matches connects it to the fixed tile " + patches
+					.get(0).oid + " (" + supportOf(i, pa, pb, estimates) + "); check its offset (more than " +
+				fmt(o.offsetTolerance) + " px off? raise --offset-tolerance) or the images");
+			placed.add(tiles.get(i).shifted(shift[i][0], shift[i][1]));
+			if (i > 0) progress.stage("offsets", String.format(Locale.ROOT, "tile %s: offset corrected by (%+.2f, %+.2f)" +
+				" px", patches.get(i).oid, shift[i][0], shift[i][1]));
+		}
+		timer.stop();
+
+		// 4. the report's filter: closest descriptor below t within w px of the predicted position
+		timer.start("matching");
+		final WindowMatcher matcher = new WindowMatcher().window(o.window).norm(o.norm).threads(o.threads);
+		final List<PairMatches> pairs = matcher.matchPairs(overlaps, placed, indices);
+		final List<PointMatch> matches = new ArrayList<>();
+		for (final PairMatches pm : pairs) {
+			matches.addAll(pm.toPointMatches(placed, features));
+			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", overlaps.get(pairs
+				.indexOf(pm)).label(), overlaps.get(pairs.indexOf(pm)).kind(), pm.size(), fmt(o.window)));
+		}
+		timer.stop();
+
+		// 5. the report's analyses on the 4-way overlap of the first four tiles, with w = 59
+		timer.start("analyses");
+		final Analyses analyses = Analyses.run(placed, features, indices, overlaps, o, progress);
+		timer.stop();
+
+		// 6. the fit
+		timer.start("fit");
+		final FitOptions fo = fitOptions();
+		final Map<String, int[]> sizes = new LinkedHashMap<>();
+		final Map<String, double[]> initial = new LinkedHashMap<>();
+		for (final TileGeometry t : placed) {
+			sizes.put(t.id, new int[] { (int) t.width, (int) t.height });
+			initial.put(t.id, new double[] { t.offsetX(), t.offsetY() });
+		}
+		final LensFit fit = LensEstimator.estimate(matches, sizes, initial, placed.get(0).id, fo);
+		progress.stage("fit", fit.model.type() + " " + describe(fit) + String.format(Locale.ROOT,
+			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null
+				? Double.NaN : fit.heldout.rms));
+		for (final String w : fit.warnings) progress.warning(w);
+		timer.stop();
+
+		// 7. the report's offset sweep of the second tile (Figures 2-5)
+		Sweep sweep = null;
+		if (o.sweepDx != null) {
+			timer.start("sweep");
+			final PaperObjective base = SweepObjective.of(matches, sizes, initial, placed.get(0).id, fo);
+			final int moved = SweepObjective.tileIndex(matches, placed.get(0).id, placed.get(1).id);
+			sweep = new Sweep(placed.get(1).id, o.sweepDx.values(), o.sweepDy.values());
+			sweep.rows = OffsetSweep.run(base, moved, sweep.dxs, sweep.dys);
+			final OffsetSweep.Row best = OffsetSweep.best(sweep.rows);
+			progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
+				"(K=%.3g, centre %.0f, %.0f)", sweep.rows.size(), o.regularizer, best.d, fmt(best.dx), fmt(best.dy),
+				best.k, best.xc, best.yc));
+			timer.stop();
+		}
+
+		// 8. outputs: tables and figures first, the corrected project, result.json last
+		timer.start("write");
+		final StringWriter applyLog = new StringWriter();
+		final int[] tile = sizes.get(placed.get(0).id);
+		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, fit.model, fit.model.type(), tile, out
+			.resolve(".corrected.xml.pending"), false, o.degree, new PrintWriter(applyLog, true));
+		for (final String line : applyLog.toString().split("\n"))
+			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
+		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
+		result.put("input", inputSummary(project, sel, patches, features, overlaps, estimates, shift, pairs));
+		result.put("options", o.toMap());
+
+		MatchesCsv.write(out.resolve("matches.csv"), matches);
+		final EstimateFigures figures = EstimateFigures.make(fit, matches, initial, analyses, sweep, o);
+		figures.writeAll(out);
+		if (analyses.patches != null) {
+			PatchStatistics.writeCsv(out.resolve("patch_stats.csv"), analyses.patches);
+			BandRegression.writeCsv(out.resolve("band_regression.csv"), analyses.bands);
+		}
+		if (sweep != null) OffsetSweep.writeCsv(out.resolve("sweep.csv"), sweep.rows);
+		final Map<String, List<List<String>>> tables = EstimateReport.tables(fit, analyses, sweep);
+		AtomicFiles.writeString(out.resolve("report.html"), EstimateReport.html(o, project, patches, result, fit,
+			analyses, sweep, figures, tables, applied));
+		move(out.resolve(".corrected.xml.pending"), out.resolve("corrected.xml"));
+		deleteQuietly(out.resolve("error.txt"));
+		AtomicFiles.writeString(out.resolve("result.json"), Json.write(result));
+		timer.stop();
+		AtomicFiles.writeString(out.resolve("run.json"), Json.write(timer.toJson(o.threads)));
+		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
+			" patches) and report.html");
+		return new EstimateResult(out, fit, result, figures.images, tables);
+	}
+
+	private FitOptions fitOptions() {
+		final FitOptions f = new FitOptions();
+		f.model = o.model;
+		f.objective = o.objective;
+		f.regularizer = o.regularizer;
+		f.lambda = o.lambda;
+		f.tileModel = TilePlacement.parse(o.tileModel);
+		f.degree = o.degree;
+		f.folds = o.folds;
+		f.seed = o.seed;
+		return f;
+	}
+
+	static String describe(final LensFit fit) {
+		final String[] names = fit.model.reportNames();
+		final StringBuilder sb = new StringBuilder();
+		for (int i = 0; i < names.length; i++) {
+			if (i > 0) sb.append(", ");
+			sb.append(names[i]).append(" = ").append(String.format(Locale.ROOT, "%.4g", fit.modelValues[i]));
+			if (fit.modelStandardErrors != null && i < fit.modelStandardErrors.length)
+				sb.append(String.format(Locale.ROOT, " +- %.2g", fit.modelStandardErrors[i]));
+		}
+		return sb.toString();
+	}
+
+	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e) {
+		final List<String> s = new ArrayList<>();
+		for (int k = 0; k < pa.length; k++)
+			if (pa[k] == tile || pb[k] == tile) s.add("T" + pa[k] + "T" + pb[k] + ": " + e.get(k).support + " votes");
+		return s.isEmpty() ? "no overlaps" : String.join(", ", s) + ", " + MIN_SUPPORT + " needed";
+	}
+
+	private Map<String, Object> inputSummary(final TrakEM2Project project, final TileSelection sel,
+		final List<TrakEM2Patch> patches, final List<List<Feature>> features, final List<Overlap> overlaps,
+		final List<TranslationEstimate> estimates, final double[][] shift, final List<PairMatches> pairs)
+	{
+		final Map<String, Object> in = new LinkedHashMap<>();
+		in.put("project", project.file.getFileName().toString());
+		in.put("project_sha256", Checksums.sha256(project.file));
+		in.put("layer_z", sel.layer.z);
+		final List<Object> ts = new ArrayList<>();
+		for (int i = 0; i < patches.size(); i++) {
+			final TrakEM2Patch p = patches.get(i);
+			final Map<String, Object> t = new LinkedHashMap<>();
+			t.put("index", sel.indices[i]);
+			t.put("oid", p.oid);
+			t.put("title", p.title);
+			t.put("image", p.imagePath.getFileName().toString());
+			t.put("image_sha256", Checksums.sha256(p.imagePath));
+			t.put("features", features.get(i).size());
+			t.put("offset_correction", new double[] { shift[i][0], shift[i][1] });
+			ts.add(t);
+		}
+		in.put("tiles", ts);
+		final List<Object> ps = new ArrayList<>();
+		for (int k = 0; k < overlaps.size(); k++) {
+			final Map<String, Object> p = new LinkedHashMap<>();
+			p.put("pair", overlaps.get(k).label());
+			p.put("kind", overlaps.get(k).kind());
+			p.put("translation_estimate", new double[] { estimates.get(k).dx, estimates.get(k).dy });
+			p.put("translation_support", estimates.get(k).support);
+			p.put("matches", pairs.get(k).size());
+			ps.add(p);
+		}
+		in.put("pairs", ps);
+		return in;
+	}
+
+	private static void prepareOutputFolder(final Path out) {
+		try {
+			Files.createDirectories(out);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(out, "cannot create the output folder: " + AtomicFiles.describe(e));
+		}
+		if (!Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is not a folder");
+		if (!Files.isWritable(out)) throw OverlapLensException.inFile(out, "the output folder is not writable");
+		// a result.json from an earlier run must not survive a failed one
+		deleteQuietly(out.resolve("result.json"));
+		deleteQuietly(out.resolve("corrected.xml"));
+	}
+
+	private static void move(final Path from, final Path to) {
+		try {
+			Files.move(from, to, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+				java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(to, "cannot write: " + AtomicFiles.describe(e));
+		}
+	}
+
+	static void deleteQuietly(final Path p) {
+		try {
+			Files.deleteIfExists(p);
+		}
+		catch (final IOException ignored) {
+			// nothing to clean up
+		}
+	}
+
+	static String fmt(final double v) {
+		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%.4g", v);
+	}
+
+	/** The offset sweep's grid and rows. */
+	static final class Sweep {
+		final String movedTile;
+		final double[] dxs, dys;
+		List<OffsetSweep.Row> rows;
+
+		Sweep(final String movedTile, final double[] dxs, final double[] dys) {
+			this.movedTile = movedTile;
+			this.dxs = dxs;
+			this.dys = dys;
+		}
 	}
 }

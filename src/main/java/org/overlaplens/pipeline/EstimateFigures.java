@@ -1,0 +1,119 @@
+package org.overlaplens.pipeline;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.model.LensModel;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.plot.PatchStatsFigure;
+import org.overlaplens.plot.Png;
+import org.overlaplens.plot.QuiverPlot;
+import org.overlaplens.plot.ScatterPlot;
+import org.overlaplens.plot.SweepFigure;
+
+/**
+ * The figures of an estimate run, by file name: Figure 1 of the report, residual vectors before and after,
+ * residual against radius, the correction field over the tile and, when swept, the report's heatmaps.
+ * Residuals here are the montage-frame disagreement of a match, g_B(c(x_b)) - g_A(c(x_a)), drawn at x_a in
+ * tile A's pixels (before: no correction, the pre-estimated offsets).
+ */
+final class EstimateFigures {
+
+	/** File name -> image, in report order. */
+	final Map<String, BufferedImage> images = new LinkedHashMap<>();
+	/** File name -> caption. */
+	final Map<String, String> captions = new LinkedHashMap<>();
+
+	static EstimateFigures make(final LensFit fit, final List<PointMatch> matches, final Map<String, double[]> initial,
+		final Analyses analyses, final EstimatePipeline.Sweep sweep, final EstimateOptions o)
+	{
+		final EstimateFigures f = new EstimateFigures();
+		final LensModel model = fit.model;
+		final int w = model.width, h = model.height;
+		if (analyses.patches != null) f.add("figure1_patch_stats.png", PatchStatsFigure.render(analyses.patches, String
+			.format(Locale.ROOT, "4-way overlap %.0f x %.0f px in 4 x 4 patches, w = %s px, t = %s", analyses.region.rect(
+				0).width(), analyses.region.rect(0).height(), EstimatePipeline.fmt(o.analysisWindow), EstimatePipeline.fmt(
+					o.norm))), "Figure 1 (as in the report): mean dx, dy per patch and pair; bars: standard deviations");
+
+		final int n = matches.size();
+		final double[] x = new double[n], y = new double[n], u0 = new double[n], v0 = new double[n], u1 = new double[n],
+			v1 = new double[n], r = new double[n], e0 = new double[n], e1 = new double[n];
+		final double[] ca = new double[2], cb = new double[2], ga = new double[2], gb = new double[2];
+		final double[] centre = centre(fit);
+		for (int i = 0; i < n; i++) {
+			final PointMatch m = matches.get(i);
+			x[i] = m.xa;
+			y[i] = m.ya;
+			final double[] oa = initial.get(m.tileA), ob = initial.get(m.tileB);
+			u0[i] = m.xb + ob[0] - m.xa - oa[0];
+			v0[i] = m.yb + ob[1] - m.ya - oa[1];
+			model.apply(m.xa, m.ya, ca);
+			model.apply(m.xb, m.yb, cb);
+			place(fit, m.tileA, ca, ga);
+			place(fit, m.tileB, cb, gb);
+			u1[i] = gb[0] - ga[0];
+			v1[i] = gb[1] - ga[1];
+			r[i] = Math.hypot(m.xa - centre[0], m.ya - centre[1]);
+			e0[i] = Math.hypot(u0[i], v0[i]);
+			e1[i] = Math.hypot(u1[i], v1[i]);
+		}
+		f.add("residuals_before.png", new QuiverPlot("Residual vectors before correction (offsets only)", w, h, x, y, u0,
+			v0).render(760, 760 * h / w + 60), "Disagreement of each match in the montage before correction, averaged " +
+				"on a grid and drawn at its position in the fixed tile of the pair");
+		f.add("residuals_after.png", new QuiverPlot("Residual vectors after correction (" + model.type() + ")", w, h, x,
+			y, u1, v1).render(760, 760 * h / w + 60), "The same after the fitted correction and tile placements");
+		f.add("residual_vs_radius.png", ScatterPlot.residualVsRadius("Residual against radius").add("before", r, e0).add(
+			"after", r, e1).render(760, 460), "Residual length against the distance from the distortion centre (" +
+				String.format(Locale.ROOT, "%.0f, %.0f", centre[0], centre[1]) + ")");
+
+		final int g = 25;
+		final double[] gx = new double[g * g], gy = new double[g * g], gu = new double[g * g], gv = new double[g * g];
+		final double[] c = new double[2];
+		for (int j = 0, k = 0; j < g; j++) for (int i = 0; i < g; i++, k++) {
+			gx[k] = (w - 1) * i / (g - 1.0);
+			gy[k] = (h - 1) * j / (g - 1.0);
+			model.apply(gx[k], gy[k], c);
+			gu[k] = c[0] - gx[k];
+			gv[k] = c[1] - gy[k];
+		}
+		f.add("correction_field.png", new QuiverPlot("Correction field over the tile (corrected - raw)", w, h, gx, gy,
+			gu, gv).cells(0).render(760, 760 * h / w + 60), "How far the correction moves each raw pixel of the tile");
+
+		if (sweep != null) f.add("sweep.png", SweepFigure.draw("Offset sweep of tile " + sweep.movedTile +
+			", regularizer " + o.regularizer + (o.regularizer.equals("none") ? "" : ", lambda " + EstimatePipeline.fmt(
+				o.lambda)), sweep.rows, sweep.dxs, sweep.dys), "The report's Figures 2-5: K, xc, yc and the final D per " +
+					"shift (dx, dy) of the second tile's origin; the best cell is marked");
+		return f;
+	}
+
+	private void add(final String file, final BufferedImage image, final String caption) {
+		images.put(file, image);
+		captions.put(file, caption);
+	}
+
+	void writeAll(final Path dir) {
+		for (final Map.Entry<String, BufferedImage> e : images.entrySet()) Png.write(dir.resolve(e.getKey()), e
+			.getValue());
+	}
+
+	/** The distortion centre where the model has one, else the tile middle. */
+	static double[] centre(final LensFit fit) {
+		final String[] names = fit.model.reportNames();
+		double xc = fit.model.width / 2.0, yc = fit.model.height / 2.0;
+		for (int i = 0; i < names.length; i++) {
+			if (names[i].equals("xc")) xc = fit.modelValues[i];
+			if (names[i].equals("yc")) yc = fit.modelValues[i];
+		}
+		return new double[] { xc, yc };
+	}
+
+	private static void place(final LensFit fit, final String tile, final double[] u, final double[] out) {
+		fit.tileModel.apply(fit.placements.get(tile), 0, fit.model.width / 2.0, fit.model.height / 2.0, fit.model.width /
+			2.0, u[0], u[1], out);
+	}
+}
