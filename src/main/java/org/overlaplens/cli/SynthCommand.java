@@ -3,7 +3,6 @@ package org.overlaplens.cli;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
-import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.SynthPipeline;
 
 import picocli.CommandLine.Command;
@@ -70,11 +69,11 @@ public final class SynthCommand implements Callable<Integer> {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
 		o.out = out;
 		o.tile = tile;
-		final int[] cr = parseLayout(layout);
+		final int[] cr = SynthPipeline.parseLayout(layout);
 		o.columns = cr[0];
 		o.rows = cr[1];
 		o.k = k;
-		if (center != null) o.center = parsePair(center, "--center");
+		if (center != null) o.center = SynthPipeline.parsePair(center, "--center");
 		o.noise = noise;
 		o.offsetError = offsetError;
 		o.bitDepth = bitDepth;
@@ -86,27 +85,5 @@ public final class SynthCommand implements Callable<Integer> {
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		spec.commandLine().getOut().println("synth: " + r.summary());
 		return 0;
-	}
-
-	static int[] parseLayout(final String s) {
-		final String[] p = s.trim().toLowerCase(java.util.Locale.ROOT).split("x");
-		try {
-			if (p.length == 2) return new int[] { Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()) };
-		}
-		catch (final NumberFormatException e) {
-			// falls through to the message
-		}
-		throw new OverlapLensException("--layout must be CxR, e.g. 2x2 or 3x2 (got '" + s + "')");
-	}
-
-	static double[] parsePair(final String s, final String option) {
-		final String[] p = s.split(",");
-		try {
-			if (p.length == 2) return new double[] { Double.parseDouble(p[0].trim()), Double.parseDouble(p[1].trim()) };
-		}
-		catch (final NumberFormatException e) {
-			// falls through to the message
-		}
-		throw new OverlapLensException(option + " must be X,Y (got '" + s + "')");
 	}
 }

@@ -169,4 +169,28 @@ public final class SynthPipeline {
 		if (o.supersampling < 1 || o.supersampling > 8) throw new OverlapLensException("--supersample must be 1 to 8");
 		if (Math.abs(o.seed) > (1L << 53)) throw new OverlapLensException("--seed must be below 2^53 in magnitude");
 	}
+
+	/** "CxR" (e.g. 2x2) as {columns, rows}. */
+	public static int[] parseLayout(final String s) {
+		final String[] p = s.trim().toLowerCase(java.util.Locale.ROOT).split("x");
+		try {
+			if (p.length == 2) return new int[] { Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()) };
+		}
+		catch (final NumberFormatException e) {
+			// falls through to the message
+		}
+		throw new OverlapLensException("--layout must be CxR, e.g. 2x2 or 3x2 (got '" + s + "')");
+	}
+
+	/** "X,Y" as {x, y}; {@code option} names it in the message. */
+	public static double[] parsePair(final String s, final String option) {
+		final String[] p = s.split(",");
+		try {
+			if (p.length == 2) return new double[] { Double.parseDouble(p[0].trim()), Double.parseDouble(p[1].trim()) };
+		}
+		catch (final NumberFormatException e) {
+			// falls through to the message
+		}
+		throw new OverlapLensException(option + " must be X,Y (got '" + s + "')");
+	}
 }

@@ -1,0 +1,75 @@
+package org.overlaplens.fiji;
+
+import java.io.File;
+
+import org.overlaplens.pipeline.SynthPipeline;
+import org.scijava.command.Command;
+import org.scijava.plugin.Parameter;
+import org.scijava.plugin.Plugin;
+import org.scijava.widget.FileWidget;
+
+/**
+ * Plugins > Transform > Overlap Lens > Make Synthetic Montage... - the {@code synth} command: tiles with a
+ * known lens distortion and offsets, a TrakEM2 project and truth.json, to check the method on one's own
+ * tile geometry before trusting it on real data.
+ */
+@Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Make Synthetic Montage...")
+public class SynthesizeMontageCommand extends OverlapLensCommand {
+
+	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE)
+	private File out;
+
+	@Parameter(label = "Tile size (px)", min = "64")
+	private int tile = 2048;
+
+	@Parameter(label = "Layout (columns x rows)")
+	private String layout = "2x2";
+
+	@Parameter(label = "K (px^-2; empty = the report's regime)", required = false)
+	private String k = "";
+
+	@Parameter(label = "Centre X,Y (px; empty = a few percent off the middle)", required = false)
+	private String center = "";
+
+	@Parameter(label = "Noise (fraction of the grey range)", min = "0")
+	private double noise = 0.02;
+
+	@Parameter(label = "Offset error in the project (px)", min = "0")
+	private double offsetError = 0;
+
+	@Parameter(label = "Bit depth", choices = { "8", "16" })
+	private String bitDepth = "8";
+
+	@Parameter(label = "Seed")
+	private long seed = 1;
+
+	@Parameter(label = "Overwrite an existing project")
+	private boolean force = false;
+
+	@Override
+	protected void execute() {
+		final SynthPipeline.Options o = new SynthPipeline.Options();
+		o.out = out.toPath();
+		o.tile = tile;
+		final int[] cr = SynthPipeline.parseLayout(layout);
+		o.columns = cr[0];
+		o.rows = cr[1];
+		if (k != null && !k.trim().isEmpty()) {
+			try {
+				o.k = Double.valueOf(k.trim());
+			}
+			catch (final NumberFormatException e) {
+				throw new org.overlaplens.OverlapLensException("K '" + k + "' is not a number");
+			}
+		}
+		if (center != null && !center.trim().isEmpty()) o.center = SynthPipeline.parsePair(center, "center");
+		o.noise = noise;
+		o.offsetError = offsetError;
+		o.bitDepth = Integer.parseInt(bitDepth);
+		o.seed = seed;
+		o.force = force;
+		progress().stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
+		final SynthPipeline.Result r = SynthPipeline.run(o);
+		log().info("Overlap Lens: " + r.summary());
+	}
+}
