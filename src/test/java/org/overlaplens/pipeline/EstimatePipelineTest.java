@@ -1,0 +1,137 @@
+package org.overlaplens.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.synth.Truth;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2ProjectReader;
+
+/** estimate end to end on a synthetic 2x2 montage (the report's Table 1 geometry at 2048 px) with known truth. */
+class EstimatePipelineTest {
+
+	@TempDir
+	static Path dir;
+
+	static SynthPipeline.Result montage;
+
+	@BeforeAll
+	static void render() {
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("montage");
+		s.offsetError = 4;
+		s.seed = 11;
+		montage = SynthPipeline.run(s);
+	}
+
+	static EstimateOptions options(final String out) {
+		final EstimateOptions o = new EstimateOptions();
+		o.project = montage.project;
+		o.outDir = dir.resolve(out);
+		return o;
+	}
+
+	@Test
+	void recoversTheKnownDistortionAndOffsets() throws Exception {
+		final EstimateResult r = new EstimatePipeline(options("default"), Progress.NONE).run();
+		final Truth t = montage.truth;
+		final LensFit fit = r.fit();
+		assertEquals("division", fit.model.type());
+		// At 2048 px with ~3600 matches the standard error of K is ~0.9% (the estimator is at the Cramer-Rao
+		// bound; 1% holds for the fit itself, see LensEstimatorTest): within 3 standard errors, and 3%.
+		final double seK = fit.modelStandardErrors[0];
+		assertTrue(seK < 0.012 * t.k, "standard error of K " + seK);
+		assertEquals(t.k, fit.modelValues[0], 3 * seK, "K within 3 standard errors");
+		assertEquals(t.k, fit.modelValues[0], 0.03 * t.k, "K within 3%");
+		assertEquals(t.centerX, fit.modelValues[1], 0.005 * t.tileWidth, "xc within 0.5% of the tile");
+		assertEquals(t.centerY, fit.modelValues[2], 0.005 * t.tileHeight, "yc within 0.5% of the tile");
+		final Map<String, double[]> truth = t.offsets();
+		final double[] t0 = truth.get(fit.fixedTile);
+		for (final String id : fit.tiles) {
+			final double[] want = truth.get(id), got = fit.offsets.get(id);
+			assertEquals(want[0] - t0[0], got[0], 0.3, "offset x of tile " + id);
+			assertEquals(want[1] - t0[1], got[1], 0.3, "offset y of tile " + id);
+		}
+		assertTrue(fit.after.rms < 0.6 * fit.before.rms, "the correction explains the residual: " + fit.before.rms +
+			" -> " + fit.after.rms);
+
+		// the files of cli.md, the corrected project with a NonLinearTransform in every patch
+		final Path out = dir.resolve("default");
+		for (final String f : new String[] { "result.json", "matches.csv", "corrected.xml", "report.html",
+			"patch_stats.csv", "band_regression.csv", "run.json", "figure1_patch_stats.png", "residuals_after.png" })
+			assertTrue(Files.isRegularFile(out.resolve(f)), f);
+		assertFalse(Files.exists(out.resolve("error.txt")));
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> json = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
+			"result.json")), "UTF-8"));
+		assertFalse(json.toString().contains("seconds"), "no timings in result.json");
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> nlt = (Map<String, Object>) json.get("nonlinear_transform");
+		assertEquals("lenscorrection.NonLinearTransform", nlt.get("class"));
+		assertTrue((Double) nlt.get("max_fit_error_px") < 0.01);
+		final List<TrakEM2Patch> patches = TrakEM2ProjectReader.read(out.resolve("corrected.xml")).patches();
+		for (final TrakEM2Patch p : patches) assertEquals(nlt.get("data"), p.transforms.get(0).data, "patch " + p.oid);
+		assertEquals(((Map<?, ?>) json.get("matches")).get("total"), (double) MatchesCsv.read(out.resolve(
+			"matches.csv")).size());
+		final String html = new String(Files.readAllBytes(out.resolve("report.html")), "UTF-8");
+		for (final String s : new String[] { "Table 2", "sha256", "data:image/png;base64", "Reproduce", "Warnings" })
+			assertTrue(html.contains(s), "report has " + s);
+	}
+
+	@Test
+	void sameAnswerForAnyThreadCount() throws Exception {
+		final EstimateOptions one = options("threads1"), two = options("threads2");
+		one.threads = 1;
+		two.threads = 2;
+		new EstimatePipeline(one, Progress.NONE).run();
+		new EstimatePipeline(two, Progress.NONE).run();
+		for (final String f : new String[] { "result.json", "corrected.xml", "matches.csv" })
+			assertTrue(java.util.Arrays.equals(Files.readAllBytes(one.outDir.resolve(f)), Files.readAllBytes(two.outDir
+				.resolve(f))), f + " identical for 1 and 2 threads");
+	}
+
+	@Test
+	void paperObjectiveWithTheOffsetSweepWritesTheHeatmaps() throws Exception {
+		final EstimateOptions o = options("paper");
+		o.tiles = new int[] { 0, 1 };
+		o.objective = "paper";
+		o.regularizer = "r2";
+		o.sweepDx = SweepRange.parse("--sweep-dx", "-4:4:2");
+		o.sweepDy = SweepRange.parse("--sweep-dy", "-2:2:2");
+		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();
+		assertEquals("paper", r.fit().objective);
+		final List<String> lines = Files.readAllLines(o.outDir.resolve("sweep.csv"));
+		assertEquals(1 + 5 * 3, lines.size(), "header + 15 cells");
+		assertTrue(Files.isRegularFile(o.outDir.resolve("sweep.png")));
+		assertFalse(Files.exists(o.outDir.resolve("patch_stats.csv")), "two tiles have no 4-way overlap");
+	}
+
+	@Test
+	void aFailedRunLeavesNoResult() throws Exception {
+		final EstimateOptions o = options("failed");
+		new EstimatePipeline(options("failed"), Progress.NONE).run();
+		assertTrue(Files.exists(o.outDir.resolve("result.json")));
+		o.tiles = new int[] { 0, 9 };
+		try {
+			new EstimatePipeline(o, Progress.NONE).run();
+		}
+		catch (final org.overlaplens.OverlapLensException e) {
+			assertTrue(e.getMessage().contains("--tiles index 9 is out of range"), e.getMessage());
+		}
+		assertFalse(Files.exists(o.outDir.resolve("result.json")), "the earlier result does not pass for this run's");
+		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
+		assertTrue(new String(Files.readAllBytes(o.outDir.resolve("error.txt")), "UTF-8").contains("out of range"));
+	}
+}
