@@ -91,6 +91,27 @@ class EstimatePipelineTest {
 	}
 
 	@Test
+	void recoversTheDistortionWithRealEmTexture() {
+		final Path texture = java.nio.file.Paths.get("..", "shared", "data", "isbi2012-sstem");
+		org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(texture),
+			"../shared/data/isbi2012-sstem is absent (a user's clone): skipping the real-EM-texture check");
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("textured");
+		s.offsetError = 4;
+		s.seed = 5;
+		s.texture = texture;
+		final SynthPipeline.Result m = SynthPipeline.run(s);
+		final EstimateOptions o = new EstimateOptions();
+		o.project = m.project;
+		o.outDir = dir.resolve("textured-estimate");
+		final LensFit fit = new EstimatePipeline(o, Progress.NONE).run().fit();
+		final double seK = fit.modelStandardErrors[0];
+		assertEquals(m.truth.k, fit.modelValues[0], Math.min(3 * seK, 0.03 * m.truth.k), "K from real EM texture");
+		assertEquals(m.truth.centerX, fit.modelValues[1], 0.005 * m.truth.tileWidth);
+		assertEquals(m.truth.centerY, fit.modelValues[2], 0.005 * m.truth.tileHeight);
+	}
+
+	@Test
 	void sameAnswerForAnyThreadCount() throws Exception {
 		final EstimateOptions one = options("threads1"), two = options("threads2");
 		one.threads = 1;
