@@ -42,9 +42,11 @@ final class BoofSift {
 		return g;
 	}
 
+	/** Times BoofCV single-threaded (twice, the first warms the JIT), then with its own threads. */
 	static void benchmark(final float[] pixels, final int w, final int h) {
 		final GrayF32 g = toGray(pixels, w, h);
-		for (int run = 0; run < 2; run++) {
+		for (int run = 0; run < 3; run++) {
+			boofcv.concurrency.BoofConcurrency.USE_CONCURRENT = run == 2;
 			final DetectDescribePoint<GrayF32, TupleDesc_F64> d = create();
 			System.gc();
 			final SiftBenchmark.HeapWatch watch = new SiftBenchmark.HeapWatch();
@@ -54,8 +56,9 @@ final class BoofSift {
 			final double sec = (System.nanoTime() - t) * 1e-9;
 			final double cpu = (SiftBenchmark.processCpuNanos() - cpu0) * 1e-9;
 			watch.stop();
-			System.out.printf("BoofCV SIFT (first octave 0, 3 scales): %.2f s wall, %.2f s process CPU, %d features, " +
-				"peak heap %.0f MB%n", sec, cpu, d.getNumberOfFeatures(), watch.peakMb());
+			System.out.printf("BoofCV SIFT (first octave 0, 3 scales, %s): %.2f s wall, %.2f s process CPU, %d " +
+				"features, peak heap %.0f MB%n", run == 2 ? "its own threads" : "1 thread", sec, cpu, d.getNumberOfFeatures(),
+				watch.peakMb());
 		}
 	}
 }
