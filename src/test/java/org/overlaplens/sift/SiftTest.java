@@ -247,6 +247,40 @@ class SiftTest {
 	}
 
 	@Test
+	void upsamplingAndMaxOctaveSizeBehaveAsDocumented() {
+		final float[] a = TEXTURE.render(256, 256, 0, 0, 1, 0.01, 13);
+		final SiftParameters plain = params(true), up = params(true), capped = params(true);
+		up.upsample = true;
+		capped.maxOctaveSize = 200; // the 256 px first octave is skipped, the 128 px second is searched
+		final List<Feature> fp = Sift.extract(a, 256, 256, null, plain, 2);
+		final List<Feature> fu = Sift.extract(a, 256, 256, null, up, 2);
+		final List<Feature> fc = Sift.extract(a, 256, 256, null, capped, 2);
+		assertTrue(fu.size() > fp.size(), "upsampling finds more: " + fu.size() + " vs " + fp.size());
+		// Upsampled coordinates are still the image's: most plain features reappear at the same place.
+		int same = 0;
+		for (final Feature f : fp)
+			for (final Feature g : fu)
+				if (Math.hypot(f.x - g.x, f.y - g.y) < 0.3 && Math.abs(g.scale / f.scale - 1) < 0.15) {
+					same++;
+					break;
+				}
+		assertTrue(same > 0.7 * fp.size(), "plain features found again with upsampling: " + same + " / " + fp.size());
+		assertTrue(!fc.isEmpty() && fc.size() < fp.size());
+		for (final Feature f : fc)
+			assertTrue(f.scale > 3.5, "feature of the skipped first octave, scale " + f.scale);
+	}
+
+	@Test
+	void tinyAndThinImagesGiveNoErrors() {
+		for (final int[] size : new int[][] { { 1, 1 }, { 3, 200 }, { 200, 2 }, { 12, 12 } }) {
+			final float[] a = TEXTURE.render(size[0], size[1], 0, 0, 1, 0.01, 14);
+			final List<Feature> f = Sift.extract(a, size[0], size[1], null, params(false), 2);
+			for (final Feature g : f)
+				assertTrue(g.x >= -0.5 && g.x < size[0] && g.y >= -0.5 && g.y < size[1]);
+		}
+	}
+
+	@Test
 	void refusesRegionOutsideImageAndBadParameters() {
 		final float[] a = new float[64 * 64];
 		assertThrows(IllegalArgumentException.class, () -> Sift.extract(a, 64, 64, new Region(10, 10, 60, 20),
