@@ -4,7 +4,7 @@ package org.overlaplens.sift;
  * Grey pixels that SIFT reads one row segment at a time, so a large tile never has to become a full
  * float image: only the region being analysed is copied. {@link #black()} and {@link #white()} map
  * the intensities to SIFT's [0,1] scale, so that the contrast threshold means the same for 8-, 16- and
- * 32-bit images.
+ * 32-bit images. SIFT calls {@link #readRow} from one thread only, each row of its region once.
  */
 public interface PixelSource {
 

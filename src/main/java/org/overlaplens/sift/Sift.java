@@ -69,7 +69,7 @@ public final class Sift {
 		final List<Feature> features = new ArrayList<>();
 		try (Parallel par = new Parallel(threads)) {
 			long t = now();
-			float[] base = read(source, ex0, ey0, w, h, par);
+			float[] base = read(source, ex0, ey0, w, h);
 			t = lap("read", t);
 			double pixelSize = 1, assumed = params.inputSigma;
 			if (params.upsample) {
@@ -103,21 +103,18 @@ public final class Sift {
 	}
 
 	/** Reads the rectangle, mapped to [0,1] by the source's black and white. */
-	private static float[] read(final PixelSource source, final int x0, final int y0, final int w, final int h,
-		final Parallel par)
+	private static float[] read(final PixelSource source, final int x0, final int y0, final int w, final int h)
 	{
 		final float[] out = new float[w * h];
 		final float black = (float) source.black();
 		final float scale = (float) (1 / (source.white() - source.black()));
-		// Sources (ImageJ processors, arrays) are read-only, so rows may be read concurrently.
-		par.forEach(h, 64, (r0, r1) -> {
-			for (int r = r0; r < r1; r++) {
-				final int off = r * w;
-				source.readRow(y0 + r, x0, w, out, off);
-				for (int i = off; i < off + w; i++)
-					out[i] = (out[i] - black) * scale;
-			}
-		});
+		// One thread: sources need not be thread-safe (TIFF readers are not), and a strip reads in ~15 ms.
+		for (int r = 0; r < h; r++) {
+			final int off = r * w;
+			source.readRow(y0 + r, x0, w, out, off);
+			for (int i = off; i < off + w; i++)
+				out[i] = (out[i] - black) * scale;
+		}
 		return out;
 	}
 
