@@ -17,6 +17,7 @@ import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.Json;
+import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.match.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.HeatmapFigure;
@@ -43,7 +44,10 @@ public final class FitPipeline {
 		final Map<String, int[]> sizes = new HashMap<>();
 		for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
 		final LensFit fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
-		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, null)));
+		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
+		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
+		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, NonLinearTransformJson
+			.of(nlt))));
 		if (sweepDx != null || sweepDy != null) {
 			final double[] dxs = OffsetSweep.range(sweepDx == null ? "0:0:1" : sweepDx);
 			final double[] dys = OffsetSweep.range(sweepDy == null ? "0:0:1" : sweepDy);

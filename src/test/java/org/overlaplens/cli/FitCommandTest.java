@@ -50,6 +50,9 @@ class FitCommandTest {
 		final List<Double> t3 = (List<Double>) off.get("T3");
 		assertEquals(s.offsets.get("T3")[0], t3.get(0), 0.3);
 		assertEquals(s.offsets.get("T3")[1], t3.get(1), 0.3);
+		final Map<String, Object> nlt = (Map<String, Object>) root.get("nonlinear_transform");
+		assertEquals("lenscorrection.NonLinearTransform", nlt.get("class"), "apply-ready, as estimate's");
+		assertTrue((Double) nlt.get("max_fit_error_px") < 0.01);
 		assertTrue(Files.size(out.resolve("sweep.png")) > 1000);
 		assertEquals(16, Files.readAllLines(out.resolve("sweep.csv")).size());
 		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(csv)), "input modified");

@@ -43,6 +43,22 @@ class EstimateLensDistortionCommandTest {
 	}
 
 	@Test
+	void estimatesASyntheticMontageHeadless(@TempDir final Path dir) throws Exception {
+		final org.overlaplens.pipeline.SynthPipeline.Options s = new org.overlaplens.pipeline.SynthPipeline.Options();
+		s.out = dir.resolve("montage");
+		s.offsetError = 3;
+		final org.overlaplens.pipeline.SynthPipeline.Result montage = org.overlaplens.pipeline.SynthPipeline.run(s);
+		final File out = dir.resolve("lens").toFile();
+		final CommandModule m = context.service(CommandService.class).run(EstimateLensDistortionCommand.class, true,
+			"project", montage.project.toFile(), "outputDir", out, "tiles", "0,1,2,3", "threads", 1).get();
+		assertTrue(!m.isCanceled(), String.valueOf(m.getCancelReason()));
+		for (final String f : new String[] { "result.json", "corrected.xml", "report.html" })
+			assertTrue(new File(out, f).isFile(), f);
+		final String json = new String(Files.readAllBytes(new File(out, "result.json").toPath()), "UTF-8");
+		assertTrue(json.contains("\"type\": \"division\""), "the CLI's defaults: " + json.substring(0, 200));
+	}
+
+	@Test
 	void badProjectCancelsWithOneLineNamingTheFile(@TempDir final Path dir) throws Exception {
 		final Path bad = dir.resolve("broken.xml");
 		Files.write(bad, "<not a trakem2 project".getBytes("ISO-8859-1"));
