@@ -52,13 +52,14 @@ public final class TiffStripReader implements AutoCloseable {
 			if (r == null) raf.close();
 			return r;
 		}
-		catch (final IOException e) {
+		catch (final IOException | RuntimeException e) {
 			if (raf != null) try {
 				raf.close();
 			}
 			catch (final IOException ignored) {
 				// nothing more to do
 			}
+			if (e instanceof OverlapLensException) throw (OverlapLensException) e;
 			return null;
 		}
 	}
@@ -108,7 +109,11 @@ public final class TiffStripReader implements AutoCloseable {
 		final long rowBytes = (long) width * (bits / 8);
 		for (int s = 0; s < strips; s++) {
 			final long rows = Math.min(rowsPerStrip, height - (long) s * rowsPerStrip);
-			if (offsets[s] < 0 || offsets[s] + rows * rowBytes > raf.length()) return null;
+			if (offsets[s] < 0) return null;
+			// ImageJ would read such a file with the missing rows black: a cut-off copy must not pass as a tile
+			if (offsets[s] + rows * rowBytes > raf.length()) throw OverlapLensException.inFile(file, "is truncated: " +
+				"its pixels end at byte " + (offsets[s] + rows * rowBytes) + " but the file has " + raf.length() +
+				" bytes (an incomplete copy?)");
 		}
 		return new TiffStripReader(file, raf, order, width, height, bits, sampleFormat, offsets, rowsPerStrip);
 	}

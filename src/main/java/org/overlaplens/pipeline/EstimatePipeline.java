@@ -68,6 +68,7 @@ public final class EstimatePipeline {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
 		final Path out = o.outDir;
+		refuseOverwritingTheProject(o.project, out);
 		prepareOutputFolder(out);
 		try {
 			final EstimateResult r = estimate(out);
@@ -291,6 +292,23 @@ public final class EstimatePipeline {
 		}
 		in.put("pairs", ps);
 		return in;
+	}
+
+	/** Files of DIR that a run replaces or deletes (a failed one too). */
+	static final String[] OUTPUT_NAMES = { "corrected.xml", ".corrected.xml.pending", "result.json", "error.txt",
+		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv" };
+
+	/** A project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything. */
+	private static void refuseOverwritingTheProject(final Path project, final Path out) {
+		for (final String name : OUTPUT_NAMES) {
+			try {
+				TrakEM2ProjectWriter.refuseInput(project, out.resolve(name));
+			}
+			catch (final OverlapLensException e) {
+				throw OverlapLensException.inFile(project, "is " + name + " in the output folder " + out +
+					", which estimate replaces; choose another --out");
+			}
+		}
 	}
 
 	private static void prepareOutputFolder(final Path out) {

@@ -1,0 +1,296 @@
+package org.overlaplens.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.Random;
+import java.util.TreeMap;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.io.Json;
+import org.overlaplens.pipeline.SynthPipeline;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.io.FileSaver;
+import ij.process.ByteProcessor;
+import ij.process.ColorProcessor;
+
+/**
+ * Every bad input of issue 8 given to {@code estimate}: one line on stderr naming the file and the
+ * problem, exit 1, a stack trace only with --debug, no result.json or corrected.xml, inputs untouched.
+ * Plus: the same bytes for any thread count and run, and stack slices read as the slice.
+ */
+class EstimateCommandTest {
+
+	@TempDir
+	static Path shared;
+	static Path montage, project;
+	static String xml;
+
+	@TempDir
+	Path dir;
+
+	@BeforeAll
+	static void synth() throws IOException {
+		final SynthPipeline.Options o = new SynthPipeline.Options();
+		o.out = shared.resolve("m");
+		o.tile = 512;
+		o.threads = 2;
+		montage = SynthPipeline.run(o).folder;
+		project = montage.resolve(SynthPipeline.PROJECT);
+		xml = new String(Files.readAllBytes(project), StandardCharsets.ISO_8859_1);
+	}
+
+	static final class Outcome {
+		int rc;
+		String out, err;
+	}
+
+	static Outcome run(final String... args) {
+		final StringWriter out = new StringWriter(), err = new StringWriter();
+		final Outcome r = new Outcome();
+		r.rc = Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+		r.out = out.toString();
+		r.err = err.toString();
+		return r;
+	}
+
+	/** Every file of the montage folder (inputs) with its bytes. */
+	static Map<String, byte[]> snapshot(final Path folder) throws IOException {
+		final Map<String, byte[]> m = new TreeMap<>();
+		try (Stream<Path> s = Files.walk(folder)) {
+			for (final Path p : (Iterable<Path>) s::iterator)
+				if (Files.isRegularFile(p)) m.put(folder.relativize(p).toString(), Files.readAllBytes(p));
+		}
+		return m;
+	}
+
+	private Path variant(final String name, final String text) throws IOException {
+		final Path p = montage.resolve(name);
+		Files.write(p, text.getBytes(StandardCharsets.ISO_8859_1));
+		return p;
+	}
+
+	/** Runs estimate on the project and checks every promise of a refusal; returns the message. */
+	private String refused(final Path projectFile, final String mentions, final String... extra) throws IOException {
+		final Map<String, byte[]> before = snapshot(montage);
+		final Path out = dir.resolve("out-" + projectFile.getFileName());
+		final String[] args = new String[3 + extra.length + 1];
+		args[0] = "estimate";
+		args[1] = projectFile.toString();
+		args[2] = "--out=" + out;
+		args[3] = "--threads=1";
+		System.arraycopy(extra, 0, args, 4, extra.length);
+		final Outcome r = run(args);
+		assertEquals(1, r.rc, r.err);
+		final String e = r.err.trim();
+		assertEquals(1, e.split("\n").length, "one line: " + e);
+		assertTrue(e.startsWith("overlap-lens estimate: "), e);
+		assertTrue(e.toLowerCase().contains(mentions.toLowerCase()), "'" + mentions + "' in: " + e);
+		assertFalse(e.contains("internal error") || e.contains("Exception") || e.contains("\tat "), e);
+		assertFalse(Files.exists(out.resolve("result.json")), "result.json after a failed run");
+		assertFalse(Files.exists(out.resolve("corrected.xml")), "corrected.xml after a failed run");
+		final Map<String, byte[]> after = snapshot(montage);
+		assertEquals(before.keySet(), after.keySet());
+		for (final String k : before.keySet()) assertArrayEquals(before.get(k), after.get(k), k + " modified");
+		// the same failure with --debug shows where
+		final String[] dbg = new String[args.length + 1];
+		System.arraycopy(args, 0, dbg, 0, args.length);
+		dbg[args.length] = "--debug";
+		final Outcome d = run(dbg);
+		assertEquals(1, d.rc);
+		assertTrue(d.err.contains("\tat org.overlaplens."), "stack trace with --debug: " + d.err);
+		return e;
+	}
+
+	/** A refusal whose message names the project file. */
+	private String refusedNaming(final Path projectFile, final String mentions, final String... extra) throws IOException {
+		final String e = refused(projectFile, mentions, extra);
+		assertTrue(e.contains(projectFile.toString()), "names " + projectFile + ": " + e);
+		return e;
+	}
+
+	private static String replaceNth(final String s, final String what, final String with, final int n) {
+		int at = -1;
+		for (int i = 0; i <= n; i++) at = s.indexOf(what, at + 1);
+		if (at < 0) throw new IllegalArgumentException(what + " #" + n);
+		return s.substring(0, at) + with + s.substring(at + what.length());
+	}
+
+	@Test
+	void malformedProjects() throws IOException {
+		refusedNaming(variant("truncated.xml", xml.substring(0, xml.length() / 2)), "truncated");
+		final byte[] junk = new byte[3000];
+		new Random(5).nextBytes(junk);
+		final Path bin = montage.resolve("binary.xml");
+		Files.write(bin, junk);
+		refusedNaming(bin, "XML");
+		refusedNaming(variant("nodoctype.xml", xml.replaceFirst("(?s)<!DOCTYPE.*?\\] >", "")), "DOCTYPE");
+		refusedNaming(variant("nolayerset.xml", xml.replace("t2_layer_set", "t2_layer_sett")), "t2_layer_set");
+		refusedNaming(variant("nowidth.xml", replaceNth(xml, "o_width=\"512\"", "", 1)), "o_width");
+		refusedNaming(variant("noheight.xml", replaceNth(xml, "o_height=\"512\"", "", 0)), "o_height");
+		refusedNaming(variant("transform5.xml", xml.replaceFirst("(matrix\\(1.0,0.0,0.0,1.0,461\\.[0-9]*),[-0-9.]*\\)",
+			"$1)")), "transform");
+		refusedNaming(variant("transformjunk.xml", replaceNth(xml, "matrix(1.0,0.0,0.0,1.0,0.0,0.0)",
+			"matrix(1.0,0.0,0.0,1.0,zero,0.0)", 1)), "transform");
+		refusedNaming(variant("nopatches.xml", xml.replaceAll("(?s)<t2_patch.*?</t2_patch>", "")), "no patches");
+		final Path gz = montage.resolve("plain.xml.gz");
+		Files.write(gz, xml.getBytes(StandardCharsets.ISO_8859_1));
+		refusedNaming(gz, "gzip");
+		final Path gzBad = montage.resolve("broken.xml.gz");
+		Files.write(gzBad, new byte[] { 0x1f, (byte) 0x8b, 8, 0, 1, 2, 3 });
+		refusedNaming(gzBad, "gzip");
+		refusedNaming(montage.resolve("missing.xml"), "no such file");
+	}
+
+	@Test
+	void badChoiceOfTilesOrLayer() throws IOException {
+		refusedNaming(project, "out of range", "--tiles", "0,7");
+		refusedNaming(project, "out of range", "--tiles", "-1,0");
+		refusedNaming(project, "no layer with z=5", "--layer", "5");
+		// tile r0_c1 far away: tiles 0 and 1 share nothing
+		final String far = xml.replaceFirst("matrix\\(1.0,0.0,0.0,1.0,461\\.[0-9]*,", "matrix(1.0,0.0,0.0,1.0,4000.0,");
+		final String e = refusedNaming(variant("apart.xml", far), "do not overlap", "--tiles", "0,1");
+		assertTrue(e.contains("0,1"), e);
+		refused(project, "--tiles", "--tiles", "0,0");
+		refused(project, "--tiles", "--tiles", "2");
+	}
+
+	@Test
+	void badImages() throws IOException {
+		refused(variant("noimage.xml", xml.replace("tile_r0_c1.tif", "gone.tif")), "gone.tif: no such");
+		final Path junk = montage.resolve("junk.tif");
+		final byte[] b = new byte[4096];
+		new Random(3).nextBytes(b);
+		Files.write(junk, b);
+		refused(variant("junk.xml", xml.replace("tile_r0_c1.tif", "junk.tif")), "junk.tif");
+		// a TIFF header that promises more than the file holds
+		final byte[] tif = Files.readAllBytes(montage.resolve("tile_r1_c0.tif"));
+		Files.write(montage.resolve("short.tif"), java.util.Arrays.copyOf(tif, tif.length / 3));
+		refused(variant("short.xml", xml.replace("tile_r1_c0.tif", "short.tif")), "short.tif: is truncated");
+		// size differs from o_width/o_height
+		final String small = xml.replace("o_width=\"512\"", "o_width=\"500\"").replace("o_height=\"512\"",
+			"o_height=\"500\"").replace("width=\"512.0\"", "width=\"500.0\"");
+		refused(variant("small.xml", small), "is 512 x 512 px but the project says o_width x o_height = 500 x 500");
+		// RGB is refused (see README: grey weights are the user's choice, not ours)
+		final ImagePlus grey = IJ.openImage(montage.resolve("tile_r0_c0.tif").toString());
+		final ColorProcessor rgb = (ColorProcessor) grey.getProcessor().convertToRGB();
+		assertTrue(new FileSaver(new ImagePlus("rgb", rgb)).saveAsTiff(montage.resolve("rgb.tif").toString()));
+		refused(variant("rgb.xml", xml.replace("tile_r0_c0.tif", "rgb.tif")), "colour");
+		// a slice that the stack does not have
+		saveStack(montage.resolve("stack2.tif"), grey, grey);
+		refused(variant("slice9.xml", xml.replace("tile_r0_c0.tif", "stack2.tif-----#slice=9")), "slice 9");
+	}
+
+	private static void saveStack(final Path file, final ImagePlus... slices) {
+		final ImageStack s = new ImageStack(slices[0].getWidth(), slices[0].getHeight());
+		for (final ImagePlus i : slices) s.addSlice(i.getProcessor().duplicate());
+		assertTrue(new FileSaver(new ImagePlus("stack", s)).saveAsTiffStack(file.toString()));
+	}
+
+	@Test
+	void stackSlicesAreReadAsThatSlice() throws Exception {
+		final ImagePlus t0 = IJ.openImage(montage.resolve("tile_r0_c0.tif").toString());
+		final ImagePlus t1 = IJ.openImage(montage.resolve("tile_r0_c1.tif").toString());
+		final ByteProcessor flat = new ByteProcessor(t0.getWidth(), t0.getHeight());
+		flat.setValue(77);
+		flat.fill();
+		final ImagePlus other = new ImagePlus("flat", flat);
+		saveStack(montage.resolve("s_a.tif"), t0, other); // tile 0 is slice 1
+		saveStack(montage.resolve("s_b.tif"), other, other, t1); // tile 1 is slice 3
+		final Path stacked = variant("stacked.xml", xml.replace("tile_r0_c0.tif", "s_a.tif-----#slice=1").replace(
+			"tile_r0_c1.tif", "s_b.tif-----#slice=3"));
+		final Path a = dir.resolve("plain"), b = dir.resolve("stacked");
+		assertEquals(0, run("estimate", project.toString(), "--out", a.toString(), "--threads", "1").rc);
+		final Outcome r = run("estimate", stacked.toString(), "--out", b.toString(), "--threads", "1");
+		assertEquals(0, r.rc, r.err);
+		assertEquals(model(a), model(b), "the same pixels give the same model");
+		// and a wrong slice is not silently the same image
+		final Path wrong = variant("wrongslice.xml", xml.replace("tile_r0_c1.tif", "s_b.tif-----#slice=2"));
+		final Outcome w = run("estimate", wrong.toString(), "--out", dir.resolve("w").toString(), "--threads", "1");
+		assertEquals(1, w.rc, "a flat slice has no features to match");
+	}
+
+	@SuppressWarnings("unchecked")
+	private static Object model(final Path out) throws Exception {
+		final Map<String, Object> r = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
+			"result.json")), StandardCharsets.UTF_8));
+		return Json.write(r.get("model"));
+	}
+
+	@Test
+	void tooFewMatchesSaysWhichOverlapLacksThem() throws IOException {
+		final ByteProcessor flat = new ByteProcessor(512, 512);
+		flat.setValue(100);
+		flat.fill();
+		assertTrue(new FileSaver(new ImagePlus("flat", flat)).saveAsTiff(montage.resolve("flat.tif").toString()));
+		final String e = refusedNaming(variant("flat.xml", xml.replace("tile_r1_c1.tif", "flat.tif")), "votes");
+		assertTrue(e.contains("tile_r1_c1") && e.contains("needed"), e);
+	}
+
+	@Test
+	void outputThatIsTheInputOrCannotBeWritten() throws IOException {
+		final Map<String, byte[]> before = snapshot(montage);
+		Outcome r = run("estimate", project.toString(), "--out", project.toString());
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains("is the input project"), r.err);
+		// a project called corrected.xml (or result.json) in DIR would be replaced by the outputs
+		final Path named = variant("corrected.xml", xml);
+		final byte[] mine = Files.readAllBytes(named);
+		r = run("estimate", named.toString(), "--out", montage.toString());
+		assertEquals(1, r.rc, "the project would be overwritten by DIR/corrected.xml");
+		assertTrue(r.err.trim().split("\n").length == 1 && r.err.contains("corrected.xml"), r.err);
+		assertArrayEquals(mine, Files.readAllBytes(named));
+		Files.delete(named);
+		final Path file = dir.resolve("a-file");
+		Files.write(file, new byte[] { 1 });
+		r = run("estimate", project.toString(), "--out", file.resolve("sub").toString());
+		assertEquals(1, r.rc);
+		assertEquals(1, r.err.trim().split("\n").length, r.err);
+		assertTrue(r.err.contains("a-file") && !r.err.contains("internal error"), r.err);
+		r = run("estimate", project.toString(), "--out", file.toString());
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains(file.toString()) && r.err.trim().split("\n").length == 1, r.err);
+		final Map<String, byte[]> after = snapshot(montage);
+		for (final String k : before.keySet()) assertArrayEquals(before.get(k), after.get(k), k);
+	}
+
+	@Test
+	void aFailedRunRemovesAnEarlierResult() throws IOException {
+		final Path out = dir.resolve("o");
+		assertEquals(0, run("estimate", project.toString(), "--out", out.toString(), "--threads", "1").rc);
+		assertTrue(Files.exists(out.resolve("result.json")));
+		final Outcome r = run("estimate", project.toString(), "--out", out.toString(), "--layer", "3");
+		assertEquals(1, r.rc);
+		assertFalse(Files.exists(out.resolve("result.json")));
+		assertFalse(Files.exists(out.resolve("corrected.xml")));
+		assertTrue(new String(Files.readAllBytes(out.resolve("error.txt")), StandardCharsets.UTF_8).contains("z=3"));
+	}
+
+	@Test
+	void sameBytesForAnyThreadCountAndRun() throws IOException {
+		final Path a = dir.resolve("t1"), b = dir.resolve("t2"), c = dir.resolve("t2again");
+		assertEquals(0, run("estimate", project.toString(), "--out", a.toString(), "--threads", "1").rc);
+		assertEquals(0, run("estimate", project.toString(), "--out", b.toString(), "--threads", "2").rc);
+		assertEquals(0, run("estimate", project.toString(), "--out", c.toString(), "--threads", "2").rc);
+		for (final String f : new String[] { "result.json", "corrected.xml", "matches.csv" }) {
+			final byte[] one = Files.readAllBytes(a.resolve(f));
+			assertArrayEquals(one, Files.readAllBytes(b.resolve(f)), f + ": --threads 1 vs 2");
+			assertArrayEquals(one, Files.readAllBytes(c.resolve(f)), f + ": two runs");
+		}
+	}
+}
