@@ -70,6 +70,23 @@ public final class AtomicFiles {
 		write(target, out -> out.write(bytes));
 	}
 
+	/**
+	 * Refuses an output path that is the input (also through a link or another spelling), before any work
+	 * is done: "OUT: is the WHAT; write to a new file".
+	 */
+	public static void refuseInput(final Path input, final Path out, final String what) {
+		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
+		boolean same = a.equals(b);
+		try {
+			if (!same && Files.exists(a) && Files.exists(b)) same = Files.isSameFile(a, b);
+			if (!same && Files.exists(a) && Files.isSymbolicLink(b)) same = b.toRealPath().equals(a.toRealPath());
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(out, "cannot check the output path: " + describe(e));
+		}
+		if (same) throw OverlapLensException.inFile(out, "is the " + what + "; write to a new file");
+	}
+
 	/** An IOException as a short phrase ("no such file", "permission denied", ...). */
 	public static String describe(final IOException e) {
 		if (e instanceof java.nio.file.NoSuchFileException) return "no such file or folder";

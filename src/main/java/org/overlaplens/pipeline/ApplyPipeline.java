@@ -56,6 +56,7 @@ public final class ApplyPipeline {
 	{
 		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
 		TrakEM2ProjectWriter.refuseInput(project, out);
+		AtomicFiles.refuseInput(resultJson, out, "--model file");
 		final Map<String, Object> model = readModel(resultJson);
 		final PointMap map = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);

@@ -171,7 +171,15 @@ public final class EstimatePipeline {
 			sizes.put(t.id, new int[] { (int) t.width, (int) t.height });
 			initial.put(t.id, new double[] { t.offsetX(), t.offsetY() });
 		}
-		final LensFit fit = LensEstimator.estimate(matches, sizes, initial, placed.get(0).id, fo);
+		final LensFit fit;
+		try {
+			fit = LensEstimator.estimate(matches, sizes, initial, placed.get(0).id, fo);
+		}
+		catch (final OverlapLensException e) {
+			// too few matches, a diverged or folding fit: a problem of this project's tiles
+			if (e.getMessage().startsWith("--")) throw e;
+			throw OverlapLensException.inFile(o.project, e.getMessage());
+		}
 		progress.stage("fit", fit.model.type() + " " + describe(fit) + String.format(Locale.ROOT,
 			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null
 				? Double.NaN : fit.heldout.rms));

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.ImageRegions;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.FeaturesCsv;
@@ -37,6 +38,7 @@ public final class FeaturesPipeline {
 	public static int run(final Path image, final int slice, final Region roi, final SiftParameters params,
 		final int threads, final Path out)
 	{
+		AtomicFiles.refuseInput(image, out, "input image");
 		final List<Feature> features = extract(image, slice, roi, params, threads);
 		FeaturesCsv.write(out, features);
 		return features.size();

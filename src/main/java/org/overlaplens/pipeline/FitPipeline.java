@@ -35,18 +35,29 @@ public final class FitPipeline {
 	public static LensFit run(final Path matchesCsv, final int width, final int height, final Path outDir,
 		final FitOptions options, final String sweepDx, final String sweepDy)
 	{
+		AtomicFiles.refuseInput(matchesCsv, outDir.resolve("result.json"), "input MATCHES.csv");
+		// bad options before any work, so nothing is written for them
+		final double[] dxs = sweepDx == null && sweepDy == null ? null : range("--sweep-dx", sweepDx);
+		final double[] dys = dxs == null ? null : range("--sweep-dy", sweepDy);
 		final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
 		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
 		checkInside(matches, width, height, matchesCsv);
 		final String fixed = matches.get(0).tileA;
-		final Map<String, double[]> offsets = initialOffsets(matches, fixed);
+		final Map<String, double[]> offsets;
+		final LensFit fit;
 		final Map<String, int[]> sizes = new HashMap<>();
-		for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
-		final LensFit fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
+		try {
+			offsets = initialOffsets(matches, fixed);
+			for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
+			fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
+		}
+		catch (final OverlapLensException e) {
+			// what the data cannot support is a problem of the file: say which
+			if (e.getMessage().startsWith("--")) throw e;
+			throw OverlapLensException.inFile(matchesCsv, e.getMessage());
+		}
 		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, null)));
-		if (sweepDx != null || sweepDy != null) {
-			final double[] dxs = OffsetSweep.range(sweepDx == null ? "0:0:1" : sweepDx);
-			final double[] dys = OffsetSweep.range(sweepDy == null ? "0:0:1" : sweepDy);
+		if (dxs != null) {
 			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
 			final List<OffsetSweep.Row> rows = OffsetSweep.run(base, 1, dxs, dys);
 			OffsetSweep.writeCsv(outDir.resolve("sweep.csv"), rows);
@@ -54,6 +65,15 @@ public final class FitPipeline {
 				fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
 		}
 		return fit;
+	}
+
+	private static double[] range(final String option, final String spec) {
+		try {
+			return OffsetSweep.range(spec == null ? "0:0:1" : spec);
+		}
+		catch (final OverlapLensException e) {
+			throw new OverlapLensException(option + ": " + e.getMessage());
+		}
 	}
 
 	/** Refuses data where more than 5% of the points lie outside the tile. */
