@@ -64,6 +64,14 @@ public final class TrakEM2ProjectReader {
 		catch (final IOException e) {
 			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
 		}
+		return parse(file, raw);
+	}
+
+	/**
+	 * The project in {@code raw}, the bytes of {@code file} (which names it in messages and anchors relative
+	 * image paths; it is not read).
+	 */
+	public static TrakEM2Project parse(final Path file, final byte[] raw) {
 		final boolean gz = raw.length >= 2 && (raw[0] & 0xff) == 0x1f && (raw[1] & 0xff) == 0x8b;
 		if (!gz && file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz"))
 			throw OverlapLensException.inFile(file, "is named .gz but is not gzip-compressed");
