@@ -78,20 +78,43 @@ public final class TrakEM2ProjectReader {
 		final byte[] bytes = gz ? ProjectFileText.gunzip(file, raw) : raw;
 		final Charset cs = ProjectFileText.charsetOf(file, bytes);
 		final String text = ProjectFileText.decode(file, bytes, cs);
-		final List<Raw> elements = saxElements(file, text);
-		final XmlTextScanner.Result scan;
+		XmlTextScanner.Result early = null;
+		String scanError = null;
 		try {
-			scan = XmlTextScanner.scan(text);
+			early = XmlTextScanner.scan(text);
 		}
 		catch (final RuntimeException e) {
-			throw OverlapLensException.inFile(file, "cannot locate the XML markup in the text (" + e.getMessage() + ")");
+			// the SAX parser says what is wrong, with a line number; if it does not, this does
+			scanError = e.getMessage();
 		}
+		refuseParameterEntities(file, text, early);
+		final List<Raw> elements = saxElements(file, text);
+		final XmlTextScanner.Result scan;
+		if (early != null) scan = early;
+		else throw OverlapLensException.inFile(file, "cannot locate the XML markup in the text (" + scanError + ")");
 		if (scan.elements.size() != elements.size())
 			throw OverlapLensException.inFile(file, "uses entity references that expand to markup; OverlapLens cannot edit such a file");
 		for (int i = 0; i < elements.size(); i++)
 			if (!scan.elements.get(i).name.equals(elements.get(i).name))
 				throw OverlapLensException.inFile(file, "uses entity references that expand to markup; OverlapLens cannot edit such a file");
 		return build(file, text, cs, gz, elements, scan);
+	}
+
+	private static final Pattern PE_REFERENCE = Pattern.compile("%[A-Za-z_:][-A-Za-z0-9._:]*;");
+
+	/**
+	 * TrakEM2 never writes parameter entities; refusing their references keeps the DTD a plain list of
+	 * declarations and avoids a JDK parser path that prints a stack trace to stderr on bad entity values.
+	 */
+	private static void refuseParameterEntities(final Path file, final String text, final XmlTextScanner.Result scan) {
+		final String subset = scan == null ? text : scan.subsetStart < 0 ? "" : text.substring(scan.subsetStart,
+			scan.subsetEnd);
+		final Matcher m = PE_REFERENCE.matcher(subset);
+		if (m.find()) {
+			final int at = (scan == null ? 0 : scan.subsetStart) + m.start();
+			throw OverlapLensException.atLine(file, XmlTextScanner.lineOf(text, at), "the DOCTYPE uses a parameter " +
+				"entity (" + m.group() + "); TrakEM2 projects have none, and OverlapLens does not expand them");
+		}
 	}
 
 	private static List<Raw> saxElements(final Path file, final String text) {

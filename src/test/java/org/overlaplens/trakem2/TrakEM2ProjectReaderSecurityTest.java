@@ -2,15 +2,19 @@ package org.overlaplens.trakem2;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
 
 /**
  * Issue 8's hardened parsing: no external DTD or entity is ever read (a project is data, not a pointer
@@ -54,8 +58,7 @@ class TrakEM2ProjectReaderSecurityTest {
 		final Path markup = write("layer.txt", "<t2_layer oid=\"99\" thickness=\"1.0\" z=\"42.0\"></t2_layer>");
 		final Path secret = write("secret.txt", "SECRET");
 		final String subset = "\t<!ENTITY who \"tester\">\n\t<!ENTITY layer SYSTEM \"" + markup.toUri() + "\">\n" +
-			"\t<!ENTITY secret SYSTEM \"" + secret.toUri() + "\">\n\t<!ENTITY % remote SYSTEM \"" + dtd.toUri() +
-			"\">\n\t%remote;\n";
+			"\t<!ENTITY secret SYSTEM \"" + secret.toUri() + "\">\n";
 		final Path file = write("x.xml", project("SYSTEM \"" + dtd.toUri() + "\" ", subset, "\t\t&layer;&secret;\n",
 			""));
 		// read, the DTD fails to parse and the entity's markup makes the file one OverlapLens refuses to edit
@@ -63,6 +66,31 @@ class TrakEM2ProjectReaderSecurityTest {
 		assertEquals(1, p.layers().size(), "the external entity's markup was not read");
 		assertEquals("tester", p.patches().get(0).title);
 		assertFalse(p.text.contains("SECRET"));
+	}
+
+	@Test
+	void parameterEntitiesAreRefusedInOneLine() throws IOException {
+		final Path dtd = write("evil.dtd", "<!ENTITY who \"from the external DTD\">");
+		final Path remote = write("remote.xml", project("", "\t<!ENTITY % remote SYSTEM \"" + dtd.toUri() +
+			"\">\n\t%remote;\n", "", ""));
+		assertRefused(remote, "parameter entity (%remote;)");
+		// the JDK's parser prints a stack trace for this one; we refuse it before
+		final Path bad = write("bad.xml", "<!DOCTYPE t [ <!ENTITY % p \"<!ENTITY x 'abc\"> %p; ]><t/>");
+		assertRefused(bad, "parameter entity (%p;)");
+	}
+
+	private static void assertRefused(final Path file, final String message) {
+		final PrintStream err = System.err;
+		final ByteArrayOutputStream captured = new ByteArrayOutputStream();
+		System.setErr(new PrintStream(captured, true));
+		try {
+			final OverlapLensException e = assertThrows(OverlapLensException.class, () -> TrakEM2ProjectReader.read(file));
+			assertTrue(e.getMessage().startsWith(file + ":") && e.getMessage().contains(message), e.getMessage());
+		}
+		finally {
+			System.setErr(err);
+		}
+		assertEquals("", captured.toString(), "nothing printed to stderr");
 	}
 
 	@Test
