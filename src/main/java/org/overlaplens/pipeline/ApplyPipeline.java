@@ -18,6 +18,7 @@ import org.overlaplens.model.DivisionModel;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.trakem2.CoordinateTransformSpec;
+import org.overlaplens.trakem2.CoordinateTransforms;
 import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.trakem2.TrakEM2Patch;
@@ -88,6 +89,28 @@ public final class ApplyPipeline {
 			else skipped.add(patch.oid);
 			if (!fits && forceSize) forced.add(patch);
 		}
+		// a transform OverlapLens cannot evaluate stays as it is (verbatim), and so does its patch: the
+		// corrected box cannot be computed through it
+		final List<String> unknown = new ArrayList<>();
+		for (final java.util.Iterator<String> it = corrected.iterator(); it.hasNext();) {
+			final TrakEM2Patch patch = p.patch(it.next());
+			for (final CoordinateTransformSpec existing : patch.transforms) {
+				try {
+					CoordinateTransforms.toPointMap(existing);
+				}
+				catch (final IllegalArgumentException e) {
+					log.println(String.format(Locale.ROOT, "warning: patch %s (%s) keeps its coordinate transform and " +
+						"is not corrected: %s", patch.oid, patch.title, e.getMessage()));
+					unknown.add(patch.oid);
+					it.remove();
+					break;
+				}
+			}
+		}
+		skipped.addAll(unknown);
+		if (corrected.isEmpty() && !unknown.isEmpty())
+			throw OverlapLensException.inFile(project, "no patch can be corrected: the coordinate transforms of " +
+				"patches " + String.join(", ", unknown) + " cannot be evaluated by OverlapLens");
 		if (corrected.isEmpty())
 			throw OverlapLensException.inFile(project, "no patch has the model's tile size " + tile[0] + " x " +
 				tile[1] + " px" + (p.patches().isEmpty() ? " (the project has no patches)" : "; use --force-size to correct them anyway"));
@@ -100,6 +123,7 @@ public final class ApplyPipeline {
 			log.println(String.format(Locale.ROOT, "warning: the fit is off by up to %.3g px; try a higher --degree",
 				fit.maxErrorPx));
 		for (final String oid : skipped) {
+			if (unknown.contains(oid)) continue;
 			final TrakEM2Patch s = p.patch(oid);
 			log.println(String.format(Locale.ROOT, "warning: patch %s (%s) is %d x %d px, not the model's %d x %d; " +
 				"left as it is (--force-size corrects it anyway)", s.oid, s.title, s.oWidth, s.oHeight, tile[0], tile[1]));

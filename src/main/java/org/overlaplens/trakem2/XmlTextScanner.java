@@ -102,6 +102,13 @@ final class XmlTextScanner {
 		return r;
 	}
 
+	/** The position after the quote that closes a literal (an unclosed one must not restart the scan at 0). */
+	private int closingQuote(final char quote, final int from) {
+		final int i = t.indexOf(quote, from);
+		if (i < 0) throw new IllegalStateException("unterminated quoted string in the DOCTYPE");
+		return i + 1;
+	}
+
 	private int after(final String end, final int from) {
 		final int i = t.indexOf(end, from);
 		if (i < 0) throw new IllegalStateException("unterminated markup");
@@ -114,13 +121,13 @@ final class XmlTextScanner {
 		p += 2;
 		while (p < t.length()) {
 			final char c = t.charAt(p);
-			if (c == '"' || c == '\'') p = t.indexOf(c, p + 1) + 1;
+			if (c == '"' || c == '\'') p = closingQuote(c, p + 1);
 			else if (c == '[') {
 				r.subsetStart = ++p;
 				while (true) {
 					if (t.startsWith("<!--", p)) p = after("-->", p + 4);
 					else if (t.startsWith("<?", p)) p = after("?>", p + 2);
-					else if (t.charAt(p) == '"' || t.charAt(p) == '\'') p = t.indexOf(t.charAt(p), p + 1) + 1;
+					else if (t.charAt(p) == '"' || t.charAt(p) == '\'') p = closingQuote(t.charAt(p), p + 1);
 					else if (t.charAt(p) == ']') break;
 					else p++;
 				}
@@ -148,6 +155,7 @@ final class XmlTextScanner {
 				final boolean self = c == '/';
 				final int close = p;
 				p = t.indexOf('>', p) + 1;
+				if (p == 0) throw new IllegalStateException("unterminated start tag at " + start);
 				final Element e = new Element(name, start, close, p, self);
 				e.attrs.addAll(attrs);
 				return e;
@@ -159,6 +167,7 @@ final class XmlTextScanner {
 			final char q = t.charAt(p);
 			final int vs = p + 1;
 			final int ve = t.indexOf(q, vs);
+			if (ve < 0) throw new IllegalStateException("unterminated attribute value at " + an);
 			attrs.add(new Attr(aname, spaceStart, an, vs, ve));
 			p = ve + 1;
 		}

@@ -140,13 +140,13 @@ class MainTest {
 		final Path out = dir.resolve("corrected.xml");
 		final EstimateCommandTest.Outcome r = EstimateCommandTest.run("apply", with.toString(), "--model", result
 			.toString(), "--out", out.toString());
-		if (r.rc == 0) assertTrue(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).contains(unknown),
-			"the unknown transform is kept verbatim");
-		else {
-			// refusing the patch is fine too, as long as nothing is written and it says why
-			assertEquals(1, r.err.trim().split("\n").length, r.err);
-			assertFalse(Files.exists(out));
-		}
+		assertEquals(0, r.rc, r.err);
+		final String text = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
+		assertTrue(text.contains(unknown), "the unknown transform is kept verbatim");
+		assertTrue(r.out.contains("warning: patch 6 (b) keeps its coordinate transform and is not corrected"), r.out);
+		assertTrue(r.out.contains("corrected 1 of 2 patches"), r.out);
+		// and the project that holds it is still untouched
+		assertTrue(new String(Files.readAllBytes(with), StandardCharsets.ISO_8859_1).contains(unknown));
 	}
 
 	@Test

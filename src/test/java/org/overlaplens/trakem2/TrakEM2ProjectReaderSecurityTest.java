@@ -77,6 +77,10 @@ class TrakEM2ProjectReaderSecurityTest {
 		// the JDK's parser prints a stack trace for this one; we refuse it before
 		final Path bad = write("bad.xml", "<!DOCTYPE t [ <!ENTITY % p \"<!ENTITY x 'abc\"> %p; ]><t/>");
 		assertRefused(bad, "parameter entity (%p;)");
+		// found by fuzzing: the file ends inside an entity value of the DTD
+		final Path cut = write("cut.xml", "<?xml version=\"1.0\"?>\n<!DOCTYPE trakem2_anything [\n\t<!ENTITY who " +
+			"\"tester>\n</trakem2>\n");
+		assertRefused(cut, "malformed XML");
 	}
 
 	private static void assertRefused(final Path file, final String message) {
