@@ -64,26 +64,57 @@ public final class TrakEM2ProjectReader {
 		catch (final IOException e) {
 			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
 		}
+		return parse(file, raw);
+	}
+
+	/**
+	 * The project in {@code raw}, the bytes of {@code file} (which names it in messages and anchors relative
+	 * image paths; it is not read).
+	 */
+	public static TrakEM2Project parse(final Path file, final byte[] raw) {
 		final boolean gz = raw.length >= 2 && (raw[0] & 0xff) == 0x1f && (raw[1] & 0xff) == 0x8b;
 		if (!gz && file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz"))
 			throw OverlapLensException.inFile(file, "is named .gz but is not gzip-compressed");
 		final byte[] bytes = gz ? ProjectFileText.gunzip(file, raw) : raw;
 		final Charset cs = ProjectFileText.charsetOf(file, bytes);
 		final String text = ProjectFileText.decode(file, bytes, cs);
-		final List<Raw> elements = saxElements(file, text);
-		final XmlTextScanner.Result scan;
+		XmlTextScanner.Result early = null;
+		String scanError = null;
 		try {
-			scan = XmlTextScanner.scan(text);
+			early = XmlTextScanner.scan(text);
 		}
 		catch (final RuntimeException e) {
-			throw OverlapLensException.inFile(file, "cannot locate the XML markup in the text (" + e.getMessage() + ")");
+			// the SAX parser says what is wrong, with a line number; if it does not, this does
+			scanError = e.getMessage();
 		}
+		refuseParameterEntities(file, text, early);
+		final List<Raw> elements = saxElements(file, text);
+		final XmlTextScanner.Result scan;
+		if (early != null) scan = early;
+		else throw OverlapLensException.inFile(file, "cannot locate the XML markup in the text (" + scanError + ")");
 		if (scan.elements.size() != elements.size())
 			throw OverlapLensException.inFile(file, "uses entity references that expand to markup; OverlapLens cannot edit such a file");
 		for (int i = 0; i < elements.size(); i++)
 			if (!scan.elements.get(i).name.equals(elements.get(i).name))
 				throw OverlapLensException.inFile(file, "uses entity references that expand to markup; OverlapLens cannot edit such a file");
 		return build(file, text, cs, gz, elements, scan);
+	}
+
+	private static final Pattern PE_REFERENCE = Pattern.compile("%[A-Za-z_:][-A-Za-z0-9._:]*;");
+
+	/**
+	 * TrakEM2 never writes parameter entities; refusing their references keeps the DTD a plain list of
+	 * declarations and avoids a JDK parser path that prints a stack trace to stderr on bad entity values.
+	 */
+	private static void refuseParameterEntities(final Path file, final String text, final XmlTextScanner.Result scan) {
+		final String subset = scan == null ? text : scan.subsetStart < 0 ? "" : text.substring(scan.subsetStart,
+			scan.subsetEnd);
+		final Matcher m = PE_REFERENCE.matcher(subset);
+		if (m.find()) {
+			final int at = (scan == null ? 0 : scan.subsetStart) + m.start();
+			throw OverlapLensException.atLine(file, XmlTextScanner.lineOf(text, at), "the DOCTYPE uses a parameter " +
+				"entity (" + m.group() + "); TrakEM2 projects have none, and OverlapLens does not expand them");
+		}
 	}
 
 	private static List<Raw> saxElements(final Path file, final String text) {
@@ -127,7 +158,13 @@ public final class TrakEM2ProjectReader {
 			f.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
 			final SAXParser parser = f.newSAXParser();
 			// a byte-order mark is part of the text (and written back) but not of the XML
-			parser.parse(new InputSource(new StringReader(text.startsWith("\uFEFF") ? text.substring(1) : text)), h);
+			QuietStderr.begin();
+			try {
+				parser.parse(new InputSource(new StringReader(text.startsWith("\uFEFF") ? text.substring(1) : text)), h);
+			}
+			finally {
+				QuietStderr.end();
+			}
 		}
 		catch (final SAXParseException e) {
 			final String what = e.getMessage() == null ? "malformed XML" : e.getMessage();
@@ -141,6 +178,45 @@ public final class TrakEM2ProjectReader {
 			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
 		}
 		return out;
+	}
+
+	/**
+	 * The JDK's parser prints a stack trace to System.err (and then reports the error properly) when the
+	 * file ends inside the DTD, e.g. in an unterminated entity value; the user must still see one line.
+	 * Output of the parsing thread is dropped while it parses; other threads' output passes.
+	 */
+	private static final class QuietStderr extends java.io.FilterOutputStream {
+		private static final ThreadLocal<Boolean> QUIET = ThreadLocal.withInitial(() -> Boolean.FALSE);
+
+		private QuietStderr(final java.io.OutputStream err) {
+			super(err);
+		}
+
+		static synchronized void begin() {
+			if (!(System.err instanceof Gate)) System.setErr(new Gate(System.err));
+			QUIET.set(Boolean.TRUE);
+		}
+
+		static void end() {
+			QUIET.set(Boolean.FALSE);
+		}
+
+		@Override
+		public void write(final int b) throws IOException {
+			if (!QUIET.get()) out.write(b);
+		}
+
+		@Override
+		public void write(final byte[] b, final int off, final int len) throws IOException {
+			if (!QUIET.get()) out.write(b, off, len);
+		}
+
+		/** The System.err that passes through QuietStderr. */
+		private static final class Gate extends java.io.PrintStream {
+			Gate(final java.io.PrintStream err) {
+				super(new QuietStderr(err), true);
+			}
+		}
 	}
 
 	private static String truncatedHint(final String msg) {
