@@ -43,6 +43,11 @@ public final class TrakEM2ProjectReader {
 	private static final Pattern SLICE = Pattern.compile("^(.*)-----#slice=([0-9]+)$");
 	private static final Pattern ABSOLUTE = Pattern.compile("^[a-zA-Z]*:/.*$|^/.*$|[a-zA-Z]:.*$");
 
+	/** TrakEM2's rule for an absolute file_path (after '\\' -> '/'); others are relative to the XML's folder. */
+	static boolean isAbsolute(final String path) {
+		return ABSOLUTE.matcher(path).matches();
+	}
+
 	/** One start tag as the SAX parser reported it. */
 	private static final class Raw {
 		final String name;

@@ -49,7 +49,7 @@ public final class TrakEM2ProjectWriter {
 		final Map<String, CoordinateTransformSpec> newTransforms, final Path out)
 	{
 		refuseInput(project.file, out);
-		final String text = correctedText(project, newTransforms);
+		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent());
 		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
 		final byte[] bytes = text.getBytes(project.charset);
 		AtomicFiles.write(out, o -> {
@@ -77,12 +77,18 @@ public final class TrakEM2ProjectWriter {
 		if (same) throw OverlapLensException.inFile(out, "is the input project; write the corrected project to a new file");
 	}
 
-	/** The corrected text (the input text itself when newTransforms is empty). */
-	static String correctedText(final TrakEM2Project project, final Map<String, CoordinateTransformSpec> newTransforms) {
-		if (newTransforms.isEmpty()) return project.text;
+	/**
+	 * The corrected text for a file in {@code outDir} (the input text itself when newTransforms is empty and
+	 * the folder is the input's).
+	 */
+	static String correctedText(final TrakEM2Project project, final Map<String, CoordinateTransformSpec> newTransforms,
+		final Path outDir)
+	{
 		final String t = project.text;
-		final String nl = t.contains("\r\n") ? "\r\n" : "\n";
 		final List<Edit> edits = new ArrayList<>();
+		relocateImages(project, outDir, edits);
+		if (newTransforms.isEmpty()) return apply(t, edits);
+		final String nl = t.contains("\r\n") ? "\r\n" : "\n";
 		// TrakEM2 finds a CT kept only in its file (ct_id, no inline child) under trakem2.<unuid>/trakem2.cts/:
 		// the new unuid would lose it, and so would a correction of that patch
 		for (final TrakEM2Patch p : project.patches())
@@ -114,6 +120,26 @@ public final class TrakEM2ProjectWriter {
 		setAttribute(t, pe, "unuid", unuid, edits);
 		setAttribute(t, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
 		return apply(t, edits);
+	}
+
+	/**
+	 * Relative file_path values resolve against the folder holding the XML: a project written to another
+	 * folder gets them relative to that folder, or it would open with every image missing.
+	 */
+	private static void relocateImages(final TrakEM2Project project, final Path outDir, final List<Edit> edits) {
+		final Path inDir = project.file.toAbsolutePath().normalize().getParent();
+		if (outDir == null || inDir == null || outDir.equals(inDir)) return;
+		for (final TrakEM2Patch p : project.patches()) {
+			final XmlTextScanner.Element e = project.scan.elements.get(p.elementIndex);
+			final XmlTextScanner.Attr a = e.attr("file_path");
+			if (a == null) continue;
+			// escapes cannot change whether a path starts with '/' or a drive letter
+			final String raw = project.text.substring(a.valueStart, a.valueEnd).replace('\\', '/');
+			if (TrakEM2ProjectReader.isAbsolute(raw)) continue;
+			String rel = outDir.relativize(p.imagePath.toAbsolutePath().normalize()).toString().replace('\\', '/');
+			if (p.sliceIndex >= 0) rel += "-----#slice=" + p.sliceIndex;
+			edits.add(new Edit(a.valueStart, a.valueEnd, XmlText.escapeAttribute(rel), edits.size()));
+		}
 	}
 
 	private static void editPatch(final TrakEM2Project project, final TrakEM2Patch p, final CoordinateTransformSpec ct,

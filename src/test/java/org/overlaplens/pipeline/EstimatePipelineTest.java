@@ -82,7 +82,10 @@ class EstimatePipelineTest {
 		assertEquals("lenscorrection.NonLinearTransform", nlt.get("class"));
 		assertTrue((Double) nlt.get("max_fit_error_px") < 0.01);
 		final List<TrakEM2Patch> patches = TrakEM2ProjectReader.read(out.resolve("corrected.xml")).patches();
-		for (final TrakEM2Patch p : patches) assertEquals(nlt.get("data"), p.transforms.get(0).data, "patch " + p.oid);
+		for (final TrakEM2Patch p : patches) {
+			assertEquals(nlt.get("data"), p.transforms.get(0).data, "patch " + p.oid);
+			assertTrue(Files.isRegularFile(p.imagePath), "corrected.xml (in another folder) finds " + p.imagePath);
+		}
 		assertEquals(((Map<?, ?>) json.get("matches")).get("total"), (double) MatchesCsv.read(out.resolve(
 			"matches.csv")).size());
 		final String html = new String(Files.readAllBytes(out.resolve("report.html")), "UTF-8");

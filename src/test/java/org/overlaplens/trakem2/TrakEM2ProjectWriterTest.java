@@ -221,4 +221,19 @@ class TrakEM2ProjectWriterTest {
 		assertTrue(q.gzipped);
 		assertEquals(1, q.patch("5").transforms.size());
 	}
+
+	@Test
+	void aProjectWrittenElsewhereStillFindsItsImages() throws Exception {
+		final Path in = dir.resolve("p.xml");
+		TrakEM2ProjectCreator.write(in, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
+			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "/abs/b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final Path out = dir.resolve("elsewhere/deeper/corrected.xml");
+		TrakEM2ProjectWriter.writeCorrected(p, Collections.singletonMap("5", lens(100, 80)), out);
+		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
+		assertEquals(p.patches().get(0).imagePath, q.patches().get(0).imagePath, "relative path re-based");
+		assertEquals(p.patches().get(1).imagePath, q.patches().get(1).imagePath, "absolute path kept");
+		assertTrue(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).contains(
+			"file_path=\"../../tiles/a.tif\""));
+	}
 }
