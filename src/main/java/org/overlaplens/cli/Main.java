@@ -36,6 +36,15 @@ public final class Main implements Runnable {
 		final CommandLine cl = new CommandLine(new Main());
 		cl.setOut(out);
 		cl.setErr(err);
+		// bad usage: one line and where to look, not the whole usage text (cli.md: a one-line message)
+		cl.setParameterExceptionHandler((ex, a) -> {
+			final CommandLine c = ex.getCommandLine();
+			err.println((c.getParent() == null ? "overlap-lens" : "overlap-lens " + c.getCommandName()) + ": " + ex
+				.getMessage().replace('\n', ' ') +
+				" (see: overlap-lens " + (c.getParent() == null ? "" : c.getCommandName() + " ") + "--help)");
+			err.flush();
+			return c.getCommandSpec().exitCodeOnInvalidInput();
+		});
 		cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
 			if (debug) ex.printStackTrace(err);
 			err.println("overlap-lens " + commandLine.getCommandName() + ": " + message(ex));

@@ -66,7 +66,14 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.project = project.toPath();
 		o.outDir = outputDir.toPath();
 		o.tiles = parseTiles(tiles);
-		o.layer = layer == null || layer.trim().isEmpty() ? null : Double.valueOf(layer.trim());
+		if (layer != null && !layer.trim().isEmpty()) {
+			try {
+				o.layer = Double.valueOf(layer.trim());
+			}
+			catch (final NumberFormatException e) {
+				throw new org.overlaplens.OverlapLensException("layer '" + layer + "' is not a z value");
+			}
+		}
 		o.norm = norm;
 		o.window = window;
 		o.model = model;
@@ -74,14 +81,25 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.regularizer = regularizer;
 		o.lambda = lambda;
 		o.tileModel = tileModel;
-		if (sweepDx != null && !sweepDx.trim().isEmpty()) o.sweepDx = SweepRange.parse("sweepDx", sweepDx.trim());
-		if (sweepDy != null && !sweepDy.trim().isEmpty()) o.sweepDy = SweepRange.parse("sweepDy", sweepDy.trim());
+		final boolean dx = sweepDx != null && !sweepDx.trim().isEmpty(), dy = sweepDy != null && !sweepDy.trim().isEmpty();
+		if (dx != dy) throw new org.overlaplens.OverlapLensException("sweepDx and sweepDy go together");
+		if (dx) {
+			o.sweepDx = SweepRange.parse("sweepDx", sweepDx.trim());
+			o.sweepDy = SweepRange.parse("sweepDy", sweepDy.trim());
+		}
 		if (threads > 0) o.threads = threads;
 		o.commandLine = java.util.Arrays.asList("run(\"Estimate Lens Distortion...\", \"project=[" + project +
-			"] outputdir=[" + outputDir + "] model=" + model + " objective=" + objective + "\");");
+			"] outputdir=[" + outputDir + "] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] norm=" + norm +
+			" window=" + window + " model=" + model + " objective=" + objective + " regularizer=" + regularizer +
+			" lambda=" + lambda + " tilemodel=" + tileModel + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
+			"] threads=" + threads + "\");");
 		final EstimateResult result = new EstimatePipeline(o, progress()).run();
 		show(result.figures(), result.tables());
 		log().info("Overlap Lens: report written to " + result.report());
+	}
+
+	private static String nz(final String s) {
+		return s == null ? "" : s.trim();
 	}
 
 	static int[] parseTiles(final String text) {

@@ -78,6 +78,7 @@ public final class EstimatePipeline {
 			// no result.json or corrected.xml from a failed run; say why in a clearly named file
 			deleteQuietly(out.resolve("result.json"));
 			deleteQuietly(out.resolve("corrected.xml"));
+			deleteQuietly(out.resolve(".corrected.xml.pending"));
 			try {
 				AtomicFiles.writeString(out.resolve("error.txt"), "estimate failed: " +
 					(e instanceof OverlapLensException ? e.getMessage() : e.toString()) + "\n");
@@ -167,10 +168,17 @@ public final class EstimatePipeline {
 		final FitOptions fo = fitOptions();
 		final Map<String, int[]> sizes = new LinkedHashMap<>();
 		final Map<String, double[]> initial = new LinkedHashMap<>();
+		// Offsets in the fixed tile's pixel axes, anchored at its world origin: world offsets for unrotated
+		// tiles, and still right when the whole layer is rotated or scaled (the fit places tiles by offsets).
+		final TileGeometry fixedTile = placed.get(0);
+		final double[] local = new double[2];
 		for (final TileGeometry t : placed) {
 			sizes.put(t.id, new int[] { (int) t.width, (int) t.height });
-			initial.put(t.id, new double[] { t.offsetX(), t.offsetY() });
+			fixedTile.toLocal(t.offsetX(), t.offsetY(), local);
+			initial.put(t.id, new double[] { fixedTile.offsetX() + local[0], fixedTile.offsetY() + local[1] });
 		}
+		final List<String> extraWarnings = linearPartWarnings(placed, o.tileModel);
+		for (final String w : extraWarnings) progress.warning(w);
 		final LensFit fit;
 		try {
 			fit = LensEstimator.estimate(matches, sizes, initial, placed.get(0).id, fo);
@@ -210,6 +218,7 @@ public final class EstimatePipeline {
 		for (final String line : applyLog.toString().split("\n"))
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
+		addWarnings(result, extraWarnings);
 		result.put("input", inputSummary(project, sel, patches, features, overlaps, estimates, shift, pairs));
 		result.put("options", o.toMap());
 
@@ -257,6 +266,35 @@ public final class EstimatePipeline {
 				sb.append(String.format(Locale.ROOT, " +- %.2g", fit.modelStandardErrors[i]));
 		}
 		return sb.toString();
+	}
+
+	/**
+	 * Tiles whose patch affines differ from the fixed tile's in rotation, scale or shear (e.g. after a rigid
+	 * montage in TrakEM2) cannot be placed by offsets alone: the difference would be read as lens distortion.
+	 */
+	static List<String> linearPartWarnings(final List<TileGeometry> tiles, final String tileModel) {
+		final List<String> w = new ArrayList<>();
+		final double[] a0 = tiles.get(0).affine();
+		for (final TileGeometry t : tiles) {
+			final double[] a = t.affine();
+			double d = 0;
+			for (int i = 0; i < 4; i++) d = Math.max(d, Math.abs(a[i] - a0[i]));
+			// 1e-4 is 0.2 px across a 2048 px tile
+			if (d > 1e-4 && tileModel.equals("translation")) w.add(String.format(Locale.ROOT, "patch %s is rotated or " +
+				"scaled relative to the fixed tile %s (affines differ by up to %.2g): with --tile-model translation that " +
+				"difference is read as lens distortion; use --tile-model rigid, similarity or affine, or estimate on the " +
+				"project before montage alignment", t.id, tiles.get(0).id, d));
+		}
+		return w;
+	}
+
+	@SuppressWarnings("unchecked")
+	private static void addWarnings(final Map<String, Object> result, final List<String> extra) {
+		if (extra.isEmpty()) return;
+		final Object w = result.get("warnings");
+		final List<Object> all = w instanceof List ? new ArrayList<>((List<Object>) w) : new ArrayList<>();
+		all.addAll(extra);
+		result.put("warnings", all);
 	}
 
 	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e) {

@@ -101,7 +101,10 @@ final class EstimateReport {
 			applied.corrected.size(), applied.skipped.isEmpty() ? "" : "; " + applied.skipped.size() +
 				" patches of another size left as they were"));
 		r.subsection("Warnings");
-		r.warnings(fit.warnings);
+		final List<String> warnings = new ArrayList<>();
+		if (result.get("warnings") instanceof List) for (final Object w : (List<?>) result.get("warnings"))
+			warnings.add(String.valueOf(w));
+		r.warnings(warnings);
 		for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {
 			if (t.getKey().startsWith("Table 2")) continue;
 			r.subsection(t.getKey());

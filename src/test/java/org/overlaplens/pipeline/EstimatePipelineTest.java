@@ -115,6 +115,20 @@ class EstimatePipelineTest {
 	}
 
 	@Test
+	void warnsWhenTilesAreRotatedRelativeToEachOtherUnderTheTranslationModel() {
+		final double c = Math.cos(0.01), sn = Math.sin(0.01);
+		final org.overlaplens.match.TileGeometry a = new org.overlaplens.match.TileGeometry("a", 100, 100, new double[] {
+			c, sn, -sn, c, 0, 0 }), same = new org.overlaplens.match.TileGeometry("b", 100, 100, new double[] { c, sn, -sn,
+				c, 90, 1 }), other = org.overlaplens.match.TileGeometry.translated("c", 100, 100, 0, 90);
+		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same), "translation").isEmpty(),
+			"a layer rotated as a whole is fine");
+		final List<String> w = EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same, other), "translation");
+		assertEquals(1, w.size());
+		assertTrue(w.get(0).contains("patch c is rotated or scaled"), w.get(0));
+		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, other), "rigid").isEmpty());
+	}
+
+	@Test
 	void sameAnswerForAnyThreadCount() throws Exception {
 		final EstimateOptions one = options("threads1"), two = options("threads2");
 		one.threads = 1;
