@@ -38,6 +38,23 @@ public final class ImageRegions {
 		return source(imp, slice, file);
 	}
 
+	/**
+	 * Slice {@code slice} (1-based) of a stack file, decoding only that page where ImageJ can (multi-page TIFF):
+	 * a project of stack slices must not decode the whole stack once per patch.
+	 */
+	public static PixelSource openSlice(final Path file, final int slice) {
+		if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "no such file");
+		ImagePlus page = null;
+		try {
+			page = new Opener().openImage(file.toAbsolutePath().toString(), slice);
+		}
+		catch (final RuntimeException e) {
+			page = null; // not a multi-page TIFF: read it whole below, which also says what is wrong
+		}
+		if (page != null && page.getStackSize() == 1) return source(page, 1, file);
+		return open(file, slice);
+	}
+
 	/** Slice {@code slice} (1-based) of an open image; {@code name} names it in error messages. */
 	public static PixelSource source(final ImagePlus imp, final int slice, final Object name) {
 		final int n = imp.getStackSize();

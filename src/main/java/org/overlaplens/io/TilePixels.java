@@ -18,8 +18,8 @@ public final class TilePixels {
 	/**
 	 * @param slice 1-based stack slice, or 0 for a single image
 	 * @param expectedWidth, expectedHeight the patch's o_width and o_height
-	 * @param black, white intensity range mapped to SIFT's [0,1] (e.g. the patch's min and max); NaN = by
-	 *          bit depth for 8- and 16-bit images
+	 * @param black, white intensity range mapped to SIFT's [0,1] (the patch's min and max, its display range
+	 *          in TrakEM2); NaN = 0..255 for 8-bit, else the image's own range
 	 */
 	public static PixelSource open(final Path file, final int slice, final int expectedWidth,
 		final int expectedHeight, final double black, final double white)
@@ -29,11 +29,47 @@ public final class TilePixels {
 		final PixelSource source;
 		final TiffStripReader tiff = slice <= 1 ? TiffStripReader.open(file) : null;
 		if (tiff != null) source = new Strips(tiff, black, white);
-		else source = ImageRegions.open(file, Math.max(1, slice));
+		else {
+			// the project's display range, as for strip TIFFs, so the same tile gives the same features however
+			// it was saved
+			final PixelSource decoded = slice > 1 ? ImageRegions.openSlice(file, slice) : ImageRegions.open(file, 1);
+			source = Double.isFinite(black) && Double.isFinite(white) && white > black ? withRange(decoded, black, white)
+				: decoded;
+		}
 		if (source.width() != expectedWidth || source.height() != expectedHeight)
 			throw OverlapLensException.inFile(file, "is " + source.width() + " x " + source.height() +
 				" px but the project says o_width x o_height = " + expectedWidth + " x " + expectedHeight);
 		return source;
+	}
+
+	private static PixelSource withRange(final PixelSource decoded, final double black, final double white) {
+		return new PixelSource() {
+
+			@Override
+			public int width() {
+				return decoded.width();
+			}
+
+			@Override
+			public int height() {
+				return decoded.height();
+			}
+
+			@Override
+			public void readRow(final int y, final int x0, final int w, final float[] dst, final int off) {
+				decoded.readRow(y, x0, w, dst, off);
+			}
+
+			@Override
+			public double black() {
+				return black;
+			}
+
+			@Override
+			public double white() {
+				return white;
+			}
+		};
 	}
 
 	/** A strip TIFF as a PixelSource; one reader per tile, rows read on demand (thread-safe: positional reads). */
