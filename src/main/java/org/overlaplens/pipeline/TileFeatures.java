@@ -1,7 +1,9 @@
 package org.overlaplens.pipeline;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.io.TilePixels;
@@ -22,6 +24,23 @@ final class TileFeatures {
 
 	private TileFeatures() {}
 
+	/** Same keypoint: within 0.5 px, scale within 5%, same orientation. */
+	private static boolean isKnown(final Feature f, final Map<Long, List<Feature>> seen) {
+		final double cx = Math.floor(f.x / 2), cy = Math.floor(f.y / 2);
+		for (int dy = -1; dy <= 1; dy++) for (int dx = -1; dx <= 1; dx++) {
+			final List<Feature> c = seen.get(cell(cx + dx, cy + dy));
+			if (c == null) continue;
+			for (final Feature g : c)
+				if (Math.abs(g.x - f.x) < 0.5 && Math.abs(g.y - f.y) < 0.5 && Math.abs(g.scale / f.scale - 1) < 0.05 &&
+					Math.abs(g.orientation - f.orientation) < 1e-3) return true;
+		}
+		return false;
+	}
+
+	private static long cell(final double cx, final double cy) {
+		return ((long) cx << 32) ^ ((long) cy & 0xffffffffL);
+	}
+
 	static List<Feature> extract(final TrakEM2Patch patch, final List<Rect> regions, final SiftParameters params,
 		final int threads)
 	{
@@ -29,21 +48,19 @@ final class TileFeatures {
 			patch.oWidth, patch.oHeight, patch.min, patch.max);
 		try {
 			final List<Feature> all = new ArrayList<>();
-			final List<Region> done = new ArrayList<>();
+			// features already kept, hashed by their 2 px cell, to recognise the same keypoint found again by a
+			// later region (the 4-way corner lies in both strips); a point an earlier region missed is kept
+			final Map<Long, List<Feature>> seen = new HashMap<>();
 			for (final Rect r : regions) {
 				final int[] b = r.pixelBounds();
 				if (b[2] <= 0 || b[3] <= 0) continue;
-				final Region roi = new Region(b[0], b[1], b[2], b[3]);
-				for (final Feature f : Sift.extract(source, roi, params, threads)) {
-					boolean seen = false;
-					for (final Region d : done)
-						if (d.containsPoint(f.x, f.y)) {
-							seen = true;
-							break;
-						}
-					if (!seen) all.add(f);
+				final List<Feature> found = Sift.extract(source, new Region(b[0], b[1], b[2], b[3]), params, threads);
+				final List<Feature> fresh = new ArrayList<>();
+				for (final Feature f : found) if (!isKnown(f, seen)) fresh.add(f);
+				for (final Feature f : fresh) {
+					seen.computeIfAbsent(cell(Math.floor(f.x / 2), Math.floor(f.y / 2)), k -> new ArrayList<>()).add(f);
+					all.add(f);
 				}
-				done.add(roi);
 			}
 			all.sort(FeatureOrder.INSTANCE);
 			return all;
