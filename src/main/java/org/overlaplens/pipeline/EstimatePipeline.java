@@ -186,7 +186,17 @@ public final class EstimatePipeline {
 		catch (final OverlapLensException e) {
 			// too few matches, a diverged or folding fit: a problem of this project's tiles
 			if (e.getMessage().startsWith("--")) throw e;
-			throw OverlapLensException.inFile(o.project, e.getMessage());
+			String hint = "";
+			if (e.getMessage().contains("converge")) {
+				double w = 0, h = 0;
+				for (final Overlap ov : overlaps) {
+					w = Math.max(w, ov.rect(0).width());
+					h = Math.max(h, ov.rect(0).height());
+				}
+				hint = String.format(Locale.ROOT, "; the overlaps of the chosen tiles (largest %.0f x %.0f px) may be too " +
+					"small to pin the model: choose tiles that share edges (a 2x2 block pins the centre best)", w, h);
+			}
+			throw OverlapLensException.inFile(o.project, e.getMessage() + hint);
 		}
 		progress.stage("fit", fit.model.type() + " " + describe(fit) + String.format(Locale.ROOT,
 			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null

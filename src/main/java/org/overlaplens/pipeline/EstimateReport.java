@@ -100,6 +100,8 @@ final class EstimateReport {
 			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.degree, applied.fit.maxErrorPx,
 			applied.corrected.size(), applied.skipped.isEmpty() ? "" : "; " + applied.skipped.size() +
 				" patches of another size left as they were"));
+		r.paragraph("corrected.xml keeps the project's tile positions (the fitted ones are in result.json, offsets): " +
+			"open it in TrakEM2 and run the montage alignment, which now starts from tiles that fit.");
 		r.subsection("Warnings");
 		final List<String> warnings = new ArrayList<>();
 		if (result.get("warnings") instanceof List) for (final Object w : (List<?>) result.get("warnings"))
