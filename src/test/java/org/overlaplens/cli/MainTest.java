@@ -18,7 +18,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.SyntheticMatches;
 import org.overlaplens.match.MatchesCsv;
-import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 
@@ -172,20 +171,13 @@ class MainTest {
 	}
 
 	@Test
-	void fitRefusesBadOutputsAndFoldingModels() throws IOException {
+	void fitRefusesBadOutputs() throws IOException {
 		refused(csv.toString(), "fit", csv.toString(), "--tile-size", "1024,1024", "--out", csv.toString());
 		refused("a-file", "fit", csv.toString(), "--tile-size", "1024,1024", "--out", aFile.resolve("o").toString());
 		refused("--sweep-dx", "fit", csv.toString(), "--tile-size", "1024,1024", "--out", dir.resolve("o").toString(),
 			"--sweep-dx", "1:x:2", "--sweep-dy", "0:0:1");
-		// a distortion so strong that the model folds inside the tile: nothing written
-		final SyntheticMatches s = SyntheticMatches.report(1024);
-		final double corner = Math.hypot(512, 512);
-		final List<PointMatch> m = s.matches(RadialDivisionModel.division(1024, 1024, 1.5 / (corner * corner), 512,
-			512), 400, 0.3, 0, 9);
-		final Path folding = dir.resolve("folding.csv");
-		MatchesCsv.write(folding, m);
-		refused(folding.toString(), "fit", folding.toString(), "--tile-size", "1024,1024", "--out", dir.resolve("o")
-			.toString());
+		// (a fit that folds or diverges is refused in LensEstimator: LensEstimatorTest; a folding model in a
+		// result.json is refused by apply: applyRefusesBadResults)
 	}
 
 	@Test
