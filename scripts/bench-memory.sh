@@ -1,7 +1,8 @@
 #!/bin/sh
 # Memory benchmark of issue 8: 4 tiles of 12288 x 12288 px, 16-bit (2x2, the report's Table 1 layout),
-# estimated within -Xmx2g. Only the overlap strips are ever held as floats, so the heap stays far below
-# one tile's 288 MiB of 16-bit pixels x 4. The montage is rendered once (several minutes) and kept in
+# estimated within -Xmx2g. Only the overlap strips are ever held as floats (the four tiles are 1.1 GiB of
+# 16-bit pixels); the peak is SIFT's first octave of one 12288 x ~1430 px strip (about 11 float images,
+# ~0.8 GB): -Xmx1400m passed, -Xmx1g ran out of memory. The montage is rendered once (several minutes) and kept in
 # CACHE_DIR; prints the peak heap (run.json's peak_heap_mb, the sum of the heap pools' peaks) and the
 # wall time. Needs target/overlap-lens.jar (mvn -B -o -q package -DskipTests).
 # Usage: scripts/bench-memory.sh [CACHE_DIR (default /tmp/ol-bench)] [THREADS (default: all cores)] [XMX (default 2g)]

@@ -283,10 +283,18 @@ class EstimateCommandTest {
 
 	@Test
 	void sameBytesForAnyThreadCountAndRun() throws IOException {
+		// 1024 px tiles with offset errors: several SIFT rows per thread, a real offset correction
+		final SynthPipeline.Options o = new SynthPipeline.Options();
+		o.out = dir.resolve("m1024");
+		o.tile = 1024;
+		o.offsetError = 6;
+		o.seed = 3;
+		o.threads = 2;
+		final Path p = SynthPipeline.run(o).project;
 		final Path a = dir.resolve("t1"), b = dir.resolve("t2"), c = dir.resolve("t2again");
-		assertEquals(0, run("estimate", project.toString(), "--out", a.toString(), "--threads", "1").rc);
-		assertEquals(0, run("estimate", project.toString(), "--out", b.toString(), "--threads", "2").rc);
-		assertEquals(0, run("estimate", project.toString(), "--out", c.toString(), "--threads", "2").rc);
+		assertEquals(0, run("estimate", p.toString(), "--out", a.toString(), "--threads", "1").rc);
+		assertEquals(0, run("estimate", p.toString(), "--out", b.toString(), "--threads", "2").rc);
+		assertEquals(0, run("estimate", p.toString(), "--out", c.toString(), "--threads", "2").rc);
 		for (final String f : new String[] { "result.json", "corrected.xml", "matches.csv" }) {
 			final byte[] one = Files.readAllBytes(a.resolve(f));
 			assertArrayEquals(one, Files.readAllBytes(b.resolve(f)), f + ": --threads 1 vs 2");
