@@ -75,16 +75,20 @@ public final class AtomicFiles {
 	 * is done: "OUT: is the WHAT; write to a new file".
 	 */
 	public static void refuseInput(final Path input, final Path out, final String what) {
+		if (sameFile(input, out)) throw OverlapLensException.inFile(out, "is the " + what + "; write to a new file");
+	}
+
+	/** Whether writing {@code out} would replace {@code input} (the same path, a hard or symbolic link). */
+	public static boolean sameFile(final Path input, final Path out) {
 		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
-		boolean same = a.equals(b);
 		try {
-			if (!same && Files.exists(a) && Files.exists(b)) same = Files.isSameFile(a, b);
-			if (!same && Files.exists(a) && Files.isSymbolicLink(b)) same = b.toRealPath().equals(a.toRealPath());
+			if (a.equals(b)) return true;
+			if (Files.exists(a) && Files.exists(b) && Files.isSameFile(a, b)) return true;
+			return Files.exists(a) && Files.isSymbolicLink(b) && b.toRealPath().equals(a.toRealPath());
 		}
 		catch (final IOException e) {
 			throw OverlapLensException.inFile(out, "cannot check the output path: " + describe(e));
 		}
-		if (same) throw OverlapLensException.inFile(out, "is the " + what + "; write to a new file");
 	}
 
 	/** An IOException as a short phrase ("no such file", "permission denied", ...). */

@@ -308,15 +308,9 @@ public final class EstimatePipeline {
 
 	/** A project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything. */
 	private static void refuseOverwritingTheProject(final Path project, final Path out) {
-		for (final String name : OUTPUT_NAMES) {
-			try {
-				TrakEM2ProjectWriter.refuseInput(project, out.resolve(name));
-			}
-			catch (final OverlapLensException e) {
-				throw OverlapLensException.inFile(project, "is " + name + " in the output folder " + out +
-					", which estimate replaces; choose another --out");
-			}
-		}
+		for (final String name : OUTPUT_NAMES)
+			if (AtomicFiles.sameFile(project, out.resolve(name))) throw OverlapLensException.inFile(project, "is " +
+				name + " in the output folder " + out + ", which estimate replaces; choose another --out");
 	}
 
 	private static void prepareOutputFolder(final Path out) {
