@@ -17,6 +17,7 @@ import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.Json;
+import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.match.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.HeatmapFigure;
@@ -56,7 +57,10 @@ public final class FitPipeline {
 			if (e.getMessage().startsWith("--")) throw e;
 			throw OverlapLensException.inFile(matchesCsv, e.getMessage());
 		}
-		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, null)));
+		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
+		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
+		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, NonLinearTransformJson
+			.of(nlt))));
 		if (dxs != null) {
 			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
 			final List<OffsetSweep.Row> rows = OffsetSweep.run(base, 1, dxs, dys);
