@@ -35,21 +35,6 @@ public final class BrownConradyModel extends LensModel {
 	}
 
 	@Override
-	public String[] reportNames() {
-		return parameterNames();
-	}
-
-	@Override
-	public double[] reportValues() {
-		return parameters();
-	}
-
-	@Override
-	public double[] reportScale() {
-		return new double[] { 1, 1, 1, 1 };
-	}
-
-	@Override
 	public LensModel withParameters(final double[] parameters) {
 		return new BrownConradyModel(width, height, parameters);
 	}

@@ -35,14 +35,25 @@ public abstract class LensModel implements PointMap {
 
 	public abstract LensModel withParameters(double[] parameters);
 
-	/** The model's parameters in the units result.json reports (e.g. K in px^-2, centre in px). */
-	public abstract double[] reportValues();
+	/**
+	 * The model's parameters in the units result.json reports (e.g. K in px^-2, centre in px); by default
+	 * the parameters themselves, for families whose parameters are already in report units.
+	 */
+	public double[] reportValues() {
+		return parameters();
+	}
 
 	/** d(reportValue_j) / d(parameter_j): the conversion is a per-parameter scale (for standard errors). */
-	public abstract double[] reportScale();
+	public double[] reportScale() {
+		final double[] s = new double[parameterCount()];
+		java.util.Arrays.fill(s, 1);
+		return s;
+	}
 
 	/** Names in report units, matching {@link #reportValues()}. */
-	public abstract String[] reportNames();
+	public String[] reportNames() {
+		return parameterNames();
+	}
 
 	/**
 	 * d(corrected) / d(parameters) at the raw point: dx[j] = d u_x / d p_j, dy[j] = d u_y / d p_j.

@@ -65,23 +65,6 @@ public final class PolynomialModel extends LensModel {
 	}
 
 	@Override
-	public String[] reportNames() {
-		return parameterNames();
-	}
-
-	@Override
-	public double[] reportValues() {
-		return parameters();
-	}
-
-	@Override
-	public double[] reportScale() {
-		final double[] s = new double[p.length];
-		Arrays.fill(s, 1);
-		return s;
-	}
-
-	@Override
 	public LensModel withParameters(final double[] parameters) {
 		return new PolynomialModel(width, height, degree, parameters);
 	}

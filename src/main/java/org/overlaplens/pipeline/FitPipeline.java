@@ -20,7 +20,7 @@ import org.overlaplens.io.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.match.MatchesCsv;
 import org.overlaplens.match.PointMatch;
-import org.overlaplens.plot.HeatmapFigure;
+import org.overlaplens.plot.Png;
 import org.overlaplens.plot.SweepFigure;
 
 /**
@@ -65,7 +65,7 @@ public final class FitPipeline {
 			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
 			final List<OffsetSweep.Row> rows = OffsetSweep.run(base, 1, dxs, dys);
 			OffsetSweep.writeCsv(outDir.resolve("sweep.csv"), rows);
-			HeatmapFigure.write(outDir.resolve("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
+			Png.write(outDir.resolve("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
 				fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
 		}
 		return fit;

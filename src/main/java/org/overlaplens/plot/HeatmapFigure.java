@@ -6,14 +6,9 @@ import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
-import java.nio.file.Path;
 import java.util.Locale;
 
-import javax.imageio.ImageIO;
 
-import org.overlaplens.io.AtomicFiles;
 
 /**
  * Heatmap panels over a (dx, dy) grid, as the report's Figures 2-5: one panel per quantity, each with
@@ -85,17 +80,6 @@ public final class HeatmapFigure {
 		}
 		g.dispose();
 		return img;
-	}
-
-	public static void write(final Path file, final BufferedImage img) {
-		final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-		try {
-			ImageIO.write(img, "png", bytes);
-		}
-		catch (final IOException e) {
-			throw new IllegalStateException(e); // writing to memory cannot fail
-		}
-		AtomicFiles.writeBytes(file, bytes.toByteArray());
 	}
 
 	/** A perceptually ordered dark-blue -> teal -> yellow ramp (viridis-like), t in [0, 1]. */

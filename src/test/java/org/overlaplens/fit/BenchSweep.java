@@ -9,6 +9,7 @@ import java.util.Map;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.plot.HeatmapFigure;
+import org.overlaplens.plot.Png;
 import org.overlaplens.plot.SweepFigure;
 
 /**
@@ -42,7 +43,7 @@ public final class BenchSweep {
 				"%-4s %d cells %.3f s; best cell dx %.0f dy %.0f: K %.3g xc %.0f yc %.0f D %.3f%n", reg, rows.size(), secs,
 				b.dx, b.dy, b.k, b.xc, b.yc, b.d);
 			OffsetSweep.writeCsv(out.resolve("sweep-" + reg + ".csv"), rows);
-			HeatmapFigure.write(out.resolve("sweep-" + reg + ".png"), SweepFigure.draw("Setting 1 (T0, T1), regularizer " +
+			Png.write(out.resolve("sweep-" + reg + ".png"), SweepFigure.draw("Setting 1 (T0, T1), regularizer " +
 				reg, rows, dxs, dys));
 		}
 	}
