@@ -8,7 +8,6 @@ import java.util.Map;
 
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
-import org.overlaplens.plot.HeatmapFigure;
 import org.overlaplens.plot.Png;
 import org.overlaplens.plot.SweepFigure;
 
