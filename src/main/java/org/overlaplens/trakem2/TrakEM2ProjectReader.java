@@ -92,6 +92,10 @@ public final class TrakEM2ProjectReader {
 			// the SAX parser says what is wrong, with a line number; if it does not, this does
 			scanError = e.getMessage();
 		}
+		// the JDK's parser prints a stack trace to stderr for a file that ends inside its DTD: refuse it first
+		if (XmlTextScanner.UNTERMINATED_DOCTYPE.equals(scanError)) throw OverlapLensException.atLine(file,
+			XmlTextScanner.lineOf(text, Math.max(0, text.indexOf("<!DOCTYPE"))), "malformed XML: " + scanError +
+				" (truncated file?)");
 		refuseParameterEntities(file, text, early);
 		final List<Raw> elements = saxElements(file, text);
 		final XmlTextScanner.Result scan;
@@ -163,13 +167,7 @@ public final class TrakEM2ProjectReader {
 			f.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
 			final SAXParser parser = f.newSAXParser();
 			// a byte-order mark is part of the text (and written back) but not of the XML
-			QuietStderr.begin();
-			try {
-				parser.parse(new InputSource(new StringReader(text.startsWith("\uFEFF") ? text.substring(1) : text)), h);
-			}
-			finally {
-				QuietStderr.end();
-			}
+			parser.parse(new InputSource(new StringReader(text.startsWith("\uFEFF") ? text.substring(1) : text)), h);
 		}
 		catch (final SAXParseException e) {
 			final String what = e.getMessage() == null ? "malformed XML" : e.getMessage();
@@ -183,45 +181,6 @@ public final class TrakEM2ProjectReader {
 			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
 		}
 		return out;
-	}
-
-	/**
-	 * The JDK's parser prints a stack trace to System.err (and then reports the error properly) when the
-	 * file ends inside the DTD, e.g. in an unterminated entity value; the user must still see one line.
-	 * Output of the parsing thread is dropped while it parses; other threads' output passes.
-	 */
-	private static final class QuietStderr extends java.io.FilterOutputStream {
-		private static final ThreadLocal<Boolean> QUIET = ThreadLocal.withInitial(() -> Boolean.FALSE);
-
-		private QuietStderr(final java.io.OutputStream err) {
-			super(err);
-		}
-
-		static synchronized void begin() {
-			if (!(System.err instanceof Gate)) System.setErr(new Gate(System.err));
-			QUIET.set(Boolean.TRUE);
-		}
-
-		static void end() {
-			QUIET.set(Boolean.FALSE);
-		}
-
-		@Override
-		public void write(final int b) throws IOException {
-			if (!QUIET.get()) out.write(b);
-		}
-
-		@Override
-		public void write(final byte[] b, final int off, final int len) throws IOException {
-			if (!QUIET.get()) out.write(b, off, len);
-		}
-
-		/** The System.err that passes through QuietStderr. */
-		private static final class Gate extends java.io.PrintStream {
-			Gate(final java.io.PrintStream err) {
-				super(new QuietStderr(err), true);
-			}
-		}
 	}
 
 	private static String truncatedHint(final String msg) {

@@ -117,6 +117,18 @@ final class XmlTextScanner {
 
 	/** "<!DOCTYPE name [ ... ]>": the subset may hold quoted strings and comments containing ']' or '>'. */
 	private void doctype(final Result r) {
+		try {
+			doctypeBody(r);
+		}
+		catch (final RuntimeException e) {
+			throw new IllegalStateException(UNTERMINATED_DOCTYPE);
+		}
+	}
+
+	/** The message of a scan that ran out of text inside the DOCTYPE. */
+	static final String UNTERMINATED_DOCTYPE = "the <!DOCTYPE ...> block is not terminated";
+
+	private void doctypeBody(final Result r) {
 		r.doctypeStart = p;
 		p += 2;
 		while (p < t.length()) {
@@ -139,6 +151,7 @@ final class XmlTextScanner {
 			}
 			else p++;
 		}
+		throw new IllegalStateException(UNTERMINATED_DOCTYPE);
 	}
 
 	private Element startTag() {
