@@ -7,14 +7,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
 
-import org.apache.commons.math3.exception.TooManyEvaluationsException;
-import org.apache.commons.math3.exception.TooManyIterationsException;
-import org.apache.commons.math3.fitting.leastsquares.LeastSquaresBuilder;
-import org.apache.commons.math3.fitting.leastsquares.LeastSquaresOptimizer;
-import org.apache.commons.math3.fitting.leastsquares.LeastSquaresProblem;
-import org.apache.commons.math3.fitting.leastsquares.LevenbergMarquardtOptimizer;
-import org.apache.commons.math3.analysis.MultivariateMatrixFunction;
-import org.apache.commons.math3.analysis.MultivariateVectorFunction;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.BrownConradyModel;
@@ -25,7 +17,7 @@ import org.overlaplens.model.RadialDivisionModel;
 /**
  * Estimates a lens correction and the tile placements from pairwise matches. Default: the raw-pixel
  * reprojection objective ({@link ReprojectionProblem}) with all placements but the fixed tile's
- * estimated jointly with the model by Levenberg-Marquardt (analytic Jacobian), Huber weights and
+ * estimated jointly with the model by Levenberg-Marquardt ({@link LevenbergMarquardt}, analytic Jacobian), Huber weights and
  * MAD-based outlier rejection, then a plain least-squares pass on the inliers for the covariance.
  * The report's objective ("paper") is available with the offsets held fixed ({@link PaperFit}).
  */
@@ -272,29 +264,7 @@ public final class LensEstimator {
 
 	/** Levenberg-Marquardt from theta0 with the problem's current weights. */
 	static double[] solve(final ReprojectionProblem pr, final double[] theta0) {
-		final int rows = 4 * pr.n, p = theta0.length;
-		// Lazy evaluation: Levenberg-Marquardt asks for the Jacobian only at accepted points, so rejected
-		// trial steps cost one residual pass each.
-		final MultivariateVectorFunction value = point -> {
-			final double[] r = new double[rows];
-			pr.evaluate(point, r, null, null);
-			return r;
-		};
-		final MultivariateMatrixFunction jacobian = point -> {
-			final double[][] j = new double[rows][p];
-			pr.evaluate(point, new double[rows], j, null);
-			return j;
-		};
-		final LeastSquaresProblem lsp = new LeastSquaresBuilder().start(theta0).model(value, jacobian)
-			.target(new double[rows]).maxEvaluations(2000).maxIterations(500).lazyEvaluation(true).build();
-		try {
-			final LeastSquaresOptimizer.Optimum opt = new LevenbergMarquardtOptimizer().optimize(lsp);
-			return opt.getPoint().toArray();
-		}
-		catch (final TooManyEvaluationsException | TooManyIterationsException e) {
-			throw new OverlapLensException("the " + pr.template.type() + " fit did not converge (" +
-				e.getMessage() + ")");
-		}
+		return LevenbergMarquardt.minimize(pr, theta0);
 	}
 
 	/** A deterministic permutation for the folds. */

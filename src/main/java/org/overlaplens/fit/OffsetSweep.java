@@ -4,6 +4,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.io.AtomicFiles;
@@ -60,18 +62,38 @@ public final class OffsetSweep {
 	 * dy, then the next).
 	 */
 	public static List<Row> run(final PaperObjective base, final int moved, final double[] dxs, final double[] dys) {
+		return run(base, moved, dxs, dys, 1);
+	}
+
+	/**
+	 * As {@link #run(PaperObjective, int, double[], double[])}; with threads > 1 each cell's two starts are
+	 * minimised side by side (the cells themselves form a chain of warm starts). Same rows for any threads.
+	 */
+	public static List<Row> run(final PaperObjective base, final int moved, final double[] dxs, final double[] dys,
+		final int threads)
+	{
 		final List<Row> rows = new ArrayList<>();
 		final double mx = base.mx, my = base.my;
-		double[] warm = { 0, 0, 0 };
-		for (final double dy : dys) for (final double dx : dxs) {
-			final double[] ox = base.ox.clone(), oy = base.oy.clone();
-			ox[moved] += dx;
-			oy[moved] += dy;
-			final PaperObjective f = base.withOffsets(ox, oy);
-			final PaperFit.Result r = PaperFit.minimise(f, new double[][] { warm, { 0, 0, 0 } });
-			warm = new double[] { r.k, r.cx, r.cy };
-			rows.add(new Row(dx, dy, r.k / (mx * mx), mx + r.cx * mx, my + r.cy * my, r.meanD, r.objective,
-				r.converged, r.evaluations));
+		final ExecutorService pool = threads > 1 ? Executors.newSingleThreadExecutor(r -> {
+			final Thread t = new Thread(r, "offset-sweep");
+			t.setDaemon(true);
+			return t;
+		}) : null;
+		try {
+			double[] warm = { 0, 0, 0 };
+			for (final double dy : dys) for (final double dx : dxs) {
+				final double[] ox = base.ox.clone(), oy = base.oy.clone();
+				ox[moved] += dx;
+				oy[moved] += dy;
+				final PaperObjective f = base.withOffsets(ox, oy);
+				final PaperFit.Result r = PaperFit.minimise(f, new double[][] { warm, { 0, 0, 0 } }, pool);
+				warm = new double[] { r.k, r.cx, r.cy };
+				rows.add(new Row(dx, dy, r.k / (mx * mx), mx + r.cx * mx, my + r.cy * my, r.meanD, r.objective,
+					r.converged, r.evaluations));
+			}
+		}
+		finally {
+			if (pool != null) pool.shutdownNow();
 		}
 		return rows;
 	}

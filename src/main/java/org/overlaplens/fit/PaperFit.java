@@ -1,5 +1,11 @@
 package org.overlaplens.fit;
 
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Future;
+
 import org.apache.commons.math3.exception.TooManyEvaluationsException;
 import org.apache.commons.math3.optim.InitialGuess;
 import org.apache.commons.math3.optim.MaxEval;
@@ -47,15 +53,51 @@ public final class PaperFit {
 	}
 
 	public static Result minimise(final PaperObjective f, final double[][] starts) {
+		return minimise(f, starts, null);
+	}
+
+	/**
+	 * As {@link #minimise(PaperObjective, double[][])}, the starts run side by side on pool (null: one after
+	 * the other). Each run has its own copy of the objective and the best is chosen in start order, so the
+	 * result does not depend on the pool.
+	 */
+	public static Result minimise(final PaperObjective f, final double[][] starts, final ExecutorService pool) {
+		final Result[] runs = new Result[starts.length];
+		if (pool == null || starts.length < 2) for (int i = 0; i < starts.length; i++) runs[i] = once(f, starts[i]);
+		else {
+			final List<Future<Result>> futures = new ArrayList<>();
+			for (int i = 1; i < starts.length; i++) {
+				final double[] s = starts[i];
+				final PaperObjective copy = f.withOffsets(f.ox, f.oy);
+				futures.add(pool.submit(() -> once(copy, s)));
+			}
+			runs[0] = once(f, starts[0]);
+			for (int i = 1; i < starts.length; i++) runs[i] = join(futures.get(i - 1));
+		}
 		Result best = null;
 		int evals = 0;
-		for (final double[] s : starts) {
-			final Result r = once(f, s);
+		for (final Result r : runs) {
 			evals += r.evaluations;
 			if (best == null || r.objective < best.objective || !Double.isFinite(best.objective)) best = r;
 		}
 		return new Result(new double[] { best.k, best.cx, best.cy }, best.meanD, best.objective, best.converged,
 			evals);
+	}
+
+	private static Result join(final Future<Result> f) {
+		try {
+			return f.get();
+		}
+		catch (final InterruptedException e) {
+			Thread.currentThread().interrupt();
+			throw new IllegalStateException("interrupted", e);
+		}
+		catch (final ExecutionException e) {
+			final Throwable c = e.getCause();
+			if (c instanceof RuntimeException) throw (RuntimeException) c;
+			if (c instanceof Error) throw (Error) c;
+			throw new IllegalStateException(c);
+		}
 	}
 
 	static Result once(final PaperObjective f, final double[] start) {

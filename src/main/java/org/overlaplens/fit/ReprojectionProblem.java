@@ -106,6 +106,55 @@ public final class ReprojectionProblem {
 		}
 	}
 
+	/**
+	 * The weighted sum of squared residuals at theta and, when jtj is not null, the normal equations J^T J
+	 * (upper triangle and diagonal; the lower triangle is left alone) and J^T r, accumulated match by match
+	 * without storing J (the Jacobian of 10^5 matches would be 4 x 10^5 rows). Each row is non-zero only in
+	 * the model's columns and the two tiles' placement columns, so only those are summed. Matches with
+	 * weight 0 are skipped (they add exact zeros). The summation order is fixed: the same bits every time.
+	 */
+	double normalEquations(final double[] theta, final double[][] jtj, final double[] jtr) {
+		final int nm = template.parameterCount(), np = placement.count, p = theta.length;
+		final LensModel model = template.withParameters(java.util.Arrays.copyOf(theta, nm));
+		final double[][] q = placements(theta);
+		final Work w = new Work(nm, np);
+		final double[] r = new double[4];
+		final double[][] jac = jtj == null ? null : new double[4][p];
+		final int[] cols = new int[nm + 2 * np];
+		if (jtj != null) {
+			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
+			java.util.Arrays.fill(jtr, 0);
+		}
+		double cost = 0;
+		for (int i = 0; i < n; i++) {
+			if (weight[i] == 0) continue;
+			final double s = Math.sqrt(weight[i]) * HALF;
+			direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], p, w, r, 0, jac, s);
+			direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], p, w, r, 2, jac, s);
+			cost += r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+			if (jtj == null) continue;
+			// the row's non-zero columns, ascending: the model's, then the two tiles' blocks by position
+			int nc = 0;
+			for (int j = 0; j < nm; j++) cols[nc++] = j;
+			final int b1 = Math.min(base(ta[i]), base(tb[i])), b2 = Math.max(base(ta[i]), base(tb[i]));
+			if (b1 >= 0) for (int j = 0; j < np; j++) cols[nc++] = b1 + j;
+			if (b2 >= 0 && b2 != b1) for (int j = 0; j < np; j++) cols[nc++] = b2 + j;
+			for (int k = 0; k < 4; k++) {
+				final double[] row = jac[k];
+				final double rk = r[k];
+				for (int u = 0; u < nc; u++) {
+					final int a = cols[u];
+					final double ja = row[a];
+					if (ja == 0) continue;
+					jtr[a] += ja * rk;
+					final double[] out = jtj[a];
+					for (int v = u; v < nc; v++) out[cols[v]] += ja * row[cols[v]];
+				}
+			}
+		}
+		return cost;
+	}
+
 	private static final class Work {
 		final double[] c = new double[2], y = new double[2], qd = new double[2], a = new double[4],
 			ad = new double[4], adInv = new double[4], jq = new double[4];

@@ -15,12 +15,56 @@ public final class Tracks {
 
 	public final int[] start, tile;
 	public final double[] x, y;
+	/**
+	 * The same tracks laid out for {@link PaperObjective}'s inner loop: the 2-observation tracks (all but the
+	 * 4-way points) grouped by tile pair, group g of tiles pairTiles[2g], pairTiles[2g+1] holding pairs
+	 * [pairStart[g], pairStart[g+1]) of (pxa, pya) in the first tile and (pxb, pyb) in the second; the
+	 * indices of the other tracks in multi.
+	 */
+	final int[] pairStart, pairTiles, multi;
+	final double[] pxa, pya, pxb, pyb;
 
 	private Tracks(final int[] start, final int[] tile, final double[] x, final double[] y) {
 		this.start = start;
 		this.tile = tile;
 		this.x = x;
 		this.y = y;
+		final int nt = start.length - 1;
+		final Map<Long, List<Integer>> groups = new java.util.TreeMap<>();
+		final List<Integer> others = new ArrayList<>();
+		for (int t = 0; t < nt; t++) {
+			if (start[t + 1] - start[t] != 2) {
+				others.add(t);
+				continue;
+			}
+			final long key = ((long) tile[start[t]] << 32) | (tile[start[t] + 1] & 0xffffffffL);
+			groups.computeIfAbsent(key, k -> new ArrayList<>()).add(t);
+		}
+		final int np = nt - others.size();
+		pairStart = new int[groups.size() + 1];
+		pairTiles = new int[2 * groups.size()];
+		pxa = new double[np];
+		pya = new double[np];
+		pxb = new double[np];
+		pyb = new double[np];
+		int g = 0, i = 0;
+		for (final List<Integer> members : groups.values()) {
+			pairStart[g] = i;
+			pairTiles[2 * g] = tile[start[members.get(0)]];
+			pairTiles[2 * g + 1] = tile[start[members.get(0)] + 1];
+			for (final int t : members) {
+				final int o = start[t];
+				pxa[i] = x[o];
+				pya[i] = y[o];
+				pxb[i] = x[o + 1];
+				pyb[i] = y[o + 1];
+				i++;
+			}
+			g++;
+		}
+		pairStart[g] = i;
+		multi = new int[others.size()];
+		for (int k = 0; k < multi.length; k++) multi[k] = others.get(k);
 	}
 
 	public int count() {

@@ -103,6 +103,19 @@ public final class EstimatePipeline {
 		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
 			") of layer z=" + fmt(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
 		timer.stop();
+		final List<Path> inputs = new ArrayList<>();
+		inputs.add(project.file);
+		for (final TrakEM2Patch p : patches) inputs.add(p.imagePath);
+		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1)) {
+			return estimate(out, project, sel, patches, tiles, overlaps, checksums);
+		}
+	}
+
+	private EstimateResult estimate(final Path out, final TrakEM2Project project, final TileSelection sel,
+		final List<TrakEM2Patch> patches, final List<TileGeometry> tiles, final List<Overlap> overlaps,
+		final InputChecksums checksums)
+	{
+		final int n = patches.size();
 
 		// 2. SIFT once per tile, only in its overlaps plus a margin that covers the offset tolerance
 		final SiftParameters sift = new SiftParameters();
@@ -184,7 +197,7 @@ public final class EstimatePipeline {
 			final PaperObjective base = SweepObjective.of(matches, sizes, initial, placed.get(0).id, fo);
 			final int moved = SweepObjective.tileIndex(matches, placed.get(0).id, placed.get(1).id);
 			sweep = new Sweep(placed.get(1).id, o.sweepDx.values(), o.sweepDy.values());
-			sweep.rows = OffsetSweep.run(base, moved, sweep.dxs, sweep.dys);
+			sweep.rows = OffsetSweep.run(base, moved, sweep.dxs, sweep.dys, o.threads);
 			final OffsetSweep.Row best = OffsetSweep.best(sweep.rows);
 			progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
 				"(K=%.3g, centre %.0f, %.0f)", sweep.rows.size(), o.regularizer, best.d, fmt(best.dx), fmt(best.dy),
@@ -201,7 +214,8 @@ public final class EstimatePipeline {
 		for (final String line : applyLog.toString().split("\n"))
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
-		result.put("input", inputSummary(project, sel, patches, features, overlaps, estimates, shift, pairs));
+		result.put("input", inputSummary(project, sel, patches, features, overlaps, estimates, shift, pairs,
+			checksums));
 		result.put("options", o.toMap());
 
 		MatchesCsv.write(out.resolve("matches.csv"), matches);
@@ -219,6 +233,7 @@ public final class EstimatePipeline {
 		deleteQuietly(out.resolve("error.txt"));
 		AtomicFiles.writeString(out.resolve("result.json"), Json.write(result));
 		timer.stop();
+		timer.background("checksums", checksums.seconds());
 		AtomicFiles.writeString(out.resolve("run.json"), Json.write(timer.toJson(o.threads)));
 		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
@@ -259,11 +274,12 @@ public final class EstimatePipeline {
 
 	private Map<String, Object> inputSummary(final TrakEM2Project project, final TileSelection sel,
 		final List<TrakEM2Patch> patches, final List<List<Feature>> features, final List<Overlap> overlaps,
-		final List<TranslationEstimate> estimates, final double[][] shift, final List<PairMatches> pairs)
+		final List<TranslationEstimate> estimates, final double[][] shift, final List<PairMatches> pairs,
+		final InputChecksums checksums)
 	{
 		final Map<String, Object> in = new LinkedHashMap<>();
 		in.put("project", project.file.getFileName().toString());
-		in.put("project_sha256", Checksums.sha256(project.file));
+		in.put("project_sha256", checksums.get(project.file));
 		in.put("layer_z", sel.layer.z);
 		final List<Object> ts = new ArrayList<>();
 		for (int i = 0; i < patches.size(); i++) {
@@ -273,7 +289,7 @@ public final class EstimatePipeline {
 			t.put("oid", p.oid);
 			t.put("title", p.title);
 			t.put("image", p.imagePath.getFileName().toString());
-			t.put("image_sha256", Checksums.sha256(p.imagePath));
+			t.put("image_sha256", checksums.get(p.imagePath));
 			t.put("features", features.get(i).size());
 			t.put("offset_correction", new double[] { shift[i][0], shift[i][1] });
 			ts.add(t);

@@ -9,21 +9,40 @@ import java.util.Map;
 /** Wall time per stage and the peak heap, for run.json (kept out of result.json: timings vary). */
 final class StageTimer {
 
-	private final Map<String, Double> seconds = new LinkedHashMap<>();
+	private final Map<String, Double> seconds = new LinkedHashMap<>(), cpu = new LinkedHashMap<>(),
+		background = new LinkedHashMap<>();
 	private String current;
-	private long since;
-	private final long start = System.nanoTime();
+	private long since, cpuSince;
+	private final long start = System.nanoTime(), cpuStart = processCpuNanos();
 
 	void start(final String stage) {
 		if (current != null) stop();
 		current = stage;
 		since = System.nanoTime();
+		cpuSince = processCpuNanos();
 	}
 
 	void stop() {
 		if (current == null) return;
 		seconds.merge(current, (System.nanoTime() - since) * 1e-9, Double::sum);
+		cpu.merge(current, (processCpuNanos() - cpuSince) * 1e-9, Double::sum);
 		current = null;
+	}
+
+	/** Seconds of work done on a background thread alongside the stages (not part of any stage's wall time). */
+	void background(final String what, final double secs) {
+		background.put(what, secs);
+	}
+
+	/**
+	 * CPU time of the whole JVM (all threads, JIT and GC included): on a machine shared with other jobs, a
+	 * fairer measure of the work than wall time; -1 where the JVM does not say.
+	 */
+	static long processCpuNanos() {
+		final java.lang.management.OperatingSystemMXBean os = ManagementFactory.getOperatingSystemMXBean();
+		if (os instanceof com.sun.management.OperatingSystemMXBean)
+			return ((com.sun.management.OperatingSystemMXBean) os).getProcessCpuTime();
+		return -1;
 	}
 
 	Map<String, Double> seconds() {
@@ -36,6 +55,9 @@ final class StageTimer {
 		m.put("java", System.getProperty("java.version"));
 		m.put("total_seconds", (System.nanoTime() - start) * 1e-9);
 		m.put("stage_seconds", new LinkedHashMap<>(seconds));
+		m.put("cpu_seconds", (processCpuNanos() - cpuStart) * 1e-9);
+		m.put("stage_cpu_seconds", new LinkedHashMap<>(cpu));
+		m.put("background_seconds", new LinkedHashMap<>(background));
 		m.put("peak_heap_mb", peakHeapBytes() / 1048576.0);
 		m.put("max_heap_mb", Runtime.getRuntime().maxMemory() / 1048576.0);
 		return m;

@@ -64,4 +64,39 @@ class ReprojectionProblemTest {
 		pr.evaluate(pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION)), new double[4 * pr.n], null, rho);
 		for (final double v : rho) assertEquals(0, v, 1e-7);
 	}
+
+	/** The streamed normal equations equal J^T J and J^T r of the stored Jacobian, weights included. */
+	@Test
+	void normalEquationsEqualThoseOfTheFullJacobian() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
+		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0.1, 5);
+		for (final TilePlacement kind : TilePlacement.values()) {
+			final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(2, 1), "T1");
+			final ReprojectionProblem pr = d.problem(truth.identity(), kind);
+			for (int i = 0; i < pr.n; i++) pr.weight[i] = i % 7 == 0 ? 0 : 0.5 + (i % 3);
+			final double[] theta = pr.pack(truth, d.initialPlacements(kind));
+			final int rows = 4 * pr.n, p = theta.length;
+			final double[] r = new double[rows];
+			final double[][] jac = new double[rows][p];
+			pr.evaluate(theta, r, jac, null);
+			final double[][] jtj = new double[p][p];
+			final double[] jtr = new double[p];
+			final double cost = pr.normalEquations(theta, jtj, jtr);
+			double ss = 0;
+			for (final double v : r) ss += v * v;
+			assertEquals(ss, cost, 1e-9 * ss, kind + " cost");
+			assertEquals(cost, pr.normalEquations(theta, null, null), 0, kind + " cost without the Jacobian");
+			for (int a = 0; a < p; a++) {
+				double g = 0;
+				for (int i = 0; i < rows; i++) g += jac[i][a] * r[i];
+				assertEquals(g, jtr[a], 1e-9 * (1 + Math.abs(g)), kind + " J'r " + a);
+				for (int b = a; b < p; b++) {
+					double v = 0;
+					for (int i = 0; i < rows; i++) v += jac[i][a] * jac[i][b];
+					assertEquals(v, jtj[a][b], 1e-9 * (1 + Math.abs(v)), kind + " J'J " + a + "," + b);
+				}
+			}
+		}
+	}
 }

@@ -1,0 +1,124 @@
+package org.overlaplens.fit;
+
+import org.overlaplens.OverlapLensException;
+
+/**
+ * Levenberg-Marquardt for {@link ReprojectionProblem} on the normal equations: each iteration is one pass
+ * over the matches accumulating J^T J and J^T r (a few parameters, 10^5 matches), instead of a QR
+ * decomposition of the whole 4n x p Jacobian (which dominated the fit at the report's scale: ~15 s of
+ * column-wise passes over 6 x 10^5 rows per solve). Damping is Marquardt's diagonal scaling,
+ * (J^T J + mu diag(J^T J)) delta = -J^T r, with Nielsen's update of mu from the gain ratio. The
+ * problem's parameters are normalised (model) and in pixels (placements), so J^T J is well enough
+ * conditioned for Cholesky; a factorisation that fails only raises the damping.
+ */
+final class LevenbergMarquardt {
+
+	static final int MAX_ITERATIONS = 500;
+	/** Relative cost reduction (actual and predicted) and gradient orthogonality at which it stops. */
+	static final double TOLERANCE = 1e-10;
+
+	private LevenbergMarquardt() {}
+
+	/** The minimiser of the weighted sum of squares from theta0 (the problem's current weights). */
+	static double[] minimize(final ReprojectionProblem pr, final double[] theta0) {
+		final int p = theta0.length;
+		final double[][] a = new double[p][p], m = new double[p][p], na = new double[p][p];
+		final double[] g = new double[p], delta = new double[p], d = new double[p], ng = new double[p];
+		double[] theta = theta0.clone();
+		double cost = pr.normalEquations(theta, a, g);
+		double mu = 1e-3, nu = 2;
+		for (int iter = 0; iter < MAX_ITERATIONS; iter++) {
+			double maxDiag = 0;
+			for (int j = 0; j < p; j++) maxDiag = Math.max(maxDiag, a[j][j]);
+			if (!(cost > 0) || maxDiag == 0) return theta;
+			// scale of each parameter; a column the data do not touch gets a tiny one (and no step)
+			for (int j = 0; j < p; j++) d[j] = Math.max(a[j][j], 1e-30 * maxDiag);
+			double ortho = 0;
+			for (int j = 0; j < p; j++) ortho = Math.max(ortho, Math.abs(g[j]) / Math.sqrt(d[j] * cost));
+			if (ortho <= TOLERANCE) return theta;
+			while (true) {
+				for (int i = 0; i < p; i++) {
+					for (int j = i; j < p; j++) m[i][j] = a[i][j];
+					m[i][i] += mu * d[i];
+				}
+				if (!solveCholesky(m, g, delta)) {
+					mu *= nu;
+					nu *= 2;
+					if (mu > 1e100) return theta;
+					continue;
+				}
+				// predicted reduction of the linear model: -(2 delta.g + delta' A delta)
+				double dg = 0, dad = 0, step = 0, size = 0;
+				for (int i = 0; i < p; i++) {
+					dg += delta[i] * g[i];
+					double ad = a[i][i] * delta[i];
+					for (int j = 0; j < i; j++) ad += a[j][i] * delta[j];
+					for (int j = i + 1; j < p; j++) ad += a[i][j] * delta[j];
+					dad += delta[i] * ad;
+					step += d[i] * delta[i] * delta[i];
+					size += d[i] * theta[i] * theta[i];
+				}
+				final double predicted = -(2 * dg + dad);
+				final double[] next = new double[p];
+				for (int i = 0; i < p; i++) next[i] = theta[i] + delta[i];
+				// the normal equations at the trial point in the same pass as its cost: most steps are taken
+				final double nextCost = pr.normalEquations(next, na, ng);
+				final double actual = cost - nextCost;
+				if (actual > 0 && Double.isFinite(nextCost)) {
+					final double rho = predicted > 0 ? actual / predicted : 1;
+					mu *= Math.max(1.0 / 3, 1 - Math.pow(2 * rho - 1, 3));
+					nu = 2;
+					theta = next;
+					final double before = cost;
+					cost = nextCost;
+					for (int i = 0; i < p; i++) {
+						System.arraycopy(na[i], 0, a[i], 0, p);
+						g[i] = ng[i];
+					}
+					if (actual <= TOLERANCE * before && predicted <= TOLERANCE * before) return theta;
+					if (Math.sqrt(step) <= TOLERANCE * Math.sqrt(size)) return theta;
+					break;
+				}
+				// no decrease: a smaller, more gradient-like step; stop when even that cannot move theta
+				if (Math.sqrt(step) <= 1e-3 * TOLERANCE * Math.sqrt(size) || mu > 1e100) return theta;
+				mu *= nu;
+				nu *= 2;
+			}
+		}
+		throw new OverlapLensException("the " + pr.template.type() + " fit did not converge (" + MAX_ITERATIONS +
+			" Levenberg-Marquardt iterations)");
+	}
+
+	/**
+	 * Solves m x = -g by Cholesky (m symmetric, upper triangle used, overwritten by the factor). False when m
+	 * is not numerically positive definite.
+	 */
+	static boolean solveCholesky(final double[][] m, final double[] g, final double[] x) {
+		final int p = g.length;
+		// upper factor U with U' U = m, stored in m's upper triangle
+		for (int i = 0; i < p; i++) {
+			double s = m[i][i];
+			for (int k = 0; k < i; k++) s -= m[k][i] * m[k][i];
+			if (!(s > 0)) return false;
+			final double uii = Math.sqrt(s);
+			m[i][i] = uii;
+			for (int j = i + 1; j < p; j++) {
+				double t = m[i][j];
+				for (int k = 0; k < i; k++) t -= m[k][i] * m[k][j];
+				m[i][j] = t / uii;
+			}
+		}
+		// U' y = -g, then U x = y
+		for (int i = 0; i < p; i++) {
+			double s = -g[i];
+			for (int k = 0; k < i; k++) s -= m[k][i] * x[k];
+			x[i] = s / m[i][i];
+		}
+		for (int i = p - 1; i >= 0; i--) {
+			double s = x[i];
+			for (int k = i + 1; k < p; k++) s -= m[i][k] * x[k];
+			x[i] = s / m[i][i];
+		}
+		return true;
+	}
+}

@@ -1,0 +1,78 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+
+import org.overlaplens.OverlapLensException;
+
+/**
+ * SHA-256 of the inputs for result.json. Hashing reads every byte of every tile (0.15 s per 150 MB 8-bit
+ * 12288 px tile from the page cache, more from disk), while SIFT reads only the overlaps; so with more
+ * than one thread the files are hashed on a background thread while the features are extracted, and the
+ * digests are collected at the end. The digests are the same either way.
+ */
+final class InputChecksums implements AutoCloseable {
+
+	private final ExecutorService pool;
+	private final Map<Path, Future<String>> digests = new LinkedHashMap<>();
+	private volatile long busyNanos;
+
+	InputChecksums(final List<Path> files, final boolean background) {
+		pool = background ? Executors.newSingleThreadExecutor(r -> {
+			final Thread t = new Thread(r, "input-checksums");
+			t.setDaemon(true);
+			return t;
+		}) : null;
+		for (final Path f : files) {
+			if (digests.containsKey(f)) continue;
+			if (pool != null) digests.put(f, pool.submit(() -> timed(f)));
+		}
+		if (pool != null) pool.shutdown();
+	}
+
+	private String timed(final Path f) {
+		final long t = System.nanoTime();
+		try {
+			return Checksums.sha256(f);
+		}
+		finally {
+			busyNanos += System.nanoTime() - t;
+		}
+	}
+
+	/** The file's SHA-256 (hex), waiting for the background hash if need be. */
+	String get(final Path file) {
+		final Future<String> f = digests.get(file);
+		if (f == null) return timed(file);
+		try {
+			return f.get();
+		}
+		catch (final InterruptedException e) {
+			Thread.currentThread().interrupt();
+			throw OverlapLensException.inFile(file, "interrupted while computing its checksum");
+		}
+		catch (final ExecutionException e) {
+			final Throwable c = e.getCause();
+			if (c instanceof RuntimeException) throw (RuntimeException) c;
+			if (c instanceof Error) throw (Error) c;
+			throw new IllegalStateException(c);
+		}
+	}
+
+	/** Seconds spent hashing (on whichever thread). */
+	double seconds() {
+		return busyNanos * 1e-9;
+	}
+
+	/** Stops hashing that is no longer wanted (a failed run). */
+	@Override
+	public void close() {
+		if (pool != null) pool.shutdownNow();
+	}
+}
