@@ -2,6 +2,7 @@ package org.overlaplens.plot;
 
 import java.awt.Color;
 import java.awt.Graphics2D;
+import java.awt.RenderingHints;
 import java.awt.geom.Ellipse2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
@@ -69,11 +70,20 @@ public final class ScatterPlot {
 		ax.clip(g);
 		for (int s = 0; s < xs.size(); s++) {
 			final int n = xs.get(s).length;
-			final double r = n > 20000 ? 1.2 : n > 2000 ? 1.8 : 2.6;
+			final double r = n > 2000 ? 1.8 : 2.6;
 			final Color c = PALETTE[s % PALETTE.length];
 			g.setColor(new Color(c.getRed(), c.getGreen(), c.getBlue(), n > 2000 ? 90 : 200));
 			final double[] x = xs.get(s), y = ys.get(s);
-			for (int i = 0; i < n; i++)
+			if (n > 20000) {
+				// 10^5 antialiased discs cost a second; a 2 px square per point looks the same at this size
+				final Object aa = g.getRenderingHint(RenderingHints.KEY_ANTIALIASING);
+				g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_OFF);
+				for (int i = 0; i < n; i++)
+					if (Double.isFinite(x[i]) && Double.isFinite(y[i])) g.fillRect((int) Math.floor(ax.px(x[i]) - 0.5),
+						(int) Math.floor(ax.py(y[i]) - 0.5), 2, 2);
+				g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, aa);
+			}
+			else for (int i = 0; i < n; i++)
 				if (Double.isFinite(x[i]) && Double.isFinite(y[i])) g.fill(new Ellipse2D.Double(ax.px(x[i]) - r, ax.py(
 					y[i]) - r, 2 * r, 2 * r));
 		}
