@@ -46,20 +46,25 @@ d = sys.argv[1]
 run = json.load(open(os.path.join(d, "run.json")))
 res = json.load(open(os.path.join(d, "result.json")))
 st = run["stage_seconds"]
+cpu = run.get("stage_cpu_seconds", {})
 feats = {t["oid"]: t["features"] for t in res["input"]["tiles"]}
-print("  stage              wall s   detail")
+print("  stage              wall s    cpu s   detail")
 for k, v in st.items():
 	extra = ""
 	if k.startswith("features "):
 		extra = "%d features" % feats.get(k.split(" ", 1)[1], -1)
-	print("  %-18s %7.2f   %s" % (k, v, extra))
+	print("  %-18s %7.2f  %7.2f   %s" % (k, v, cpu.get(k, float("nan")), extra))
+for k, v in run.get("background_seconds", {}).items():
+	print("  %-18s %7.2f            on a background thread during the features" % (k, v))
 for p in res["input"]["pairs"]:
-	print("  pair %-13s %7s   %d matches (%s)" % (p["pair"], "", p["matches"], p["kind"]))
+	print("  pair %-13s %7s            %d matches (%s)" % (p["pair"], "", p["matches"], p["kind"]))
 npairs = max(1, len(res["input"]["pairs"]))
 if "matching" in st:
 	print("  matching per pair  %7.3f" % (st["matching"] / npairs))
-print("  total              %7.2f   peak heap %.0f MB of %.0f MB, %d threads" % (run["total_seconds"],
-	run["peak_heap_mb"], run["max_heap_mb"], run["threads"]))
+print("  total              %7.2f  %7.2f   %d threads" % (run["total_seconds"], run.get("cpu_seconds", float("nan")),
+	run["threads"]))
+print("  heap: peak %.0f MB (sum of the heap pools' peaks: an upper bound) of -Xmx %.0f MB" % (run["peak_heap_mb"],
+	run["max_heap_mb"]))
 EOF
 }
 
@@ -75,7 +80,8 @@ estimate() { # label project out extra-args...
 		tail -5 "$out.log"
 		return 1
 	}
-	printf "== %s: %.1f s wall for the whole JVM (estimate %s)\n" "$label" "$(echo "$(date +%s.%N) - $t0" | bc)" "$*"
+	printf "== %s: %.1f s wall for the whole JVM (estimate%s), load %s\n" "$label" "$(echo "$(date +%s.%N) - $t0" | bc)" \
+		"${*:+ $*}" "$(cut -d' ' -f1-3 /proc/loadavg)"
 	summary "$out"
 }
 

@@ -25,6 +25,8 @@ public final class FitOptions {
 	public int maxRobustRounds = 8;
 	/** Near-tie margin of --model auto: a simpler family wins when within this fraction of the best. */
 	public double autoTie = 0.02;
+	/** Threads for the estimator's passes over the matches; the result does not depend on it. */
+	public int threads = 1;
 
 	public static final String[] FAMILIES = { "division", "division2", "brown", "polynomial" };
 }

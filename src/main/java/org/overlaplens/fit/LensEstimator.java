@@ -102,6 +102,7 @@ public final class LensEstimator {
 		c.huberSigma = o.huberSigma;
 		c.maxRobustRounds = o.maxRobustRounds;
 		c.autoTie = o.autoTie;
+		c.threads = o.threads;
 		return c;
 	}
 
@@ -128,6 +129,14 @@ public final class LensEstimator {
 	{
 		final LensModel t = template(family, d, o);
 		final ReprojectionProblem pr = d.problem(t, o.tileModel);
+		try (ReprojectionProblem.Threads pool = pr.threads(o.threads)) {
+			return fitFamily(d, o, family, validate, start, t, pr);
+		}
+	}
+
+	private static LensFit fitFamily(final MatchData d, final FitOptions o, final String family,
+		final boolean validate, final double[] start, final LensModel t, final ReprojectionProblem pr)
+	{
 		d.requireEnough(pr.parameterCount(), family, o.tileModel.label());
 		if ("paper".equals(o.objective)) return PaperEstimate.fit(d, pr, o);
 		if (!"reprojection".equals(o.objective))

@@ -1,5 +1,12 @@
 package org.overlaplens.fit;
 
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.TilePlacement;
 
@@ -114,9 +121,93 @@ public final class ReprojectionProblem {
 	 * weight 0 are skipped (they add exact zeros). The summation order is fixed: the same bits every time.
 	 */
 	double normalEquations(final double[] theta, final double[][] jtj, final double[] jtr) {
-		final int nm = template.parameterCount(), np = placement.count, p = theta.length;
+		final int nm = template.parameterCount(), p = theta.length;
 		final LensModel model = template.withParameters(java.util.Arrays.copyOf(theta, nm));
 		final double[][] q = placements(theta);
+		// Fixed chunks (by n and p only, not by the thread count), summed in chunk order: the same bits for
+		// any number of threads. Large p (many tiles) stays in one chunk: a p x p partial per chunk.
+		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
+		if (chunks == 1) return accumulate(model, q, 0, n, p, jtj, jtr);
+		final double[] cost = new double[chunks];
+		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
+		final double[][] pg = jtj == null ? null : new double[chunks][p];
+		final List<Future<?>> pending = new ArrayList<>();
+		for (int c = 0; c < chunks; c++) {
+			final int k = c, from = (int) ((long) n * c / chunks), to = (int) ((long) n * (c + 1) / chunks);
+			final Runnable task = () -> cost[k] = accumulate(model, q, from, to, p, pj == null ? null : pj[k],
+				pg == null ? null : pg[k]);
+			if (pool == null || c == 0) task.run();
+			else pending.add(pool.submit(task));
+		}
+		for (final Future<?> f : pending) join(f);
+		double sum = 0;
+		for (int c = 0; c < chunks; c++) sum += cost[c];
+		if (jtj != null) {
+			for (int a = 0; a < p; a++) {
+				java.util.Arrays.fill(jtj[a], a, p, 0);
+				jtr[a] = 0;
+			}
+			for (int c = 0; c < chunks; c++)
+				for (int a = 0; a < p; a++) {
+					jtr[a] += pg[c][a];
+					for (int b = a; b < p; b++) jtj[a][b] += pj[c][a][b];
+				}
+		}
+		return sum;
+	}
+
+	/** Matches per chunk of the parallel passes (at least; at most 8 chunks). */
+	static final int CHUNK = 8192;
+
+	private ExecutorService pool;
+
+	/** Runs this problem's passes over the matches on threads - 1 helper threads (closing stops them). */
+	Threads threads(final int threads) {
+		final Threads t = new Threads(threads);
+		pool = t.pool;
+		return t;
+	}
+
+	/** The helper threads of {@link #threads(int)}. */
+	final class Threads implements AutoCloseable {
+		final ExecutorService pool;
+
+		Threads(final int threads) {
+			pool = threads > 1 ? Executors.newFixedThreadPool(threads - 1, r -> {
+				final Thread t = new Thread(r, "reprojection");
+				t.setDaemon(true);
+				return t;
+			}) : null;
+		}
+
+		@Override
+		public void close() {
+			if (pool != null) pool.shutdownNow();
+			ReprojectionProblem.this.pool = null;
+		}
+	}
+
+	private static void join(final Future<?> f) {
+		try {
+			f.get();
+		}
+		catch (final InterruptedException e) {
+			Thread.currentThread().interrupt();
+			throw new IllegalStateException("interrupted", e);
+		}
+		catch (final ExecutionException e) {
+			final Throwable c = e.getCause();
+			if (c instanceof RuntimeException) throw (RuntimeException) c;
+			if (c instanceof Error) throw (Error) c;
+			throw new IllegalStateException(c);
+		}
+	}
+
+	/** Cost and (when jtj is not null: zeroed first) normal equations of matches [from, to). */
+	private double accumulate(final LensModel model, final double[][] q, final int from, final int to, final int p,
+		final double[][] jtj, final double[] jtr)
+	{
+		final int nm = template.parameterCount(), np = placement.count;
 		final Work w = new Work(nm, np);
 		final double[] r = new double[4];
 		final double[][] jac = jtj == null ? null : new double[4][p];
@@ -126,7 +217,7 @@ public final class ReprojectionProblem {
 			java.util.Arrays.fill(jtr, 0);
 		}
 		double cost = 0;
-		for (int i = 0; i < n; i++) {
+		for (int i = from; i < to; i++) {
 			if (weight[i] == 0) continue;
 			final double s = Math.sqrt(weight[i]) * HALF;
 			direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], p, w, r, 0, jac, s);

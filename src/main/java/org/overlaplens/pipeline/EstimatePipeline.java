@@ -250,6 +250,7 @@ public final class EstimatePipeline {
 		f.degree = o.degree;
 		f.folds = o.folds;
 		f.seed = o.seed;
+		f.threads = o.threads;
 		return f;
 	}
 

@@ -1,6 +1,8 @@
 package org.overlaplens.fit;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
@@ -97,6 +99,40 @@ class ReprojectionProblemTest {
 					assertEquals(v, jtj[a][b], 1e-9 * (1 + Math.abs(v)), kind + " J'J " + a + "," + b);
 				}
 			}
+		}
+	}
+
+	/** Chunked, threaded passes give the same bits for any thread count (the pipeline promises that). */
+	@Test
+	void normalEquationsDoNotDependOnTheThreadCount() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
+		final List<PointMatch> m = s.matches(truth, 60000, 0.3, 0.02, 9);
+		final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(2, 1), "T0");
+		final ReprojectionProblem pr = d.problem(truth.identity(), TilePlacement.AFFINE);
+		assertTrue(pr.n >= 3 * ReprojectionProblem.CHUNK, pr.n + " matches: too few for several chunks");
+		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.AFFINE));
+		final int p = theta.length;
+		double[][] first = null;
+		double[] firstG = null;
+		double firstCost = 0;
+		for (final int threads : new int[] { 1, 2, 5 }) {
+			final double[][] jtj = new double[p][p];
+			final double[] jtr = new double[p];
+			final double cost;
+			try (ReprojectionProblem.Threads t = pr.threads(threads)) {
+				cost = pr.normalEquations(theta, jtj, jtr);
+				assertEquals(cost, pr.normalEquations(theta, null, null), 0, "cost without the Jacobian");
+			}
+			if (first == null) {
+				first = jtj;
+				firstG = jtr;
+				firstCost = cost;
+				continue;
+			}
+			assertEquals(firstCost, cost, 0, threads + " threads: cost");
+			assertArrayEquals(firstG, jtr, 0, threads + " threads: J'r");
+			for (int a = 0; a < p; a++) assertArrayEquals(first[a], jtj[a], 0, threads + " threads: J'J row " + a);
 		}
 	}
 }
