@@ -201,4 +201,20 @@ class MainTest {
 		refused("a-file", "synth", "--out", aFile.resolve("m").toString(), "--tile", "128");
 		refused("a-file", "synth", "--out", aFile.toString(), "--tile", "128");
 	}
+
+	@Test
+	void badUsageIsOneLineThatPointsToHelp() {
+		for (final String[] args : new String[][] { { "fit", "m.csv", "--out", "x" }, { "estimate", "--out", "x" }, {
+			"bogus" }, { "apply", "p.xml", "--model" } })
+		{
+			final EstimateCommandTest.Outcome r = EstimateCommandTest.run(args);
+			assertEquals(2, r.rc, String.join(" ", args));
+			assertEquals(1, r.err.trim().split("\n").length, "one line: " + r.err);
+			assertTrue(r.err.contains("--help"), r.err);
+			assertFalse(r.err.contains("Usage:"), r.err);
+		}
+		final EstimateCommandTest.Outcome help = EstimateCommandTest.run("estimate", "--help");
+		assertEquals(0, help.rc);
+		assertTrue(help.out.contains("--sweep-dx"), "every command prints --help");
+	}
 }
