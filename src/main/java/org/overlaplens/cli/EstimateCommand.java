@@ -107,6 +107,15 @@ public final class EstimateCommand implements Callable<Integer> {
 
 	@Override
 	public Integer call() {
+		final EstimateOptions o = options();
+		o.commandLine = commandLine();
+		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
+		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
+		return 0;
+	}
+
+	/** The parsed options, checked; also for commands that run estimate elsewhere (the Spark job in spark/). */
+	public EstimateOptions options() {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = project;
 		o.outDir = out;
@@ -136,10 +145,7 @@ public final class EstimateCommand implements Callable<Integer> {
 			if (threads < 1) throw new OverlapLensException("--threads must be 1 or more");
 			o.threads = threads;
 		}
-		o.commandLine = commandLine();
-		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
-		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
-		return 0;
+		return o;
 	}
 
 	private List<String> commandLine() {

@@ -29,12 +29,10 @@ import org.overlaplens.match.MatchesCsv;
 import org.overlaplens.match.OffsetSolver;
 import org.overlaplens.match.Overlap;
 import org.overlaplens.match.OverlapFinder;
-import org.overlaplens.match.PairMatches;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.match.Rect;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.TranslationEstimate;
-import org.overlaplens.match.TranslationEstimator;
-import org.overlaplens.match.WindowMatcher;
 import org.overlaplens.model.TilePlacement;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
@@ -59,9 +57,17 @@ public final class EstimatePipeline {
 	private final Progress progress;
 	private final StageTimer timer = new StageTimer();
 
+	private final MatchingBackend backend;
+
 	public EstimatePipeline(final EstimateOptions options, final Progress progress) {
+		this(options, progress, null);
+	}
+
+	/** With the features and matches computed by {@code backend} (null = in this process). */
+	public EstimatePipeline(final EstimateOptions options, final Progress progress, final MatchingBackend backend) {
 		this.o = options;
 		this.progress = progress;
+		this.backend = backend;
 	}
 
 	public EstimateResult run() {
@@ -109,30 +115,34 @@ public final class EstimatePipeline {
 		// 2. SIFT once per tile, only in its overlaps plus a margin that covers the offset tolerance
 		final SiftParameters sift = new SiftParameters();
 		final double margin = o.offsetTolerance + Math.max(o.window, o.analysisWindow) + 8;
-		final List<List<Feature>> features = new ArrayList<>();
-		final List<FeatureIndex> indices = new ArrayList<>();
-		for (int i = 0; i < n; i++) {
-			timer.start("features " + patches.get(i).oid);
-			final List<Feature> f = TileFeatures.extract(patches.get(i), OverlapFinder.featureRegion(i, overlaps,
-				margin), sift, o.threads);
-			features.add(f);
-			indices.add(new FeatureIndex(f));
-			timer.stop();
-			progress.stage("features", String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", patches
-				.get(i).oid, patches.get(i).imagePath.getFileName(), f.size()));
+		final List<List<Rect>> regions = new ArrayList<>();
+		for (int i = 0; i < n; i++) regions.add(OverlapFinder.featureRegion(i, overlaps, margin));
+		final boolean local = backend == null;
+		final MatchingBackend b = local ? new LocalMatching(timer, o.threads) : backend;
+		if (!local) timer.start("features");
+		try (MatchingBackend.Layer layer = b.extract(patches, regions, sift, o.threads)) {
+			if (!local) timer.stop();
+			final int[] featureCounts = layer.featureCounts();
+			for (int i = 0; i < n; i++)
+				progress.stage("features", String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", patches
+					.get(i).oid, patches.get(i).imagePath.getFileName(), featureCounts[i]));
+			return estimate(out, project, sel, patches, tiles, overlaps, layer, featureCounts);
 		}
+	}
 
+	private EstimateResult estimate(final Path out, final TrakEM2Project project, final TileSelection sel,
+		final List<TrakEM2Patch> patches, final List<TileGeometry> tiles, final List<Overlap> overlaps,
+		final MatchingBackend.Layer layer, final int[] featureCounts)
+	{
+		final int n = patches.size();
 		// 3. the project's offsets are approximate: correct them per pair, consistently over the layer
 		timer.start("offsets");
-		final TranslationEstimator te = new TranslationEstimator().tolerance(o.offsetTolerance).norm(o.norm);
 		final int[] pa = new int[overlaps.size()], pb = new int[overlaps.size()];
-		final List<TranslationEstimate> estimates = new ArrayList<>();
 		for (int k = 0; k < overlaps.size(); k++) {
-			final Overlap ov = overlaps.get(k);
-			pa[k] = ov.index(0);
-			pb[k] = ov.index(1);
-			estimates.add(te.estimate(indices.get(pa[k]), tiles.get(pa[k]), indices.get(pb[k]), tiles.get(pb[k])));
+			pa[k] = overlaps.get(k).index(0);
+			pb[k] = overlaps.get(k).index(1);
 		}
+		final List<TranslationEstimate> estimates = layer.translations(pa, pb, tiles, o.offsetTolerance, o.norm);
 		final double[][] shift = OffsetSolver.solve(n, 0, pa, pb, estimates, MIN_SUPPORT);
 		final List<TileGeometry> placed = new ArrayList<>();
 		for (int i = 0; i < n; i++) {
@@ -148,18 +158,21 @@ public final class EstimatePipeline {
 
 		// 4. the report's filter: closest descriptor below t within w px of the predicted position
 		timer.start("matching");
-		final WindowMatcher matcher = new WindowMatcher().window(o.window).norm(o.norm).threads(o.threads);
-		final List<PairMatches> pairs = matcher.matchPairs(overlaps, placed, indices);
+		final List<List<PointMatch>> pairs = layer.matches(pa, pb, placed, o.window, o.norm);
 		final List<PointMatch> matches = new ArrayList<>();
-		for (final PairMatches pm : pairs) {
-			matches.addAll(pm.toPointMatches(placed, features));
-			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", overlaps.get(pairs
-				.indexOf(pm)).label(), overlaps.get(pairs.indexOf(pm)).kind(), pm.size(), fmt(o.window)));
+		for (int k = 0; k < pairs.size(); k++) {
+			matches.addAll(pairs.get(k));
+			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", overlaps.get(k)
+				.label(), overlaps.get(k).kind(), pairs.get(k).size(), fmt(o.window)));
 		}
 		timer.stop();
 
-		// 5. the report's analyses on the 4-way overlap of the first four tiles, with w = 59
+		// 5. the report's analyses on the 4-way overlap of the first four tiles, with w = 59: only their
+		// features are needed here
 		timer.start("analyses");
+		final List<List<Feature>> features = layer.features(n < 4 ? new int[0] : new int[] { 0, 1, 2, 3 });
+		final List<FeatureIndex> indices = new ArrayList<>();
+		for (final List<Feature> f : features) indices.add(f == null ? null : new FeatureIndex(f));
 		final Analyses analyses = Analyses.run(placed, features, indices, overlaps, o, progress);
 		timer.stop();
 
@@ -229,7 +242,7 @@ public final class EstimatePipeline {
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
 		addWarnings(result, extraWarnings);
-		result.put("input", inputSummary(project, sel, patches, features, overlaps, estimates, shift, pairs));
+		result.put("input", inputSummary(project, sel, patches, featureCounts, overlaps, estimates, shift, pairs));
 		result.put("options", o.toMap());
 
 		MatchesCsv.write(out.resolve("matches.csv"), matches);
@@ -315,8 +328,8 @@ public final class EstimatePipeline {
 	}
 
 	private Map<String, Object> inputSummary(final TrakEM2Project project, final TileSelection sel,
-		final List<TrakEM2Patch> patches, final List<List<Feature>> features, final List<Overlap> overlaps,
-		final List<TranslationEstimate> estimates, final double[][] shift, final List<PairMatches> pairs)
+		final List<TrakEM2Patch> patches, final int[] featureCounts, final List<Overlap> overlaps,
+		final List<TranslationEstimate> estimates, final double[][] shift, final List<List<PointMatch>> pairs)
 	{
 		final Map<String, Object> in = new LinkedHashMap<>();
 		in.put("project", project.file.getFileName().toString());
@@ -331,7 +344,7 @@ public final class EstimatePipeline {
 			t.put("title", p.title);
 			t.put("image", p.imagePath.getFileName().toString());
 			t.put("image_sha256", Checksums.sha256(p.imagePath));
-			t.put("features", features.get(i).size());
+			t.put("features", featureCounts[i]);
 			t.put("offset_correction", new double[] { shift[i][0], shift[i][1] });
 			ts.add(t);
 		}

@@ -20,7 +20,7 @@ import org.overlaplens.trakem2.TrakEM2Patch;
  * SIFT features of one patch, extracted only in the union of its overlaps (plus a margin): each rectangle
  * once, and a feature found in two rectangles (the 4-way corner lies in both strips) kept once.
  */
-final class TileFeatures {
+public final class TileFeatures {
 
 	private TileFeatures() {}
 
@@ -44,8 +44,20 @@ final class TileFeatures {
 	static List<Feature> extract(final TrakEM2Patch patch, final List<Rect> regions, final SiftParameters params,
 		final int threads)
 	{
-		final PixelSource source = TilePixels.open(patch.imagePath, patch.sliceIndex < 0 ? 0 : patch.sliceIndex,
-			patch.oWidth, patch.oHeight, patch.min, patch.max);
+		return extract(patch.imagePath, patch.sliceIndex, patch.oWidth, patch.oHeight, patch.min, patch.max, regions,
+			params, threads);
+	}
+
+	/**
+	 * The same from a patch's image fields (for a backend that ships only those to where the image is read):
+	 * the image file, its stack slice (-1 = none), its size and display range.
+	 */
+	public static List<Feature> extract(final java.nio.file.Path imagePath, final int sliceIndex, final int width,
+		final int height, final double min, final double max, final List<Rect> regions, final SiftParameters params,
+		final int threads)
+	{
+		final PixelSource source = TilePixels.open(imagePath, sliceIndex < 0 ? 0 : sliceIndex, width, height, min,
+			max);
 		try {
 			final List<Feature> all = new ArrayList<>();
 			// features already kept, hashed by their 2 px cell, to recognise the same keypoint found again by a
@@ -66,7 +78,7 @@ final class TileFeatures {
 			return all;
 		}
 		catch (final IllegalArgumentException e) {
-			throw OverlapLensException.inFile(patch.imagePath, "cannot extract features: " + e.getMessage());
+			throw OverlapLensException.inFile(imagePath, "cannot extract features: " + e.getMessage());
 		}
 		finally {
 			if (source instanceof AutoCloseable) try {

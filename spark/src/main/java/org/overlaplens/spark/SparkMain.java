@@ -1,0 +1,115 @@
+package org.overlaplens.spark;
+
+import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+import org.apache.spark.SparkConf;
+import org.apache.spark.api.java.JavaSparkContext;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.cli.EstimateCommand;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.Progress;
+
+import picocli.CommandLine;
+
+/**
+ * The Spark job's command line: {@code [--master URL] [--app-name NAME] estimate PROJECT.xml --out DIR
+ * [--all-layers] [estimate's options]}. Under spark-submit the master comes from spark-submit; run directly
+ * ({@code java -jar}) it defaults to local[*]. estimate's options are parsed by the single-machine command.
+ */
+public final class SparkMain {
+
+	static final String USAGE = "usage: overlap-lens-spark [--master URL] [--app-name NAME] estimate PROJECT.xml " +
+		"--out DIR [--all-layers] [estimate options, see: estimate --help]";
+
+	private SparkMain() {}
+
+	public static void main(final String[] args) {
+		System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+	}
+
+	/** Runs the job and returns its exit status (tests call this). */
+	public static int run(final String[] args, final PrintWriter out, final PrintWriter err) {
+		final boolean debug = Arrays.asList(args).contains("--debug");
+		String master = null, appName = "overlap-lens estimate";
+		int i = 0;
+		for (; i < args.length && args[i].startsWith("--"); i++) {
+			if (args[i].equals("--master") && i + 1 < args.length) master = args[++i];
+			else if (args[i].equals("--app-name") && i + 1 < args.length) appName = args[++i];
+			else if (args[i].equals("--help") || args[i].equals("-h")) {
+				out.println(USAGE);
+				return 0;
+			}
+			else {
+				err.println("overlap-lens-spark: unknown option " + args[i] + " (" + USAGE + ")");
+				return 2;
+			}
+		}
+		if (i >= args.length || !args[i].equals("estimate")) {
+			err.println("overlap-lens-spark: expected the subcommand estimate (" + USAGE + ")");
+			return 2;
+		}
+		final List<String> rest = new ArrayList<>(Arrays.asList(args).subList(i + 1, args.length));
+		final boolean allLayers = rest.remove("--all-layers");
+		final CommandLine cl = new CommandLine(new EstimateCommand());
+		final EstimateOptions o;
+		try {
+			final CommandLine.ParseResult pr = cl.parseArgs(rest.toArray(new String[0]));
+			if (pr.isUsageHelpRequested()) {
+				cl.usage(out);
+				out.println("--all-layers: estimate every layer with two or more patches into DIR/layer-Z/");
+				return 0;
+			}
+			o = ((EstimateCommand) cl.getCommand()).options();
+		}
+		catch (final CommandLine.ParameterException e) {
+			err.println("overlap-lens-spark estimate: " + e.getMessage().replace('\n', ' ') + " (see: estimate --help)");
+			return 2;
+		}
+		catch (final OverlapLensException e) {
+			err.println("overlap-lens-spark estimate: " + e.getMessage());
+			return 1;
+		}
+		o.commandLine = new ArrayList<>(Arrays.asList("spark-submit", "overlap-lens-spark.jar"));
+		o.commandLine.addAll(Arrays.asList(args));
+
+		final SparkConf conf = new SparkConf().setAppName(appName);
+		if (master != null) conf.setMaster(master);
+		else if (!conf.contains("spark.master")) conf.setMaster("local[*]");
+		if (conf.get("spark.master").startsWith("local")) conf.setIfMissing("spark.ui.enabled", "false");
+		try (JavaSparkContext sc = new JavaSparkContext(conf)) {
+			sc.setLogLevel("WARN");
+			final Progress progress = Progress.console(out);
+			if (allLayers) {
+				final List<EstimateResult> rs = SparkEstimate.runAllLayers(sc, o, progress);
+				out.println("layers: " + rs.size() + ", summary: " + o.outDir.resolve("layers.json").toAbsolutePath());
+			}
+			else {
+				final EstimateResult r = SparkEstimate.run(sc, o, progress);
+				out.println("report: " + r.report().toAbsolutePath());
+			}
+			return 0;
+		}
+		catch (final RuntimeException | Error e) {
+			if (debug) e.printStackTrace(err);
+			err.println("overlap-lens-spark estimate: " + message(e));
+			return 1;
+		}
+		finally {
+			out.flush();
+			err.flush();
+		}
+	}
+
+	/** The OverlapLensException an executor threw (Spark wraps it), else the error itself, on one line. */
+	static String message(final Throwable e) {
+		for (Throwable t = e; t != null; t = t.getCause())
+			if (t instanceof OverlapLensException) return t.getMessage();
+		final String m = e.getMessage();
+		final String line = m == null ? e.toString() : m.split("\n")[0];
+		return line.length() > 400 ? line.substring(0, 400) + "..." : line;
+	}
+}

@@ -1,0 +1,185 @@
+package org.overlaplens.spark;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import org.apache.spark.TaskContext;
+import org.apache.spark.api.java.JavaPairRDD;
+import org.apache.spark.api.java.JavaSparkContext;
+import org.apache.spark.broadcast.Broadcast;
+import org.apache.spark.storage.StorageLevel;
+import org.overlaplens.match.FeatureIndex;
+import org.overlaplens.match.PairMatches;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.match.Rect;
+import org.overlaplens.match.TileGeometry;
+import org.overlaplens.match.TranslationEstimate;
+import org.overlaplens.match.TranslationEstimator;
+import org.overlaplens.match.WindowMatcher;
+import org.overlaplens.pipeline.MatchingBackend;
+import org.overlaplens.sift.Feature;
+import org.overlaplens.sift.SiftParameters;
+import org.overlaplens.trakem2.TrakEM2Patch;
+
+import scala.Tuple2;
+
+/**
+ * {@link MatchingBackend} on Spark: one task per tile reads its image on an executor and runs SIFT in its
+ * overlaps; the features stay on the executors (cached). Each pair's two feature sets are joined by pair
+ * on an executor for the translation pre-estimate and, once the driver has solved the offsets, for the
+ * window matching. Only estimates, matches and feature counts come back to the driver (and the features of
+ * the first four tiles, which the report's analyses need).
+ */
+public final class SparkMatching implements MatchingBackend {
+
+	private final JavaSparkContext sc;
+
+	public SparkMatching(final JavaSparkContext sc) {
+		this.sc = sc;
+	}
+
+	@Override
+	public Layer extract(final List<TrakEM2Patch> patches, final List<List<Rect>> regions, final SiftParameters sift,
+		final int threads)
+	{
+		final List<TileTask> tasks = new ArrayList<>();
+		for (int i = 0; i < patches.size(); i++) tasks.add(new TileTask(i, patches.get(i), regions.get(i)));
+		final SiftSettings settings = new SiftSettings(sift);
+		final JavaPairRDD<Integer, FeatureBlock> features = sc.parallelize(tasks, Math.max(1, tasks.size()))
+			.mapToPair(t -> new Tuple2<>(t.tile, t.extract(settings.parameters(), cpusOfThisTask())))
+			.persist(StorageLevel.MEMORY_AND_DISK_SER());
+		return new OnSpark(features, patches.size());
+	}
+
+	/** SIFT uses the cores Spark gave the task (spark.task.cpus); the features do not depend on it. */
+	static int cpusOfThisTask() {
+		final TaskContext c = TaskContext.get();
+		return c == null ? 1 : Math.max(1, c.cpus());
+	}
+
+	private final class OnSpark implements Layer {
+
+		final JavaPairRDD<Integer, FeatureBlock> features;
+		final int n;
+		int[] counts;
+
+		OnSpark(final JavaPairRDD<Integer, FeatureBlock> features, final int n) {
+			this.features = features;
+			this.n = n;
+		}
+
+		@Override
+		public int[] featureCounts() {
+			if (counts == null) {
+				counts = new int[n];
+				for (final Map.Entry<Integer, Integer> e : features.mapValues(FeatureBlock::size).collectAsMap().entrySet())
+					counts[e.getKey()] = e.getValue();
+			}
+			return counts.clone();
+		}
+
+		/** Both feature sets of every pair k (pa[k], pb[k]), side by side on an executor: (k, [a, b]). */
+		private JavaPairRDD<Integer, FeatureBlock[]> byPair(final int[] pa, final int[] pb) {
+			final int[][] pairsOf = new int[n][];
+			final int[] fill = new int[n];
+			for (int k = 0; k < pa.length; k++) {
+				fill[pa[k]]++;
+				fill[pb[k]]++;
+			}
+			for (int i = 0; i < n; i++) pairsOf[i] = new int[fill[i]];
+			Arrays.fill(fill, 0);
+			for (int k = 0; k < pa.length; k++) {
+				pairsOf[pa[k]][fill[pa[k]]++] = k;
+				pairsOf[pb[k]][fill[pb[k]]++] = k;
+			}
+			final Broadcast<int[][]> pairs = sc.broadcast(pairsOf);
+			final int[] a = pa.clone();
+			final int partitions = Math.max(1, Math.min(pa.length, sc.defaultParallelism() * 4));
+			return features.flatMapToPair(t -> {
+				final List<Tuple2<Integer, FeatureBlock>> out = new ArrayList<>();
+				for (final int k : pairs.value()[t._1]) out.add(new Tuple2<>(k, t._2));
+				return out.iterator();
+			}).groupByKey(partitions).mapToPair(g -> {
+				final FeatureBlock[] ab = new FeatureBlock[2];
+				for (final FeatureBlock f : g._2) ab[f.tile == a[g._1] ? 0 : 1] = f;
+				return new Tuple2<>(g._1, ab);
+			});
+		}
+
+		@Override
+		public List<TranslationEstimate> translations(final int[] pa, final int[] pb, final List<TileGeometry> tiles,
+			final double tolerance, final double norm)
+		{
+			final ArrayList<TileSpec> specs = TileSpec.of(tiles);
+			final int[] a = pa.clone(), b = pb.clone();
+			final Map<Integer, double[]> est = byPair(pa, pb).mapToPair(p -> {
+				final int k = p._1;
+				final TranslationEstimate e = new TranslationEstimator().tolerance(tolerance).norm(norm).estimate(
+					new FeatureIndex(p._2[0].features()), specs.get(a[k]).geometry(), new FeatureIndex(p._2[1].features()),
+					specs.get(b[k]).geometry());
+				return new Tuple2<>(k, new double[] { e.dx, e.dy, e.votes, e.support, e.spread });
+			}).collectAsMap();
+			final List<TranslationEstimate> out = new ArrayList<>();
+			for (int k = 0; k < pa.length; k++) {
+				final double[] e = est.get(k);
+				out.add(new TranslationEstimate(e[0], e[1], (int) e[2], (int) e[3], e[4]));
+			}
+			return out;
+		}
+
+		@Override
+		public List<List<PointMatch>> matches(final int[] pa, final int[] pb, final List<TileGeometry> placed,
+			final double window, final double norm)
+		{
+			final ArrayList<TileSpec> specs = TileSpec.of(placed);
+			final int[] a = pa.clone(), b = pb.clone();
+			final Map<Integer, double[]> got = byPair(pa, pb).mapToPair(p -> {
+				final int k = p._1;
+				final List<Feature> fa = p._2[0].features(), fb = p._2[1].features();
+				final PairMatches pm = new PairMatches(a[k], b[k], new WindowMatcher().window(window).norm(norm).threads(
+					cpusOfThisTask()).match(new FeatureIndex(fa), specs.get(a[k]).geometry(), new FeatureIndex(fb), specs
+						.get(b[k]).geometry()));
+				final List<PointMatch> m = pm.toPointMatches("a", fa, "b", fb);
+				final double[] xy = new double[4 * m.size()];
+				for (int i = 0; i < m.size(); i++) {
+					final PointMatch q = m.get(i);
+					xy[4 * i] = q.xa;
+					xy[4 * i + 1] = q.ya;
+					xy[4 * i + 2] = q.xb;
+					xy[4 * i + 3] = q.yb;
+				}
+				return new Tuple2<>(k, xy);
+			}).collectAsMap();
+			final List<List<PointMatch>> out = new ArrayList<>();
+			for (int k = 0; k < pa.length; k++) {
+				final double[] xy = got.get(k);
+				final String ida = placed.get(pa[k]).id, idb = placed.get(pb[k]).id;
+				final List<PointMatch> m = new ArrayList<>(xy.length / 4);
+				for (int i = 0; i < xy.length; i += 4) m.add(new PointMatch(ida, xy[i], xy[i + 1], idb, xy[i + 2], xy[i + 3]));
+				out.add(m);
+			}
+			return out;
+		}
+
+		@Override
+		public List<List<Feature>> features(final int[] tiles) {
+			final Set<Integer> wanted = new HashSet<>();
+			for (final int t : tiles) wanted.add(t);
+			final List<List<Feature>> out = new ArrayList<>();
+			for (int i = 0; i < n; i++) out.add(null);
+			if (wanted.isEmpty()) return out;
+			for (final Tuple2<Integer, FeatureBlock> t : features.filter(t -> wanted.contains(t._1)).collect())
+				out.set(t._1, t._2.features());
+			return out;
+		}
+
+		@Override
+		public void close() {
+			features.unpersist(false);
+		}
+	}
+}

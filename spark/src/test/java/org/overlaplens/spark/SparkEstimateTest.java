@@ -1,0 +1,115 @@
+package org.overlaplens.spark;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.pipeline.EstimatePipeline;
+import org.overlaplens.pipeline.Progress;
+
+/**
+ * The Spark job on local[2] gives the single-machine estimate's answer: the same matches.csv and result.json
+ * (K to 1e-9 relative, and in fact bit for bit), for one layer and for each layer of a 2-layer project.
+ */
+class SparkEstimateTest {
+
+	@TempDir
+	static Path dir;
+
+	static Path project;
+
+	@BeforeAll
+	static void render() throws Exception {
+		project = TwoLayerProject.make(dir, 1024);
+	}
+
+	/** The single-machine estimate into DIR/name. */
+	static Path local(final String name, final Double layer) {
+		final EstimateOptions o = new EstimateOptions();
+		o.project = project;
+		o.outDir = dir.resolve(name);
+		o.layer = layer;
+		o.threads = 2;
+		new EstimatePipeline(o, Progress.NONE).run();
+		return o.outDir;
+	}
+
+	static int job(final StringWriter err, final String... args) {
+		return SparkMain.run(args, new PrintWriter(new StringWriter(), true), new PrintWriter(err, true));
+	}
+
+	@Test
+	void oneLayerGivesTheSingleMachineAnswer() throws Exception {
+		final StringWriter err = new StringWriter();
+		final Path spark = dir.resolve("spark-one");
+		assertEquals(0, job(err, "--master", "local[2]", "estimate", project.toString(), "--out", spark.toString()), err
+			.toString());
+		final Path one = local("local-one", null);
+		sameAnswer(one, spark, "first layer");
+		for (final String f : new String[] { "corrected.xml", "report.html", "patch_stats.csv", "band_regression.csv",
+			"run.json" })
+			assertTrue(Files.exists(spark.resolve(f)), f);
+	}
+
+	@Test
+	void allLayersGiveEachLayersSingleMachineAnswer() throws Exception {
+		final StringWriter err = new StringWriter();
+		final Path spark = dir.resolve("spark-all");
+		assertEquals(0, job(err, "--master", "local[2]", "estimate", project.toString(), "--out", spark.toString(),
+			"--all-layers"), err.toString());
+		int n = 0;
+		for (final double z : new double[] { 0, 1 }) {
+			final Path layer = spark.resolve(SparkEstimate.layerFolder(z));
+			sameAnswer(local("local-" + z, z), layer, "layer z=" + z);
+			n += MatchesCsv.read(layer.resolve("matches.csv")).size();
+		}
+		// the pooled matches: both layers, tile ids unique per layer
+		final List<PointMatch> pooled = MatchesCsv.read(spark.resolve("matches.csv"));
+		assertEquals(n, pooled.size());
+		assertTrue(pooled.get(0).tileA.startsWith("0/"), pooled.get(0).tileA);
+		assertTrue(pooled.get(pooled.size() - 1).tileA.startsWith("1/"), pooled.get(pooled.size() - 1).tileA);
+		assertTrue(Files.exists(spark.resolve("layers.json")));
+	}
+
+	@Test
+	void badUsageIsRefusedBeforeSparkStarts() {
+		final StringWriter err = new StringWriter();
+		assertEquals(2, job(err, "--master", "local[2]", "estimate", project.toString()));
+		assertTrue(err.toString().contains("--out"), err.toString());
+		assertEquals(2, job(new StringWriter(), "fit", "matches.csv"));
+		assertEquals(2, job(new StringWriter(), "--executors", "3", "estimate"));
+	}
+
+	private static void sameAnswer(final Path local, final Path spark, final String what) throws Exception {
+		final List<PointMatch> m = MatchesCsv.read(local.resolve("matches.csv"));
+		assertTrue(m.size() > 500, what + ": matches " + m.size());
+		assertEquals(text(local.resolve("matches.csv")), text(spark.resolve("matches.csv")), what + ": matches.csv");
+		final double k1 = k(local), k2 = k(spark);
+		assertEquals(k1, k2, 1e-9 * Math.abs(k1), what + ": K");
+		assertEquals(text(local.resolve("result.json")), text(spark.resolve("result.json")), what + ": result.json");
+	}
+
+	@SuppressWarnings("unchecked")
+	private static double k(final Path out) throws Exception {
+		final Map<String, Object> r = (Map<String, Object>) Json.parse(text(out.resolve("result.json")));
+		return ((Number) ((Map<String, Object>) r.get("model")).get("K")).doubleValue();
+	}
+
+	private static String text(final Path p) throws Exception {
+		return new String(Files.readAllBytes(p), StandardCharsets.UTF_8);
+	}
+}
