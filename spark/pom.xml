@@ -21,7 +21,20 @@
 		<overlaplens.version>0.1.0-SNAPSHOT</overlaplens.version>
 		<!-- Java 17 closes the JDK internals Spark reflects into; the same list as Spark's own launcher. -->
 		<spark.addOpens>--add-opens=java.base/java.lang=ALL-UNNAMED --add-opens=java.base/java.lang.invoke=ALL-UNNAMED --add-opens=java.base/java.lang.reflect=ALL-UNNAMED --add-opens=java.base/java.io=ALL-UNNAMED --add-opens=java.base/java.net=ALL-UNNAMED --add-opens=java.base/java.nio=ALL-UNNAMED --add-opens=java.base/java.util=ALL-UNNAMED --add-opens=java.base/java.util.concurrent=ALL-UNNAMED --add-opens=java.base/java.util.concurrent.atomic=ALL-UNNAMED --add-opens=java.base/jdk.internal.ref=ALL-UNNAMED --add-opens=java.base/sun.nio.ch=ALL-UNNAMED --add-opens=java.base/sun.nio.cs=ALL-UNNAMED --add-opens=java.base/sun.security.action=ALL-UNNAMED --add-opens=java.base/sun.util.calendar=ALL-UNNAMED</spark.addOpens>
+		<!-- The same list as a manifest attribute (module/package, opened to the unnamed module). -->
+		<spark.manifestOpens>java.base/java.lang java.base/java.lang.invoke java.base/java.lang.reflect java.base/java.io java.base/java.net java.base/java.nio java.base/java.util java.base/java.util.concurrent java.base/java.util.concurrent.atomic java.base/jdk.internal.ref java.base/sun.nio.ch java.base/sun.nio.cs java.base/sun.security.action java.base/sun.util.calendar</spark.manifestOpens>
 	</properties>
+
+	<dependencyManagement>
+		<dependencies>
+			<!-- Spark logs through slf4j 2 (log4j-slf4j2-impl); avro's nearer slf4j 1.7 would silence it -->
+			<dependency>
+				<groupId>org.slf4j</groupId>
+				<artifactId>slf4j-api</artifactId>
+				<version>2.0.7</version>
+			</dependency>
+		</dependencies>
+	</dependencyManagement>
 
 	<dependencies>
 		<dependency>
@@ -135,6 +148,13 @@
 								</transformer>
 								<transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
 									<mainClass>org.overlaplens.spark.SparkMain</mainClass>
+									<!-- java -jar reads these (JEP 261) so the job runs on Java 17 without flags;
+									     spark-submit adds the same opens itself -->
+									<manifestEntries>
+										<Add-Opens>${spark.manifestOpens}</Add-Opens>
+										<!-- log4j 2 finds its Java 9+ classes only in a multi-release jar -->
+										<Multi-Release>true</Multi-Release>
+									</manifestEntries>
 								</transformer>
 							</transformers>
 						</configuration>
