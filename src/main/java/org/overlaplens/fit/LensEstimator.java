@@ -50,7 +50,20 @@ public final class LensEstimator {
 	public static LensFit estimate(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> initialOffsets, final String fixedTile, final FitOptions options)
 	{
-		final MatchData data = MatchData.of(matches, tileSizes, initialOffsets, fixedTile);
+		return estimate(matches, tileSizes, initialOffsets, fixedTile, java.util.Collections.<String> emptyList(),
+			options);
+	}
+
+	/**
+	 * The same over several montages of one camera that no match links (e.g. the layers of a project): one
+	 * model, and each montage's gauge fixed by one of its tiles, {@code fixedTile} or one of {@code alsoFixed},
+	 * whose placements stay at their initial offsets.
+	 */
+	public static LensFit estimate(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
+		final Map<String, double[]> initialOffsets, final String fixedTile, final java.util.Collection<String> alsoFixed,
+		final FitOptions options)
+	{
+		final MatchData data = MatchData.of(matches, tileSizes, initialOffsets, fixedTile, alsoFixed);
 		if ("auto".equals(options.model)) return auto(data, options);
 		return fitFamily(data, options, options.model, true, null);
 	}

@@ -18,11 +18,15 @@ final class MatchData {
 	final double[][] offsets;
 	final int[] ta, tb;
 	final double[] xa, ya, xb, yb;
+	/** Tiles whose placement stays at its initial offset: the fixed tile (index 0) and any further anchors. */
+	final boolean[] anchor;
 
 	private MatchData(final List<String> ids, final int width, final int height, final double[][] offsets,
 		final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb, final double[] yb)
 	{
 		this.ids = ids;
+		this.anchor = new boolean[ids.size()];
+		this.anchor[0] = true;
 		this.width = width;
 		this.height = height;
 		this.offsets = offsets;
@@ -36,6 +40,16 @@ final class MatchData {
 
 	static MatchData of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> initialOffsets, final String fixedTile)
+	{
+		return of(matches, tileSizes, initialOffsets, fixedTile, java.util.Collections.<String> emptyList());
+	}
+
+	/**
+	 * With further fixed tiles: one per montage that no match links to the fixed tile's (e.g. the other
+	 * layers of a project), so that each has its own gauge.
+	 */
+	static MatchData of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
+		final Map<String, double[]> initialOffsets, final String fixedTile, final java.util.Collection<String> alsoFixed)
 	{
 		final Map<String, Integer> index = new LinkedHashMap<>();
 		index.put(fixedTile, 0);
@@ -79,11 +93,16 @@ final class MatchData {
 			yb[i] = m.yb;
 		}
 		final MatchData d = new MatchData(ids, w, h, off, ta, xa, ya, tb, xb, yb);
+		for (final String t : alsoFixed) {
+			final Integer i = index.get(t);
+			if (i == null) throw new OverlapLensException("the fixed tile '" + t + "' has no matches");
+			d.anchor[i] = true;
+		}
 		d.checkConnected();
 		return d;
 	}
 
-	/** Every tile must reach the fixed tile through matched pairs with at least 3 matches each. */
+	/** Every tile must reach a fixed tile through matched pairs with at least 3 matches each. */
 	private void checkConnected() {
 		final int nt = ids.size();
 		final int[][] count = new int[nt][nt];
@@ -96,8 +115,10 @@ final class MatchData {
 		}
 		final boolean[] seen = new boolean[nt];
 		final java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
-		seen[0] = true;
-		queue.add(0);
+		for (int t = 0; t < nt; t++) if (anchor[t]) {
+			seen[t] = true;
+			queue.add(t);
+		}
 		while (!queue.isEmpty()) {
 			final int t = queue.poll();
 			for (int u = 0; u < nt; u++) if (!seen[u] && count[t][u] >= 3) {
@@ -137,8 +158,10 @@ final class MatchData {
 	}
 
 	ReprojectionProblem problem(final LensModel template, final TilePlacement kind) {
-		return new ReprojectionProblem(template, kind, ids.size(), 0, kind.fromOffset(offsets[0][0], offsets[0][1]),
-			ta, xa, ya, tb, xb, yb);
+		final double[][] fixedQ = new double[ids.size()][];
+		for (int t = 0; t < fixedQ.length; t++)
+			if (anchor[t]) fixedQ[t] = kind.fromOffset(offsets[t][0], offsets[t][1]);
+		return new ReprojectionProblem(template, kind, ids.size(), fixedQ, ta, xa, ya, tb, xb, yb);
 	}
 
 	Tracks tracks(final boolean[] use) {

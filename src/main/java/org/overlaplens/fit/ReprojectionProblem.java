@@ -13,14 +13,18 @@ import org.overlaplens.model.TilePlacement;
  * pairwise ML residual would (noise in both points), and J^T J is the Fisher information times 2 sigma^2.
  * <p>
  * Parameter vector: the model's normalised parameters, then the placement parameters of every tile
- * but the fixed one, in tile order.
+ * but the fixed ones (one, or one per separately matched montage such as a layer), in tile order.
  */
 public final class ReprojectionProblem {
 
 	final LensModel template;
 	final TilePlacement placement;
+	/** The first fixed tile (the one that names the fit's gauge). */
 	final int tiles, fixed;
-	final double[] fixedQ;
+	/** Placement parameters of each fixed tile (null for the others); where each tile's start in theta is. */
+	final double[][] fixedQ;
+	private final int[] base;
+	private final int estimated;
 	final int n;
 	final int[] ta, tb;
 	final double[] xa, ya, xb, yb;
@@ -35,11 +39,31 @@ public final class ReprojectionProblem {
 		final double[] fixedQ, final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb,
 		final double[] yb)
 	{
+		this(template, placement, tiles, only(tiles, fixed, fixedQ), ta, xa, ya, tb, xb, yb);
+	}
+
+	/** Several fixed tiles: {@code fixedQ[t]} non-null for each (the first of them names the gauge). */
+	ReprojectionProblem(final LensModel template, final TilePlacement placement, final int tiles,
+		final double[][] fixedQ, final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb,
+		final double[] yb)
+	{
 		this.template = template;
 		this.placement = placement;
 		this.tiles = tiles;
-		this.fixed = fixed;
-		this.fixedQ = fixedQ.clone();
+		this.fixedQ = new double[tiles][];
+		base = new int[tiles];
+		int first = -1, k = 0;
+		for (int t = 0; t < tiles; t++) {
+			if (fixedQ[t] != null) {
+				this.fixedQ[t] = fixedQ[t].clone();
+				base[t] = -1;
+				if (first < 0) first = t;
+			}
+			else base[t] = template.parameterCount() + (k++) * placement.count;
+		}
+		if (first < 0) throw new IllegalArgumentException("no fixed tile");
+		this.fixed = first;
+		this.estimated = k;
 		this.n = ta.length;
 		this.ta = ta;
 		this.tb = tb;
@@ -51,18 +75,23 @@ public final class ReprojectionProblem {
 		java.util.Arrays.fill(weight, 1);
 	}
 
+	private static double[][] only(final int tiles, final int fixed, final double[] q) {
+		final double[][] all = new double[tiles][];
+		all[fixed] = q;
+		return all;
+	}
+
 	int modelCount() {
 		return template.parameterCount();
 	}
 
 	int parameterCount() {
-		return template.parameterCount() + (tiles - 1) * placement.count;
+		return template.parameterCount() + estimated * placement.count;
 	}
 
 	/** Start of tile t's placement parameters in the vector, or -1 for the fixed tile. */
 	int base(final int t) {
-		if (t == fixed) return -1;
-		return template.parameterCount() + (t < fixed ? t : t - 1) * placement.count;
+		return base[t];
 	}
 
 	/** Placement parameters of every tile (the fixed one included) from a parameter vector. */
@@ -70,7 +99,7 @@ public final class ReprojectionProblem {
 		final double[][] q = new double[tiles][];
 		for (int t = 0; t < tiles; t++) {
 			final int b = base(t);
-			q[t] = b < 0 ? fixedQ.clone() : java.util.Arrays.copyOfRange(theta, b, b + placement.count);
+			q[t] = b < 0 ? fixedQ[t].clone() : java.util.Arrays.copyOfRange(theta, b, b + placement.count);
 		}
 		return q;
 	}

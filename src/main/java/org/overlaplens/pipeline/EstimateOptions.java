@@ -6,6 +6,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.model.TilePlacement;
+
 /**
  * Every option of {@code estimate} (../shared/spec/cli.md), with the defaults the command line and the Fiji
  * command share. Field names are the option names in camel case.
@@ -38,6 +41,20 @@ public final class EstimateOptions {
 	public int threads = Runtime.getRuntime().availableProcessors();
 	/** The command that reproduces this run, for the report. */
 	public List<String> commandLine = new ArrayList<>();
+
+	/** The fit's share of the options. */
+	public FitOptions fitOptions() {
+		final FitOptions f = new FitOptions();
+		f.model = model;
+		f.objective = objective;
+		f.regularizer = regularizer;
+		f.lambda = lambda;
+		f.tileModel = TilePlacement.parse(tileModel);
+		f.degree = degree;
+		f.folds = folds;
+		f.seed = seed;
+		return f;
+	}
 
 	/** The options as recorded in result.json and the report (no paths that vary between machines). */
 	public Map<String, Object> toMap() {

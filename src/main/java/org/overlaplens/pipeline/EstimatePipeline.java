@@ -33,7 +33,6 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.match.Rect;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.TranslationEstimate;
-import org.overlaplens.model.TilePlacement;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
@@ -267,16 +266,7 @@ public final class EstimatePipeline {
 	}
 
 	private FitOptions fitOptions() {
-		final FitOptions f = new FitOptions();
-		f.model = o.model;
-		f.objective = o.objective;
-		f.regularizer = o.regularizer;
-		f.lambda = o.lambda;
-		f.tileModel = TilePlacement.parse(o.tileModel);
-		f.degree = o.degree;
-		f.folds = o.folds;
-		f.seed = o.seed;
-		return f;
+		return o.fitOptions();
 	}
 
 	static String describe(final LensFit fit) {

@@ -1,6 +1,7 @@
 package org.overlaplens.spark;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -8,14 +9,15 @@ import java.util.Map;
 
 import org.apache.spark.api.java.JavaSparkContext;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.Json;
+import org.overlaplens.fit.LensFit;
 import org.overlaplens.match.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.PooledFit;
 import org.overlaplens.pipeline.Progress;
+import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 
@@ -33,12 +35,16 @@ public final class SparkEstimate {
 		return new EstimatePipeline(o, progress, new SparkMatching(sc)).run();
 	}
 
-	/** Every layer with two or more patches into DIR/layer-Z/; DIR/layers.json lists them with their models. */
-	public static List<EstimateResult> runAllLayers(final JavaSparkContext sc, final EstimateOptions o,
-		final Progress progress)
-	{
+	/**
+	 * Every layer with two or more patches, each into DIR/layer-Z/ (the same outputs as estimate --layer Z),
+	 * then one model pooled over the layers (one camera): their matches with tile ids made unique per layer
+	 * ("Z/oid") fitted together, each layer's gauge fixed by its own fixed tile, into DIR/result.json and
+	 * DIR/matches.csv. Layers run one after another; within a layer all tiles and pairs are distributed.
+	 */
+	public static Pooled runAllLayers(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
 		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
 		if (o.tiles != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
+		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
 		final List<TrakEM2Layer> layers = new ArrayList<>();
 		for (final TrakEM2Layer l : TrakEM2ProjectReader.read(o.project).layers())
 			if (l.patches().size() >= 2) layers.add(l);
@@ -47,6 +53,9 @@ public final class SparkEstimate {
 		final List<EstimateResult> results = new ArrayList<>();
 		final List<Object> summary = new ArrayList<>();
 		final List<PointMatch> pooled = new ArrayList<>();
+		final Map<String, int[]> sizes = new LinkedHashMap<>();
+		final Map<String, double[]> initial = new LinkedHashMap<>();
+		final List<String> fixed = new ArrayList<>();
 		for (final TrakEM2Layer l : layers) {
 			final EstimateOptions lo = copy(o);
 			lo.layer = l.z;
@@ -59,16 +68,33 @@ public final class SparkEstimate {
 			s.put("folder", layerFolder(l.z));
 			s.put("model", r.resultJson().get("model"));
 			summary.add(s);
-			// the layers' matches with tile ids made unique over layers ("z/oid")
+			final String p = fmt(l.z) + "/";
 			for (final PointMatch m : MatchesCsv.read(lo.outDir.resolve("matches.csv")))
-				pooled.add(new PointMatch(fmt(l.z) + "/" + m.tileA, m.xa, m.ya, fmt(l.z) + "/" + m.tileB, m.xb, m.yb));
+				pooled.add(new PointMatch(p + m.tileA, m.xa, m.ya, p + m.tileB, m.xb, m.yb));
+			// the layer's own fit places its tiles: the pooled fit starts there, the layer's fixed tile stays
+			for (final TrakEM2Patch t : l.patches()) sizes.put(p + t.oid, new int[] { t.oWidth, t.oHeight });
+			for (final Map.Entry<String, double[]> e : r.fit().offsets.entrySet()) initial.put(p + e.getKey(), e.getValue());
+			fixed.add(p + r.fit().fixedTile);
 		}
-		MatchesCsv.write(o.outDir.resolve("matches.csv"), pooled);
-		final Map<String, Object> root = new LinkedHashMap<>();
-		root.put("project", o.project.getFileName().toString());
-		root.put("layers", summary);
-		AtomicFiles.writeString(o.outDir.resolve("layers.json"), Json.write(root));
-		return results;
+		final Map<String, Object> extra = new LinkedHashMap<>();
+		extra.put("layers", summary);
+		progress.stage("pooled", "one model over " + layers.size() + " layers, " + pooled.size() + " matches");
+		final LensFit fit = PooledFit.run(pooled, sizes, initial, fixed.get(0), fixed.subList(1, fixed.size()), o,
+			o.outDir, extra);
+		progress.stage("pooled", fit.model.type() + " " + Arrays.toString(fit.model.reportNames()) + " = " + Arrays
+			.toString(fit.modelValues) + " -> " + o.outDir.resolve("result.json"));
+		return new Pooled(fit, results);
+	}
+
+	/** The pooled fit and each layer's own run. */
+	public static final class Pooled {
+		public final LensFit fit;
+		public final List<EstimateResult> layers;
+
+		Pooled(final LensFit fit, final List<EstimateResult> layers) {
+			this.fit = fit;
+			this.layers = layers;
+		}
 	}
 
 	static String layerFolder(final double z) {

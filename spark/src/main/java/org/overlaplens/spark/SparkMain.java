@@ -60,7 +60,7 @@ public final class SparkMain {
 			final CommandLine.ParseResult pr = cl.parseArgs(rest.toArray(new String[0]));
 			if (pr.isUsageHelpRequested()) {
 				cl.usage(out);
-				out.println("--all-layers: estimate every layer with two or more patches into DIR/layer-Z/");
+				out.println("--all-layers: every layer with two or more patches into DIR/layer-Z/, one model pooled over them in DIR/result.json");
 				return 0;
 			}
 			o = ((EstimateCommand) cl.getCommand()).options();
@@ -84,8 +84,9 @@ public final class SparkMain {
 			sc.setLogLevel("WARN");
 			final Progress progress = Progress.console(out);
 			if (allLayers) {
-				final List<EstimateResult> rs = SparkEstimate.runAllLayers(sc, o, progress);
-				out.println("layers: " + rs.size() + ", summary: " + o.outDir.resolve("layers.json").toAbsolutePath());
+				final SparkEstimate.Pooled p = SparkEstimate.runAllLayers(sc, o, progress);
+				out.println("layers: " + p.layers.size() + ", pooled model: " + o.outDir.resolve("result.json")
+					.toAbsolutePath());
 			}
 			else {
 				final EstimateResult r = SparkEstimate.run(sc, o, progress);

@@ -20,10 +20,12 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.Progress;
+import org.overlaplens.pipeline.SynthPipeline;
 
 /**
  * The Spark job on local[2] gives the single-machine estimate's answer: the same matches.csv and result.json
- * (K to 1e-9 relative, and in fact bit for bit), for one layer and for each layer of a 2-layer project.
+ * (K to 1e-9 relative, and in fact bit for bit), for one layer and for each layer of a 2-layer project, and
+ * the model pooled over both layers recovers the camera's distortion.
  */
 class SparkEstimateTest {
 
@@ -82,7 +84,12 @@ class SparkEstimateTest {
 		assertEquals(n, pooled.size());
 		assertTrue(pooled.get(0).tileA.startsWith("0/"), pooled.get(0).tileA);
 		assertTrue(pooled.get(pooled.size() - 1).tileA.startsWith("1/"), pooled.get(pooled.size() - 1).tileA);
-		assertTrue(Files.exists(spark.resolve("layers.json")));
+		// the pooled model: one camera (both montages have the same truth), better pinned than either layer
+		final double kPooled = k(spark), se = seK(spark);
+		final double truth = SynthPipeline.defaultK(1024);
+		for (final double z : new double[] { 0, 1 })
+			assertTrue(se < seK(spark.resolve(SparkEstimate.layerFolder(z))), "pooled standard error " + se);
+		assertEquals(truth, kPooled, 4 * se, "pooled K within 4 standard errors of the truth");
 	}
 
 	@Test
@@ -107,6 +114,13 @@ class SparkEstimateTest {
 	private static double k(final Path out) throws Exception {
 		final Map<String, Object> r = (Map<String, Object>) Json.parse(text(out.resolve("result.json")));
 		return ((Number) ((Map<String, Object>) r.get("model")).get("K")).doubleValue();
+	}
+
+	@SuppressWarnings("unchecked")
+	private static double seK(final Path out) throws Exception {
+		final Map<String, Object> r = (Map<String, Object>) Json.parse(text(out.resolve("result.json")));
+		return ((Number) ((Map<String, Object>) ((Map<String, Object>) r.get("model")).get("standard_error")).get("K"))
+			.doubleValue();
 	}
 
 	private static String text(final Path p) throws Exception {

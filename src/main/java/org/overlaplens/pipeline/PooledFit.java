@@ -1,0 +1,53 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Path;
+import java.util.Collection;
+import java.util.List;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.LensEstimator;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.ResultJson;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.io.Json;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.trakem2.NonLinearTransformFit;
+
+/**
+ * One camera, one model over several montages that no match links (the layers of a project): the matches
+ * of all of them (tile ids unique over the montages) fitted together by the same estimator as estimate,
+ * each montage's gauge fixed by its own fixed tile. Writes DIR/matches.csv and DIR/result.json (result.json
+ * last, with the TrakEM2 transform, so apply can use it).
+ */
+public final class PooledFit {
+
+	private PooledFit() {}
+
+	/**
+	 * @param fixed the first montage's fixed tile; {@code alsoFixed} one per further montage
+	 * @param extra entries added to result.json (e.g. the layers and their own models)
+	 */
+	public static LensFit run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final Path outDir, final Map<String, Object> extra)
+	{
+		final LensFit fit;
+		try {
+			fit = LensEstimator.estimate(matches, sizes, initial, fixed, alsoFixed, o.fitOptions());
+		}
+		catch (final OverlapLensException e) {
+			if (e.getMessage().startsWith("--")) throw e;
+			throw OverlapLensException.inFile(o.project, "pooled fit over the layers: " + e.getMessage());
+		}
+		final int[] tile = sizes.get(fixed);
+		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
+			fit.model, tile[0], tile[1], o.degree)));
+		result.putAll(extra);
+		result.put("options", o.toMap());
+		MatchesCsv.write(outDir.resolve("matches.csv"), matches);
+		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(result));
+		return fit;
+	}
+}
