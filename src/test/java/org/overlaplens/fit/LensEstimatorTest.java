@@ -44,6 +44,42 @@ class LensEstimatorTest {
 		assertTrue(f.warnings.isEmpty(), f.warnings.toString());
 	}
 
+	@Test
+	void montagesThatNoMatchLinksShareOneModelWithAFixedTileEach() {
+		// two layers of one camera: the same montage twice, matches of the second with their own tile ids
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final double k = 3e-9;
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, k, 1060, 990);
+		final List<PointMatch> m = new java.util.ArrayList<>(s.matches(truth, 1000, 0.3, 0.0, 11));
+		final Map<String, int[]> sizes = new java.util.LinkedHashMap<>(s.sizes);
+		final Map<String, double[]> xml = new java.util.LinkedHashMap<>(s.perturbedOffsets(4, 12));
+		for (final PointMatch p : s.matches(truth, 1000, 0.3, 0.0, 13))
+			m.add(new PointMatch("1/" + p.tileA, p.xa, p.ya, "1/" + p.tileB, p.xb, p.yb));
+		for (final Map.Entry<String, double[]> e : s.perturbedOffsets(4, 14).entrySet()) {
+			xml.put("1/" + e.getKey(), e.getValue());
+			sizes.put("1/" + e.getKey(), s.sizes.get(e.getKey()));
+		}
+		// one fixed tile cannot place the other layer's tiles ...
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, sizes,
+			xml, "T0", new FitOptions()));
+		assertTrue(e.getMessage().contains("too few matches to place tile '1/"), e.getMessage());
+		// ... one per layer can, and both layers' matches pin the one model
+		final LensFit f = LensEstimator.estimate(m, sizes, xml, "T0", java.util.Collections.singletonList("1/T0"),
+			new FitOptions());
+		assertEquals(k, f.modelValues[0], 4 * f.modelStandardErrors[0], "K");
+		assertEquals(k, f.modelValues[0], 0.02 * k, "K");
+		assertEquals(xml.get("1/T0")[0], f.offsets.get("1/T0")[0], 1e-9, "the second fixed tile stays");
+		for (final String id : s.ids) {
+			assertEquals(s.offsets.get(id)[0], f.offsets.get(id)[0], 0.3, id + " x");
+			assertEquals(s.offsets.get(id)[0] + xml.get("1/T0")[0] - s.offsets.get(s.ids.get(0))[0], f.offsets.get("1/" +
+				id)[0], 0.3, "1/" + id + " x");
+		}
+		final LensFit one = LensEstimator.estimate(m.subList(0, s.matches(truth, 1000, 0.3, 0.0, 11).size()), s.sizes,
+			s.perturbedOffsets(4, 12), "T0", new FitOptions());
+		assertTrue(f.modelStandardErrors[0] < 0.8 * one.modelStandardErrors[0], f.modelStandardErrors[0] + " vs " +
+			one.modelStandardErrors[0]);
+	}
+
 	static PolynomialModel nonRadialTruth(final int w) {
 		final PolynomialModel id = PolynomialModel.identity(w, w, 3);
 		final double[] p = new double[id.parameterCount()];
