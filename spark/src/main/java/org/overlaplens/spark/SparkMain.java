@@ -94,7 +94,8 @@ public final class SparkMain {
 			}
 			return 0;
 		}
-		catch (final RuntimeException | Error e) {
+		catch (final Exception | Error e) {
+			// Spark's own exceptions are checked ones thrown unchecked from Scala
 			if (debug) e.printStackTrace(err);
 			err.println("overlap-lens-spark estimate: " + message(e));
 			return 1;

@@ -12,6 +12,7 @@ import org.apache.spark.api.java.JavaPairRDD;
 import org.apache.spark.api.java.JavaSparkContext;
 import org.apache.spark.broadcast.Broadcast;
 import org.apache.spark.storage.StorageLevel;
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.FeatureIndex;
 import org.overlaplens.match.PairMatches;
 import org.overlaplens.match.PointMatch;
@@ -61,6 +62,22 @@ public final class SparkMatching implements MatchingBackend {
 		return c == null ? 1 : Math.max(1, c.cpus());
 	}
 
+	/**
+	 * A Spark action; a failed job (Spark wraps what the executor threw) becomes the executor's
+	 * OverlapLensException (a bad image names its file), else one line saying the job failed.
+	 */
+	static <T> T action(final java.util.function.Supplier<T> job) {
+		try {
+			return job.get();
+		}
+		catch (final Exception e) {
+			for (Throwable t = e; t != null; t = t.getCause())
+				if (t instanceof OverlapLensException) throw new OverlapLensException(t.getMessage(), e);
+			final String m = e.getMessage() == null ? e.toString() : e.getMessage().split("\n")[0];
+			throw new OverlapLensException("the Spark job failed: " + m, e);
+		}
+	}
+
 	private final class OnSpark implements Layer {
 
 		final JavaPairRDD<Integer, FeatureBlock> features;
@@ -76,7 +93,7 @@ public final class SparkMatching implements MatchingBackend {
 		public int[] featureCounts() {
 			if (counts == null) {
 				counts = new int[n];
-				for (final Map.Entry<Integer, Integer> e : features.mapValues(FeatureBlock::size).collectAsMap().entrySet())
+				for (final Map.Entry<Integer, Integer> e : action(() -> features.mapValues(FeatureBlock::size).collectAsMap()).entrySet())
 					counts[e.getKey()] = e.getValue();
 			}
 			return counts.clone();
@@ -116,13 +133,13 @@ public final class SparkMatching implements MatchingBackend {
 		{
 			final ArrayList<TileSpec> specs = TileSpec.of(tiles);
 			final int[] a = pa.clone(), b = pb.clone();
-			final Map<Integer, double[]> est = byPair(pa, pb).mapToPair(p -> {
+			final Map<Integer, double[]> est = action(() -> byPair(pa, pb).mapToPair(p -> {
 				final int k = p._1;
 				final TranslationEstimate e = new TranslationEstimator().tolerance(tolerance).norm(norm).estimate(
 					new FeatureIndex(p._2[0].features()), specs.get(a[k]).geometry(), new FeatureIndex(p._2[1].features()),
 					specs.get(b[k]).geometry());
 				return new Tuple2<>(k, new double[] { e.dx, e.dy, e.votes, e.support, e.spread });
-			}).collectAsMap();
+			}).collectAsMap());
 			final List<TranslationEstimate> out = new ArrayList<>();
 			for (int k = 0; k < pa.length; k++) {
 				final double[] e = est.get(k);
@@ -137,7 +154,7 @@ public final class SparkMatching implements MatchingBackend {
 		{
 			final ArrayList<TileSpec> specs = TileSpec.of(placed);
 			final int[] a = pa.clone(), b = pb.clone();
-			final Map<Integer, double[]> got = byPair(pa, pb).mapToPair(p -> {
+			final Map<Integer, double[]> got = action(() -> byPair(pa, pb).mapToPair(p -> {
 				final int k = p._1;
 				final List<Feature> fa = p._2[0].features(), fb = p._2[1].features();
 				final PairMatches pm = new PairMatches(a[k], b[k], new WindowMatcher().window(window).norm(norm).threads(
@@ -153,7 +170,7 @@ public final class SparkMatching implements MatchingBackend {
 					xy[4 * i + 3] = q.yb;
 				}
 				return new Tuple2<>(k, xy);
-			}).collectAsMap();
+			}).collectAsMap());
 			final List<List<PointMatch>> out = new ArrayList<>();
 			for (int k = 0; k < pa.length; k++) {
 				final double[] xy = got.get(k);
@@ -172,14 +189,15 @@ public final class SparkMatching implements MatchingBackend {
 			final List<List<Feature>> out = new ArrayList<>();
 			for (int i = 0; i < n; i++) out.add(null);
 			if (wanted.isEmpty()) return out;
-			for (final Tuple2<Integer, FeatureBlock> t : features.filter(t -> wanted.contains(t._1)).collect())
+			for (final Tuple2<Integer, FeatureBlock> t : action(() -> features.filter(t -> wanted.contains(t._1))
+				.collect()))
 				out.set(t._1, t._2.features());
 			return out;
 		}
 
 		@Override
 		public void close() {
-			features.unpersist(false);
+			features.unpersist(true);
 		}
 	}
 }

@@ -101,6 +101,29 @@ class SparkEstimateTest {
 		assertEquals(2, job(new StringWriter(), "--executors", "3", "estimate"));
 	}
 
+	@Test
+	void aBadImageReadOnAnExecutorIsReportedOnOneLine() throws Exception {
+		final Path bad = dir.resolve("bad");
+		Files.createDirectories(bad);
+		try (java.util.stream.Stream<Path> files = Files.list(project.getParent())) {
+			for (final Path f : (Iterable<Path>) files::iterator)
+				if (Files.isRegularFile(f)) Files.copy(f, bad.resolve(f.getFileName().toString()));
+		}
+		final Path tile = bad.resolve("tile_r0_c1.tif");
+		final byte[] head = java.util.Arrays.copyOf(Files.readAllBytes(tile), 4000);
+		Files.write(tile, head);
+		final StringWriter err = new StringWriter();
+		final Path out = dir.resolve("spark-bad");
+		assertEquals(1, job(err, "--master", "local[2]", "estimate", bad.resolve(SynthPipeline.PROJECT).toString(),
+			"--out", out.toString()));
+		final String[] lines = err.toString().trim().split("\n");
+		final String last = lines[lines.length - 1];
+		assertTrue(last.startsWith("overlap-lens-spark estimate: ") && last.contains("tile_r0_c1.tif") && last.contains(
+			"truncated"), err.toString());
+		assertTrue(Files.exists(out.resolve("error.txt")), "error.txt");
+		assertTrue(!Files.exists(out.resolve("result.json")), "no result.json from a failed run");
+	}
+
 	private static void sameAnswer(final Path local, final Path spark, final String what) throws Exception {
 		final List<PointMatch> m = MatchesCsv.read(local.resolve("matches.csv"));
 		assertTrue(m.size() > 500, what + ": matches " + m.size());
