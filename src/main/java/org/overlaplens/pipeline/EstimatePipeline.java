@@ -120,8 +120,9 @@ public final class EstimatePipeline {
 		final MatchingBackend b = local ? new LocalMatching(timer, o.threads) : backend;
 		if (!local) timer.start("features");
 		try (MatchingBackend.Layer layer = b.extract(patches, regions, sift, o.threads)) {
-			if (!local) timer.stop();
+			// a distributed backend may extract lazily, when the counts are asked for
 			final int[] featureCounts = layer.featureCounts();
+			if (!local) timer.stop();
 			for (int i = 0; i < n; i++)
 				progress.stage("features", String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", patches
 					.get(i).oid, patches.get(i).imagePath.getFileName(), featureCounts[i]));
