@@ -1,0 +1,133 @@
+package org.overlaplens.spark;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.apache.spark.api.java.JavaSparkContext;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.pipeline.EstimatePipeline;
+import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.PooledFit;
+import org.overlaplens.pipeline.Progress;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2Layer;
+import org.overlaplens.trakem2.TrakEM2ProjectReader;
+
+/**
+ * estimate on Spark: the single-machine {@link EstimatePipeline} with {@link SparkMatching} as its backend,
+ * so the driver solves the offsets, runs the fit with the same estimator code and writes the same outputs.
+ * With all layers, each layer with two or more patches is estimated on its own into DIR/layer-Z/.
+ */
+public final class SparkEstimate {
+
+	private SparkEstimate() {}
+
+	/** One layer (the one the options name, or the first with two or more patches), outputs in DIR. */
+	public static EstimateResult run(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
+		return new EstimatePipeline(o, progress, new SparkMatching(sc)).run();
+	}
+
+	/**
+	 * Every layer with two or more patches, each into DIR/layer-Z/ (the same outputs as estimate --layer Z),
+	 * then one model pooled over the layers (one camera): their matches with tile ids made unique per layer
+	 * ("Z/oid") fitted together, each layer's gauge fixed by its own fixed tile, into DIR/result.json and
+	 * DIR/matches.csv. Layers run one after another; within a layer all tiles and pairs are distributed.
+	 */
+	public static Pooled runAllLayers(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
+		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
+		if (o.tiles != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
+		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
+		final List<TrakEM2Layer> layers = new ArrayList<>();
+		for (final TrakEM2Layer l : TrakEM2ProjectReader.read(o.project).layers())
+			if (l.patches().size() >= 2) layers.add(l);
+		if (layers.isEmpty()) throw OverlapLensException.inFile(o.project,
+			"no layer has two or more patches, so there are no overlaps to measure");
+		final List<EstimateResult> results = new ArrayList<>();
+		final List<Object> summary = new ArrayList<>();
+		final List<PointMatch> pooled = new ArrayList<>();
+		final Map<String, int[]> sizes = new LinkedHashMap<>();
+		final Map<String, double[]> initial = new LinkedHashMap<>();
+		final List<String> fixed = new ArrayList<>();
+		for (final TrakEM2Layer l : layers) {
+			final EstimateOptions lo = copy(o);
+			lo.layer = l.z;
+			lo.outDir = o.outDir.resolve(layerFolder(l.z));
+			progress.stage("layer", "z=" + fmt(l.z) + " -> " + lo.outDir);
+			final EstimateResult r = run(sc, lo, progress);
+			results.add(r);
+			final Map<String, Object> s = new LinkedHashMap<>();
+			s.put("z", l.z);
+			s.put("folder", layerFolder(l.z));
+			s.put("model", r.resultJson().get("model"));
+			summary.add(s);
+			final String p = fmt(l.z) + "/";
+			for (final PointMatch m : MatchesCsv.read(lo.outDir.resolve("matches.csv")))
+				pooled.add(new PointMatch(p + m.tileA, m.xa, m.ya, p + m.tileB, m.xb, m.yb));
+			// the layer's own fit places its tiles: the pooled fit starts there, the layer's fixed tile stays
+			for (final TrakEM2Patch t : l.patches()) sizes.put(p + t.oid, new int[] { t.oWidth, t.oHeight });
+			for (final Map.Entry<String, double[]> e : r.fit().offsets.entrySet()) initial.put(p + e.getKey(), e.getValue());
+			fixed.add(p + r.fit().fixedTile);
+		}
+		final Map<String, Object> extra = new LinkedHashMap<>();
+		extra.put("layers", summary);
+		progress.stage("pooled", "one model over " + layers.size() + " layers, " + pooled.size() + " matches");
+		final LensFit fit = PooledFit.run(pooled, sizes, initial, fixed.get(0), fixed.subList(1, fixed.size()), o,
+			o.outDir, extra);
+		progress.stage("pooled", fit.model.type() + " " + Arrays.toString(fit.model.reportNames()) + " = " + Arrays
+			.toString(fit.modelValues) + " -> " + o.outDir.resolve("result.json"));
+		return new Pooled(fit, results);
+	}
+
+	/** The pooled fit and each layer's own run. */
+	public static final class Pooled {
+		public final LensFit fit;
+		public final List<EstimateResult> layers;
+
+		Pooled(final LensFit fit, final List<EstimateResult> layers) {
+			this.fit = fit;
+			this.layers = layers;
+		}
+	}
+
+	static String layerFolder(final double z) {
+		return "layer-" + fmt(z);
+	}
+
+	static String fmt(final double v) {
+		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%s", v);
+	}
+
+	private static EstimateOptions copy(final EstimateOptions o) {
+		final EstimateOptions c = new EstimateOptions();
+		c.project = o.project;
+		c.outDir = o.outDir;
+		c.tiles = o.tiles;
+		c.layer = o.layer;
+		c.norm = o.norm;
+		c.window = o.window;
+		c.analysisWindow = o.analysisWindow;
+		c.offsetTolerance = o.offsetTolerance;
+		c.model = o.model;
+		c.objective = o.objective;
+		c.regularizer = o.regularizer;
+		c.lambda = o.lambda;
+		c.tileModel = o.tileModel;
+		c.degree = o.degree;
+		c.folds = o.folds;
+		c.seed = o.seed;
+		c.sweepDx = o.sweepDx;
+		c.sweepDy = o.sweepDy;
+		c.threads = o.threads;
+		c.commandLine = new ArrayList<>(o.commandLine);
+		return c;
+	}
+
+}
