@@ -57,6 +57,33 @@ public final class EstimateOptions {
 		return f;
 	}
 
+	/** An independent copy (the same options for another output folder or layer). */
+	public EstimateOptions copy() {
+		final EstimateOptions o = this;
+		final EstimateOptions c = new EstimateOptions();
+		c.project = o.project;
+		c.outDir = o.outDir;
+		c.tiles = o.tiles == null ? null : o.tiles.clone();
+		c.layer = o.layer;
+		c.norm = o.norm;
+		c.window = o.window;
+		c.analysisWindow = o.analysisWindow;
+		c.offsetTolerance = o.offsetTolerance;
+		c.model = o.model;
+		c.objective = o.objective;
+		c.regularizer = o.regularizer;
+		c.lambda = o.lambda;
+		c.tileModel = o.tileModel;
+		c.degree = o.degree;
+		c.folds = o.folds;
+		c.seed = o.seed;
+		c.sweepDx = o.sweepDx;
+		c.sweepDy = o.sweepDy;
+		c.threads = o.threads;
+		c.commandLine = new ArrayList<>(o.commandLine);
+		return c;
+	}
+
 	/** The options as recorded in result.json and the report (no paths that vary between machines). */
 	public Map<String, Object> toMap() {
 		final Map<String, Object> m = new LinkedHashMap<>();

@@ -57,7 +57,7 @@ public final class SparkEstimate {
 		final Map<String, double[]> initial = new LinkedHashMap<>();
 		final List<String> fixed = new ArrayList<>();
 		for (final TrakEM2Layer l : layers) {
-			final EstimateOptions lo = copy(o);
+			final EstimateOptions lo = o.copy();
 			lo.layer = l.z;
 			lo.outDir = o.outDir.resolve(layerFolder(l.z));
 			progress.stage("layer", "z=" + fmt(l.z) + " -> " + lo.outDir);
@@ -103,31 +103,6 @@ public final class SparkEstimate {
 
 	static String fmt(final double v) {
 		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%s", v);
-	}
-
-	private static EstimateOptions copy(final EstimateOptions o) {
-		final EstimateOptions c = new EstimateOptions();
-		c.project = o.project;
-		c.outDir = o.outDir;
-		c.tiles = o.tiles;
-		c.layer = o.layer;
-		c.norm = o.norm;
-		c.window = o.window;
-		c.analysisWindow = o.analysisWindow;
-		c.offsetTolerance = o.offsetTolerance;
-		c.model = o.model;
-		c.objective = o.objective;
-		c.regularizer = o.regularizer;
-		c.lambda = o.lambda;
-		c.tileModel = o.tileModel;
-		c.degree = o.degree;
-		c.folds = o.folds;
-		c.seed = o.seed;
-		c.sweepDx = o.sweepDx;
-		c.sweepDy = o.sweepDy;
-		c.threads = o.threads;
-		c.commandLine = new ArrayList<>(o.commandLine);
-		return c;
 	}
 
 }
