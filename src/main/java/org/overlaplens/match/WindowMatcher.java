@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import org.overlaplens.sift.Feature;
+import org.overlaplens.util.Parallel;
 
 /**
  * The report's match filter (section 2): fixing tile A, a feature of tile B matches a feature of A when
@@ -20,6 +21,8 @@ import org.overlaplens.sift.Feature;
 public final class WindowMatcher {
 
 	public static final double DEFAULT_WINDOW = 10, DEFAULT_NORM = 200;
+	/** Fewer features than this per chunk are not worth a thread. */
+	private static final int MIN_CHUNK = 1024;
 
 	private double window = DEFAULT_WINDOW, norm = DEFAULT_NORM, ratio = 0;
 	private boolean mutual = true;
@@ -76,22 +79,24 @@ public final class WindowMatcher {
 		final Search forward = new Search(a, tileA, b, tileB);
 		// A's features in its own grid order, so consecutive searches touch neighbouring cells of B
 		final int[] visit = a.grid(window).order;
-		Parallel.forRange(a.n, threads, (from, to) -> {
-			final double[] p = new double[2];
-			for (int k = from; k < to; k++) {
-				final int i = visit[k];
-				best[i] = forward.best(i, p, dist);
-			}
-		});
-		if (mutual) {
-			final Search backward = new Search(b, tileB, a, tileA);
-			Parallel.forRange(a.n, threads, (from, to) -> {
+		try (Parallel par = new Parallel(threads)) {
+			par.forEach(a.n, MIN_CHUNK, (from, to) -> {
 				final double[] p = new double[2];
 				for (int k = from; k < to; k++) {
 					final int i = visit[k];
-					if (best[i] >= 0 && backward.beaten(best[i], i, dist[i], p)) best[i] = -1;
+					best[i] = forward.best(i, p, dist);
 				}
 			});
+			if (mutual) {
+				final Search backward = new Search(b, tileB, a, tileA);
+				par.forEach(a.n, MIN_CHUNK, (from, to) -> {
+					final double[] p = new double[2];
+					for (int k = from; k < to; k++) {
+						final int i = visit[k];
+						if (best[i] >= 0 && backward.beaten(best[i], i, dist[i], p)) best[i] = -1;
+					}
+				});
+			}
 		}
 		final List<FeatureMatch> out = new ArrayList<>();
 		for (int i = 0; i < a.n; i++)

@@ -2,6 +2,7 @@ package org.overlaplens.sift;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.overlaplens.util.Parallel;
 
 /**
  * Lowe's keypoint detection in one octave: local extrema of the DoG over 3 x 3 x 3 neighbours, refined

@@ -1,5 +1,7 @@
 package org.overlaplens.sift;
 
+import org.overlaplens.util.Parallel;
+
 /**
  * Separable Gaussian blur of a row-major float image with mirrored borders (OpenCV's REFLECT_101).
  * Both passes are written as long "row += k * (row shifted left + row shifted right)" loops that the

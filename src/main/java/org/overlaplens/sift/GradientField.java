@@ -1,5 +1,7 @@
 package org.overlaplens.sift;
 
+import org.overlaplens.util.Parallel;
+
 /**
  * Gradient magnitude and direction of one Gaussian level, computed once for all its keypoints (their
  * windows overlap many times over, so per-keypoint gradients would cost more). Direction is

@@ -2,6 +2,7 @@ package org.overlaplens.sift;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.overlaplens.util.Parallel;
 
 /**
  * One octave of Lowe's scale space: steps + 3 Gaussian levels with blur initialSigma * 2^(s / steps)

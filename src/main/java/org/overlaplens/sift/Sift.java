@@ -2,6 +2,7 @@ package org.overlaplens.sift;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.overlaplens.util.Parallel;
 
 /**
  * Lowe's SIFT on plain float arrays: Gaussian scale space, DoG extrema with sub-pixel refinement,

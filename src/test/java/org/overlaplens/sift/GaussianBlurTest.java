@@ -3,6 +3,7 @@ package org.overlaplens.sift;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.util.Parallel;
 
 class GaussianBlurTest {
 

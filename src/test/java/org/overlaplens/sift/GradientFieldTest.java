@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.util.Parallel;
 
 class GradientFieldTest {
 

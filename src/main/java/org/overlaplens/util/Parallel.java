@@ -1,4 +1,4 @@
-package org.overlaplens.sift;
+package org.overlaplens.util;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -8,37 +8,38 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 
 /**
- * Splits index ranges over a fixed number of threads. Work is cut into the same chunks whatever the
- * thread count and results come back in chunk order, so output never depends on scheduling.
+ * Splits index ranges over a fixed number of threads (SIFT's scale space and keypoints, the window matcher).
+ * Work is cut into the same chunks whatever the thread count and results come back in chunk order, so
+ * output never depends on scheduling.
  */
-final class Parallel implements AutoCloseable {
+public final class Parallel implements AutoCloseable {
 
-	interface RangeTask<T> {
+	public interface RangeTask<T> {
 		T run(int from, int to);
 	}
 
-	interface RangeAction {
+	public interface RangeAction {
 		void run(int from, int to);
 	}
 
 	private final int threads;
 	private final ExecutorService pool;
 
-	Parallel(final int threads) {
+	public Parallel(final int threads) {
 		this.threads = Math.max(1, threads);
 		this.pool = this.threads == 1 ? null : Executors.newFixedThreadPool(this.threads, r -> {
-			final Thread t = new Thread(r, "overlaplens-sift");
+			final Thread t = new Thread(r, "overlaplens-worker");
 			t.setDaemon(true);
 			return t;
 		});
 	}
 
-	int threads() {
+	public int threads() {
 		return threads;
 	}
 
 	/** Runs task over [0, n) in chunks of at least minChunk; returns the chunks' results in order. */
-	<T> List<T> map(final int n, final int minChunk, final RangeTask<T> task) {
+	public <T> List<T> map(final int n, final int minChunk, final RangeTask<T> task) {
 		final List<T> out = new ArrayList<>();
 		if (n <= 0) return out;
 		final int chunks = (int) Math.max(1, Math.min(4L * threads, n / Math.max(1, minChunk)));
@@ -58,7 +59,7 @@ final class Parallel implements AutoCloseable {
 		}
 		catch (final InterruptedException e) {
 			Thread.currentThread().interrupt();
-			throw new IllegalStateException("SIFT was interrupted", e);
+			throw new IllegalStateException("interrupted", e);
 		}
 		catch (final ExecutionException e) {
 			final Throwable c = e.getCause();
@@ -69,7 +70,7 @@ final class Parallel implements AutoCloseable {
 		return out;
 	}
 
-	void forEach(final int n, final int minChunk, final RangeAction action) {
+	public void forEach(final int n, final int minChunk, final RangeAction action) {
 		map(n, minChunk, (from, to) -> {
 			action.run(from, to);
 			return null;
