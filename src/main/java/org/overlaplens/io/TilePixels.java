@@ -36,9 +36,11 @@ public final class TilePixels {
 			source = Double.isFinite(black) && Double.isFinite(white) && white > black ? withRange(decoded, black, white)
 				: decoded;
 		}
-		if (source.width() != expectedWidth || source.height() != expectedHeight)
+		if (source.width() != expectedWidth || source.height() != expectedHeight) {
+			if (tiff != null) tiff.close();
 			throw OverlapLensException.inFile(file, "is " + source.width() + " x " + source.height() +
 				" px but the project says o_width x o_height = " + expectedWidth + " x " + expectedHeight);
+		}
 		return source;
 	}
 

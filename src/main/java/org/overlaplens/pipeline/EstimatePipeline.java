@@ -101,6 +101,7 @@ public final class EstimatePipeline {
 		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
+		removeEarlierOutputs(out, patches);
 		final int n = patches.size();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
 			.getFileName(), fmt(sel.layer.z), n, sel.describe(), patches.get(0).oid));
@@ -372,7 +373,20 @@ public final class EstimatePipeline {
 
 	/** Files of DIR that a run replaces or deletes (a failed one too). */
 	static final String[] OUTPUT_NAMES = { "corrected.xml", ".corrected.xml.pending", "result.json", "error.txt",
-		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv" };
+		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
+		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
+		"correction_field.png", "sweep.png" };
+
+	/**
+	 * Once the project is read: no tile image may be one of the outputs, and the other files of an earlier run
+	 * go (a run without a sweep must not leave an old sweep.csv beside its result).
+	 */
+	private static void removeEarlierOutputs(final Path out, final List<TrakEM2Patch> patches) {
+		for (final TrakEM2Patch p : patches) for (final String name : OUTPUT_NAMES)
+			if (AtomicFiles.sameFile(p.imagePath, out.resolve(name))) throw OverlapLensException.inFile(p.imagePath,
+				"is " + name + " in the output folder " + out + ", which estimate replaces; choose another --out");
+		for (final String name : OUTPUT_NAMES) deleteQuietly(out.resolve(name));
+	}
 
 	/** A project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything. */
 	private static void refuseOverwritingTheProject(final Path project, final Path out) {

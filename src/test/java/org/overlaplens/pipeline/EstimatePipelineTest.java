@@ -154,6 +154,12 @@ class EstimatePipelineTest {
 		assertEquals(1 + 5 * 3, lines.size(), "header + 15 cells");
 		assertTrue(Files.isRegularFile(o.outDir.resolve("sweep.png")));
 		assertFalse(Files.exists(o.outDir.resolve("patch_stats.csv")), "two tiles have no 4-way overlap");
+		// the same folder again without the sweep: no sweep.csv of the earlier run beside the new result
+		o.sweepDx = null;
+		o.sweepDy = null;
+		new EstimatePipeline(o, Progress.NONE).run();
+		assertFalse(Files.exists(o.outDir.resolve("sweep.csv")), "stale sweep.csv removed");
+		assertFalse(Files.exists(o.outDir.resolve("sweep.png")), "stale sweep.png removed");
 	}
 
 	@Test
