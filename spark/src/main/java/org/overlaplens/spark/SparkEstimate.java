@@ -20,6 +20,9 @@ import org.overlaplens.pipeline.Progress;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import java.io.IOException;
+import java.nio.file.Files;
+import org.overlaplens.io.AtomicFiles;
 
 /**
  * estimate on Spark: the single-machine {@link EstimatePipeline} with {@link SparkMatching} as its backend,
@@ -45,6 +48,39 @@ public final class SparkEstimate {
 		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
 		if (o.tiles != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
 		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
+		// as estimate: never replace the project, and no pooled result of an earlier run survives a failed one
+		for (final String name : new String[] { "result.json", "matches.csv", "error.txt" })
+			if (AtomicFiles.sameFile(o.project, o.outDir.resolve(name))) throw OverlapLensException.inFile(o.project,
+				"is " + name + " in the output folder " + o.outDir + ", which --all-layers replaces; choose another --out");
+		try {
+			Files.createDirectories(o.outDir);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(o.outDir, "cannot create the output folder: " + AtomicFiles.describe(e));
+		}
+		for (final String name : new String[] { "result.json", "matches.csv", "error.txt" }) try {
+			Files.deleteIfExists(o.outDir.resolve(name));
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(o.outDir.resolve(name), "cannot remove the earlier run's file: " +
+				AtomicFiles.describe(e));
+		}
+		try {
+			return pool(sc, o, progress);
+		}
+		catch (final RuntimeException e) {
+			try {
+				AtomicFiles.writeString(o.outDir.resolve("error.txt"), "estimate --all-layers failed: " +
+					(e instanceof OverlapLensException ? e.getMessage() : e.toString()) + "\n");
+			}
+			catch (final RuntimeException ignored) {
+				// the folder itself is the problem; the original error says more
+			}
+			throw e;
+		}
+	}
+
+	private static Pooled pool(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
 		final List<TrakEM2Layer> layers = new ArrayList<>();
 		for (final TrakEM2Layer l : TrakEM2ProjectReader.read(o.project).layers())
 			if (l.patches().size() >= 2) layers.add(l);
