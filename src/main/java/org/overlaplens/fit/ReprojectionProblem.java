@@ -160,14 +160,18 @@ public final class ReprojectionProblem {
 		final double[] cost = new double[chunks];
 		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
 		final double[][] pg = jtj == null ? null : new double[chunks][p];
+		// the caller and the helpers take chunks from one counter until none is left: no thread waits while
+		// work remains (each chunk still writes only its own partial sums)
+		final java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
+		final Runnable worker = () -> {
+			for (int k; (k = next.getAndIncrement()) < chunks;) {
+				final int from = (int) ((long) n * k / chunks), to = (int) ((long) n * (k + 1) / chunks);
+				cost[k] = accumulate(model, q, from, to, p, pj == null ? null : pj[k], pg == null ? null : pg[k]);
+			}
+		};
 		final List<Future<?>> pending = new ArrayList<>();
-		for (int c = 0; c < chunks; c++) {
-			final int k = c, from = (int) ((long) n * c / chunks), to = (int) ((long) n * (c + 1) / chunks);
-			final Runnable task = () -> cost[k] = accumulate(model, q, from, to, p, pj == null ? null : pj[k],
-				pg == null ? null : pg[k]);
-			if (pool == null || c == 0) task.run();
-			else pending.add(pool.submit(task));
-		}
+		if (pool != null) for (int h = 0; h < helpers; h++) pending.add(pool.submit(worker));
+		worker.run();
 		for (final Future<?> f : pending) join(f);
 		double sum = 0;
 		for (int c = 0; c < chunks; c++) sum += cost[c];
@@ -190,10 +194,13 @@ public final class ReprojectionProblem {
 
 	private ExecutorService pool;
 
+	private int helpers;
+
 	/** Runs this problem's passes over the matches on threads - 1 helper threads (closing stops them). */
 	Threads threads(final int threads) {
 		final Threads t = new Threads(threads);
 		pool = t.pool;
+		helpers = Math.max(0, threads - 1);
 		return t;
 	}
 
