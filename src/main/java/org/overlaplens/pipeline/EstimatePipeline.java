@@ -131,15 +131,15 @@ public final class EstimatePipeline {
 		final List<List<Rect>> regions = new ArrayList<>();
 		for (int i = 0; i < n; i++) regions.add(OverlapFinder.featureRegion(i, overlaps, margin));
 		final boolean local = backend == null;
-		final MatchingBackend b = local ? new LocalMatching(timer, o.threads) : backend;
+		final MatchingBackend b = local ? new LocalMatching(timer, progress) : backend;
 		if (!local) timer.start("features");
 		try (MatchingBackend.Layer layer = b.extract(patches, regions, sift, o.threads)) {
 			// a distributed backend may extract lazily, when the counts are asked for
 			final int[] featureCounts = layer.featureCounts();
 			if (!local) timer.stop();
-			for (int i = 0; i < n; i++)
-				progress.stage("features", String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", patches
-					.get(i).oid, patches.get(i).imagePath.getFileName(), featureCounts[i]));
+			// the local backend reports each tile as it is done; a distributed one has them all at once
+			if (!local) for (int i = 0; i < n; i++) progress.stage("features", featureLine(patches.get(i),
+				featureCounts[i]));
 			return estimate(out, project, sel, patches, tiles, overlaps, layer, featureCounts, checksums);
 		}
 	}
@@ -284,6 +284,11 @@ public final class EstimatePipeline {
 
 	private FitOptions fitOptions() {
 		return o.fitOptions();
+	}
+
+	static String featureLine(final TrakEM2Patch p, final int features) {
+		return String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", p.oid, p.imagePath.getFileName(),
+			features);
 	}
 
 	static String describe(final LensFit fit) {

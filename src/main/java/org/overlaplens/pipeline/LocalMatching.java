@@ -15,29 +15,36 @@ import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
 
-/** The default {@link MatchingBackend}: everything in this process, tile after tile, {@code threads} per tile. */
+/**
+ * The default {@link MatchingBackend}: everything in this process, tile after tile with all threads on each
+ * tile, a progress line as each tile is done (SIFT is the long stage).
+ */
 final class LocalMatching implements MatchingBackend {
 
 	private final StageTimer timer;
-	private final int threads;
+	private final Progress progress;
+	private int threads = 1;
 
-	LocalMatching(final StageTimer timer, final int threads) {
+	LocalMatching(final StageTimer timer, final Progress progress) {
 		this.timer = timer;
-		this.threads = threads;
+		this.progress = progress;
 	}
 
 	@Override
 	public Layer extract(final List<TrakEM2Patch> patches, final List<List<Rect>> regions, final SiftParameters sift,
 		final int threadsPerTile)
 	{
+		threads = threadsPerTile;
 		final List<List<Feature>> features = new ArrayList<>();
 		final List<FeatureIndex> indices = new ArrayList<>();
 		for (int i = 0; i < patches.size(); i++) {
-			timer.start("features " + patches.get(i).oid);
-			final List<Feature> f = TileFeatures.extract(patches.get(i), regions.get(i), sift, threadsPerTile);
+			final TrakEM2Patch p = patches.get(i);
+			timer.start("features " + p.oid);
+			final List<Feature> f = TileFeatures.extract(p, regions.get(i), sift, threadsPerTile);
 			features.add(f);
 			indices.add(new FeatureIndex(f));
 			timer.stop();
+			progress.stage("features", EstimatePipeline.featureLine(p, f.size()));
 		}
 		return new InProcess(features, indices);
 	}
