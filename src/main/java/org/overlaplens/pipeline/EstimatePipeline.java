@@ -192,7 +192,7 @@ public final class EstimatePipeline {
 
 		// 6. the fit
 		timer.start("fit");
-		final FitOptions fo = fitOptions();
+		final FitOptions fo = o.fitOptions();
 		final Map<String, int[]> sizes = new LinkedHashMap<>();
 		final Map<String, double[]> initial = new LinkedHashMap<>();
 		// Offsets in the fixed tile's pixel axes, anchored at its world origin: world offsets for unrotated
@@ -280,10 +280,6 @@ public final class EstimatePipeline {
 		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
 		return new EstimateResult(out, fit, result, figures.images, tables);
-	}
-
-	private FitOptions fitOptions() {
-		return o.fitOptions();
 	}
 
 	static String featureLine(final TrakEM2Patch p, final int features) {

@@ -36,9 +36,19 @@ public final class Png {
 	}
 
 	public static void write(final Path file, final BufferedImage img) {
-		AtomicFiles.write(file, out -> {
-			if (!ImageIO.write(img, "png", out)) throw new java.io.IOException("no PNG writer");
-		});
+		AtomicFiles.writeBytes(file, encode(img));
+	}
+
+	/** The image as PNG bytes (for files, and for the report's embedded figures). */
+	public static byte[] encode(final BufferedImage img) {
+		final java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+		try {
+			if (!ImageIO.write(img, "png", bytes)) throw new IllegalStateException("no PNG writer in this Java");
+		}
+		catch (final java.io.IOException e) {
+			throw new IllegalStateException("cannot encode PNG in memory", e);
+		}
+		return bytes.toByteArray();
 	}
 
 	/** "Δ" + rest where the font can show it, "d" + rest otherwise. */

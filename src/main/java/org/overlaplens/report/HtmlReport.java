@@ -1,13 +1,11 @@
 package org.overlaplens.report;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Base64;
 import java.util.List;
 
-import javax.imageio.ImageIO;
+import org.overlaplens.plot.Png;
 
 /**
  * One self-contained HTML page (figures embedded as PNG data URIs, no scripts, no external files), built
@@ -72,7 +70,7 @@ public final class HtmlReport {
 
 	public HtmlReport figure(final BufferedImage image, final String caption) {
 		body.append("<figure><img alt=\"").append(escape(caption)).append("\" src=\"data:image/png;base64,")
-			.append(Base64.getEncoder().encodeToString(png(image))).append("\"><figcaption>").append(escape(caption))
+			.append(Base64.getEncoder().encodeToString(Png.encode(image))).append("\"><figcaption>").append(escape(caption))
 			.append("</figcaption></figure>\n");
 		return this;
 	}
@@ -91,17 +89,6 @@ public final class HtmlReport {
 		for (final String t : toc) sb.append(t).append('\n');
 		sb.append("</ol>\n").append(body).append("</body></html>\n");
 		return sb.toString();
-	}
-
-	public static byte[] png(final BufferedImage image) {
-		final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-		try {
-			ImageIO.write(image, "png", bytes);
-		}
-		catch (final IOException e) {
-			throw new IllegalStateException("cannot encode PNG in memory", e);
-		}
-		return bytes.toByteArray();
 	}
 
 	public static String escape(final String s) {
