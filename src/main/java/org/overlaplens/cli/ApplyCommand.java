@@ -29,8 +29,17 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Option(names = "--model", required = true, paramLabel = "RESULT.json", description = "result.json of estimate or fit (its \"model\").")
 	Path model;
 
-	@Option(names = "--out", required = true, paramLabel = "CORRECTED.xml", description = "The corrected project (a new file; .gz to compress).")
+	@Option(names = "--out", required = true, paramLabel = "CORRECTED.xml", description = "The corrected project (a new file; .gz to compress). Never an input (the project, a tile image, the model file).")
 	Path out;
+
+	@Option(names = "--force", description = "Replace CORRECTED.xml if it exists (an input is refused even so).")
+	boolean force;
+
+	@Option(names = "--replace", description = "Patches that already have a lens correction: swap it for this one, keeping their other transforms in order.")
+	boolean replace;
+
+	@Option(names = "--append", description = "Patches that already have a lens correction: add this one after it.")
+	boolean append;
 
 	@Option(names = "--force-size", description = "Also correct patches whose source size differs from the model's tile size.")
 	boolean forceSize;
@@ -42,7 +51,11 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Override
 	public Integer call() {
 		final PrintWriter log = spec.commandLine().getOut();
-		ApplyPipeline.run(project, model, out, forceSize, degree, log);
+		final ApplyPipeline.Options o = new ApplyPipeline.Options();
+		o.force = force;
+		o.replace = replace;
+		o.append = append;
+		ApplyPipeline.run(project, model, out, forceSize, degree, o, log);
 		return 0;
 	}
 }

@@ -132,7 +132,6 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.tileModel = oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
 		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
 		o.degree = degree;
-		if (folds < 2) throw new OverlapLensException("--folds must be 2 or more");
 		o.folds = folds;
 		o.seed = seed;
 		if ((sweepDx == null) != (sweepDy == null))
@@ -145,6 +144,7 @@ public final class EstimateCommand implements Callable<Integer> {
 			if (threads < 1) throw new OverlapLensException("--threads must be 1 or more");
 			o.threads = threads;
 		}
+		o.validate();
 		return o;
 	}
 

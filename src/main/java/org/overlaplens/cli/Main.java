@@ -47,7 +47,7 @@ public final class Main implements Runnable {
 		});
 		cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
 			if (debug) ex.printStackTrace(err);
-			err.println("overlap-lens " + commandLine.getCommandName() + ": " + message(ex));
+			err.println("overlap-lens " + commandLine.getCommandName() + ": " + message(ex, debug));
 			err.flush();
 			return EXIT_FAILURE;
 		});
@@ -59,7 +59,7 @@ public final class Main implements Runnable {
 			// picocli hands only Exceptions to the handler; an Error (out of memory, a missing class) still
 			// deserves one line
 			if (debug) e.printStackTrace(err);
-			err.println("overlap-lens: " + message(e));
+			err.println("overlap-lens: " + message(e, debug));
 			rc = EXIT_FAILURE;
 		}
 		out.flush();
@@ -68,10 +68,15 @@ public final class Main implements Runnable {
 	}
 
 	static String message(final Throwable ex) {
+		return message(ex, false);
+	}
+
+	/** @param debug the stack trace is printed already: no advice to rerun with --debug */
+	static String message(final Throwable ex, final boolean debug) {
 		if (ex instanceof OverlapLensException) return ex.getMessage();
 		if (ex instanceof OutOfMemoryError) return "out of memory; give Java more heap (e.g. java -Xmx8g -jar ...)";
 		// Anything else is our bug: still one line, and --debug shows where.
-		return "internal error: " + ex + " (rerun with --debug for the stack trace)";
+		return "internal error: " + ex + (debug ? " (stack trace above)" : " (rerun with --debug for the stack trace)");
 	}
 
 	static final class Version implements CommandLine.IVersionProvider {

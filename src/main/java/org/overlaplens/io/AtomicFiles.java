@@ -13,7 +13,9 @@ import org.overlaplens.OverlapLensException;
 
 /**
  * Writes outputs to a temporary name beside the target and moves them into place, so a failed or
- * interrupted run never leaves a half-written file under the real name.
+ * interrupted run never leaves a half-written file under the real name. Temporaries are named
+ * {@code .<name>.overlaplens-<pid>.tmp}: recognisable as ours, and a killed run's leftovers (whose
+ * process is gone) are removed by {@link #removeStaleTemporaries} on the next run in that folder.
  */
 public final class AtomicFiles {
 
@@ -30,7 +32,7 @@ public final class AtomicFiles {
 		Path tmp = null;
 		try {
 			Files.createDirectories(dir);
-			tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
+			tmp = temporary(abs);
 			// createTempFile makes the file private (0600); outputs are ordinary files others may read
 			if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) Files.setPosixFilePermissions(tmp,
 				java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--"));
@@ -58,6 +60,91 @@ public final class AtomicFiles {
 		}
 	}
 
+	/** Suffix of every temporary file of this process. */
+	private static final String MARK = ".overlaplens-";
+
+	/** A fresh temporary beside {@code target}: {@code .<name>.overlaplens-<pid>.tmp} (a counter if taken). */
+	public static Path temporary(final Path target) throws IOException {
+		final Path abs = target.toAbsolutePath();
+		final String base = "." + abs.getFileName() + MARK + ProcessHandle.current().pid();
+		for (int i = 0;; i++) {
+			final Path p = abs.resolveSibling(base + (i == 0 ? "" : "-" + i) + ".tmp");
+			try {
+				return Files.createFile(p);
+			}
+			catch (final java.nio.file.FileAlreadyExistsException e) {
+				if (i > 1000) throw e;
+			}
+		}
+	}
+
+	/**
+	 * Deletes the temporaries ({@code .*.overlaplens-<pid>[-n].tmp}) that runs no longer alive left in
+	 * {@code dir} (killed with -9, power loss); those of live processes (a parallel run) stay. Returns
+	 * how many went.
+	 */
+	public static int removeStaleTemporaries(final Path dir) {
+		int n = 0;
+		if (!Files.isDirectory(dir)) return 0;
+		try (java.nio.file.DirectoryStream<Path> ds = Files.newDirectoryStream(dir, ".*" + MARK + "*.tmp")) {
+			for (final Path p : ds) {
+				final long pid = pidOf(p.getFileName().toString());
+				if (pid < 0 || pid == ProcessHandle.current().pid() || ProcessHandle.of(pid).map(ProcessHandle::isAlive)
+					.orElse(false)) continue;
+				try {
+					if (Files.deleteIfExists(p)) n++;
+				}
+				catch (final IOException ignored) {
+					// not ours to fight over; it stays harmless under its dot name
+				}
+			}
+		}
+		catch (final IOException ignored) {
+			// an unreadable folder fails later with a proper message
+		}
+		return n;
+	}
+
+	/** The pid in {@code .<name>.overlaplens-<pid>[-n].tmp}, or -1 when the name is not one of ours. */
+	static long pidOf(final String name) {
+		final int at = name.lastIndexOf(MARK);
+		if (!name.startsWith(".") || at < 0 || !name.endsWith(".tmp")) return -1;
+		String digits = name.substring(at + MARK.length(), name.length() - 4);
+		final int dash = digits.indexOf('-');
+		if (dash >= 0) digits = digits.substring(0, dash);
+		try {
+			return Long.parseLong(digits);
+		}
+		catch (final NumberFormatException e) {
+			return -1;
+		}
+	}
+
+	/**
+	 * Refuses an output file that exists already (unless {@code force}): a file the tool did not create is
+	 * never replaced silently.
+	 */
+	public static void refuseExisting(final Path out, final boolean force) {
+		if (!force && Files.exists(out, java.nio.file.LinkOption.NOFOLLOW_LINKS))
+			throw OverlapLensException.inFile(out, "exists already; choose a new file or pass --force to replace it");
+		if (Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is a folder; give a file name");
+	}
+
+	/** Moves a finished temporary into place (atomically where the file system can). */
+	public static void moveIntoPlace(final Path tmp, final Path target) {
+		try {
+			try {
+				Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+			}
+			catch (final AtomicMoveNotSupportedException e) {
+				Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
+			}
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(target, "cannot write: " + describe(e));
+		}
+	}
+
 	public static void writeString(final Path target, final String text) {
 		writeString(target, text, StandardCharsets.UTF_8);
 	}
@@ -78,13 +165,20 @@ public final class AtomicFiles {
 		if (sameFile(input, out)) throw OverlapLensException.inFile(out, "is the " + what + "; write to a new file");
 	}
 
-	/** Whether writing {@code out} would replace {@code input} (the same path, a hard or symbolic link). */
+	/**
+	 * Whether writing {@code out} would replace {@code input}: the same path in any spelling ({@code ../d/./x}),
+	 * a hard or symbolic link to it, or a path through a linked folder.
+	 */
 	public static boolean sameFile(final Path input, final Path out) {
 		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
 		try {
 			if (a.equals(b)) return true;
 			if (Files.exists(a) && Files.exists(b) && Files.isSameFile(a, b)) return true;
-			return Files.exists(a) && Files.isSymbolicLink(b) && b.toRealPath().equals(a.toRealPath());
+			if (Files.exists(a) && Files.isSymbolicLink(b) && b.toRealPath().equals(a.toRealPath())) return true;
+			// out does not exist yet, but its folder may be a link to the input's folder
+			final Path bp = b.getParent(), ap = a.getParent();
+			return bp != null && ap != null && Files.isDirectory(bp) && Files.isDirectory(ap) && a.getFileName().equals(b
+				.getFileName()) && Files.isSameFile(ap, bp);
 		}
 		catch (final IOException e) {
 			throw OverlapLensException.inFile(out, "cannot check the output path: " + describe(e));

@@ -14,7 +14,7 @@ import java.util.Map;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.Json;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.LensModel;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.trakem2.CoordinateTransformSpec;
@@ -35,16 +35,31 @@ public final class ApplyPipeline {
 
 	private ApplyPipeline() {}
 
+	/** How apply treats an existing output and a patch that already has a lens correction. */
+	public static final class Options {
+		/** Replace an existing output file (never an input). */
+		public boolean force;
+		/** Swap an existing lens correction for the new one ({@code --replace}) or add after it ({@code --append}). */
+		public boolean replace, append;
+		/** Create the corrected project's mipmaps folder beside it (estimate does this itself, at the end). */
+		boolean createMipmaps = true;
+	}
+
 	/** What apply did. */
 	public static final class Summary {
 		public final NonLinearTransformFit.Result fit;
 		/** Oids of the corrected patches, and those left as they were (source size differs). */
 		public final List<String> corrected, skipped;
+		/** The corrected project's mipmaps_folder, relative to its folder. */
+		public final String mipmapsFolder;
 
-		Summary(final NonLinearTransformFit.Result fit, final List<String> corrected, final List<String> skipped) {
+		Summary(final NonLinearTransformFit.Result fit, final List<String> corrected, final List<String> skipped,
+			final String mipmapsFolder)
+		{
 			this.fit = fit;
 			this.corrected = corrected;
 			this.skipped = skipped;
+			this.mipmapsFolder = mipmapsFolder;
 		}
 	}
 
@@ -55,18 +70,28 @@ public final class ApplyPipeline {
 	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
 		final int degree, final PrintWriter log)
 	{
+		return run(project, resultJson, out, forceSize, degree, new Options(), log);
+	}
+
+	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
+		final int degree, final Options options, final PrintWriter log)
+	{
 		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
+		if (options.replace && options.append) throw new OverlapLensException("--replace and --append exclude each other");
+		// the output is never an input, whatever --force says; nor an existing file without it
 		TrakEM2ProjectWriter.refuseInput(project, out);
 		AtomicFiles.refuseInput(resultJson, out, "--model file");
+		AtomicFiles.refuseExisting(out, options.force);
 		final Map<String, Object> model = readModel(resultJson);
 		final PointMap map = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
-		if (map instanceof DivisionModel && !((DivisionModel) map).isMonotoneOver(tile[0], tile[1]))
-			throw OverlapLensException.inFile(resultJson, "the model folds over within the " + tile[0] + " x " +
-				tile[1] + " tile (K r^2 reaches 1); it cannot be written as a correction");
-
-		return correct(TrakEM2ProjectReader.read(project), map, String.valueOf(model.get("type")), tile, out,
-			forceSize, degree, log);
+		// one fold check for every family (division as the radial family with one term)
+		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
+		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
+		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
+		for (final TrakEM2Patch patch : p.patches()) if (patch.imagePath != null)
+			AtomicFiles.refuseInput(patch.imagePath, out, "image of patch " + patch.oid + " (" + patch.title + ")");
+		return correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options, log);
 	}
 
 	/**
@@ -76,9 +101,14 @@ public final class ApplyPipeline {
 	 * @param modelName for the log line only, e.g. "division"
 	 */
 	public static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName,
-		final int[] tile, final Path out, final boolean forceSize, final int degree, final PrintWriter log)
+		final int[] tile, final Path out, final boolean forceSize, final int degree, final Options options,
+		final PrintWriter log)
 	{
 		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
+		if (map instanceof LensModel) {
+			final String fold = ((LensModel) map).foldProblem();
+			if (fold != null) throw OverlapLensException.inFile(p.file, "refusing to write the model: " + fold);
+		}
 		TrakEM2ProjectWriter.refuseInput(p.file, out);
 		final Path project = p.file;
 		final List<String> corrected = new ArrayList<>(), skipped = new ArrayList<>();
@@ -115,13 +145,34 @@ public final class ApplyPipeline {
 			throw OverlapLensException.inFile(project, "no patch has the model's tile size " + tile[0] + " x " +
 				tile[1] + " px" + (p.patches().isEmpty() ? " (the project has no patches)" : "; use --force-size to correct them anyway"));
 
+		// a patch that already holds a lens correction would get a second one on top
+		if (!options.replace && !options.append) for (final String oid : corrected) {
+			final TrakEM2Patch patch = p.patch(oid);
+			for (final CoordinateTransformSpec existing : patch.transforms) if (existing.containsLensCorrection())
+				throw OverlapLensException.atLine(project, patch.line, "patch " + oid + " (" + patch.title + ") already " +
+					"has a lens correction (" + NonLinearTransform.CLASS_NAME + "); pass --replace to swap it for this " +
+					"model, or --append to add this one after it");
+		}
+
 		final NonLinearTransformFit.Result fit = NonLinearTransformFit.fit(map, tile[0], tile[1], degree);
-		log.println(String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over %d x %d px: " +
-			"max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
+		log.println(String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over the model's %d x %d px " +
+			"tile: max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
 			tile[1], fit.maxErrorPx, fit.rmsErrorPx));
 		if (fit.maxErrorPx > 0.1)
 			log.println(String.format(Locale.ROOT, "warning: the fit is off by up to %.3g px; try a higher --degree",
 				fit.maxErrorPx));
+		// --force-size: the transform is used over other patch sizes, where the polynomial extrapolates; its
+		// error there is what those patches get
+		final Map<String, double[]> forcedError = new LinkedHashMap<>();
+		for (final TrakEM2Patch s : forced) forcedError.computeIfAbsent(s.oWidth + " x " + s.oHeight, k ->
+			NonLinearTransformFit.error(fit.transform, map, s.oWidth, s.oHeight));
+		for (final Map.Entry<String, double[]> e : forcedError.entrySet()) {
+			log.println(String.format(Locale.ROOT, "over the %s px patches corrected with --force-size: max error " +
+				"%.3g px, rms %.3g px", e.getKey(), e.getValue()[0], e.getValue()[1]));
+			if (!(e.getValue()[0] <= 0.1)) log.println(String.format(Locale.ROOT, "warning: on the %s px patches the " +
+				"fit is off by up to %.3g px (the model is fitted over %d x %d px only)", e.getKey(), e.getValue()[0],
+				tile[0], tile[1]));
+		}
 		for (final String oid : skipped) {
 			if (unknown.contains(oid)) continue;
 			final TrakEM2Patch s = p.patch(oid);
@@ -135,10 +186,30 @@ public final class ApplyPipeline {
 		final CoordinateTransformSpec ct = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, fit.transform.format());
 		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
 		for (final String oid : corrected) cts.put(oid, ct);
-		TrakEM2ProjectWriter.writeCorrected(p, cts, out);
+		final String mipmaps = writeWithMipmaps(p, cts, out, options);
 		log.println("corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out);
 		log.flush();
-		return new Summary(fit, corrected, skipped);
+		return new Summary(fit, corrected, skipped, mipmaps);
+	}
+
+	/**
+	 * Writes the corrected project and, with it, its (empty) mipmaps folder: the folder is made just before
+	 * the XML is moved into place and removed again when that fails, so a failed run leaves neither.
+	 */
+	private static String writeWithMipmaps(final TrakEM2Project p, final Map<String, CoordinateTransformSpec> cts,
+		final Path out, final Options options)
+	{
+		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace);
+		final List<Path> created = options.createMipmaps ? TrakEM2ProjectWriter.createMipmapsFolder(out,
+			c.mipmapsFolder) : new ArrayList<>();
+		try {
+			AtomicFiles.writeBytes(out, c.bytes);
+		}
+		catch (final RuntimeException e) {
+			TrakEM2ProjectWriter.removeFolders(created);
+			throw e;
+		}
+		return c.mipmapsFolder;
 	}
 
 	/** result.json's "model" object, with one-line errors for a missing or garbled file. */

@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.model.TilePlacement;
 
@@ -41,6 +42,74 @@ public final class EstimateOptions {
 	public int threads = Runtime.getRuntime().availableProcessors();
 	/** The command that reproduces this run, for the report. */
 	public List<String> commandLine = new ArrayList<>();
+
+	/** Most cells of an offset sweep (the report's sweep has 105); each cell is a full fit. */
+	public static final int MAX_SWEEP_CELLS = 10_000;
+	/** Most folds of the held-out validation; each fold is a full fit. */
+	public static final int MAX_FOLDS = 100;
+	/** Largest offset tolerance in px (the pre-estimate's vote histogram has (2 t + 1)^2 cells). */
+	public static final double MAX_OFFSET_TOLERANCE = 2000;
+
+	/**
+	 * Refuses options out of their range with one line naming the option, before any work: the command line,
+	 * the Fiji command and the Spark job all pass through here (EstimatePipeline.run calls it).
+	 */
+	public void validate() {
+		positive("--norm", norm, 1e4);
+		positive("--window", window, 1e4);
+		positive("--analysis-window", analysisWindow, 1e4);
+		positive("--offset-tolerance", offsetTolerance, MAX_OFFSET_TOLERANCE);
+		oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
+		oneOf("--objective", objective, "reprojection", "paper");
+		oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
+		oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
+		if (!(lambda >= 0) || !Double.isFinite(lambda))
+			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + lambda);
+		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
+		if (folds < 2 || folds > MAX_FOLDS)
+			throw new OverlapLensException("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
+		if (threads < 1 || threads > 1024) throw new OverlapLensException("--threads must be 1..1024, not " + threads);
+		if (layer != null && !Double.isFinite(layer)) throw new OverlapLensException("--layer must be a finite z");
+		if (tiles != null) {
+			final java.util.Set<Integer> seen = new java.util.HashSet<>();
+			for (final int t : tiles) {
+				if (t < 0) throw new OverlapLensException("--tiles index " + t + " is negative");
+				if (!seen.add(t)) throw new OverlapLensException("--tiles lists index " + t + " twice");
+			}
+		}
+		if ((sweepDx == null) != (sweepDy == null)) throw new OverlapLensException("--sweep-dx and --sweep-dy go together");
+		if (sweepDx != null) checkSweep(sweepDx, sweepDy);
+	}
+
+	/** Options bounded by the tile size, once the project is read. */
+	public void validateAgainst(final int tileWidth, final int tileHeight) {
+		final double half = 0.5 * Math.min(tileWidth, tileHeight);
+		if (offsetTolerance > half) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimatePipeline.fmt(
+				offsetTolerance), tileWidth, tileHeight, EstimatePipeline.fmt(Math.floor(half))));
+		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimatePipeline.fmt(Math.max(
+				window, analysisWindow)), tileWidth, tileHeight));
+	}
+
+	/** An offset sweep of at most {@link #MAX_SWEEP_CELLS} cells (shared with {@code fit}). */
+	public static void checkSweep(final SweepRange dx, final SweepRange dy) {
+		final double cells = dx.count() * dy.count();
+		if (!(cells <= MAX_SWEEP_CELLS)) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+			"--sweep-dx %s --sweep-dy %s has %.3g cells, at most %d (each is a fit): use a coarser step", dx, dy, cells,
+			MAX_SWEEP_CELLS));
+	}
+
+	private static void positive(final String name, final double v, final double max) {
+		if (!(v > 0) || !Double.isFinite(v)) throw new OverlapLensException(name + " must be a positive number");
+		if (v > max) throw new OverlapLensException(name + " " + EstimatePipeline.fmt(v) + " is too large (at most " +
+			EstimatePipeline.fmt(max) + ")");
+	}
+
+	private static void oneOf(final String name, final String v, final String... allowed) {
+		for (final String a : allowed) if (a.equals(v)) return;
+		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
+	}
 
 	/** The fit's share of the options. */
 	public FitOptions fitOptions() {

@@ -71,22 +71,27 @@ public final class EstimatePipeline {
 
 	public EstimateResult run() {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
+		o.validate();
 		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
 		final Path out = o.outDir;
 		refuseOverwritingTheProject(o.project, out);
-		prepareOutputFolder(out);
+		// replaces only what an earlier run wrote and nobody changed since; refuses before writing anything
+		folder = OutputFolder.open(out, "estimate", java.util.Arrays.asList(OUTPUT_NAMES));
 		try {
 			final EstimateResult r = estimate(out);
+			folder.record();
 			return r;
 		}
 		catch (final RuntimeException | Error e) {
 			// no result.json or corrected.xml from a failed run; say why in a clearly named file
-			deleteQuietly(out.resolve("result.json"));
-			deleteQuietly(out.resolve("corrected.xml"));
-			deleteQuietly(out.resolve(".corrected.xml.pending"));
+			folder.delete("result.json");
+			folder.delete("corrected.xml");
+			if (pending != null) deleteQuietly(pending);
+			TrakEM2ProjectWriter.removeFolders(mipmapsCreated);
 			try {
-				AtomicFiles.writeString(out.resolve("error.txt"), "estimate failed: " +
+				folder.writeString("error.txt", "estimate failed: " +
 					(e instanceof OverlapLensException ? e.getMessage() : e.toString()) + "\n");
+				folder.record();
 			}
 			catch (final RuntimeException ignored) {
 				// the folder itself is the problem; the original error says more
@@ -95,21 +100,28 @@ public final class EstimatePipeline {
 		}
 	}
 
+	/** The output folder of this run, its corrected project before it is moved into place, the mipmaps folder made. */
+	private OutputFolder folder;
+	private Path pending;
+	private List<Path> mipmapsCreated = new ArrayList<>();
+
 	private EstimateResult estimate(final Path out) {
 		// 1. the project, the layer, the tiles
 		timer.start("read");
 		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
-		removeEarlierOutputs(out, patches);
+		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
+		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
+		folder.removeEarlierOutputs();
 		final int n = patches.size();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
-			.getFileName(), fmt(sel.layer.z), n, sel.describe(), patches.get(0).oid));
+			.getFileName(), TileSelection.zText(sel.layer.z), n, sel.describe(), patches.get(0).oid));
 		final List<TileGeometry> tiles = new ArrayList<>();
 		for (final TrakEM2Patch p : patches) tiles.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
 		final List<Overlap> overlaps = OverlapFinder.pairs(tiles, 16 * 16);
 		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
-			") of layer z=" + fmt(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
+			") of layer z=" + TileSelection.zText(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
 		timer.stop();
 		final List<Path> inputs = new ArrayList<>();
 		inputs.add(project.file);
@@ -206,6 +218,8 @@ public final class EstimatePipeline {
 		}
 		final List<String> extraWarnings = linearPartWarnings(placed, o.tileModel);
 		for (final String w : extraWarnings) progress.warning(w);
+		if (o.folds > matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.folds + " is more " +
+			"than the " + matches.size() + " matches found; use fewer folds");
 		final LensFit fit;
 		try {
 			fit = LensEstimator.estimate(matches, sizes, initial, placed.get(0).id, fo);
@@ -250,8 +264,18 @@ public final class EstimatePipeline {
 		timer.start("write");
 		final StringWriter applyLog = new StringWriter();
 		final int[] tile = sizes.get(placed.get(0).id);
-		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, fit.model, fit.model.type(), tile, out
-			.resolve(".corrected.xml.pending"), false, o.degree, new PrintWriter(applyLog, true));
+		try {
+			pending = AtomicFiles.temporary(out.resolve("corrected.xml"));
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(out.resolve("corrected.xml"), "cannot write: " + AtomicFiles.describe(e));
+		}
+		// the raw tiles were measured, so an earlier lens correction in the project is superseded, not stacked
+		final ApplyPipeline.Options ao = new ApplyPipeline.Options();
+		ao.replace = true;
+		ao.createMipmaps = false;
+		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, fit.model, fit.model.type(), tile, pending,
+			false, o.degree, ao, new PrintWriter(applyLog, true));
 		for (final String line : applyLog.toString().split("\n"))
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
@@ -271,8 +295,12 @@ public final class EstimatePipeline {
 		final Map<String, List<List<String>>> tables = EstimateReport.tables(fit, analyses, sweep);
 		AtomicFiles.writeString(out.resolve("report.html"), EstimateReport.html(o, project, patches, result, fit,
 			analyses, sweep, figures, tables, applied));
-		move(out.resolve(".corrected.xml.pending"), out.resolve("corrected.xml"));
-		deleteQuietly(out.resolve("error.txt"));
+		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
+		mipmapsCreated = TrakEM2ProjectWriter.createMipmapsFolder(out.resolve("corrected.xml"), applied.mipmapsFolder);
+		folder.createdFolder(applied.mipmapsFolder);
+		move(pending, out.resolve("corrected.xml"));
+		pending = null;
+		folder.delete("error.txt");
 		AtomicFiles.writeString(out.resolve("result.json"), Json.write(result));
 		timer.stop();
 		timer.background("checksums", checksums.seconds());
@@ -373,41 +401,16 @@ public final class EstimatePipeline {
 	}
 
 	/** Files of DIR that a run replaces or deletes (a failed one too). */
-	static final String[] OUTPUT_NAMES = { "corrected.xml", ".corrected.xml.pending", "result.json", "error.txt",
+	static final String[] OUTPUT_NAMES = { "corrected.xml", "result.json", "error.txt",
 		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
 		"correction_field.png", "sweep.png" };
-
-	/**
-	 * Once the project is read: no tile image may be one of the outputs, and the other files of an earlier run
-	 * go (a run without a sweep must not leave an old sweep.csv beside its result).
-	 */
-	private static void removeEarlierOutputs(final Path out, final List<TrakEM2Patch> patches) {
-		for (final TrakEM2Patch p : patches) for (final String name : OUTPUT_NAMES)
-			if (AtomicFiles.sameFile(p.imagePath, out.resolve(name))) throw OverlapLensException.inFile(p.imagePath,
-				"is " + name + " in the output folder " + out + ", which estimate replaces; choose another --out");
-		for (final String name : OUTPUT_NAMES) deleteQuietly(out.resolve(name));
-	}
 
 	/** A project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything. */
 	private static void refuseOverwritingTheProject(final Path project, final Path out) {
 		for (final String name : OUTPUT_NAMES)
 			if (AtomicFiles.sameFile(project, out.resolve(name))) throw OverlapLensException.inFile(project, "is " +
 				name + " in the output folder " + out + ", which estimate replaces; choose another --out");
-	}
-
-	private static void prepareOutputFolder(final Path out) {
-		try {
-			Files.createDirectories(out);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(out, "cannot create the output folder: " + AtomicFiles.describe(e));
-		}
-		if (!Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is not a folder");
-		if (!Files.isWritable(out)) throw OverlapLensException.inFile(out, "the output folder is not writable");
-		// a result.json from an earlier run must not survive a failed one
-		deleteQuietly(out.resolve("result.json"));
-		deleteQuietly(out.resolve("corrected.xml"));
 	}
 
 	private static void move(final Path from, final Path to) {

@@ -15,7 +15,6 @@ import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.fit.PaperObjective;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
-import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.match.MatchesCsv;
@@ -36,12 +35,24 @@ public final class FitPipeline {
 	public static LensFit run(final Path matchesCsv, final int width, final int height, final Path outDir,
 		final FitOptions options, final String sweepDx, final String sweepDy)
 	{
-		AtomicFiles.refuseInput(matchesCsv, outDir.resolve("result.json"), "input MATCHES.csv");
 		// bad options before any work, so nothing is written for them
-		final double[] dxs = sweepDx == null && sweepDy == null ? null : range("--sweep-dx", sweepDx);
-		final double[] dys = dxs == null ? null : range("--sweep-dy", sweepDy);
+		validate(options, width, height);
+		double[] dxs = null, dys = null;
+		if (sweepDx != null || sweepDy != null) {
+			// one axis alone sweeps only that one
+			final SweepRange rx = SweepRange.parse("--sweep-dx", sweepDx == null ? "0:0:1" : sweepDx);
+			final SweepRange ry = SweepRange.parse("--sweep-dy", sweepDy == null ? "0:0:1" : sweepDy);
+			EstimateOptions.checkSweep(rx, ry);
+			dxs = rx.values();
+			dys = ry.values();
+		}
+		// replaces only what an earlier fit wrote there and nobody changed since
+		final OutputFolder folder = OutputFolder.open(outDir, "fit", java.util.Arrays.asList(OUTPUT_NAMES));
+		folder.refuseInput(matchesCsv, "input MATCHES.csv");
 		final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
 		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
+		if (options.folds > matches.size()) throw OverlapLensException.inFile(matchesCsv, "--folds " + options.folds +
+			" is more than its " + matches.size() + " matches; use fewer folds");
 		checkInside(matches, width, height, matchesCsv);
 		final String fixed = matches.get(0).tileA;
 		final Map<String, double[]> offsets;
@@ -59,25 +70,47 @@ public final class FitPipeline {
 		}
 		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
 		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
-		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, NonLinearTransformJson
-			.of(nlt))));
+		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
+		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
 			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
-			final List<OffsetSweep.Row> rows = OffsetSweep.run(base, 1, dxs, dys);
-			OffsetSweep.writeCsv(outDir.resolve("sweep.csv"), rows);
-			Png.write(outDir.resolve("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
-				fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
+			rows = OffsetSweep.run(base, 1, dxs, dys);
+		}
+		// everything computed: only now does the earlier run's output go
+		folder.removeEarlierOutputs();
+		try {
+			if (rows != null) {
+				OffsetSweep.writeCsv(folder.path("sweep.csv"), rows);
+				Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
+					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
+			}
+			folder.writeString("result.json", result);
+		}
+		finally {
+			folder.record();
 		}
 		return fit;
 	}
 
-	private static double[] range(final String option, final String spec) {
-		try {
-			return OffsetSweep.range(spec == null ? "0:0:1" : spec);
-		}
-		catch (final OverlapLensException e) {
-			throw new OverlapLensException(option + ": " + e.getMessage());
-		}
+	/** Files fit writes into its folder. */
+	static final String[] OUTPUT_NAMES = { "result.json", "sweep.csv", "sweep.png" };
+
+	/** fit's options, bounded before any work (one line naming the option). */
+	static void validate(final FitOptions o, final int width, final int height) {
+		if (width < 2 || height < 2 || width > 1 << 20 || height > 1 << 20)
+			throw new OverlapLensException("--tile-size must be 2..1048576 px per side, not " + width + "," + height);
+		if (o.folds < 2 || o.folds > EstimateOptions.MAX_FOLDS)
+			throw new OverlapLensException("--folds must be 2.." + EstimateOptions.MAX_FOLDS + ", not " + o.folds);
+		if (!(o.lambda >= 0) || !Double.isFinite(o.lambda))
+			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + o.lambda);
+		oneOf("--model", o.model, "division", "division2", "brown", "polynomial", "auto");
+		oneOf("--objective", o.objective, "reprojection", "paper");
+		oneOf("--regularizer", o.regularizer, "none", "r1", "r2", "r4");
+	}
+
+	private static void oneOf(final String name, final String v, final String... allowed) {
+		for (final String a : allowed) if (a.equals(v)) return;
+		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
 	}
 
 	/** Refuses data where more than 5% of the points lie outside the tile. */

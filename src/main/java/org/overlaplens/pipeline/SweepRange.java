@@ -8,7 +8,7 @@ public final class SweepRange {
 	public final double start, stop, step;
 
 	public SweepRange(final double start, final double stop, final double step) {
-		if (!(step > 0) || stop < start || !Double.isFinite(start) || !Double.isFinite(stop))
+		if (!(step > 0) || !Double.isFinite(step) || stop < start || !Double.isFinite(start) || !Double.isFinite(stop))
 			throw new OverlapLensException("sweep range " + start + ":" + stop + ":" + step +
 				" needs START <= STOP and STEP > 0");
 		this.start = start;
@@ -27,9 +27,14 @@ public final class SweepRange {
 		}
 	}
 
+	/** The number of grid values, as a double (a step of 1e-300 gives far more than an int holds). */
+	public double count() {
+		return Math.floor((stop - start) / step + 1e-9) + 1;
+	}
+
 	public double[] values() {
-		final int n = (int) Math.floor((stop - start) / step + 1e-9) + 1;
-		if (n > 100_000) throw new OverlapLensException("sweep range " + this + " has too many cells");
+		if (count() > 100_000) throw new OverlapLensException("sweep range " + this + " has too many cells");
+		final int n = (int) count();
 		final double[] v = new double[n];
 		for (int i = 0; i < n; i++) v[i] = start + i * step;
 		return v;

@@ -28,19 +28,7 @@ final class TileSelection {
 	static TileSelection choose(final TrakEM2Project project, final Double z, final int[] tiles, final Path file) {
 		if (project.layers().isEmpty()) throw OverlapLensException.inFile(file, "the project has no layers");
 		TrakEM2Layer layer = null;
-		if (z != null) {
-			for (final TrakEM2Layer l : project.layers())
-				if (l.z == z) {
-					layer = l;
-					break;
-				}
-			if (layer == null) {
-				final List<String> zs = new ArrayList<>();
-				for (final TrakEM2Layer l : project.layers()) zs.add(EstimatePipeline.fmt(l.z));
-				throw OverlapLensException.inFile(file, "no layer with z=" + EstimatePipeline.fmt(z) + " (layers: z=" +
-					String.join(", ", zs) + ")");
-			}
-		}
+		if (z != null) layer = layerAt(project.layers(), z, file);
 		else {
 			for (final TrakEM2Layer l : project.layers())
 				if (l.patches().size() >= 2) {
@@ -51,7 +39,7 @@ final class TileSelection {
 				? "the project has no patches" : "no layer has two or more patches, so there are no overlaps to measure");
 		}
 		final List<TrakEM2Patch> all = layer.patches();
-		if (all.isEmpty()) throw OverlapLensException.inFile(file, "layer z=" + EstimatePipeline.fmt(layer.z) +
+		if (all.isEmpty()) throw OverlapLensException.inFile(file, "layer z=" + zText(layer.z) +
 			" has no patches");
 		final int[] idx;
 		if (tiles == null) {
@@ -63,7 +51,7 @@ final class TileSelection {
 		final List<TrakEM2Patch> chosen = new ArrayList<>();
 		for (final int i : idx) {
 			if (i < 0 || i >= all.size()) throw OverlapLensException.inFile(file, "--tiles index " + i +
-				" is out of range: layer z=" + EstimatePipeline.fmt(layer.z) + " has " + all.size() + " patches (0.." +
+				" is out of range: layer z=" + zText(layer.z) + " has " + all.size() + " patches (0.." +
 				(all.size() - 1) + ")");
 			if (!seen.add(i)) throw new OverlapLensException("--tiles lists index " + i + " twice");
 			chosen.add(all.get(i));
@@ -84,5 +72,31 @@ final class TileSelection {
 		final StringBuilder sb = new StringBuilder("indices ");
 		for (int i = 0; i < indices.length; i++) sb.append(i == 0 ? "" : ",").append(indices[i]);
 		return sb.toString();
+	}
+
+	/**
+	 * The layer at z: the one whose z equals it, else the nearest within 1e-6 relative (a z written as
+	 * 0.30000000000000004 by TrakEM2's arithmetic is still {@code --layer 0.3}); two layers that close make
+	 * the choice ambiguous, and it is refused.
+	 */
+	static TrakEM2Layer layerAt(final List<TrakEM2Layer> layers, final double z, final Path file) {
+		final double tol = 1e-6 * Math.max(1, Math.abs(z));
+		final List<TrakEM2Layer> near = new ArrayList<>();
+		for (final TrakEM2Layer l : layers) {
+			if (l.z == z) return l;
+			if (Math.abs(l.z - z) <= tol) near.add(l);
+		}
+		final List<String> zs = new ArrayList<>();
+		for (final TrakEM2Layer l : near.size() > 1 ? near : layers) zs.add(zText(l.z));
+		if (near.size() > 1) throw OverlapLensException.inFile(file, "--layer " + zText(z) + " is ambiguous: layers at z=" +
+			String.join(", ", zs) + " are all that close; give the z exactly");
+		if (near.isEmpty()) throw OverlapLensException.inFile(file, "no layer with z=" + zText(z) + " (layers: z=" +
+			String.join(", ", zs) + ")");
+		return near.get(0);
+	}
+
+	/** A z with every digit that tells it from its neighbours (Java's shortest round-trip form). */
+	static String zText(final double z) {
+		return z == Math.rint(z) && Math.abs(z) < 1e15 ? Long.toString((long) z) : Double.toString(z);
 	}
 }

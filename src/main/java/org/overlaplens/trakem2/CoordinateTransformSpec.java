@@ -41,6 +41,40 @@ public final class CoordinateTransformSpec {
 		return new CoordinateTransformSpec("ict_transform_list", null, null, children, -1);
 	}
 
+	/** Whether this is, or a list holding, a lens correction (TrakEM2's NonLinearTransform, either class name). */
+	public boolean containsLensCorrection() {
+		if (!isList()) return isLensCorrection(className);
+		for (final CoordinateTransformSpec c : children) if (c.containsLensCorrection()) return true;
+		return false;
+	}
+
+	static boolean isLensCorrection(final String className) {
+		return NonLinearTransform.CLASS_NAME.equals(className) || NonLinearTransform.MPICBG_CLASS_NAME.equals(className);
+	}
+
+	/**
+	 * This transform with its first lens correction swapped for {@code lens} and any further one dropped, the
+	 * other transforms kept in their order (null when nothing is left).
+	 */
+	CoordinateTransformSpec withLensCorrection(final CoordinateTransformSpec lens) {
+		return replaceLens(lens, new boolean[1]);
+	}
+
+	private CoordinateTransformSpec replaceLens(final CoordinateTransformSpec lens, final boolean[] done) {
+		if (!isList()) {
+			if (!isLensCorrection(className)) return this;
+			if (done[0]) return null;
+			done[0] = true;
+			return lens;
+		}
+		final List<CoordinateTransformSpec> kept = new ArrayList<>();
+		for (final CoordinateTransformSpec c : children) {
+			final CoordinateTransformSpec r = c.replaceLens(lens, done);
+			if (r != null) kept.add(r);
+		}
+		return kept.isEmpty() ? null : new CoordinateTransformSpec(element, null, null, kept, -1);
+	}
+
 	public boolean isList() {
 		return element.endsWith("_list");
 	}

@@ -2,7 +2,6 @@ package org.overlaplens.trakem2;
 
 import java.io.IOException;
 import java.nio.file.Files;
-import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -44,37 +43,100 @@ public final class TrakEM2ProjectWriter {
 	 * @param newTransforms patch oid -> the coordinate transform to add (distorted raw source pixels ->
 	 *          corrected pixels); applied after any CT the patch already has
 	 * @param out the corrected project (.xml, or gzipped when it ends in .gz); must not be the input
+	 * @return the project's new {@code mipmaps_folder} (relative to the folder of {@code out}; null when
+	 *         nothing was corrected), which the caller creates with {@link #createMipmapsFolder}
 	 */
-	public static void writeCorrected(final TrakEM2Project project,
+	public static String writeCorrected(final TrakEM2Project project,
 		final Map<String, CoordinateTransformSpec> newTransforms, final Path out)
 	{
+		return writeCorrected(project, newTransforms, out, false);
+	}
+
+	/**
+	 * @param replaceLens swap a lens correction the patch already has for the new transform (keeping its
+	 *          other transforms, in their order) instead of appending to it
+	 */
+	public static String writeCorrected(final TrakEM2Project project,
+		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens)
+	{
+		final Corrected c = prepare(project, newTransforms, out, replaceLens);
+		AtomicFiles.writeBytes(out, c.bytes);
+		return c.mipmapsFolder;
+	}
+
+	/** A corrected project ready to write: the file's bytes (gzipped for .gz) and its new mipmaps_folder. */
+	public static final class Corrected {
+		public final byte[] bytes;
+		/** Relative to the folder of the output file; null when no patch was corrected. */
+		public final String mipmapsFolder;
+
+		Corrected(final byte[] bytes, final String mipmapsFolder) {
+			this.bytes = bytes;
+			this.mipmapsFolder = mipmapsFolder;
+		}
+	}
+
+	/** The corrected project for the file {@code out}, without writing it. */
+	public static Corrected prepare(final TrakEM2Project project,
+		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens)
+	{
 		refuseInput(project.file, out);
-		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent());
+		final String[] mipmaps = new String[1];
+		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent(),
+			replaceLens, mipmaps);
 		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
-		final byte[] bytes = text.getBytes(project.charset);
-		AtomicFiles.write(out, o -> {
-			if (gz) {
-				final GZIPOutputStream z = new GZIPOutputStream(o, 1 << 16);
-				z.write(bytes);
-				z.finish();
+		final byte[] bytes = XmlText.encode(text, project.charset);
+		if (!gz) return new Corrected(bytes, mipmaps[0]);
+		final java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream(bytes.length / 4 + 64);
+		try (GZIPOutputStream z = new GZIPOutputStream(b, 1 << 16)) {
+			z.write(bytes);
+		}
+		catch (final IOException e) {
+			throw new IllegalStateException("in-memory gzip cannot fail", e);
+		}
+		return new Corrected(b.toByteArray(), mipmaps[0]);
+	}
+
+	/**
+	 * Creates the (empty) mipmaps folder a corrected project names, where TrakEM2 looks for it: a relative
+	 * {@code mipmaps_folder} resolves against the folder holding the XML file (FSLoader.parseXMLOptions;
+	 * not the storage folder). Without it TrakEM2 makes one itself and warns that the mipmaps may be "out of
+	 * synch". Returns the folders created (innermost last), so a caller whose run fails can remove them.
+	 */
+	public static List<Path> createMipmapsFolder(final Path xml, final String mipmapsFolder) {
+		final List<Path> created = new ArrayList<>();
+		if (mipmapsFolder == null) return created;
+		final Path dir = xml.toAbsolutePath().normalize().getParent().resolve(mipmapsFolder).normalize();
+		final List<Path> missing = new ArrayList<>();
+		for (Path p = dir; p != null && !Files.exists(p); p = p.getParent()) missing.add(0, p);
+		try {
+			for (final Path p : missing) {
+				Files.createDirectory(p);
+				created.add(p);
 			}
-			else o.write(bytes);
-		});
+		}
+		catch (final IOException e) {
+			removeFolders(created);
+			throw OverlapLensException.inFile(dir, "cannot create the corrected project's mipmaps folder: " +
+				AtomicFiles.describe(e));
+		}
+		return created;
+	}
+
+	/** Removes folders made by {@link #createMipmapsFolder} (innermost first), each only if still empty. */
+	public static void removeFolders(final List<Path> created) {
+		for (int i = created.size() - 1; i >= 0; i--) try {
+			Files.deleteIfExists(created.get(i));
+		}
+		catch (final IOException ignored) {
+			// not empty any more: someone uses it
+		}
 	}
 
 	/** Refuses an output path that is the input (also through a link), before any work is done. */
 	public static void refuseInput(final Path input, final Path out) {
-		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();
-		boolean same = a.equals(b);
-		try {
-			if (!same && Files.exists(b)) same = Files.isSameFile(a, b);
-			if (!same && Files.exists(b, LinkOption.NOFOLLOW_LINKS) && Files.isSymbolicLink(b))
-				same = Files.exists(a) && b.toRealPath().equals(a.toRealPath());
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(out, "cannot check the output path: " + AtomicFiles.describe(e));
-		}
-		if (same) throw OverlapLensException.inFile(out, "is the input project; write the corrected project to a new file");
+		if (AtomicFiles.sameFile(input, out))
+			throw OverlapLensException.inFile(out, "is the input project; write the corrected project to a new file");
 	}
 
 	/**
@@ -83,6 +145,13 @@ public final class TrakEM2ProjectWriter {
 	 */
 	static String correctedText(final TrakEM2Project project, final Map<String, CoordinateTransformSpec> newTransforms,
 		final Path outDir)
+	{
+		return correctedText(project, newTransforms, outDir, false, new String[1]);
+	}
+
+	private static String correctedText(final TrakEM2Project project,
+		final Map<String, CoordinateTransformSpec> newTransforms, final Path outDir, final boolean replaceLens,
+		final String[] mipmaps)
 	{
 		final String t = project.text;
 		final List<Edit> edits = new ArrayList<>();
@@ -101,7 +170,7 @@ public final class TrakEM2ProjectWriter {
 		for (final Map.Entry<String, CoordinateTransformSpec> e : sorted.entrySet()) {
 			final TrakEM2Patch p = project.patch(e.getKey());
 			if (p == null) throw OverlapLensException.inFile(project.file, "has no patch with oid " + e.getKey());
-			editPatch(project, p, e.getValue(), nl, edits);
+			editPatch(project, p, e.getValue(), replaceLens, nl, edits);
 			key.append('|').append(e.getKey()).append(':').append(e.getValue().toXml("", "\n"));
 		}
 		// DOCTYPE: the CT declarations TrakEM2 needs for the new children
@@ -118,7 +187,8 @@ public final class TrakEM2ProjectWriter {
 		final String unuid = Unuid.fromKey(key.toString());
 		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
 		setAttribute(t, pe, "unuid", unuid, edits);
-		setAttribute(t, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
+		mipmaps[0] = Unuid.mipmapsFolder(unuid);
+		setAttribute(t, pe, "mipmaps_folder", mipmaps[0], edits);
 		return apply(t, edits);
 	}
 
@@ -143,7 +213,7 @@ public final class TrakEM2ProjectWriter {
 	}
 
 	private static void editPatch(final TrakEM2Project project, final TrakEM2Patch p, final CoordinateTransformSpec ct,
-		final String nl, final List<Edit> edits)
+		final boolean replaceLens, final String nl, final List<Edit> edits)
 	{
 		final String t = project.text;
 		if (p.transforms.size() > 1)
@@ -151,9 +221,17 @@ public final class TrakEM2ProjectWriter {
 				" has " + p.transforms.size() + " coordinate transform children; expected at most one");
 		final CoordinateTransformSpec old = p.transforms.isEmpty() ? null : p.transforms.get(0);
 		final double[] at = p.affine();
-		final PointMap newMap = evaluate(project, p, ct, "the new");
+		final boolean replace = replaceLens && old != null && old.containsLensCorrection();
+		final CoordinateTransformSpec swapped = replace ? old.withLensCorrection(ct) : null;
+		final PointMap newMap = evaluate(project, p, replace ? swapped : ct, "the new");
 		final PointMap combined;
-		if (old != null) {
+		if (replace) {
+			// AT0 = AT_xml * T(-box(C0)); the patch's transform becomes C0 with its lens correction swapped
+			final TransformBoundingBox box0 = box(project, p, evaluate(project, p, old, "the existing"));
+			translate(at, -box0.x, -box0.y);
+			combined = newMap;
+		}
+		else if (old != null) {
 			// AT_xml already holds the old CT's box: AT0 = AT_xml * T(-box(C0))
 			final PointMap oldMap = evaluate(project, p, old, "the existing");
 			final TransformBoundingBox box0 = box(project, p, oldMap);
@@ -187,7 +265,8 @@ public final class TrakEM2ProjectWriter {
 		}
 		final XmlTextScanner.Element oe = project.scan.elements.get(old.elementIndex);
 		final String oldIndent = indentOf(t, oe.start);
-		if (old.element.equals("ict_transform_list") && !oe.selfClosing) {
+		if (replace) edits.add(new Edit(oe.start, oe.endTagEnd, swapped.toXml(oldIndent, nl), edits.size()));
+		else if (old.element.equals("ict_transform_list") && !oe.selfClosing) {
 			// append to the existing list: [C0..., C]
 			final String endIndent = indentOf(t, oe.endTagStart);
 			final boolean ownLine = endIndent.length() > 0 || (oe.endTagStart > 0 && t.charAt(oe.endTagStart - 1) == '\n');

@@ -70,4 +70,24 @@ public final class XmlText {
 	public static String attribute(final String name, final String value) {
 		return name + "=\"" + escapeAttribute(value) + "\"";
 	}
+
+	/**
+	 * The text in the given encoding, with every character the encoding cannot hold (a kanji file name in an
+	 * ISO-8859-1 project) written as a numeric character reference ({@code &#28450;}) instead of '?'.
+	 * Such characters occur only in attribute values and text, where XML decodes the reference.
+	 */
+	public static byte[] encode(final String text, final java.nio.charset.Charset charset) {
+		final java.nio.charset.CharsetEncoder enc = charset.newEncoder();
+		if (enc.canEncode(text)) return text.getBytes(charset);
+		final StringBuilder b = new StringBuilder(text.length() + 64);
+		for (int i = 0; i < text.length();) {
+			final int cp = text.codePointAt(i);
+			final int n = Character.charCount(cp);
+			final CharSequence ch = text.subSequence(i, i + n);
+			if (enc.canEncode(ch)) b.append(ch);
+			else b.append("&#").append(cp).append(';');
+			i += n;
+		}
+		return b.toString().getBytes(charset);
+	}
 }
