@@ -27,11 +27,13 @@ public final class Json {
 	}
 
 	public static Object parse(final String text) throws ParseException {
-		final Parser p = new Parser(text);
+		// a UTF-8 byte order mark (Windows editors write one) is no part of the JSON text
+		final String t = text.startsWith("\uFEFF") ? text.substring(1) : text;
+		final Parser p = new Parser(t);
 		p.skipWhitespace();
 		final Object value = p.value(0);
 		p.skipWhitespace();
-		if (p.pos != text.length()) throw p.error("unexpected text after the JSON value");
+		if (p.pos != t.length()) throw p.error("unexpected text after the JSON value");
 		return value;
 	}
 

@@ -140,17 +140,28 @@ public abstract class LensModel implements PointMap {
 	 * radial families add an exact check of the radial map up to the corner radius.
 	 */
 	public String foldProblem() {
-		final double[] j = new double[4];
+		final double[] j = new double[4], o = new double[2];
 		final int n = 64;
+		double shift = 0;
 		for (int iy = 0; iy <= n; iy++) for (int ix = 0; ix <= n; ix++) {
 			final double x = (double) ix * width / n, y = (double) iy * height / n;
 			pointJacobian(x, y, j);
 			final double det = j[0] * j[3] - j[1] * j[2];
 			if (!(det > 0)) return type() + " model folds inside the tile (Jacobian determinant " + det + " at (" +
 				x + ", " + y + "))";
+			apply(x, y, o);
+			shift = Math.max(shift, Math.hypot(o[0] - x, o[1] - y));
 		}
+		// one-to-one but absurd (brown k1 = 50 spreads a 2048 px tile over 100,000 px): no camera lens does
+		// that, and TrakEM2 would render a box that size for every patch
+		if (!(shift <= MAX_SHIFT * Math.min(width, height))) return String.format(java.util.Locale.ROOT, "%s model " +
+			"moves pixels by up to %.0f px, more than %.0f%% of the %d x %d px tile; that is no lens distortion",
+			type(), shift, 100 * MAX_SHIFT, width, height);
 		return null;
 	}
+
+	/** Largest correction, as a fraction of the tile's shorter side, that is taken for a lens distortion. */
+	public static final double MAX_SHIFT = 0.25;
 
 	/** Normalised coordinate of a raw x. */
 	protected final double nx(final double x) {

@@ -81,7 +81,6 @@ public final class ApplyPipeline {
 		// the output is never an input, whatever --force says; nor an existing file without it
 		TrakEM2ProjectWriter.refuseInput(project, out);
 		AtomicFiles.refuseInput(resultJson, out, "--model file");
-		AtomicFiles.refuseExisting(out, options.force);
 		final Map<String, Object> model = readModel(resultJson);
 		final PointMap map = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
@@ -91,6 +90,7 @@ public final class ApplyPipeline {
 		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
 		for (final TrakEM2Patch patch : p.patches()) if (patch.imagePath != null)
 			AtomicFiles.refuseInput(patch.imagePath, out, "image of patch " + patch.oid + " (" + patch.title + ")");
+		AtomicFiles.refuseExisting(out, options.force);
 		return correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options, log);
 	}
 

@@ -73,7 +73,6 @@ public final class EstimateOptions {
 		if (tiles != null) {
 			final java.util.Set<Integer> seen = new java.util.HashSet<>();
 			for (final int t : tiles) {
-				if (t < 0) throw new OverlapLensException("--tiles index " + t + " is negative");
 				if (!seen.add(t)) throw new OverlapLensException("--tiles lists index " + t + " twice");
 			}
 		}

@@ -77,6 +77,7 @@ public final class EstimatePipeline {
 		refuseOverwritingTheProject(o.project, out);
 		// replaces only what an earlier run wrote and nobody changed since; refuses before writing anything
 		folder = OutputFolder.open(out, "estimate", java.util.Arrays.asList(OUTPUT_NAMES));
+		folder.prepare();
 		try {
 			final EstimateResult r = estimate(out);
 			folder.record();

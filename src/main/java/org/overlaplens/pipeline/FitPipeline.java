@@ -51,8 +51,6 @@ public final class FitPipeline {
 		folder.refuseInput(matchesCsv, "input MATCHES.csv");
 		final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
 		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
-		if (options.folds > matches.size()) throw OverlapLensException.inFile(matchesCsv, "--folds " + options.folds +
-			" is more than its " + matches.size() + " matches; use fewer folds");
 		checkInside(matches, width, height, matchesCsv);
 		final String fixed = matches.get(0).tileA;
 		final Map<String, double[]> offsets;
@@ -60,6 +58,8 @@ public final class FitPipeline {
 		final Map<String, int[]> sizes = new HashMap<>();
 		try {
 			offsets = initialOffsets(matches, fixed);
+			if (options.folds > matches.size()) throw new OverlapLensException("--folds " + options.folds + " is more " +
+				"than the " + matches.size() + " matches of " + matchesCsv + "; use fewer folds");
 			for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
 			fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
 		}

@@ -51,9 +51,8 @@ public final class OutputFolder {
 	}
 
 	/**
-	 * Checks the folder (refusing, with one line naming the file, any output name that an earlier run of
-	 * this tool did not write or that changed since), then creates it if needed and removes the
-	 * temporaries of killed runs. Nothing is changed when it refuses.
+	 * Checks the folder, refusing with one line naming the file any output name that an earlier run of this
+	 * tool did not write or that changed since. Changes nothing; see {@link #prepare}.
 	 *
 	 * @param names every file name the command may write into the folder
 	 */
@@ -72,6 +71,15 @@ public final class OutputFolder {
 			if (!sha.equals(Checksums.sha256(p))) throw OverlapLensException.inFile(p, "has changed since " + command +
 				" wrote it (edited?); " + command + " would replace it: move it away or choose another --out");
 		}
+		return new OutputFolder(dir, command, names, previous, previousFolders);
+	}
+
+	/**
+	 * Creates the folder if needed, checks it is writable and removes the temporaries of killed runs; done
+	 * before the first write (a run refused earlier leaves no folder behind).
+	 */
+	public void prepare() {
+		if (prepared) return;
 		try {
 			Files.createDirectories(dir);
 		}
@@ -80,8 +88,10 @@ public final class OutputFolder {
 		}
 		if (!Files.isWritable(dir)) throw OverlapLensException.inFile(dir, "the output folder is not writable");
 		AtomicFiles.removeStaleTemporaries(dir);
-		return new OutputFolder(dir, command, names, previous, previousFolders);
+		prepared = true;
 	}
+
+	private boolean prepared;
 
 	public Path path(final String name) {
 		return dir.resolve(name);
@@ -99,6 +109,7 @@ public final class OutputFolder {
 	 * that run wrote it.
 	 */
 	public void removeEarlierOutputs() {
+		prepare();
 		for (final String name : names) delete(name);
 		for (final String f : previousFolders) removeEmptyFolders(f);
 		cleared = true;
@@ -122,6 +133,7 @@ public final class OutputFolder {
 
 	/** Writes one output file (atomically) and vouches for it in the manifest. */
 	public void writeString(final String name, final String text) {
+		prepare();
 		AtomicFiles.writeString(dir.resolve(name), text);
 		written.add(name);
 	}
@@ -133,6 +145,7 @@ public final class OutputFolder {
 
 	/** Writes the manifest: every output file now in the folder that this run (or the unchanged earlier one) left. */
 	public void record() {
+		if (!Files.isDirectory(dir)) return;
 		final Map<String, Object> files = new LinkedHashMap<>();
 		for (final String name : names) {
 			final Path p = dir.resolve(name);
