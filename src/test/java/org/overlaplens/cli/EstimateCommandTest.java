@@ -301,4 +301,92 @@ class EstimateCommandTest {
 			assertArrayEquals(one, Files.readAllBytes(c.resolve(f)), f + ": two runs");
 		}
 	}
+
+	// issue 13: a rerun replaces only what estimate wrote; options bounded up front
+
+	private static String mipmapsFolder(final Path xml) throws IOException {
+		final java.util.regex.Matcher m = java.util.regex.Pattern.compile("mipmaps_folder=\"([^\"]+)\"").matcher(
+			new String(Files.readAllBytes(xml), StandardCharsets.ISO_8859_1));
+		assertTrue(m.find());
+		return m.group(1);
+	}
+
+	@Test
+	void aRerunReplacesOnlyFilesItWroteAndRefusesAnEditedCorrectedProject() throws IOException {
+		final Path out = dir.resolve("e");
+		assertEquals(0, run("estimate", project.toString(), "--out", out.toString(), "--threads", "2").rc);
+		assertTrue(Files.isDirectory(out.resolve(mipmapsFolder(out.resolve("corrected.xml")))));
+		assertTrue(Files.exists(out.resolve(".overlaplens-outputs.json")));
+		// its own files: replaced
+		final Outcome again = run("estimate", project.toString(), "--out", out.toString(), "--threads", "2");
+		assertEquals(0, again.rc, again.err);
+		// annotated in TrakEM2 since: refused up front, by a failing run too, and nothing changes
+		Files.write(out.resolve("corrected.xml"), "<!-- my annotations -->\n".getBytes(StandardCharsets.ISO_8859_1),
+			java.nio.file.StandardOpenOption.APPEND);
+		final Map<String, byte[]> before = snapshot(out);
+		for (final String[] extra : new String[][] { {}, { "--layer", "3" } }) {
+			final String[] args = { "estimate", project.toString(), "--out", out.toString(), "--threads", "2" };
+			final String[] all = java.util.Arrays.copyOf(args, args.length + extra.length);
+			System.arraycopy(extra, 0, all, args.length, extra.length);
+			final Outcome r = run(all);
+			assertEquals(1, r.rc);
+			assertTrue(r.err.contains(out.resolve("corrected.xml").toString()) && r.err.contains("has changed"), r.err);
+			assertEquals(1, r.err.trim().split("\n").length, r.err);
+			final Map<String, byte[]> after = snapshot(out);
+			assertEquals(before.keySet(), after.keySet());
+			for (final String k : before.keySet()) assertArrayEquals(before.get(k), after.get(k), k);
+		}
+	}
+
+	@Test
+	void theUsersOwnFilesInTheOutputFolderAreNeverReplaced() throws IOException {
+		final Path out = dir.resolve("mine");
+		Files.createDirectories(out);
+		for (final String f : new String[] { "matches.csv", "report.html", "sweep.csv" })
+			Files.write(out.resolve(f), ("my " + f).getBytes(StandardCharsets.UTF_8));
+		final Map<String, byte[]> before = snapshot(out);
+		final Outcome r = run("estimate", project.toString(), "--out", out.toString(), "--threads", "1");
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains("was not written by an earlier estimate run"), r.err);
+		final Map<String, byte[]> after = snapshot(out);
+		assertEquals(before.keySet(), after.keySet());
+		for (final String k : before.keySet()) assertArrayEquals(before.get(k), after.get(k), k);
+	}
+
+	@Test
+	void unboundedOptionsAreRefusedUpFrontNamingTheOption() {
+		final String[][] cases = { { "--offset-tolerance", "30000" }, { "--folds", "1000000" },
+			{ "--sweep-dx", "0:1:1e-300", "--sweep-dy", "0:0:1" }, { "--sweep-dx", "-5000:5000:1", "--sweep-dy",
+				"-1000:1000:1" }, { "--lambda", "Infinity" }, { "--window", "1e300" } };
+		for (final String[] c : cases) {
+			final Path out = dir.resolve("bounded");
+			final String[] args = { "estimate", project.toString(), "--out", out.toString(), "--threads", "1" };
+			final String[] all = java.util.Arrays.copyOf(args, args.length + c.length);
+			System.arraycopy(c, 0, all, args.length, c.length);
+			final long t0 = System.nanoTime();
+			final Outcome r = run(all);
+			assertEquals(1, r.rc, java.util.Arrays.toString(c));
+			assertTrue(r.err.contains(c[0]) && !r.err.contains("internal error"), r.err);
+			assertEquals(1, r.err.trim().split("\n").length, r.err);
+			assertTrue(System.nanoTime() - t0 < 5e9, "refused up front: " + java.util.Arrays.toString(c));
+			assertFalse(Files.exists(out), "nothing written for " + java.util.Arrays.toString(c));
+		}
+		// relative to the tile: 300 px is more than half of a 512 px tile
+		final Outcome r = run("estimate", project.toString(), "--out", dir.resolve("t").toString(), "--offset-tolerance",
+			"300");
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains("--offset-tolerance 300 px is more than half the 512 x 512 px tile"), r.err);
+	}
+
+	@Test
+	void aLayerIsFoundByTheNearestZ() throws IOException {
+		final Path p = variant("z.xml", xml.replace("z=\"0.0\"", "z=\"0.30000000000000004\""));
+		final Outcome r = run("estimate", p.toString(), "--out", dir.resolve("z").toString(), "--layer", "0.3",
+			"--threads", "2");
+		assertEquals(0, r.rc, r.err);
+		assertTrue(r.out.contains("z=0.30000000000000004"), r.out);
+		final Outcome none = run("estimate", p.toString(), "--out", dir.resolve("z2").toString(), "--layer", "0.31");
+		assertTrue(none.err.contains("no layer with z=0.31 (layers: z=0.30000000000000004)"), none.err);
+		Files.delete(p);
+	}
 }

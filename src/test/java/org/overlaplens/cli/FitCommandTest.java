@@ -80,4 +80,28 @@ class FitCommandTest {
 		assertEquals("1", r[0]);
 		assertFalse(Files.exists(dir.resolve("o")));
 	}
+
+	@Test
+	void aRerunReplacesOnlyItsOwnResultAndOptionsAreBounded(@TempDir final Path dir) throws Exception {
+		final Path csv = dir.resolve("few.csv");
+		Files.write(csv, ("tile_a,x_a,y_a,tile_b,x_b,y_b\nA,10,10,B,5,5\n").getBytes("UTF-8"));
+		final Path out = dir.resolve("o");
+		Files.createDirectories(out);
+		Files.write(out.resolve("result.json"), "{\"mine\": true}".getBytes("UTF-8"));
+		String[] r = run("fit", csv.toString(), "--tile-size", "100,100", "--out", out.toString());
+		assertEquals("1", r[0]);
+		assertTrue(r[2].contains("result.json") && r[2].contains("was not written by an earlier fit run"), r[2]);
+		assertEquals("{\"mine\": true}", new String(Files.readAllBytes(out.resolve("result.json")), "UTF-8"));
+		for (final String[] bad : new String[][] { { "--folds", "1000000" }, { "--sweep-dx", "0:1:1e-300" },
+			{ "--sweep-dx", "-5000:5000:1", "--sweep-dy", "-1000:1000:1" }, { "--lambda", "NaN" } })
+		{
+			final String[] base = { "fit", csv.toString(), "--tile-size", "100,100", "--out", dir.resolve("b").toString() };
+			final String[] all = java.util.Arrays.copyOf(base, base.length + bad.length);
+			System.arraycopy(bad, 0, all, base.length, bad.length);
+			r = run(all);
+			assertEquals("1", r[0]);
+			assertTrue(r[2].contains(bad[0]), r[2]);
+			assertFalse(Files.exists(dir.resolve("b")));
+		}
+	}
 }
