@@ -20,7 +20,8 @@ public final class DemoPipeline {
 		s.out = montage;
 		s.offsetError = 3;
 		s.threads = threads;
-		s.force = Files.exists(montage.resolve(SynthPipeline.PROJECT));
+		// DIR/montage is the demo's own: a rerun (or one after a killed run) renders it again
+		s.force = Files.isDirectory(montage);
 		progress.stage("synth", "rendering a 2x2 montage of 2048 px tiles with known distortion into " + montage);
 		final SynthPipeline.Result m = SynthPipeline.run(s);
 		progress.stage("synth", m.summary());

@@ -115,9 +115,19 @@ public final class SynthPipeline {
 			throw new OverlapLensException(String.format(Locale.ROOT,
 				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
 
+		// without --force no file of the folder is replaced, tiles and truth.json no more than project.xml
+		final MontageGeometry names = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed);
+		if (!o.force) {
+			final List<Path> outputs = new ArrayList<>();
+			outputs.add(dir.resolve(TRUTH));
+			for (final MontageGeometry.Tile t : names.tiles()) outputs.add(dir.resolve(t.name + ".tif"));
+			for (final Path f : outputs) if (Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS))
+				throw OverlapLensException.inFile(f, "exists already; choose another --out folder or pass --force");
+		}
+
 		final TextureLayer texture = o.texture == null ? null : TextureImages.load(o.texture, TEXTURE_SCALE);
 		final Specimen specimen = new Specimen(o.seed, texture, TEXTURE_STRENGTH);
-		final MontageGeometry geometry = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed);
+		final MontageGeometry geometry = names;
 		final MontageSynthesizer synth = new MontageSynthesizer(specimen, model, o.tile, o.noise, o.bitDepth,
 			o.supersampling, o.seed);
 

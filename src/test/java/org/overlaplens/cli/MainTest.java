@@ -217,4 +217,11 @@ class MainTest {
 		assertEquals(0, help.rc);
 		assertTrue(help.out.contains("--sweep-dx"), "every command prints --help");
 	}
+
+	@Test
+	void internalErrorsAdviseDebugOnlyWithoutIt() {
+		final RuntimeException bug = new NegativeArraySizeException("-5");
+		assertTrue(Main.message(bug, false).contains("rerun with --debug"));
+		assertFalse(Main.message(bug, true).contains("rerun with --debug"), Main.message(bug, true));
+	}
 }

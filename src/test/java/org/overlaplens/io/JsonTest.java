@@ -43,4 +43,9 @@ class JsonTest {
 			assertEquals(true, e.getMessage().startsWith("line "), e.getMessage());
 		}
 	}
+
+	@Test
+	void aByteOrderMarkIsSkipped() throws Exception {
+		assertEquals(Arrays.asList(1.0), Json.parse("\uFEFF[1]"));
+	}
 }

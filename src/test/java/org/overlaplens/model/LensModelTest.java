@@ -112,4 +112,14 @@ class LensModelTest {
 			assertTrue(m.identity().foldProblem() == null);
 		}
 	}
+
+	@Test
+	void absurdlyLargeCorrectionsAreRefusedInEveryFamily() {
+		// one-to-one, but a 2048 px tile spread over ~100,000 px
+		final String p = new BrownConradyModel(2048, 2048, new double[] { 50, 0, 0, 0 }).foldProblem();
+		assertTrue(p != null && p.contains("no lens distortion"), p);
+		assertTrue(new BrownConradyModel(2048, 2048, new double[] { -3, 0, 0, 0 }).foldProblem().contains("folds"));
+		assertNull(new BrownConradyModel(2048, 2048, new double[] { 1e-3, 0, 0, 0 }).foldProblem());
+		assertTrue(RadialDivisionModel.division(2048, 2048, 1e-6, 1024, 1024).foldProblem() != null);
+	}
 }

@@ -42,4 +42,37 @@ class EstimateOptionsTest {
 		assertNotSame(o.tiles, c.tiles, "arrays are not shared");
 		assertEquals(o.toMap(), c.toMap());
 	}
+
+	@Test
+	void validateBoundsEveryOptionNamingIt() {
+		new EstimateOptions().validate();
+		final String[][] cases = { { "offsetTolerance", "30000", "--offset-tolerance" }, { "folds", "1000000", "--folds" },
+			{ "folds", "1", "--folds" }, { "lambda", "NaN", "--lambda" }, { "norm", "-1", "--norm" },
+			{ "threads", "0", "--threads" }, { "window", "Infinity", "--window" } };
+		for (final String[] c : cases) {
+			final EstimateOptions o = new EstimateOptions();
+			try {
+				final Field f = EstimateOptions.class.getField(c[0]);
+				if (f.getType() == int.class) f.setInt(o, Integer.parseInt(c[1]));
+				else f.setDouble(o, Double.parseDouble(c[1]));
+			}
+			catch (final ReflectiveOperationException e) {
+				throw new AssertionError(e);
+			}
+			final org.overlaplens.OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(
+				org.overlaplens.OverlapLensException.class, o::validate, c[0]);
+			assertTrue(e.getMessage().startsWith(c[2]), e.getMessage());
+		}
+		final EstimateOptions s = new EstimateOptions();
+		s.sweepDx = SweepRange.parse("--sweep-dx", "0:1:1e-300");
+		s.sweepDy = SweepRange.parse("--sweep-dy", "0:0:1");
+		assertTrue(org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class, s::validate)
+			.getMessage().contains("at most 10000"));
+		final EstimateOptions t = new EstimateOptions();
+		t.offsetTolerance = 300;
+		t.validate();
+		assertTrue(org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> t.validateAgainst(512, 512)).getMessage().contains("half the 512 x 512 px tile"));
+		t.validateAgainst(2048, 2048);
+	}
 }

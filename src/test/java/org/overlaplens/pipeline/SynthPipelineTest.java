@@ -1,6 +1,7 @@
 package org.overlaplens.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -111,6 +112,19 @@ class SynthPipelineTest {
 		assertTrue(e.getMessage().contains("project.xml") && e.getMessage().contains("--force"), e.getMessage());
 		o.force = true;
 		SynthPipeline.run(o);
+	}
+
+	@Test
+	void refusesToReplaceAnyExistingFileUnlessForced(@TempDir final Path dir) throws Exception {
+		final SynthPipeline.Options o = options(dir);
+		o.tile = 64;
+		Files.createDirectories(o.out);
+		final byte[] mine = { 1, 2, 3 };
+		Files.write(o.out.resolve("tile_r0_c0.tif"), mine);
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> SynthPipeline.run(o));
+		assertTrue(e.getMessage().contains("tile_r0_c0.tif") && e.getMessage().contains("--force"), e.getMessage());
+		assertArrayEquals(mine, Files.readAllBytes(o.out.resolve("tile_r0_c0.tif")));
+		assertFalse(Files.exists(o.out.resolve("truth.json")));
 	}
 
 	@Test

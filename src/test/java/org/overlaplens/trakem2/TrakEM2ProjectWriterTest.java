@@ -236,4 +236,54 @@ class TrakEM2ProjectWriterTest {
 		assertTrue(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).contains(
 			"file_path=\"../../tiles/a.tif\""));
 	}
+
+	@Test
+	void charactersTheEncodingLacksBecomeCharacterReferences() {
+		final byte[] b = XmlText.encode("<a file_path=\"\u6f22\u5b57.tif\" title=\"caf\u00e9 \ud83d\ude00\"/>",
+			StandardCharsets.ISO_8859_1);
+		assertEquals("<a file_path=\"&#28450;&#23383;.tif\" title=\"caf\u00e9 &#128512;\"/>", new String(b,
+			StandardCharsets.ISO_8859_1));
+	}
+
+	@Test
+	void replaceSwapsTheLensCorrectionAndKeepsTheOtherTransformsInOrder() throws Exception {
+		final Path in = dir.resolve("in.xml");
+		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
+		final Path once = dir.resolve("once.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), once);
+		// a second, non-lens transform after the lens correction
+		final CoordinateTransformSpec shift = CoordinateTransformSpec.ict("mpicbg.trakem2.transform.TranslationModel2D",
+			"3.0 4.0");
+		final Path two = dir.resolve("two.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(once), Collections.singletonMap("5", shift), two);
+		final CoordinateTransformSpec other = lens(100, 80);
+		final NonLinearTransform t = NonLinearTransformFit.fit(new DivisionModel(-2e-8, 40, 50), 100, 80, 5).transform;
+		final CoordinateTransformSpec newLens = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, t.format());
+		final Path swapped = dir.resolve("swapped.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(two), Collections.singletonMap("5", newLens),
+			swapped, true);
+		final TrakEM2Patch p = TrakEM2ProjectReader.read(swapped).patch("5");
+		final CoordinateTransformSpec list = p.transforms.get(0);
+		assertEquals(2, list.children.size(), list.toString());
+		assertEquals(newLens.data, list.children.get(0).data);
+		assertEquals(shift.className, list.children.get(1).className);
+		assertNotEquals(other.data, list.children.get(0).data);
+		// the same box as writing [new lens, shift] onto the uncorrected patch directly
+		final Path direct = dir.resolve("direct.xml");
+		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5",
+			CoordinateTransformSpec.list(Arrays.asList(newLens, shift))), direct);
+		final TrakEM2Patch d = TrakEM2ProjectReader.read(direct).patch("5");
+		assertArrayEquals(d.affine(), p.affine(), 1e-9);
+		assertEquals(d.width, p.width, 1e-9);
+		assertEquals(d.height, p.height, 1e-9);
+	}
+
+	@Test
+	void theMipmapsFolderResolvesBesideTheXml() throws Exception {
+		final Path xml = dir.resolve("deep/c.xml");
+		final List<Path> made = TrakEM2ProjectWriter.createMipmapsFolder(xml, "trakem2.1.2.3/trakem2.mipmaps/");
+		assertTrue(Files.isDirectory(dir.resolve("deep/trakem2.1.2.3/trakem2.mipmaps")));
+		TrakEM2ProjectWriter.removeFolders(made);
+		assertFalse(Files.exists(dir.resolve("deep")));
+	}
 }

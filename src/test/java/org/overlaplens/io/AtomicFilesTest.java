@@ -1,0 +1,84 @@
+package org.overlaplens.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+
+class AtomicFilesTest {
+
+	@TempDir
+	Path dir;
+
+	@Test
+	void temporariesNameTheTargetAndThisProcess() throws Exception {
+		final Path t = AtomicFiles.temporary(dir.resolve("result.json"));
+		assertEquals(".result.json.overlaplens-" + ProcessHandle.current().pid() + ".tmp", t.getFileName().toString());
+		assertTrue(AtomicFiles.temporary(dir.resolve("result.json")).getFileName().toString().endsWith("-1.tmp"));
+		assertEquals(ProcessHandle.current().pid(), AtomicFiles.pidOf(t.getFileName().toString()));
+		assertEquals(-1, AtomicFiles.pidOf("result.json"));
+		assertEquals(-1, AtomicFiles.pidOf(".x.overlaplens-abc.tmp"));
+	}
+
+	@Test
+	void writeLeavesNoTemporary() throws Exception {
+		AtomicFiles.writeString(dir.resolve("a.txt"), "x");
+		try (Stream<Path> s = Files.list(dir)) {
+			assertEquals(1, s.count());
+		}
+	}
+
+	/** kill -9 leaves a temporary; the next run in the folder removes it, but not one of a live process. */
+	@Test
+	void staleTemporariesOfDeadRunsGo() throws Exception {
+		final Process dead = new ProcessBuilder("true").start();
+		dead.waitFor();
+		final Process alive = new ProcessBuilder("sleep", "30").start();
+		try {
+			final Path stale = dir.resolve(".corrected.xml.overlaplens-" + dead.pid() + ".tmp");
+			final Path live = dir.resolve(".corrected.xml.overlaplens-" + alive.pid() + "-2.tmp");
+			final Path foreign = dir.resolve(".corrected.xml.tmp");
+			for (final Path p : new Path[] { stale, live, foreign }) Files.write(p, new byte[] { 1 });
+			assertEquals(1, AtomicFiles.removeStaleTemporaries(dir));
+			assertFalse(Files.exists(stale));
+			assertTrue(Files.exists(live));
+			assertTrue(Files.exists(foreign), "not ours: stays");
+		}
+		finally {
+			alive.destroy();
+		}
+	}
+
+	@Test
+	void sameFileSeesSpellingsAndLinks() throws Exception {
+		final Path a = dir.resolve("a.tif");
+		Files.write(a, new byte[] { 1 });
+		assertTrue(AtomicFiles.sameFile(a, dir.resolve("../" + dir.getFileName() + "/./a.tif")));
+		final Path link = dir.resolve("l.tif");
+		Files.createSymbolicLink(link, a);
+		assertTrue(AtomicFiles.sameFile(a, link));
+		final Path linkedDir = dir.resolve("d");
+		Files.createSymbolicLink(linkedDir, dir);
+		assertTrue(AtomicFiles.sameFile(a, linkedDir.resolve("a.tif")));
+		assertFalse(AtomicFiles.sameFile(a, dir.resolve("b.tif")));
+	}
+
+	@Test
+	void refuseExistingUnlessForced() throws Exception {
+		final Path f = dir.resolve("f.xml");
+		AtomicFiles.refuseExisting(f, false);
+		Files.write(f, new byte[] { 1 });
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> AtomicFiles.refuseExisting(f, false));
+		assertTrue(e.getMessage().contains("exists already") && e.getMessage().contains("--force"));
+		AtomicFiles.refuseExisting(f, true);
+		assertThrows(OverlapLensException.class, () -> AtomicFiles.refuseExisting(dir, true));
+	}
+}
