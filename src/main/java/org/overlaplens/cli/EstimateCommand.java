@@ -36,15 +36,17 @@ public final class EstimateCommand implements Callable<Integer> {
 	@Parameters(index = "0", paramLabel = "PROJECT.xml", description = "TrakEM2 project (.xml or .xml.gz).")
 	Path project;
 
-	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder. A rerun replaces " +
+		"only files an earlier estimate wrote there and nobody changed since (DIR/.overlaplens-outputs.json); " +
+		"any other file of an output name makes it refuse.")
 	Path out;
 
 	@Option(names = "--tiles", split = ",", paramLabel = "I", description = "Patch indices in document order " +
 		"within the layer (0 = first t2_patch); the first is the fixed tile. Default: all patches of the layer.")
 	int[] tiles;
 
-	@Option(names = "--layer", paramLabel = "Z", description = "The layer's z. Default: the first layer with two " +
-		"or more patches.")
+	@Option(names = "--layer", paramLabel = "Z", description = "The layer's z (the nearest within 1e-6 relative). " +
+		"Default: the first layer with two or more patches.")
 	Double layer;
 
 	@Option(names = "--norm", paramLabel = "T", description = "Descriptor L2 distance threshold, OpenCV units " +
@@ -60,7 +62,7 @@ public final class EstimateCommand implements Callable<Integer> {
 	double analysisWindow = 59;
 
 	@Option(names = "--offset-tolerance", paramLabel = "PX", description = "Largest error of the project's offsets " +
-		"to correct before matching (default: ${DEFAULT-VALUE}).")
+		"to correct before matching, at most 2000 and half the tile (default: ${DEFAULT-VALUE}).")
 	double offsetTolerance = 50;
 
 	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto " +
@@ -86,7 +88,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		"NonLinearTransform written to TrakEM2 (default: ${DEFAULT-VALUE}).")
 	int degree = 5;
 
-	@Option(names = "--folds", paramLabel = "K", description = "Folds of the held-out validation (default: " +
+	@Option(names = "--folds", paramLabel = "K", description = "Folds of the held-out validation, 2..100 (default: " +
 		"${DEFAULT-VALUE}).")
 	int folds = 5;
 
@@ -95,7 +97,7 @@ public final class EstimateCommand implements Callable<Integer> {
 	long seed = 1;
 
 	@Option(names = "--sweep-dx", paramLabel = "A:B:S", description = "The report's offset sweep of the second " +
-		"tile's origin in x, e.g. -50:50:5.")
+		"tile's origin in x, e.g. -50:50:5 (at most 10000 cells in all).")
 	String sweepDx;
 
 	@Option(names = "--sweep-dy", paramLabel = "A:B:S", description = "... and in y, e.g. -10:10:5.")

@@ -32,7 +32,8 @@ public final class FitCommand implements Callable<Integer> {
 	@Option(names = "--tile-size", required = true, paramLabel = "W,H", description = "Tile size in pixels.")
 	String tileSize;
 
-	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder (result.json).")
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder (result.json). A rerun " +
+		"replaces only files an earlier fit wrote there and nobody changed since.")
 	Path out;
 
 	@Option(names = "--model", defaultValue = "division",
@@ -57,7 +58,7 @@ public final class FitCommand implements Callable<Integer> {
 	@Option(names = "--degree", defaultValue = "5", description = "Polynomial degree. Default: ${DEFAULT-VALUE}.")
 	int degree;
 
-	@Option(names = "--folds", defaultValue = "5", description = "k of the k-fold held-out residual. Default: ${DEFAULT-VALUE}.")
+	@Option(names = "--folds", defaultValue = "5", description = "k of the k-fold held-out residual, 2..100. Default: ${DEFAULT-VALUE}.")
 	int folds;
 
 	@Option(names = "--seed", defaultValue = "1", description = "Seed of the fold assignment. Default: ${DEFAULT-VALUE}.")
