@@ -58,6 +58,11 @@ public final class EstimatePipeline {
 
 	private final MatchingBackend backend;
 
+	/** This run's output folder, its corrected project before it is moved into place, the mipmaps folder made. */
+	private OutputFolder folder;
+	private Path pending;
+	private List<Path> mipmapsCreated = new ArrayList<>();
+
 	public EstimatePipeline(final EstimateOptions options, final Progress progress) {
 		this(options, progress, null);
 	}
@@ -100,11 +105,6 @@ public final class EstimatePipeline {
 			throw e;
 		}
 	}
-
-	/** The output folder of this run, its corrected project before it is moved into place, the mipmaps folder made. */
-	private OutputFolder folder;
-	private Path pending;
-	private List<Path> mipmapsCreated = new ArrayList<>();
 
 	private EstimateResult estimate(final Path out) {
 		// 1. the project, the layer, the tiles
