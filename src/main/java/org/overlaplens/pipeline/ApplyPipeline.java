@@ -200,6 +200,8 @@ public final class ApplyPipeline {
 		final Path out, final Options options)
 	{
 		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace);
+		// what a killed apply left beside its output (recognisable by name, its process gone)
+		if (options.createMipmaps) AtomicFiles.removeStaleTemporaries(out.toAbsolutePath().normalize().getParent());
 		final List<Path> created = options.createMipmaps ? TrakEM2ProjectWriter.createMipmapsFolder(out,
 			c.mipmapsFolder) : new ArrayList<>();
 		try {
