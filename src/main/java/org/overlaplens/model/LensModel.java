@@ -154,14 +154,17 @@ public abstract class LensModel implements PointMap {
 		}
 		// one-to-one but absurd (brown k1 = 50 spreads a 2048 px tile over 100,000 px): no camera lens does
 		// that, and TrakEM2 would render a box that size for every patch
-		if (!(shift <= MAX_SHIFT * Math.min(width, height))) return String.format(java.util.Locale.ROOT, "%s model " +
-			"moves pixels by up to %.0f px, more than %.0f%% of the %d x %d px tile; that is no lens distortion",
-			type(), shift, 100 * MAX_SHIFT, width, height);
+		if (!(shift <= MAX_SHIFT * Math.max(width, height))) return String.format(java.util.Locale.ROOT, "%s model " +
+			"moves pixels by up to %.0f px, more than half the %d x %d px tile; that is no lens distortion",
+			type(), shift, width, height);
 		return null;
 	}
 
-	/** Largest correction, as a fraction of the tile's shorter side, that is taken for a lens distortion. */
-	public static final double MAX_SHIFT = 0.25;
+	/**
+	 * Largest correction, as a fraction of the tile's longer side, that is taken for a lens distortion: a
+	 * division model short of its fold (K r^2 < 1, centre in the tile) moves the corners by up to ~0.35 of it.
+	 */
+	public static final double MAX_SHIFT = 0.5;
 
 	/** Normalised coordinate of a raw x. */
 	protected final double nx(final double x) {
