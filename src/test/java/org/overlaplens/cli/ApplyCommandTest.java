@@ -125,6 +125,7 @@ class ApplyCommandTest {
 	void helpWorks() {
 		assertEquals(0, run("apply", "--help"));
 		assertTrue(out.toString().contains("--force-size") && out.toString().contains("--degree"), out.toString());
+		for (final String o : new String[] { "--force ", "--replace", "--append" }) assertTrue(out.toString().contains(o), o);
 	}
 
 	// issue 13: outputs never replace an input or a file the tool did not make
