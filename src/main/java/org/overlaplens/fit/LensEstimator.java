@@ -29,6 +29,17 @@ public final class LensEstimator {
 	static final double RAYLEIGH_MEDIAN = Math.sqrt(2 * Math.log(2));
 
 	/**
+	 * Least residual noise (px per coordinate) the fit believes: the floor of the robust scale (outlier
+	 * threshold, Huber corner) and of the noise estimate behind the standard errors. SIFT's sub-pixel
+	 * positions come from a 3x3 quadratic fit of the difference of Gaussians: on a noise-free 8-bit synth
+	 * montage ({@code synth --noise 0 --tile 1024}) the fitted matches still scatter by 0.061 px per
+	 * coordinate (0.21 px with the default --noise 0.02). A scale far below that can only come from
+	 * data that were not measured independently (duplicated images or rows); with the floor a 4-sigma
+	 * threshold of 0.2 px still keeps every real match, and no standard error assumes better than 0.05 px.
+	 */
+	static final double NOISE_FLOOR = 0.05;
+
+	/**
 	 * Fits options.model (or every family under "auto") to the matches.
 	 *
 	 * @param matches pairwise correspondences in raw pixels; gross outliers are expected
@@ -55,7 +66,20 @@ public final class LensEstimator {
 		final Map<String, double[]> initialOffsets, final String fixedTile, final java.util.Collection<String> alsoFixed,
 		final FitOptions options)
 	{
-		final MatchData data = MatchData.of(matches, tileSizes, initialOffsets, fixedTile, alsoFixed);
+		final List<String> notes = new ArrayList<>();
+		final List<PointMatch> distinct = DegenerateMatches.distinct(matches, notes);
+		DegenerateMatches.refuseIdenticalPairs(distinct);
+		final MatchData data;
+		try {
+			data = MatchData.of(distinct, tileSizes, initialOffsets, fixedTile, alsoFixed);
+		}
+		catch (final OverlapLensException e) {
+			if (distinct.size() == matches.size()) throw e;
+			throw new OverlapLensException(e.getMessage() + " (" + (matches.size() - distinct.size()) + " of the " +
+				matches.size() + " matches are exact repeats, counted once)");
+		}
+		data.repeats = matches.size() - distinct.size();
+		data.notes.addAll(notes);
 		if ("auto".equals(options.model)) return auto(data, options);
 		return fitFamily(data, options, options.model, true, null);
 	}
@@ -221,7 +245,8 @@ public final class LensEstimator {
 		final double[][] jUse = placementsEstimated ? jac : modelColumns(jac, nm);
 		final Covariance cov = new Covariance(jUse);
 		final int dof = Math.max(1, 2 * nIn - jUse[0].length);
-		final double s2 = ss / dof;
+		// floored: duplicated or noise-free data must not make the errors vanish (see NOISE_FLOOR)
+		final double s2 = Math.max(ss / dof, NOISE_FLOOR * NOISE_FLOOR);
 		final double[] scale = model.reportScale();
 		final double[] se = new double[nm];
 		for (int j = 0; j < nm; j++) se[j] = Math.sqrt(Math.max(0, cov.inverse[j][j] * s2)) * Math.abs(scale[j]);
@@ -243,7 +268,7 @@ public final class LensEstimator {
 			offsetSe.put(id, b < 0 || !placementsEstimated ? new double[2] : new double[] {
 				Math.sqrt(Math.max(0, cov.inverse[b][b] * s2)), Math.sqrt(Math.max(0, cov.inverse[b + 1][b + 1] * s2)) });
 		}
-		final List<String> warnings = new ArrayList<>();
+		final List<String> warnings = new ArrayList<>(d.notes);
 		if (fold != null) warnings.add(fold);
 		centreWarning(model, se, corr, warnings);
 		if (cov.condition > 1e8) warnings.add(String.format("the problem is badly conditioned (condition number " +
@@ -281,7 +306,7 @@ public final class LensEstimator {
 	}
 
 	static double robustSigma(final double[] rho) {
-		return Math.max(1e-9, ResidualStats.median(rho) / RAYLEIGH_MEDIAN);
+		return Math.max(NOISE_FLOOR, ResidualStats.median(rho) / RAYLEIGH_MEDIAN);
 	}
 
 	/** Levenberg-Marquardt from theta0 with the problem's current weights. */

@@ -20,6 +20,10 @@ final class MatchData {
 	final double[] xa, ya, xb, yb;
 	/** Tiles whose placement stays at its initial offset: the fixed tile (index 0) and any further anchors. */
 	final boolean[] anchor;
+	/** Rows dropped as exact repeats before these matches were built ({@link DegenerateMatches}). */
+	int repeats;
+	/** Lines about the data for the fit's warnings. */
+	final List<String> notes = new ArrayList<>();
 
 	private MatchData(final List<String> ids, final int width, final int height, final double[][] offsets,
 		final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb, final double[] yb)
@@ -142,7 +146,8 @@ final class MatchData {
 	void requireEnough(final int unknowns, final String family, final String tileModel) {
 		final int need = Math.max(10, 2 * unknowns);
 		if (ta.length < need) throw new OverlapLensException("too few matches for the " + family + " model with " +
-			tileModel + " tiles: found " + ta.length + ", need at least " + need + " (" + unknowns + " unknowns)");
+			tileModel + " tiles: found " + ta.length + (repeats > 0 ? " distinct (" + repeats +
+			" exact repeats counted once)" : "") + ", need at least " + need + " (" + unknowns + " unknowns)");
 	}
 
 	void requireInliers(final int inliers, final int unknowns, final String family) {

@@ -202,4 +202,74 @@ class LensEstimatorTest {
 		o.model = "fisheye";
 		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
 	}
+
+	@Test
+	void repeatedRowsDoNotShrinkTheStandardErrors() {
+		// issue 13: every row ten times gave standard errors sqrt(10) smaller
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final LensModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0.02, 51);
+		final List<PointMatch> tenfold = new java.util.ArrayList<>();
+		for (int c = 0; c < 10; c++) for (final PointMatch p : m)
+			tenfold.add(c % 2 == 0 ? p : new PointMatch(p.tileB, p.xb, p.yb, p.tileA, p.xa, p.ya));
+		final LensFit once = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit ten = LensEstimator.estimate(tenfold, s.sizes, s.offsets, "T0", new FitOptions());
+		assertEquals(once.modelValues[0], ten.modelValues[0], 1e-6 * once.modelValues[0]);
+		assertEquals(once.modelStandardErrors[0], ten.modelStandardErrors[0], 1e-6 * once.modelStandardErrors[0]);
+		assertEquals(once.total, ten.total);
+		assertTrue(ten.warnings.get(0).startsWith((tenfold.size() - m.size()) + " of " + tenfold.size() +
+			" matches are exact repeats"), ten.warnings.toString());
+	}
+
+	@Test
+	void oneCorrespondenceRepeatedIsRefusedNotFitted() {
+		// issue 13: one match 500 times gave K = 0 with a standard error of 1e-25
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final PointMatch one = s.matches(RadialDivisionModel.division(W, W, 3e-9, 1024, 1024), 200, 0.3, 0, 52).get(0);
+		final List<PointMatch> m = java.util.Collections.nCopies(500, one);
+		final Map<String, int[]> sizes = new java.util.LinkedHashMap<>();
+		sizes.put(one.tileA, s.sizes.get(one.tileA));
+		sizes.put(one.tileB, s.sizes.get(one.tileB));
+		final OverlapLensException e = assertThrows(OverlapLensException.class,
+			() -> LensEstimator.estimate(m, sizes, s.offsets, one.tileA, new FitOptions()));
+		assertTrue(e.getMessage().contains("has 1;") && e.getMessage().endsWith("(499 of the 500 matches are exact " +
+			"repeats, counted once)"), e.getMessage());
+	}
+
+	@Test
+	void aTileThatDuplicatesAnotherIsRefusedNamingBoth() {
+		// issue 13: one image referenced by two patches at one place: every match of the pair has residual 0,
+		// the robust scale collapsed and the fit rejected every real match (K = -1.25e-6 for +3e-8)
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final LensModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
+		final List<PointMatch> m = new java.util.ArrayList<>(s.matches(truth, 1000, 0.3, 0.02, 53));
+		final Map<String, int[]> sizes = new java.util.LinkedHashMap<>(s.sizes);
+		final Map<String, double[]> offsets = new java.util.LinkedHashMap<>(s.offsets);
+		sizes.put("T0copy", s.sizes.get("T0"));
+		offsets.put("T0copy", s.offsets.get("T0"));
+		final java.util.SplittableRandom rnd = new java.util.SplittableRandom(54);
+		for (int i = 0; i < 300; i++) {
+			final double x = W * rnd.nextDouble(), y = W * rnd.nextDouble();
+			m.add(new PointMatch("T0", x, y, "T0copy", x, y));
+		}
+		final OverlapLensException e = assertThrows(OverlapLensException.class,
+			() -> LensEstimator.estimate(m, sizes, offsets, "T0", new FitOptions()));
+		assertTrue(e.getMessage().startsWith("tiles 'T0' and 'T0copy' show bit-identical pixels: all 300 of their " +
+			"matches have the same displacement (0.0, 0.0) px"), e.getMessage());
+	}
+
+	@Test
+	void noiseFreeMatchesDoNotMakeTheRobustScaleRejectRealOnes() {
+		// most matches exact, a third with 0.03 px localisation noise: a scale from the median alone (1e-9
+		// floor) threw the noisy ones out as outliers; they are real matches
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final LensModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
+		final List<PointMatch> m = new java.util.ArrayList<>(s.matches(truth, 1000, 0, 0, 55));
+		final int exact = m.size();
+		m.addAll(s.matches(truth, 500, 0.03, 0, 56));
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions());
+		assertEquals(f.total, f.inliers, "of " + exact + " exact and " + (m.size() - exact) + " noisy");
+		assertTrue(f.residualSigma >= LensEstimator.NOISE_FLOOR, "sigma " + f.residualSigma);
+		assertEquals(LensEstimator.NOISE_FLOOR, LensEstimator.robustSigma(new double[] { 0, 0, 0, 1 }));
+	}
 }
