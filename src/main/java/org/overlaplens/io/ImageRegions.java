@@ -109,6 +109,35 @@ public final class ImageRegions {
 		}
 	}
 
+	/**
+	 * The intensity range a source maps to [0,1] replaced by a given one (a patch's display range); masked
+	 * pixels of a float image then read as that black. The source must come from this class.
+	 */
+	static PixelSource withRange(final PixelSource decoded, final double black, final double white) {
+		((Base) decoded).range(black, white);
+		return decoded;
+	}
+
+	/**
+	 * Not-a-number and infinities (masked pixels: a camera's dead area, holes of a stitched float image)
+	 * read as {@code fill}, the source's black; every reader of float pixels goes through here, so a tile
+	 * gives the same pixels however it is read.
+	 */
+	static void maskNonFinite(final float[] dst, final int off, final int w, final float fill) {
+		for (int i = off; i < off + w; i++) if (!Float.isFinite(dst[i])) dst[i] = fill;
+	}
+
+	/** Widens range ({min, max}) to the finite values of p[from, to): the range of a float image. */
+	static float[] finiteRange(final float[] p, final int from, final int to, final float[] range) {
+		for (int i = from; i < to; i++) {
+			final float v = p[i];
+			if (!Float.isFinite(v)) continue;
+			if (v < range[0]) range[0] = v;
+			if (v > range[1]) range[1] = v;
+		}
+		return range;
+	}
+
 	private static final class Bytes extends Base {
 
 		private final byte[] p;
@@ -156,23 +185,16 @@ public final class ImageRegions {
 		Floats(final float[] p, final int w, final int h) {
 			super(w, h);
 			this.p = p;
-			float min = Float.POSITIVE_INFINITY, max = Float.NEGATIVE_INFINITY;
-			for (final float v : p) {
-				if (!Float.isFinite(v)) continue;
-				if (v < min) min = v;
-				if (v > max) max = v;
-			}
-			if (min > max) min = max = 0; // no finite pixel
-			range(min, max);
+			final float[] r = finiteRange(p, 0, p.length, new float[] { Float.POSITIVE_INFINITY,
+				Float.NEGATIVE_INFINITY });
+			if (r[0] > r[1]) r[0] = r[1] = 0; // no finite pixel
+			range(r[0], r[1]);
 		}
 
 		@Override
 		public void readRow(final int y, final int x0, final int w, final float[] dst, final int off) {
-			for (int i = 0, s = y * width + x0; i < w; i++) {
-				final float v = p[s + i];
-				// Not-a-number and infinities (masked pixels) read as black.
-				dst[off + i] = Float.isFinite(v) ? v : (float) black;
-			}
+			System.arraycopy(p, y * width + x0, dst, off, w);
+			maskNonFinite(dst, off, w, (float) black);
 		}
 	}
 }

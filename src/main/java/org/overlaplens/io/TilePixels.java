@@ -33,8 +33,8 @@ public final class TilePixels {
 			// the project's display range, as for strip TIFFs, so the same tile gives the same features however
 			// it was saved
 			final PixelSource decoded = slice > 1 ? ImageRegions.openSlice(file, slice) : ImageRegions.open(file, 1);
-			source = Double.isFinite(black) && Double.isFinite(white) && white > black ? withRange(decoded, black, white)
-				: decoded;
+			source = Double.isFinite(black) && Double.isFinite(white) && white > black ? ImageRegions.withRange(decoded,
+				black, white) : decoded;
 		}
 		if (source.width() != expectedWidth || source.height() != expectedHeight) {
 			if (tiff != null) tiff.close();
@@ -42,36 +42,6 @@ public final class TilePixels {
 				" px but the project says o_width x o_height = " + expectedWidth + " x " + expectedHeight);
 		}
 		return source;
-	}
-
-	private static PixelSource withRange(final PixelSource decoded, final double black, final double white) {
-		return new PixelSource() {
-
-			@Override
-			public int width() {
-				return decoded.width();
-			}
-
-			@Override
-			public int height() {
-				return decoded.height();
-			}
-
-			@Override
-			public void readRow(final int y, final int x0, final int w, final float[] dst, final int off) {
-				decoded.readRow(y, x0, w, dst, off);
-			}
-
-			@Override
-			public double black() {
-				return black;
-			}
-
-			@Override
-			public double white() {
-				return white;
-			}
-		};
 	}
 
 	/** A strip TIFF as a PixelSource; one reader per tile, rows read on demand (thread-safe: positional reads). */
@@ -90,17 +60,16 @@ public final class TilePixels {
 			else {
 				// No display range in the project: take the image's from every 32nd row (cameras rarely fill
 				// 16 bits, and the contrast threshold is relative to this range).
+				// Non-finite (masked) pixels are left out, as ImageJ's path leaves them out.
 				final float[] row = new float[tiff.width];
-				double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+				final float[] range = { Float.POSITIVE_INFINITY, Float.NEGATIVE_INFINITY };
 				for (int y = 0; y < tiff.height; y += 32) {
 					tiff.read(0, y, tiff.width, 1, row);
-					for (final float v : row) {
-						if (v < lo) lo = v;
-						if (v > hi) hi = v;
-					}
+					ImageRegions.finiteRange(row, 0, row.length, range);
 				}
-				this.black = lo;
-				this.white = hi > lo ? hi : lo + 1;
+				if (range[0] > range[1]) range[0] = range[1] = 0; // no finite pixel
+				this.black = range[0];
+				this.white = range[1] > range[0] ? range[1] : range[0] + 1;
 			}
 		}
 
@@ -127,6 +96,7 @@ public final class TilePixels {
 				tiff.read(x0, y, w, 1, row);
 				System.arraycopy(row, 0, dst, off, w);
 			}
+			if (tiff.bitsPerSample == 32) ImageRegions.maskNonFinite(dst, off, w, (float) black);
 		}
 
 		@Override
