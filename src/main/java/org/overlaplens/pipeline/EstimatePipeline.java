@@ -101,6 +101,7 @@ public final class EstimatePipeline {
 		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
+		refuseSharedImages(o.project, patches);
 		removeEarlierOutputs(out, patches);
 		final int n = patches.size();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
@@ -280,6 +281,28 @@ public final class EstimatePipeline {
 		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
 		return new EstimateResult(out, fit, result, figures.images, tables);
+	}
+
+	/**
+	 * Two chosen patches that show one image (file and slice; also through another spelling or a link)
+	 * would match each other perfectly and tell nothing about the lens: named, not fitted.
+	 */
+	static void refuseSharedImages(final Path project, final List<TrakEM2Patch> patches) {
+		final Map<String, TrakEM2Patch> seen = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : patches) {
+			Path real;
+			try {
+				real = p.imagePath.toRealPath();
+			}
+			catch (final java.io.IOException | SecurityException e) {
+				real = p.imagePath.toAbsolutePath().normalize(); // missing: reported when it is read
+			}
+			final TrakEM2Patch first = seen.putIfAbsent(real + "#" + p.sliceIndex, p);
+			if (first != null) throw OverlapLensException.inFile(project, "patches " + first.oid + " (" + first.title +
+				") and " + p.oid + " (" + p.title + ") show the same image " + p.imagePath.getFileName() + (p.sliceIndex
+					> 0 ? " slice " + p.sliceIndex : "") + ": their overlap would match itself and say nothing about the " +
+				"lens; remove one of them or choose tiles with --tiles");
+		}
 	}
 
 	static String featureLine(final TrakEM2Patch p, final int features) {

@@ -178,4 +178,21 @@ class EstimatePipelineTest {
 		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
 		assertTrue(new String(Files.readAllBytes(o.outDir.resolve("error.txt")), "UTF-8").contains("out of range"));
 	}
+
+	@Test
+	void twoPatchesOfOneImageAreRefusedNamingBoth() throws Exception {
+		// issue 13: one image referenced by two patches at one place was fitted (K = -1.5e-6, exit 0)
+		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8");
+		final String first = montage.tiles.get(0).getFileName().toString(), second = montage.tiles.get(1).getFileName()
+			.toString();
+		final Path dup = montage.folder.resolve("duplicate.xml");
+		Files.write(dup, xml.replace("file_path=\"" + second + "\"", "file_path=\"./" + first + "\"").getBytes("UTF-8"));
+		final EstimateOptions o = options("duplicate");
+		o.project = dup;
+		final org.overlaplens.OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(
+			org.overlaplens.OverlapLensException.class, () -> new EstimatePipeline(o, Progress.NONE).run());
+		assertTrue(e.getMessage().matches(".*patches \\S+ \\(.*\\) and \\S+ \\(.*\\) show the same image " + first +
+			": .*"), e.getMessage());
+		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
+	}
 }
