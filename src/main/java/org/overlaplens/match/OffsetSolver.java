@@ -1,6 +1,7 @@
 package org.overlaplens.match;
 
 import java.util.ArrayDeque;
+import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -22,6 +23,80 @@ public final class OffsetSolver {
 	public static double[][] solve(final int tiles, final int fixed, final int[] a, final int[] b,
 		final List<TranslationEstimate> e, final int minSupport)
 	{
+		return solve(tiles, fixed, a, b, e, minSupport, -1);
+	}
+
+	/**
+	 * Pairs whose estimate disagrees with the solution by more than this (px): more than the few px by which
+	 * distortion makes the translations of a loop's overlaps differ, less than any period a specimen that
+	 * fools the histogram has (a calibration grating's is 50 px or more at usual magnifications).
+	 */
+	public static final double LOOP_TOLERANCE = 8;
+
+	/** What {@link #consistent} found. */
+	public static final class Solution {
+		/** As {@link #solve}: per tile {dx, dy}, or null. */
+		public final double[][] shift;
+		/** The estimates used: ambiguous ones possibly with another of their peaks chosen. */
+		public final List<TranslationEstimate> estimates;
+		/** Pairs whose chosen peak was replaced by one the rest of the layer agrees with. */
+		public final List<Integer> switched = new ArrayList<>();
+		/** Reliable pairs that still disagree with the solution by more than LOOP_TOLERANCE. */
+		public final List<Integer> inconsistent = new ArrayList<>();
+
+		Solution(final double[][] shift, final List<TranslationEstimate> estimates) {
+			this.shift = shift;
+			this.estimates = estimates;
+		}
+	}
+
+	/**
+	 * {@link #solve}, then the second cue for ambiguous estimates (a periodic specimen): where the layer has
+	 * loops, an ambiguous pair takes the one of its peaks that the solution without it predicts, if that
+	 * peak is closer to the prediction than the chosen one by more than LOOP_TOLERANCE. Then every reliable
+	 * pair that still disagrees with the solution is listed, so the caller can say so.
+	 */
+	public static Solution consistent(final int tiles, final int fixed, final int[] a, final int[] b,
+		final List<TranslationEstimate> e, final int minSupport)
+	{
+		final List<TranslationEstimate> est = new ArrayList<>(e);
+		final List<Integer> switched = new ArrayList<>();
+		for (int k = 0; k < est.size(); k++) {
+			final TranslationEstimate ek = est.get(k);
+			if (!ek.isAmbiguous() || !ek.isReliable(minSupport)) continue;
+			final double[][] without = solve(tiles, fixed, a, b, est, minSupport, k);
+			if (without[a[k]] == null || without[b[k]] == null) continue; // no loop through this pair
+			final double px = without[b[k]][0] - without[a[k]][0], py = without[b[k]][1] - without[a[k]][1];
+			double best = Math.hypot(ek.dx - px, ek.dy - py);
+			int pick = -1;
+			for (int j = 0; j < ek.alternatives.size(); j++) {
+				final double[] alt = ek.alternatives.get(j);
+				final double d = Math.hypot(alt[0] - px, alt[1] - py);
+				if (d < best - LOOP_TOLERANCE) {
+					best = d;
+					pick = j;
+				}
+			}
+			if (pick >= 0) {
+				est.set(k, ek.choosing(pick));
+				switched.add(k);
+			}
+		}
+		final Solution s = new Solution(solve(tiles, fixed, a, b, est, minSupport, -1), est);
+		s.switched.addAll(switched);
+		for (int k = 0; k < est.size(); k++) {
+			final TranslationEstimate ek = est.get(k);
+			if (!ek.isReliable(minSupport) || s.shift[a[k]] == null || s.shift[b[k]] == null) continue;
+			final double rx = s.shift[b[k]][0] - s.shift[a[k]][0] - ek.dx, ry = s.shift[b[k]][1] - s.shift[a[k]][1] - ek.dy;
+			if (Math.hypot(rx, ry) > LOOP_TOLERANCE) s.inconsistent.add(k);
+		}
+		return s;
+	}
+
+	/** As the public solve, leaving out pair {@code skip} (-1: none). */
+	private static double[][] solve(final int tiles, final int fixed, final int[] a, final int[] b,
+		final List<TranslationEstimate> e, final int minSupport, final int skip)
+	{
 		if (a.length != b.length || a.length != e.size()) throw new IllegalArgumentException("pair lists differ");
 		// tiles reachable from the fixed one through reliable pairs
 		final boolean[] reach = new boolean[tiles];
@@ -31,7 +106,7 @@ public final class OffsetSolver {
 		while (!queue.isEmpty()) {
 			final int t = queue.poll();
 			for (int k = 0; k < a.length; k++) {
-				if (!e.get(k).isReliable(minSupport)) continue;
+				if (k == skip || !e.get(k).isReliable(minSupport)) continue;
 				final int o = a[k] == t ? b[k] : b[k] == t ? a[k] : -1;
 				if (o >= 0 && !reach[o]) {
 					reach[o] = true;
@@ -47,7 +122,7 @@ public final class OffsetSolver {
 		final double[][] rhs = new double[n][2];
 		for (int k = 0; k < a.length; k++) {
 			final TranslationEstimate est = e.get(k);
-			if (!est.isReliable(minSupport) || !reach[a[k]] || !reach[b[k]]) continue;
+			if (k == skip || !est.isReliable(minSupport) || !reach[a[k]] || !reach[b[k]]) continue;
 			final double w = est.support;
 			final int i = var[a[k]], j = var[b[k]];
 			// residual c_b - c_a - e

@@ -1,5 +1,6 @@
 package org.overlaplens.match;
 
+import java.util.ArrayList;
 import java.util.List;
 
 import org.overlaplens.sift.Feature;
@@ -89,22 +90,85 @@ public final class TranslationEstimator {
 			votes++;
 		}
 		if (votes == 0) return new TranslationEstimate(0, 0, 0, 0, Double.NaN);
-		// mode of the 3x3 box-smoothed histogram; ties go to the smaller |shift|, then raster order
-		int bestBin = -1, bestSum = -1;
-		double bestNorm = Double.POSITIVE_INFINITY;
+		final int[] smooth = smoothed(hist, side);
+		// the peaks: separated local maxima of the smoothed histogram, strongest first
+		final List<int[]> peaks = peaks(smooth, side, half);
+		final int top = peaks.get(0)[2];
+		// A periodic specimen (a calibration grating) gives one peak per period, all about as strong: the
+		// histogram cannot tell them apart. Among the comparable ones the project's offset decides (the
+		// correction nearest zero); the estimate says it was ambiguous, with where the others are.
+		final List<double[]> comparable = new ArrayList<>();
+		int pick = 0;
+		double pickNorm = Double.POSITIVE_INFINITY;
+		for (int k = 0; k < peaks.size(); k++) {
+			final int[] pk = peaks.get(k);
+			if (pk[2] < COMPARABLE * top) continue;
+			final double[] refined = refine(vx, vy, votes, pk[0] - half, pk[1] - half);
+			comparable.add(refined);
+			final double nrm = Math.hypot(pk[0] - half, pk[1] - half);
+			if (nrm < pickNorm) {
+				pickNorm = nrm;
+				pick = comparable.size() - 1;
+			}
+		}
+		final double[] best = comparable.get(pick);
+		final List<double[]> others = new ArrayList<>();
+		for (int k = 0; k < comparable.size(); k++)
+			if (k != pick) others.add(new double[] { comparable.get(k)[0], comparable.get(k)[1], comparable.get(k)[2] });
+		return new TranslationEstimate(best[0], best[1], votes, (int) best[2], best[3], others);
+	}
+
+	/**
+	 * A secondary peak with at least this fraction of the strongest one's smoothed votes makes the estimate
+	 * ambiguous. On random texture wrong partners spread over thousands of bins and the second peak stays
+	 * below a tenth of the first; a grating's peaks differ only by the overlap each leaves and by noise.
+	 */
+	static final double COMPARABLE = 0.5;
+
+	/** 3x3 box sum of the histogram. */
+	private static int[] smoothed(final int[] hist, final int side) {
+		final int[] out = new int[hist.length];
 		for (int y = 0; y < side; y++)
 			for (int x = 0; x < side; x++) {
 				int s = 0;
 				for (int yy = Math.max(0, y - 1); yy <= Math.min(side - 1, y + 1); yy++)
 					for (int xx = Math.max(0, x - 1); xx <= Math.min(side - 1, x + 1); xx++) s += hist[yy * side + xx];
-				final double nrm = Math.hypot(x - half, y - half);
-				if (s > bestSum || (s == bestSum && nrm < bestNorm)) {
-					bestSum = s;
-					bestBin = y * side + x;
-					bestNorm = nrm;
-				}
+				out[y * side + x] = s;
 			}
-		double mx = bestBin % side - half, my = bestBin / side - half;
+		return out;
+	}
+
+	/**
+	 * {x bin, y bin, smoothed votes} of the strongest bin, then of each further bin that is the strongest
+	 * within SEPARATION bins of itself and farther than that from every stronger peak; ties go to the
+	 * smaller |shift|, then raster order (the order the single mode used to be chosen by).
+	 */
+	private static List<int[]> peaks(final int[] smooth, final int side, final int half) {
+		final Integer[] order = new Integer[smooth.length];
+		for (int i = 0; i < order.length; i++) order[i] = i;
+		java.util.Arrays.sort(order, (p, q) -> {
+			if (smooth[p] != smooth[q]) return Integer.compare(smooth[q], smooth[p]);
+			final int c = Double.compare(Math.hypot(p % side - half, p / side - half), Math.hypot(q % side - half, q /
+				side - half));
+			return c != 0 ? c : Integer.compare(p, q);
+		});
+		final List<int[]> out = new ArrayList<>();
+		for (final int i : order) {
+			if (smooth[i] == 0 || (!out.isEmpty() && smooth[i] < COMPARABLE * out.get(0)[2])) break;
+			final int x = i % side, y = i / side;
+			boolean separate = true;
+			for (final int[] pk : out)
+				if (Math.max(Math.abs(pk[0] - x), Math.abs(pk[1] - y)) <= SEPARATION) separate = false;
+			if (separate) out.add(new int[] { x, y, smooth[i] });
+		}
+		return out;
+	}
+
+	/** Peaks closer than this (bins, each axis) are one peak: the spread of one true peak under distortion. */
+	static final int SEPARATION = 6;
+
+	/** Mean shift over the votes within radius of (mx, my): {dx, dy, support, spread}. */
+	private double[] refine(final double[] vx, final double[] vy, final int votes, double mx, double my) {
 		int support = 0;
 		double spread = Double.NaN;
 		for (int iter = 0; iter < 10; iter++) {
@@ -127,6 +191,6 @@ public final class TranslationEstimator {
 			my = ny;
 			if (done) break;
 		}
-		return new TranslationEstimate(mx, my, votes, support, spread);
+		return new double[] { mx, my, support, spread };
 	}
 }

@@ -157,8 +157,12 @@ public final class EstimatePipeline {
 			pa[k] = overlaps.get(k).index(0);
 			pb[k] = overlaps.get(k).index(1);
 		}
-		final List<TranslationEstimate> estimates = layer.translations(pa, pb, tiles, o.offsetTolerance, o.norm);
-		final double[][] shift = OffsetSolver.solve(n, 0, pa, pb, estimates, MIN_SUPPORT);
+		final OffsetSolver.Solution solution = OffsetSolver.consistent(n, 0, pa, pb, layer.translations(pa, pb, tiles,
+			o.offsetTolerance, o.norm), MIN_SUPPORT);
+		final List<TranslationEstimate> estimates = solution.estimates;
+		final double[][] shift = solution.shift;
+		final List<String> layerWarnings = OffsetWarnings.of(solution, overlaps, patches);
+		for (final String w : layerWarnings) progress.warning(w);
 		final List<TileGeometry> placed = new ArrayList<>();
 		for (int i = 0; i < n; i++) {
 			if (shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + patches.get(i).oid + " (" +
@@ -230,6 +234,9 @@ public final class EstimatePipeline {
 			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null
 				? Double.NaN : fit.heldout.rms));
 		for (final String w : fit.warnings) progress.warning(w);
+		final List<String> dropped = OffsetWarnings.leftOut(fit.tiles, patches, overlaps, pairs);
+		for (final String w : dropped) progress.warning(w);
+		layerWarnings.addAll(dropped);
 		timer.stop();
 
 		// 7. the report's offset sweep of the second tile (Figures 2-5)
@@ -257,6 +264,7 @@ public final class EstimatePipeline {
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
 		addWarnings(result, extraWarnings);
+		addWarnings(result, layerWarnings);
 		result.put("input", inputSummary(project, sel, patches, featureCounts, overlaps, estimates, shift, pairs,
 			checksums));
 		result.put("options", o.toMap());

@@ -1,0 +1,77 @@
+package org.overlaplens.pipeline;
+
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+
+import org.overlaplens.match.OffsetSolver;
+import org.overlaplens.match.Overlap;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.match.TranslationEstimate;
+import org.overlaplens.trakem2.TrakEM2Patch;
+
+/**
+ * What the offset pre-estimate could not settle, and tiles the fit did without, as warnings (stderr and
+ * result.json): a periodic specimen (several comparable histogram peaks), a pair that disagrees with its
+ * loop, a tile with no matches. Nothing is left out silently.
+ */
+final class OffsetWarnings {
+
+	private OffsetWarnings() {}
+
+	static List<String> of(final OffsetSolver.Solution s, final List<Overlap> overlaps,
+		final List<TrakEM2Patch> patches)
+	{
+		final List<String> w = new ArrayList<>();
+		for (int k = 0; k < overlaps.size(); k++) {
+			final TranslationEstimate e = s.estimates.get(k);
+			if (!e.isAmbiguous()) continue;
+			final String how = s.switched.contains(k) ? "took the one the other pairs around its loop agree with"
+				: "took the one nearest the project's offset";
+			w.add(String.format(Locale.ROOT, "pair %s: the offset histogram has %d comparable peaks (a periodic " +
+				"specimen such as a calibration grating?); %s, a correction of (%+.1f, %+.1f) px; the others are at %s. " +
+				"If the project's offsets are off by half a period or more, this pair is placed a period off", name(k,
+					overlaps, patches), e.alternatives.size() + 1, how, e.dx, e.dy, e.describeAlternatives()));
+		}
+		for (final int k : s.inconsistent) {
+			final TranslationEstimate e = s.estimates.get(k);
+			final int a = overlaps.get(k).index(0), b = overlaps.get(k).index(1);
+			final double rx = s.shift[b][0] - s.shift[a][0] - e.dx, ry = s.shift[b][1] - s.shift[a][1] - e.dy;
+			w.add(String.format(Locale.ROOT, "pair %s: its offset correction (%+.1f, %+.1f) px disagrees with the " +
+				"layer's by %.1f px (more than %.0f): a pair around its loop is probably a period of the specimen off, " +
+				"or its overlap is too small; check the project's offsets of these tiles", name(k, overlaps, patches),
+				e.dx, e.dy, Math.hypot(rx, ry), OffsetSolver.LOOP_TOLERANCE));
+		}
+		return w;
+	}
+
+	/**
+	 * Tiles the fit did not use (no match with any tile): named, with their pairs' match counts. They still
+	 * get the correction in corrected.xml: every tile of the montage comes from the same camera.
+	 */
+	static List<String> leftOut(final List<String> fitted, final List<TrakEM2Patch> patches,
+		final List<Overlap> overlaps, final List<List<PointMatch>> pairs)
+	{
+		final Set<String> in = new LinkedHashSet<>(fitted);
+		final List<String> w = new ArrayList<>();
+		for (int i = 0; i < patches.size(); i++) {
+			final TrakEM2Patch p = patches.get(i);
+			if (in.contains(p.oid)) continue;
+			final List<String> counts = new ArrayList<>();
+			for (int k = 0; k < overlaps.size(); k++)
+				if (overlaps.get(k).involves(i)) counts.add(overlaps.get(k).label() + ": " + pairs.get(k).size());
+			w.add(String.format(Locale.ROOT, "tile %s (%s) is left out of the fit: none of its overlaps has matches " +
+				"(%s); its offset may be wrong by more than the matching window (a period of a periodic specimen?). " +
+				"corrected.xml still gives it the correction, as all tiles come from one camera", p.oid, p.title, String
+					.join(", ", counts)));
+		}
+		return w;
+	}
+
+	private static String name(final int k, final List<Overlap> overlaps, final List<TrakEM2Patch> patches) {
+		final Overlap o = overlaps.get(k);
+		return o.label() + " (tiles " + patches.get(o.index(0)).oid + " and " + patches.get(o.index(1)).oid + ")";
+	}
+}
