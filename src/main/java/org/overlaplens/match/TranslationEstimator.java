@@ -82,6 +82,8 @@ public final class TranslationEstimator {
 			// B must move by (world of A's point) - (world of B's point)
 			tileB.toWorld(b.x[bestJ], b.y[bestJ], q);
 			final double dx = w[0] - q[0], dy = w[1] - q[1];
+			// NaN (a feature without a position) must not land in the zero bin: (int) Math.round(NaN) is 0
+			if (!(Math.abs(dx) <= half && Math.abs(dy) <= half)) continue;
 			final int bx = (int) Math.round(dx) + half, by = (int) Math.round(dy) + half;
 			if (bx < 0 || by < 0 || bx >= side || by >= side) continue;
 			hist[by * side + bx]++;
@@ -121,9 +123,10 @@ public final class TranslationEstimator {
 	/**
 	 * A secondary peak with at least this fraction of the strongest one's smoothed votes makes the estimate
 	 * ambiguous. On random texture wrong partners spread over thousands of bins and the second peak stays
-	 * below a tenth of the first; a grating's peaks differ only by the overlap each leaves and by noise.
+	 * below a tenth of the first; on a grating every partner is about as good as the true one, so each
+	 * vote picks one of the peaks by chance and with tens of votes per peak their counts differ by half.
 	 */
-	static final double COMPARABLE = 0.5;
+	static final double COMPARABLE = 0.3;
 
 	/** 3x3 box sum of the histogram. */
 	private static int[] smoothed(final int[] hist, final int side) {

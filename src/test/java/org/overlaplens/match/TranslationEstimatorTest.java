@@ -164,4 +164,90 @@ class TranslationEstimatorTest {
 		assertEquals(e1.dy, e2.dy, 0);
 		assertEquals(e1.support, e2.support);
 	}
+
+	/**
+	 * A cross grating of the given period in world px seen by a tile at (x0, 0): a feature at each crossing,
+	 * every one with the same descriptor up to noise, positions jittered by 0.2 px.
+	 */
+	private static List<Feature> grating(final double period, final double x0, final int size, final byte[] base,
+		final java.util.SplittableRandom rnd)
+	{
+		final List<Feature> out = new ArrayList<>();
+		for (double wy = period / 2; wy < size; wy += period)
+			for (double wx = period / 2; wx < x0 + size; wx += period) {
+				if (wx < x0) continue;
+				final byte[] d = new byte[128];
+				for (int i = 0; i < 128; i++) d[i] = (byte) Math.max(0, Math.min(255, (base[i] & 0xff) + rnd.nextInt(-4, 5)));
+				out.add(new Feature(wx - x0 + 0.2 * SyntheticMontage.gauss(rnd), wy + 0.2 * SyntheticMontage.gauss(rnd), 2, 0, d));
+			}
+		return out;
+	}
+
+	@Test
+	void aPeriodicSpecimenIsAmbiguousAndTheCorrectionNearestTheProjectsOffsetIsTaken() {
+		// issue 13: on a 50 px cross grating a tile 3 px off was "corrected" by most of a period
+		int ambiguous = 0;
+		for (long seed = 1; seed <= 6; seed++) {
+			final java.util.SplittableRandom rnd = new java.util.SplittableRandom(seed);
+			final byte[] base = new byte[128];
+			for (int i = 0; i < 128; i++) base[i] = (byte) (20 + rnd.nextInt(100));
+			final List<Feature> a = grating(50, 0, 800, base, rnd), b = grating(50, 500, 800, base, rnd);
+			final TileGeometry ta = TileGeometry.translated("a", 800, 800, 0, 0);
+			// the project puts B 3 px right of and 2 px above where it is
+			final TileGeometry tb = TileGeometry.translated("b", 800, 800, 503, -2);
+			final TranslationEstimate e = new TranslationEstimator().estimate(a, ta, b, tb);
+			assertEquals(-3, e.dx, 0.5, "seed " + seed + ": " + e);
+			assertEquals(2, e.dy, 0.5, "seed " + seed + ": " + e);
+			assertTrue(e.isAmbiguous(), "seed " + seed + ": " + e);
+			for (final double[] alt : e.alternatives)
+				assertTrue(Math.hypot(alt[0] - e.dx, alt[1] - e.dy) > 40, "a period away: " + e);
+			ambiguous++;
+		}
+		assertEquals(6, ambiguous);
+	}
+
+	@Test
+	void randomTextureIsNotAmbiguous() {
+		final TileGeometry wrong = flat.tiles.get(1).shifted(37, -45);
+		final TranslationEstimate e = new TranslationEstimator().estimate(flat.features.get(0), flat.tiles.get(0),
+			flat.features.get(1), wrong);
+		assertFalse(e.isAmbiguous(), e.toString());
+	}
+
+	/** One feature in A at (100, 100), its partner in B (same place) at (100 + dx, 100 + dy); nothing else. */
+	private static TranslationEstimate single(final double dx, final double dy, final double tolerance) {
+		final byte[] d = new byte[128];
+		java.util.Arrays.fill(d, (byte) 7);
+		final TileGeometry t = TileGeometry.translated("t", 400, 400, 0, 0);
+		final List<Feature> a = new ArrayList<>(), b = new ArrayList<>();
+		a.add(new Feature(100, 100, 2, 0, d));
+		b.add(new Feature(100 + dx, 100 + dy, 2, 0, d));
+		return new TranslationEstimator().tolerance(tolerance).estimate(a, t, b, t);
+	}
+
+	@Test
+	void displacementsAtTheToleranceVoteAndBeyondOrNaNDoNot() {
+		// the histogram's edge bins (a displacement of +-tolerance) and one ulp beyond; 100 + d is what the
+		// estimator sees, so the bounds are taken there
+		for (final double tol : new double[] { 64, 20.5, 17.3 }) {
+			final double hi = 100 + tol, lo = 100 - tol;
+			for (final double bx : new double[] { hi, Math.nextDown(hi), lo, Math.nextUp(lo), hi - 0.5, lo + 0.5 }) {
+				final double d = bx - 100;
+				if (Math.abs(d) > tol) continue; // 100 + tol rounded past the tolerance: nothing to pin
+				final TranslationEstimate x = single(d, 0, tol), y = single(0, d, tol);
+				assertEquals(1, x.votes, "x " + d + " within " + tol);
+				assertEquals(1, y.votes, "y " + d + " within " + tol);
+				// B moves by (A - B): the opposite of the displacement
+				assertEquals(-d, x.dx, 1e-12, "x " + d);
+				assertEquals(-d, y.dy, 1e-12, "y " + d);
+			}
+			for (final double bx : new double[] { Math.nextUp(Math.max(hi, 100 + Math.nextUp(tol))), Math.nextDown(Math.min(
+				lo, 100 - Math.nextUp(tol))), Double.NaN, Double.POSITIVE_INFINITY })
+			{
+				final double d = bx - 100;
+				assertEquals(0, single(d, 0, tol).votes, "x " + d + " beyond " + tol);
+				assertEquals(0, single(0, d, tol).votes, "y " + d + " beyond " + tol);
+			}
+		}
+	}
 }
