@@ -42,4 +42,53 @@ class OffsetSolverTest {
 		assertEquals(4, c[1][1], 1e-12);
 		assertNull(c[2]);
 	}
+
+	@Test
+	void anAmbiguousPairTakesThePeakItsLoopAgreesWith() {
+		// issue 13: on a grating one pair of a 2x2 block took the peak a period off, and the least squares
+		// spread the error over the whole block (a tile 3 px off was moved by tens of px)
+		final double[][] truth = { { 0, 0 }, { -3, 2 }, { 4, -5 }, { -2, -6 } };
+		final int[] a = { 0, 0, 0, 1, 1, 2 }, b = { 1, 2, 3, 2, 3, 3 };
+		final List<TranslationEstimate> e = new ArrayList<>();
+		for (int k = 0; k < a.length; k++) {
+			final double dx = truth[b[k]][0] - truth[a[k]][0], dy = truth[b[k]][1] - truth[a[k]][1];
+			final List<double[]> alt = new ArrayList<>();
+			alt.add(new double[] { dx + 50, dy, 80 });
+			e.add(new TranslationEstimate(dx, dy, 400, 90, 0.3, alt));
+		}
+		// pair T0,T2 chose the peak a period off; its alternative is the true one
+		final TranslationEstimate wrong = e.get(1);
+		final List<double[]> alt = new ArrayList<>();
+		alt.add(new double[] { wrong.dx, wrong.dy, 85 });
+		e.set(1, new TranslationEstimate(wrong.dx - 50, wrong.dy, 400, 90, 0.3, alt));
+		final double[][] plain = OffsetSolver.solve(4, 0, a, b, e, 20);
+		assertTrue(Math.abs(plain[2][0] - truth[2][0]) > 10, "the plain solution is pulled off: " + Arrays.deepToString(
+			plain));
+		final OffsetSolver.Solution s = OffsetSolver.consistent(4, 0, a, b, e, 20);
+		assertEquals(Arrays.asList(1), s.switched);
+		assertTrue(s.inconsistent.isEmpty(), s.inconsistent.toString());
+		for (int t = 0; t < 4; t++) {
+			assertEquals(truth[t][0], s.shift[t][0], 1e-9, "tile " + t);
+			assertEquals(truth[t][1], s.shift[t][1], 1e-9, "tile " + t);
+		}
+		assertTrue(s.estimates.get(1).isAmbiguous());
+		assertEquals(wrong.dx - 50, s.estimates.get(1).alternatives.get(0)[0], 0);
+	}
+
+	@Test
+	void aPairThatDisagreesWithItsLoopIsListed() {
+		final int[] a = { 0, 0, 1 }, b = { 1, 2, 2 };
+		final List<TranslationEstimate> e = new ArrayList<>();
+		e.add(new TranslationEstimate(1, 0, 100, 90, 0.3));
+		e.add(new TranslationEstimate(2, 0, 100, 90, 0.3));
+		// tile 2 - tile 1 should be 1; this one says 31 and has no alternative
+		e.add(new TranslationEstimate(31, 0, 100, 90, 0.3));
+		final OffsetSolver.Solution s = OffsetSolver.consistent(3, 0, a, b, e, 20);
+		assertTrue(s.switched.isEmpty());
+		assertTrue(s.inconsistent.contains(2), s.inconsistent.toString());
+		// a chain (no loop) is never inconsistent
+		final OffsetSolver.Solution chain = OffsetSolver.consistent(3, 0, new int[] { 0, 1 }, new int[] { 1, 2 }, e
+			.subList(0, 2), 20);
+		assertTrue(chain.inconsistent.isEmpty() && chain.switched.isEmpty());
+	}
 }
