@@ -185,8 +185,16 @@ class EstimatePipelineTest {
 		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8");
 		final String first = montage.tiles.get(0).getFileName().toString(), second = montage.tiles.get(1).getFileName()
 			.toString();
+		// the second patch shows the first one's image at the first one's place
+		final int p1 = xml.lastIndexOf("<t2_patch", xml.indexOf("file_path=\"" + first + "\"")), p2 = xml.lastIndexOf(
+			"<t2_patch", xml.indexOf("file_path=\"" + second + "\""));
+		final java.util.regex.Pattern tr = java.util.regex.Pattern.compile("transform=\"[^\"]*\"");
+		final java.util.regex.Matcher m1 = tr.matcher(xml), m2 = tr.matcher(xml);
+		assertTrue(m1.find(p1) && m2.find(p2));
+		final String second2 = xml.substring(p2, xml.indexOf('>', p2)).replace(m2.group(), m1.group()).replace(
+			"file_path=\"" + second + "\"", "file_path=\"./" + first + "\"");
 		final Path dup = montage.folder.resolve("duplicate.xml");
-		Files.write(dup, xml.replace("file_path=\"" + second + "\"", "file_path=\"./" + first + "\"").getBytes("UTF-8"));
+		Files.write(dup, (xml.substring(0, p2) + second2 + xml.substring(xml.indexOf('>', p2))).getBytes("UTF-8"));
 		final EstimateOptions o = options("duplicate");
 		o.project = dup;
 		final org.overlaplens.OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(
