@@ -12,7 +12,9 @@ import org.overlaplens.sift.Feature;
  * position votes its world displacement into a 2D histogram with 1 px bins; the mode of the 3x3-smoothed
  * histogram is refined by a few mean-shift steps over the votes within {@code radius} px. Wrong partners
  * spread over the (2 tol + 1)^2 bins while true ones pile up in a few, so a large fraction of outliers is
- * tolerated. Candidates come from a spatial grid, never all pairs.
+ * tolerated. Candidates come from a spatial grid, never all pairs. A periodic specimen gives several
+ * comparable peaks, one per period: the estimate is then ambiguous ({@link TranslationEstimate#alternatives})
+ * and takes the peak nearest the project's offset; {@link OffsetSolver#consistent} may revise that choice.
  */
 public final class TranslationEstimator {
 
