@@ -113,6 +113,7 @@ public final class EstimatePipeline {
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
+		refuseSharedImages(o.project, patches);
 		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
 		folder.removeEarlierOutputs();
 		final int n = patches.size();
@@ -169,8 +170,12 @@ public final class EstimatePipeline {
 			pa[k] = overlaps.get(k).index(0);
 			pb[k] = overlaps.get(k).index(1);
 		}
-		final List<TranslationEstimate> estimates = layer.translations(pa, pb, tiles, o.offsetTolerance, o.norm);
-		final double[][] shift = OffsetSolver.solve(n, 0, pa, pb, estimates, MIN_SUPPORT);
+		final OffsetSolver.Solution solution = OffsetSolver.consistent(n, 0, pa, pb, layer.translations(pa, pb, tiles,
+			o.offsetTolerance, o.norm), MIN_SUPPORT);
+		final List<TranslationEstimate> estimates = solution.estimates;
+		final double[][] shift = solution.shift;
+		final List<String> layerWarnings = OffsetWarnings.of(solution, overlaps, patches);
+		for (final String w : layerWarnings) progress.warning(w);
 		final List<TileGeometry> placed = new ArrayList<>();
 		for (int i = 0; i < n; i++) {
 			if (shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + patches.get(i).oid + " (" +
@@ -244,6 +249,9 @@ public final class EstimatePipeline {
 			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null
 				? Double.NaN : fit.heldout.rms));
 		for (final String w : fit.warnings) progress.warning(w);
+		final List<String> dropped = OffsetWarnings.leftOut(fit.tiles, patches, overlaps, pairs);
+		for (final String w : dropped) progress.warning(w);
+		layerWarnings.addAll(dropped);
 		timer.stop();
 
 		// 7. the report's offset sweep of the second tile (Figures 2-5)
@@ -281,6 +289,7 @@ public final class EstimatePipeline {
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));
 		addWarnings(result, extraWarnings);
+		addWarnings(result, layerWarnings);
 		result.put("input", inputSummary(project, sel, patches, featureCounts, overlaps, estimates, shift, pairs,
 			checksums));
 		result.put("options", o.toMap());
@@ -309,6 +318,28 @@ public final class EstimatePipeline {
 		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
 		return new EstimateResult(out, fit, result, figures.images, tables);
+	}
+
+	/**
+	 * Two chosen patches that show one image (file and slice; also through another spelling or a link)
+	 * would match each other perfectly and tell nothing about the lens: named, not fitted.
+	 */
+	static void refuseSharedImages(final Path project, final List<TrakEM2Patch> patches) {
+		final Map<String, TrakEM2Patch> seen = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : patches) {
+			Path real;
+			try {
+				real = p.imagePath.toRealPath();
+			}
+			catch (final java.io.IOException | SecurityException e) {
+				real = p.imagePath.toAbsolutePath().normalize(); // missing: reported when it is read
+			}
+			final TrakEM2Patch first = seen.putIfAbsent(real + "#" + p.sliceIndex, p);
+			if (first != null) throw OverlapLensException.inFile(project, "patches " + first.oid + " (" + first.title +
+				") and " + p.oid + " (" + p.title + ") show the same image " + p.imagePath.getFileName() + (p.sliceIndex
+					> 0 ? " slice " + p.sliceIndex : "") + ": their overlap would match itself and say nothing about the " +
+				"lens; remove one of them or choose tiles with --tiles");
+		}
 	}
 
 	static String featureLine(final TrakEM2Patch p, final int features) {
