@@ -22,7 +22,13 @@ final class DescriptorBuilder {
 		desc = new float[d * d * n];
 	}
 
-	byte[] describe(final GradientField g, final Keypoint k, final double orientation) {
+	byte[] describe(final GradientField g, final Keypoint k, double orientation) {
+		if (!Double.isFinite(orientation) || !(k.sigma > 0) || Double.isInfinite(k.sigma))
+			throw new IllegalArgumentException("keypoint orientation " + orientation + " or scale " + k.sigma +
+				" is not finite");
+		// Into [-pi, pi): the orientation bins below wrap by one turn at most.
+		if (orientation < -Math.PI || orientation >= Math.PI)
+			orientation -= 2 * Math.PI * Math.floor((orientation + Math.PI) / (2 * Math.PI));
 		final double histWidth = HIST_SIGMAS * k.sigma;
 		int radius = (int) Math.round(histWidth * Math.sqrt(2) * (d + 1) * 0.5);
 		radius = (int) Math.min(radius, Math.sqrt((double) g.width * g.width + (double) g.height * g.height));
@@ -48,7 +54,7 @@ final class DescriptorBuilder {
 				for (int x = x0; x <= x1; x++) {
 					final int j = x - k.px;
 					final float rbin = -j * sin + i * cos + half, cbin = j * cos + i * sin + half;
-					if (rbin <= -1 || rbin >= d || cbin <= -1 || cbin >= d) continue;
+					if (!inWindow(rbin) || !inWindow(cbin)) continue;
 					add(rbin, cbin, (g.angle[row + x] - ori) * binsPerRad, g.magnitude[row + x] * wy * weight[Math.abs(j)],
 						stride, rowStride);
 				}
@@ -108,8 +114,8 @@ final class DescriptorBuilder {
 		for (int x = xa; x <= xb; x++) {
 			final int c = x - xa;
 			final float cbin = (x - k.px) * perPixel + half;
-			final int c0 = (int) (cbin + 1) - 1; // floor, as cbin > -1
-			col0[c] = (cbin <= -1 || cbin >= d) ? Integer.MIN_VALUE : c0;
+			final int c0 = binFloor(cbin);
+			col0[c] = inWindow(cbin) ? c0 : Integer.MIN_VALUE;
 			colFrac[c] = cbin - c0;
 			colWeight[c] = weight[Math.abs(x - k.px)];
 			kept++;
@@ -118,8 +124,8 @@ final class DescriptorBuilder {
 		final float[] mag = g.magnitude, ang = g.angle;
 		for (int y = y0; y <= y1; y++) {
 			final float rbin = (y - k.py) * perPixel + half;
-			if (rbin <= -1 || rbin >= d) continue;
-			final int r0 = (int) (rbin + 1) - 1;
+			if (!inWindow(rbin)) continue;
+			final int r0 = binFloor(rbin);
 			final float fr = rbin - r0, wy = weight[Math.abs(y - k.py)];
 			final int rowBase = (r0 + 1) * rowStride, row = y * w;
 			for (int c = 0; c < nc; c++) {
@@ -149,6 +155,20 @@ final class DescriptorBuilder {
 		}
 	}
 
+	/** A spatial bin coordinate whose 2 x 2 neighbouring histograms lie in the padded array (false for NaN). */
+	private boolean inWindow(final float bin) {
+		return bin > -1 && bin < d;
+	}
+
+	/**
+	 * The lower of the two spatial histograms a coordinate in (-1, d) spreads over: -1 .. d - 1. Exactly the
+	 * floor: the former (int) (bin + 1) - 1 gave d for a bin a hair below d, as bin + 1 rounds up to d + 1 when
+	 * it crosses a power of two (float spacing doubles there), and indexed past the padded histogram.
+	 */
+	static int binFloor(final float bin) {
+		return (int) Math.floor(bin);
+	}
+
 	/** Trilinear interpolation of one weighted gradient into the padded histogram. */
 	private void add(final float rbin, final float cbin, float obin, final float mag, final int stride,
 		final int rowStride)
@@ -156,7 +176,7 @@ final class DescriptorBuilder {
 		if (obin < 0) obin += n;
 		if (obin < 0) obin += n;
 		if (obin >= n) obin -= n;
-		final int r0 = (int) (rbin + 1) - 1, c0 = (int) (cbin + 1) - 1; // floor, as both are > -1
+		final int r0 = binFloor(rbin), c0 = binFloor(cbin);
 		int o0 = (int) obin;
 		if (o0 >= n) o0 = n - 1;
 		final float fr = rbin - r0, fc = cbin - c0, fo = obin - o0;
