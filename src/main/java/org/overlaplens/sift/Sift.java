@@ -103,7 +103,13 @@ public final class Sift {
 		return features;
 	}
 
-	/** Reads the rectangle, mapped to [0,1] by the source's black and white. */
+	/**
+	 * Mapped intensities are clamped to +-this (NaN reads as black): a 32-bit image or a display range from a
+	 * project can map a pixel to an infinity, and one infinity makes every blur and DoG around it NaN.
+	 */
+	static final float INTENSITY_LIMIT = 1e6f;
+
+	/** Reads the rectangle, mapped to [0,1] by the source's black and white (then clamped, see above). */
 	private static float[] read(final PixelSource source, final int x0, final int y0, final int w, final int h)
 	{
 		final float[] out = new float[w * h];
@@ -113,8 +119,10 @@ public final class Sift {
 		for (int r = 0; r < h; r++) {
 			final int off = r * w;
 			source.readRow(y0 + r, x0, w, out, off);
-			for (int i = off; i < off + w; i++)
-				out[i] = (out[i] - black) * scale;
+			for (int i = off; i < off + w; i++) {
+				final float v = (out[i] - black) * scale;
+				out[i] = v != v ? 0 : Math.max(-INTENSITY_LIMIT, Math.min(INTENSITY_LIMIT, v));
+			}
 		}
 		return out;
 	}

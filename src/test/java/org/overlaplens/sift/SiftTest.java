@@ -292,6 +292,37 @@ class SiftTest {
 		assertEquals(0, Sift.extract(a, 64, 64, null, new SiftParameters(), 1).size());
 	}
 
+	/** Finite features with OpenCV-normed descriptors (all zeros: NaN got inside). */
+	private static void assertDescribed(final List<Feature> fs, final String what) {
+		for (final Feature f : fs) {
+			assertTrue(Double.isFinite(f.x) && Double.isFinite(f.y) && Double.isFinite(f.scale) && Double.isFinite(
+				f.orientation), what + ": non-finite feature");
+			assertTrue(DescriptorBuilderPropertyTest.hasOpenCvNorm(f.descriptor), what + ": descriptor norm " +
+				DescriptorBuilderPropertyTest.norm(f.descriptor) + " at " + f.x + "," + f.y);
+		}
+	}
+
+	@Test
+	void nonFinitePixelsAndDegenerateRangesGiveDescribedFeaturesOnly() {
+		final int n = 128;
+		final float[] a = TEXTURE.render(n, n, 0, 0, 1, 0.01, 1);
+		final float[] masked = a.clone();
+		for (int i = 40 * n + 40; i < 40 * n + 50; i++)
+			masked[i] = Float.POSITIVE_INFINITY;
+		masked[80 * n + 80] = Float.NaN;
+		masked[81 * n + 80] = Float.NEGATIVE_INFINITY;
+		for (final boolean upright : new boolean[] { true, false }) {
+			final List<Feature> f = Sift.extract(new ArrayPixelSource(masked, n, n, 0, 1), params(upright), 1);
+			assertTrue(f.size() > 10, "features away from the masked pixels: " + f.size());
+			assertDescribed(f, "masked pixels, upright " + upright);
+			// a range so narrow that the mapping overflows float: clamped, not infinite
+			assertDescribed(Sift.extract(new ArrayPixelSource(a, n, n, 0.5, Math.nextUp(0.5f)), params(upright), 1),
+				"range of one ulp, upright " + upright);
+			assertDescribed(Sift.extract(new ArrayPixelSource(a, n, n, -Float.MAX_VALUE, Float.MAX_VALUE), params(
+				upright), 1), "range of the whole float line, upright " + upright);
+		}
+	}
+
 	private static void assertSame(final Feature a, final Feature b) {
 		assertEquals(a.x, b.x);
 		assertEquals(a.y, b.y);
