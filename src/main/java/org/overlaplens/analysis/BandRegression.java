@@ -6,6 +6,7 @@ import java.util.Collections;
 import java.util.List;
 
 import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.Bins;
 
 /**
  * The report's Table 2 (section 3.2). Horizontal comparison: the 4-way region cut into bands of rows
@@ -54,18 +55,22 @@ public final class BandRegression {
 		final List<Band> out = new ArrayList<>();
 		for (final PairDifferences d : pairs)
 			for (int k = 0; k < bands; k++) {
-				final double s = k * height / bands, e = (k + 1) * height / bands;
-				out.add(fit(d.pair, HORIZONTAL, s, e, d.y, d.x, d.dx));
+				out.add(fit(d.pair, HORIZONTAL, Bins.lower(k, height, bands), Bins.lower(k + 1, height, bands), d.y, d.x,
+					d.dx));
 			}
 		for (final PairDifferences d : pairs)
 			for (int k = 0; k < bands; k++) {
-				final double s = k * width / bands, e = (k + 1) * width / bands;
-				out.add(fit(d.pair, VERTICAL, s, e, d.x, d.y, d.dy));
+				out.add(fit(d.pair, VERTICAL, Bins.lower(k, width, bands), Bins.lower(k + 1, width, bands), d.x, d.y,
+					d.dy));
 			}
 		return Collections.unmodifiableList(out);
 	}
 
-	/** Least squares of value on position over the samples whose band coordinate lies in [start, end). */
+	/**
+	 * Least squares of value on position over the samples whose band coordinate lies in [start, end) (the
+	 * bounds of {@link Bins}, so a sample is in the band whose PatchStatistics patch row or column it is in;
+	 * NaN in none).
+	 */
 	private static Band fit(final String pair, final String direction, final double start, final double end,
 		final double[] band, final double[] position, final double[] value)
 	{

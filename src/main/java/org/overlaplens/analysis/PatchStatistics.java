@@ -6,6 +6,7 @@ import java.util.Collections;
 import java.util.List;
 
 import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.Bins;
 
 /**
  * The report's Figure 1 (section 3.1): the 4-way region cut into divisions x divisions patches (4 x 4:
@@ -50,7 +51,6 @@ public final class PatchStatistics {
 		final int divisions)
 	{
 		if (divisions < 1) throw new IllegalArgumentException("divisions must be at least 1");
-		final double pw = width / divisions, ph = height / divisions;
 		final List<Patch> out = new ArrayList<>();
 		for (final PairDifferences d : pairs) {
 			final Moments[] mx = new Moments[divisions * divisions], my = new Moments[mx.length];
@@ -59,14 +59,16 @@ public final class PatchStatistics {
 				my[k] = new Moments();
 			}
 			for (int i = 0; i < d.size(); i++) {
-				final int c = (int) Math.floor(d.x[i] / pw), r = (int) Math.floor(d.y[i] / ph);
-				if (c < 0 || r < 0 || c >= divisions || r >= divisions) continue;
+				// the bins of the patch bounds below and of BandRegression's bands, exactly (NaN: none)
+				final int c = Bins.index(d.x[i], width, divisions), r = Bins.index(d.y[i], height, divisions);
+				if (c < 0 || r < 0) continue;
 				mx[r * divisions + c].add(d.dx[i]);
 				my[r * divisions + c].add(d.dy[i]);
 			}
 			for (int r = 0; r < divisions; r++)
 				for (int c = 0; c < divisions; c++)
-					out.add(new Patch(d.pair, r, c, c * pw, r * ph, (c + 1) * pw, (r + 1) * ph, mx[r * divisions + c],
+					out.add(new Patch(d.pair, r, c, Bins.lower(c, width, divisions), Bins.lower(r, height, divisions), Bins
+						.lower(c + 1, width, divisions), Bins.lower(r + 1, height, divisions), mx[r * divisions + c],
 						my[r * divisions + c]));
 		}
 		return Collections.unmodifiableList(out);

@@ -27,6 +27,7 @@ public final class ImageRegions {
 	/** Opens an image file (anything ImageJ reads) and gives slice {@code slice} (1-based) as a source. */
 	public static PixelSource open(final Path file, final int slice) {
 		if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "no such file");
+		TiffIfdChain.check(file);
 		final ImagePlus imp;
 		try {
 			imp = new Opener().openImage(file.toAbsolutePath().toString());
@@ -44,6 +45,7 @@ public final class ImageRegions {
 	 */
 	public static PixelSource openSlice(final Path file, final int slice) {
 		if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "no such file");
+		TiffIfdChain.check(file);
 		ImagePlus page = null;
 		try {
 			page = new Opener().openImage(file.toAbsolutePath().toString(), slice);

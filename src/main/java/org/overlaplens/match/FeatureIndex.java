@@ -16,6 +16,7 @@ public final class FeatureIndex {
 	final int n;
 	final double[] x, y;
 	final byte[] descriptors;
+	private static final int MAX_CELLS = 1 << 22;
 	/** Grids by requested cell size (the translation estimate and the matcher use different ones). */
 	private final java.util.Map<Double, Grid> grids = new java.util.HashMap<>();
 
@@ -29,6 +30,8 @@ public final class FeatureIndex {
 			if (f.descriptor.length != DESCRIPTOR_LENGTH)
 				throw new IllegalArgumentException("feature " + i + " has a descriptor of " + f.descriptor.length +
 					" values, expected 128");
+			if (!Double.isFinite(f.x) || !Double.isFinite(f.y))
+				throw new IllegalArgumentException("feature " + i + " is at (" + f.x + ", " + f.y + ")");
 			x[i] = f.x;
 			y[i] = f.y;
 			System.arraycopy(f.descriptor, 0, descriptors, i * DESCRIPTOR_LENGTH, DESCRIPTOR_LENGTH);
@@ -100,10 +103,15 @@ public final class FeatureIndex {
 			if (n == 0) mx = my = Mx = My = 0;
 			minX = mx;
 			minY = my;
-			// at most about 4M cells: coarser cells only cost time, never a missed candidate
-			this.cell = Math.max(cell, Math.sqrt((Mx - mx + cell) * (My - my + cell) / (1 << 22)));
-			cols = (int) Math.floor((Mx - mx) / this.cell) + 1;
-			rows = (int) Math.floor((My - my) / this.cell) + 1;
+			// at most 4M cells: coarser cells only cost time, never a missed candidate. The square-root guess
+			// alone left 10^8 and more cells (and an int overflow of cols) for features spread along a line
+			// far longer than 4M cells, hence the doubling; an infinite spread (|x| near 1e308) gets one cell.
+			double size = Math.max(cell, Math.sqrt((Mx - mx + cell) * (My - my + cell) / MAX_CELLS));
+			while (!(span(Mx - mx, size) * span(My - my, size) <= MAX_CELLS) && size < Double.MAX_VALUE)
+				size *= 2;
+			this.cell = size;
+			cols = (int) span(Mx - mx, size);
+			rows = (int) span(My - my, size);
 			start = new int[cols * rows + 1];
 			final int[] cellOf = new int[n];
 			for (int i = 0; i < n; i++) {
@@ -123,6 +131,12 @@ public final class FeatureIndex {
 				sy[k] = y[i];
 				System.arraycopy(descriptors, i * DESCRIPTOR_LENGTH, sd, k * DESCRIPTOR_LENGTH, DESCRIPTOR_LENGTH);
 			}
+		}
+
+		/** Cells along an extent: floor(extent / c) + 1 (1 for an infinite extent and cell). */
+		private double span(final double extent, final double c) {
+			final double k = Math.floor(extent / c) + 1;
+			return k == k ? k : 1;
 		}
 
 		int col(final double px) {

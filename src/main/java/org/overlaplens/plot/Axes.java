@@ -145,8 +145,14 @@ public final class Axes {
 		final double f = raw / mag;
 		final double step = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
 		final List<Double> t = new ArrayList<>();
-		for (double v = Math.ceil(a / step - 1e-9) * step; v <= b + step * 1e-9; v += step)
-			t.add(Math.abs(v) < step * 1e-9 ? 0 : v);
+		// ticks by index, k * step: adding step to v never ended where step is below the ulp of the range's
+		// values (a range 1e16 .. 1e16 + 4); such ticks coincide and are kept once
+		final double k0 = Math.ceil(a / step - 1e-9), k1 = Math.floor(b / step + 1e-9);
+		if (!(k1 >= k0) || k1 - k0 > 4.0 * Math.max(1, n) + 10) return new double[0];
+		for (int i = 0; i <= (int) (k1 - k0); i++) {
+			final double k = k0 + i, v = k == 0 ? 0 : k * step;
+			if (t.isEmpty() || v > t.get(t.size() - 1)) t.add(v);
+		}
 		final double[] out = new double[t.size()];
 		for (int i = 0; i < out.length; i++) out[i] = t.get(i);
 		return out;
@@ -155,7 +161,8 @@ public final class Axes {
 	/** A tick label with as many decimals as the tick step needs. */
 	static String format(final double v, final double[] ticks) {
 		final double step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : Math.max(Math.abs(v), 1);
-		final int dec = Math.max(0, (int) Math.ceil(-Math.log10(step) - 1e-9));
+		// at most 17 decimals (all a double has): a step of 0 or below 1e-300 must not ask for 2^31 digits
+		final int dec = (int) Math.max(0, Math.min(17, Math.ceil(-Math.log10(step) - 1e-9)));
 		if (Math.abs(v) >= 1e5 || (v != 0 && Math.abs(v) < 1e-4)) return String.format(Locale.ROOT, "%.1e", v);
 		return String.format(Locale.ROOT, "%." + dec + "f", v);
 	}

@@ -51,7 +51,7 @@ public final class HeatmapFigure {
 			g.drawString(names[p], x0, y0 - 8);
 			for (int iy = 0; iy < ny; iy++) for (int ix = 0; ix < nx; ix++) {
 				final double v = values[p][iy][ix];
-				g.setColor(Double.isFinite(v) ? colour((v - lo) / (hi - lo)) : Color.GRAY);
+				g.setColor(Double.isFinite(v) ? colour(fraction(v, lo, hi)) : Color.GRAY);
 				// dy grows upwards, as in the report's heatmaps
 				g.fillRect(x0 + ix * CELL, y0 + (ny - 1 - iy) * CELL, CELL, CELL);
 			}
@@ -82,9 +82,14 @@ public final class HeatmapFigure {
 		return img;
 	}
 
-	/** A perceptually ordered dark-blue -> teal -> yellow ramp (viridis-like), t in [0, 1]. */
+	/** (v - lo) / (hi - lo) without overflow: hi - lo is infinite for a range of -1e308 .. 1e308. */
+	static double fraction(final double v, final double lo, final double hi) {
+		return (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
+	}
+
+	/** A perceptually ordered dark-blue -> teal -> yellow ramp (viridis-like), t in [0, 1] (NaN: as 0). */
 	static Color colour(final double t) {
-		final double u = Math.max(0, Math.min(1, t));
+		final double u = t > 0 ? Math.min(1, t) : 0;
 		final double[][] stops = { { 68, 1, 84 }, { 59, 82, 139 }, { 33, 145, 140 }, { 94, 201, 98 }, { 253, 231, 37 } };
 		final double s = u * (stops.length - 1);
 		final int i = Math.min(stops.length - 2, (int) s);

@@ -9,6 +9,8 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.Locale;
 
+import org.overlaplens.util.Bins;
+
 /**
  * Residual vectors over a tile (image coordinates, y down): an arrow from each position in the direction
  * of its residual, magnified so that the longest one spans about a tenth of the tile, with a scale arrow.
@@ -51,8 +53,9 @@ public final class QuiverPlot {
 			final int[] n = new int[nb];
 			for (int i = 0; i < x.length; i++) {
 				if (!(Double.isFinite(u[i]) && Double.isFinite(v[i]))) continue;
-				final int c = (int) Math.floor(x[i] / tileWidth * cells), r = (int) Math.floor(y[i] / tileHeight * cells);
-				if (c < 0 || r < 0 || c >= cells || r >= cells) continue;
+				// exact bins: floor(x / w * cells) put x = nextDown(w) in bin cells and dropped it, a NaN x in bin 0
+				final int c = Bins.index(x[i], tileWidth, cells), r = Bins.index(y[i], tileHeight, cells);
+				if (c < 0 || r < 0) continue;
 				final int b = r * cells + c;
 				sx[b] += x[i];
 				sy[b] += y[i];

@@ -72,8 +72,13 @@ public final class FeaturesCsv {
 							" is outside 0..255");
 						d[i] = (byte) v;
 					}
-					out.add(new Feature(Double.parseDouble(f[0]), Double.parseDouble(f[1]), Double.parseDouble(f[2]),
-						Double.parseDouble(f[3]), d));
+					final double x = Double.parseDouble(f[0]), y = Double.parseDouble(f[1]);
+					final double scale = Double.parseDouble(f[2]), orientation = Double.parseDouble(f[3]);
+					if (!Double.isFinite(x) || !Double.isFinite(y) || !(scale > 0) || Double.isInfinite(scale) || !Double
+						.isFinite(orientation))
+						throw OverlapLensException.atLine(file, n, "x, y, orientation must be finite and scale positive, got " +
+							x + ", " + y + ", " + scale + ", " + orientation);
+					out.add(new Feature(x, y, scale, orientation, d));
 				}
 				catch (final NumberFormatException e) {
 					throw OverlapLensException.atLine(file, n, "not a number: " + e.getMessage());

@@ -109,4 +109,18 @@ class BandRegressionTest {
 		assertEquals("0", row[2]);
 		assertEquals(bands.get(0).slope, Double.parseDouble(row[5]), 1e-5 * Math.abs(bands.get(0).slope));
 	}
+
+	@Test
+	void samplesOnAndAHairInsideBandBoundsCountInTheirBand() {
+		final double h = 700, b1 = 700.0 / 3;
+		final double[] y = { -0.0, Math.nextDown(b1), b1, Math.nextDown(h), h, Double.NaN, -Double.MIN_VALUE };
+		final double[] x = { 1, 2, 3, 4, 5, 6, 7 }, d = new double[y.length];
+		final List<BandRegression.Band> bands = BandRegression.compute(Arrays.asList(new PairDifferences("T0T1", x, y,
+			d, d)), 1000, h, 3);
+		assertEquals(2, bands.get(0).n, "-0 and nextDown(b1)");
+		assertEquals(1, bands.get(1).n, "b1");
+		assertEquals(1, bands.get(2).n, "nextDown(h); h, NaN and -MIN_VALUE in none");
+		assertEquals(b1, bands.get(1).start);
+		assertEquals(h, bands.get(2).end);
+	}
 }

@@ -84,4 +84,32 @@ class PatchStatisticsTest {
 		assertEquals(patches.get(0).meanDx, Double.parseDouble(first[4]), 1e-5 * Math.max(1, Math.abs(patches.get(
 			0).meanDx)));
 	}
+
+	@Test
+	void pointsOnAndAHairInsidePatchBoundsLandInTheReportedPatch() {
+		final double w = 1000, h = 700; // 1000 / 3 and 700 / 3 are not exact
+		final double b1 = 1 * w / 3, b2 = 2 * w / 3, c1 = 1 * h / 3;
+		final double[] x = { 0, -0.0, Math.nextDown(b1), b1, Math.nextDown(b2), b2, Math.nextDown(w), w, Double.NaN,
+			-Double.MIN_VALUE, 5 };
+		final double[] y = { 0, 0, 0, 0, Math.nextDown(c1), c1, Math.nextDown(h), 0, 0, 0, Double.NaN };
+		final double[] d = new double[x.length];
+		final List<PatchStatistics.Patch> ps = PatchStatistics.compute(Arrays.asList(new PairDifferences("T0T1", x, y,
+			d, d)), w, h, 3);
+		final int[] expected = new int[9]; // row * 3 + col
+		expected[0] = 3; // 0, -0 and nextDown(b1) in row 0
+		expected[1] = 1; // b1
+		expected[1] += 1; // nextDown(b2), nextDown(c1): row 0, col 1
+		expected[3 + 2] = 1; // b2, c1
+		expected[6 + 2] = 1; // nextDown(w), nextDown(h); w, NaN, -MIN_VALUE and y NaN in none
+		for (final PatchStatistics.Patch p : ps) {
+			assertEquals(expected[p.row * 3 + p.col], p.n, "patch " + p.row + "," + p.col);
+			for (int i = 0; i < x.length; i++)
+				if (x[i] >= p.x0 && x[i] < p.x1 && y[i] >= p.y0 && y[i] < p.y1) assertTrue(p.n > 0);
+		}
+		// the same bounds as BandRegression's bands
+		final List<BandRegression.Band> bands = BandRegression.compute(Arrays.asList(new PairDifferences("T0T1", x, y,
+			d, d)), w, h, 3);
+		assertEquals(ps.get(1).x0, bands.get(3 + 1).start);
+		assertEquals(ps.get(3).y0, bands.get(1).start);
+	}
 }

@@ -1,5 +1,7 @@
 package org.overlaplens.plot;
 
+import java.time.Duration;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -39,5 +41,21 @@ class AxesTest {
 		a.draw(Png.graphics(img), "title", "x", "y");
 		assertEquals(Color.BLACK.getRGB(), img.getRGB(80, 140), "left edge of the frame");
 		assertEquals(Color.WHITE.getRGB(), img.getRGB(5, 5));
+	}
+
+	@Test
+	void ticksEndWhereTheStepIsBelowTheValuesUlp() {
+		final double[] t = assertTimeoutPreemptively(Duration.ofSeconds(10), () -> Axes.ticks(1e16, 1e16 + 4, 5));
+		assertTrue(t.length >= 1 && t.length <= 3, t.length + " ticks");
+		for (int i = 0; i < t.length; i++) {
+			assertTrue(t[i] >= 1e16 && t[i] <= 1e16 + 4);
+			if (i > 0) assertTrue(t[i] > t[i - 1], "strictly increasing");
+		}
+		assertEquals(0, Axes.ticks(Double.NaN, 1, 5).length);
+		assertArrayEquals(new double[] { 0 }, Axes.ticks(-Double.MAX_VALUE, Double.MAX_VALUE, 5), 0);
+		assertArrayEquals(new double[] { 0, 1 }, Axes.ticks(-0.0, 1, 1), 0);
+		// a step of 0 (equal ticks) asks for at most 17 decimals
+		assertTrue(Axes.format(0.5, new double[] { 1, 1 }).length() <= 20, Axes.format(0.5, new double[] { 1, 1 }));
+		assertTrue(Axes.format(0.5, new double[] { 0, Double.MIN_VALUE }).length() <= 20);
 	}
 }

@@ -35,4 +35,16 @@ class HeatmapFigureTest {
 			}
 		assertEquals(true, red);
 	}
+
+	@Test
+	void colourFractionsStayDefinedOverTheWholeDoubleRange() {
+		assertEquals(1.0, HeatmapFigure.fraction(1e308, -1e308, 1e308));
+		assertEquals(0.5, HeatmapFigure.fraction(0, -1e308, 1e308));
+		assertEquals(0.0, HeatmapFigure.fraction(-1e308, -1e308, 1e308));
+		assertEquals(HeatmapFigure.colour(0), HeatmapFigure.colour(Double.NaN));
+		assertEquals(HeatmapFigure.colour(0), HeatmapFigure.colour(-0.0));
+		assertEquals(HeatmapFigure.colour(1), HeatmapFigure.colour(Math.nextUp(1.0)));
+		assertEquals(HeatmapFigure.colour(1), HeatmapFigure.colour(Double.POSITIVE_INFINITY));
+		assertNotEquals(HeatmapFigure.colour(1), HeatmapFigure.colour(Math.nextDown(0.75)));
+	}
 }

@@ -1,5 +1,6 @@
 package org.overlaplens.plot;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Color;
@@ -41,5 +42,22 @@ class QuiverPlotTest {
 	void unbinnedVectorsDrawToo() {
 		final BufferedImage img = radialField().cells(0).render(500, 500);
 		assertTrue(Pixels.count(img, new Color(31, 119, 180), 60) > 1000);
+	}
+
+	@Test
+	void aVectorAHairInsideTheTileCornerIsDrawnAndANaNPositionIsLeftOut() {
+		final Color blue = new Color(31, 119, 180);
+		final double w = 2048, h = 1536;
+		final double[] one = { -40 }; // pointing into the plot, which clips
+		final BufferedImage corner = new QuiverPlot("corner", w, h, new double[] { Math.nextDown(w) }, new double[] { Math
+			.nextDown(h) }, one, one).cells(24).render(500, 400);
+		assertTrue(Pixels.count(corner, blue, 60) > 10, "the corner vector's arrow");
+		// a NaN position used to land in cell 0 and turn that cell's mean (and its arrow) into NaN
+		final BufferedImage nan = new QuiverPlot("nan", w, h, new double[] { 10, Double.NaN }, new double[] { 10, 10 },
+			new double[] { 40, 40 }, new double[] { 40, 40 }).cells(24).render(500, 400);
+		final BufferedImage alone = new QuiverPlot("alone", w, h, new double[] { 10 }, new double[] { 10 }, new double[] {
+			40 }, new double[] { 40 }).cells(24).render(500, 400);
+		assertTrue(Pixels.count(alone, blue, 60) > 10);
+		assertEquals(Pixels.count(alone, blue, 60), Pixels.count(nan, blue, 60), "the NaN position is left out");
 	}
 }
