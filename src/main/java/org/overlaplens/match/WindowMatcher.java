@@ -135,7 +135,7 @@ public final class WindowMatcher {
 			this.tileTo = tileTo;
 			grid = to.grid(window);
 			r2 = window * window;
-			t2 = (int) Math.ceil(norm * norm) - 1; // distance < t  <=>  d^2 <= ceil(t^2) - 1 for integer d^2
+			t2 = maxDistanceSquared(norm);
 			ratio2 = ratio * ratio;
 		}
 
@@ -201,6 +201,18 @@ public final class WindowMatcher {
 			}
 			return false;
 		}
+	}
+
+	/**
+	 * The largest integer d^2 with distance sqrt(d^2) &lt; t: ceil(t^2) - 1 with t^2 exact. In doubles t * t rounds
+	 * (t = Math.sqrt(17) is above the root, yet t * t == 17 left out d^2 = 17) or underflows (t below 1e-154 gave
+	 * -1, no match even for equal descriptors).
+	 */
+	static int maxDistanceSquared(final double t) {
+		if (!(t > 0)) return -1;
+		if (t >= 1e5) return Integer.MAX_VALUE - 1; // beyond any descriptor distance (128 * 255^2 < 1e7)
+		final java.math.BigDecimal exact = new java.math.BigDecimal(t).pow(2);
+		return exact.setScale(0, java.math.RoundingMode.CEILING).intValueExact() - 1;
 	}
 
 	/** Convenience: the position B's feature j is predicted at in A's frame minus A's feature i (px). */

@@ -30,8 +30,9 @@ final class DescriptorBuilder {
 		if (orientation < -Math.PI || orientation >= Math.PI)
 			orientation -= 2 * Math.PI * Math.floor((orientation + Math.PI) / (2 * Math.PI));
 		final double histWidth = HIST_SIGMAS * k.sigma;
-		int radius = (int) Math.round(histWidth * Math.sqrt(2) * (d + 1) * 0.5);
-		radius = (int) Math.min(radius, Math.sqrt((double) g.width * g.width + (double) g.height * g.height));
+		// capped at the field's diagonal before the int conversion (a huge sigma overflowed the int)
+		final int radius = (int) Math.min(Math.round(histWidth * Math.sqrt(2) * (d + 1) * 0.5), Math.sqrt((double) g.width *
+			g.width + (double) g.height * g.height));
 		if (weight.length < radius + 1) weight = new float[2 * radius + 2];
 		// Gaussian of sigma d/2 histogram widths; separable in pixel offsets because rotation keeps radii.
 		final double s = 0.5 * d * histWidth;

@@ -12,10 +12,15 @@ final class GaussianBlur {
 	/** Kernel half-width in sigmas; the tail beyond holds < 0.05% of the weight. */
 	static final double RADIUS_SIGMAS = 3.5;
 
+	/** SIFT's blurs stay below 2 * 20 (SiftParameters' initialSigma bound); this guards the kernel's size. */
+	static final double MAX_SIGMA = 1000;
+
 	private GaussianBlur() {}
 
 	/** Half kernel k[0..r], normalised so that k[0] + 2 * sum k[1..r] = 1. */
 	static float[] kernel(final double sigma) {
+		if (!(sigma > 0 && sigma <= MAX_SIGMA)) throw new IllegalArgumentException("blur sigma " + sigma +
+			" is outside (0, " + MAX_SIGMA + "]");
 		final int r = Math.max(1, (int) Math.ceil(RADIUS_SIGMAS * sigma));
 		final double[] k = new double[r + 1];
 		double sum = 0;

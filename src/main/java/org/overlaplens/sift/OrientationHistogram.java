@@ -16,7 +16,8 @@ final class OrientationHistogram {
 	/** Writes the orientations (radians in [-pi, pi)) to out; returns how many. */
 	int assign(final GradientField g, final Keypoint k, final double[] out) {
 		final double sigma = SIGMA_FACTOR * k.sigma;
-		final int r = (int) Math.round(RADIUS_FACTOR * k.sigma);
+		// no wider than the field (a huge sigma overflowed the int, and the window is clipped to the field anyway)
+		final int r = (int) Math.min(Math.round(RADIUS_FACTOR * k.sigma), g.width + g.height);
 		if (weight.length < r + 1) weight = new float[2 * r + 2];
 		// exp(-(i^2 + j^2) / 2s^2) = e(i) * e(j): r + 1 exponentials instead of (2r + 1)^2.
 		for (int i = 0; i <= r; i++)

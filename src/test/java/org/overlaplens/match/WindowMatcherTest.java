@@ -118,4 +118,45 @@ class WindowMatcherTest {
 		assertEquals(m.features.get(0).get(first.matches.get(0).indexA).x, pm.get(0).xa, 0);
 		assertEquals(m.features.get(1).get(first.matches.get(0).indexB).y, pm.get(0).yb, 0);
 	}
+
+	/** Two features per tile, descriptors 0 and (all values v). */
+	private static java.util.List<org.overlaplens.sift.Feature> pair(final double x, final double y, final int v) {
+		final byte[] d0 = new byte[128], d1 = new byte[128];
+		java.util.Arrays.fill(d1, (byte) v);
+		return java.util.Arrays.asList(new org.overlaplens.sift.Feature(x, y, 2, 0, d0), new org.overlaplens.sift.Feature(
+			x + 30, y, 2, 0, d1));
+	}
+
+	@Test
+	void extremeWindowsNormsAndPredictionsStayDefined() {
+		final TileGeometry a = TileGeometry.translated("a", 100, 100, 0, 0);
+		final TileGeometry b = TileGeometry.translated("b", 100, 100, 0, 0);
+		final java.util.List<org.overlaplens.sift.Feature> fa = pair(10, 10, 3), fb = pair(10.5, 10, 3);
+		// norm^2 beyond int (t = 1e10 -> t^2 saturates): every nearest neighbour within the window matches
+		assertEquals(2, new WindowMatcher().norm(1e10).match(fa, a, fb, b).size());
+		assertEquals(2, new WindowMatcher().norm(Double.MAX_VALUE).match(fa, a, fb, b).size());
+		// t just above 0: only identical descriptors (d^2 = 0 < t^2)
+		assertEquals(2, new WindowMatcher().norm(Double.MIN_VALUE).match(fa, a, fb, b).size());
+		assertEquals(0, new WindowMatcher().norm(Double.MIN_VALUE).match(fa, a, pair(10.5, 10, 4), b).stream()
+			.filter(m -> m.indexA == 1).count());
+		// an infinite window: one grid cell, still the nearest descriptor (mutual best keeps both)
+		final List<FeatureMatch> wide = new WindowMatcher().window(Double.POSITIVE_INFINITY).match(fa, a, fb, b);
+		assertEquals(2, wide.size());
+		for (final FeatureMatch m : wide) assertEquals(m.indexA, m.indexB);
+		// a tile whose affine sends every point to NaN predicts nowhere: no match, no exception
+		final TileGeometry nan = new TileGeometry("n", 100, 100, new double[] { 1, 0, 0, 1, Double.NaN, 0 });
+		assertEquals(0, new WindowMatcher().match(fa, a, fb, nan).size());
+	}
+
+	@Test
+	void theSquaredNormBoundIsExact() {
+		assertEquals(39999, WindowMatcher.maxDistanceSquared(200), "d < 200 <=> d^2 <= 39999");
+		assertEquals(40000, WindowMatcher.maxDistanceSquared(Math.nextUp(200.0)));
+		// Math.sqrt(17) lies above the root (its square in doubles rounds to 17): distance sqrt(17) is below it
+		assertEquals(17, WindowMatcher.maxDistanceSquared(Math.sqrt(17)));
+		assertEquals(16, WindowMatcher.maxDistanceSquared(Math.nextDown(Math.sqrt(17))));
+		assertEquals(0, WindowMatcher.maxDistanceSquared(Double.MIN_VALUE), "t^2 underflows: equal descriptors only");
+		assertEquals(0, WindowMatcher.maxDistanceSquared(1));
+		assertEquals(Integer.MAX_VALUE - 1, WindowMatcher.maxDistanceSquared(Double.POSITIVE_INFINITY));
+	}
 }

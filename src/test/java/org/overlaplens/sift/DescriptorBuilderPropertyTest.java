@@ -82,13 +82,14 @@ class DescriptorBuilderPropertyTest {
 
 	/**
 	 * A keypoint anywhere from a few pixels outside the field to inside it; its scale log-uniform from 0.05 to
-	 * 60 px, or one that puts the row or column next to it on a bin bound or a hair inside it (nextDown),
+	 * 60 px, sometimes 1e12 to Double.MAX_VALUE (window radii beyond int) or Double.MIN_VALUE, or one that puts the row or column next to it on a bin bound or a hair inside it (nextDown),
 	 * the edge of the reported crash.
 	 */
 	private static Keypoint randomKeypoint(final SplittableRandom rnd, final int w, final int h, final int d) {
 		final int px = rnd.nextInt(-3, w + 3), py = rnd.nextInt(-3, h + 3);
 		double sigma = Math.exp(rnd.nextDouble(Math.log(0.05), Math.log(60)));
-		if (rnd.nextInt(4) == 0) {
+		if (rnd.nextInt(20) == 0) sigma = new double[] { 1e12, 1e300, Double.MAX_VALUE, Double.MIN_VALUE }[rnd.nextInt(4)];
+		else if (rnd.nextInt(4) == 0) {
 			// perPixel = (bound - half) / i for an offset i, then nudged down one float ulp or not
 			final float half = d / 2f - 0.5f;
 			final int bound = rnd.nextInt(0, d + 1), i = rnd.nextInt(1, 4);

@@ -1,6 +1,7 @@
 package org.overlaplens.sift;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import org.junit.jupiter.api.Test;
 import org.overlaplens.util.Parallel;
@@ -42,5 +43,15 @@ class GaussianBlurTest {
 		// Truncation at 3.5 sigma removes a little of the variance.
 		assertEquals(9, vx / s, 0.1);
 		assertEquals(9, vy / s, 0.1);
+	}
+
+	@Test
+	void kernelRadiusOnAndAboveItsBoundAndBadSigmasRefused() {
+		assertEquals(8, GaussianBlur.kernel(2).length, "3.5 * 2 = 7 exactly: radius 7");
+		assertEquals(9, GaussianBlur.kernel(Math.nextUp(2.0)).length, "a hair above: radius 8");
+		assertEquals(2, GaussianBlur.kernel(Double.MIN_VALUE).length, "radius at least 1");
+		for (final double bad : new double[] { 0, -0.0, -1, Double.NaN, Double.POSITIVE_INFINITY, Math.nextUp(
+			GaussianBlur.MAX_SIGMA) })
+			assertThrows(IllegalArgumentException.class, () -> GaussianBlur.kernel(bad), "sigma " + bad);
 	}
 }
