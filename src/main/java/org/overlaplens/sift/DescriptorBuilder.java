@@ -102,8 +102,10 @@ final class DescriptorBuilder {
 	{
 		final int stride = n + 2, rowStride = (d + 2) * stride, w = g.width;
 		// Columns whose bin coordinate lies in (-1, d).
-		final int xa = Math.max(x0, k.px + (int) Math.floor((-1 - half) / perPixel) + 1);
-		final int xb = Math.min(x1, k.px + (int) Math.ceil((d - half) / perPixel) - 1);
+		// clamped in double: for a window wider than the field (perPixel -> 0) the bounds are +-infinity, and
+		// their int conversion overflowed k.px + MAX_VALUE, which dropped every column
+		final int xa = (int) Math.max(x0, Math.min(x1 + 1.0, k.px + Math.floor((-1 - half) / perPixel) + 1));
+		final int xb = (int) Math.min(x1, Math.max(x0 - 1.0, k.px + Math.ceil((d - half) / perPixel) - 1));
 		if (xb < xa) return;
 		final int nc = xb - xa + 1;
 		if (col0.length < nc) {

@@ -88,7 +88,7 @@ class DescriptorBuilderPropertyTest {
 	private static Keypoint randomKeypoint(final SplittableRandom rnd, final int w, final int h, final int d) {
 		final int px = rnd.nextInt(-3, w + 3), py = rnd.nextInt(-3, h + 3);
 		double sigma = Math.exp(rnd.nextDouble(Math.log(0.05), Math.log(60)));
-		if (rnd.nextInt(20) == 0) sigma = new double[] { 1e12, 1e300, Double.MAX_VALUE, Double.MIN_VALUE }[rnd.nextInt(4)];
+		if (rnd.nextInt(20) == 0) sigma = new double[] { 1e10, 1e12, 1e300, Double.MAX_VALUE, Double.MIN_VALUE }[rnd.nextInt(5)];
 		else if (rnd.nextInt(4) == 0) {
 			// perPixel = (bound - half) / i for an offset i, then nudged down one float ulp or not
 			final float half = d / 2f - 0.5f;
