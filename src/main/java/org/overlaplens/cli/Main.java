@@ -15,7 +15,7 @@ import picocli.CommandLine.Command;
 	description = "Measures the lens distortion of TEM camera tiles from their overlaps and writes the " +
 		"correction into TrakEM2 projects.",
 	subcommands = { SynthCommand.class, FeaturesCommand.class, EstimateCommand.class, FitCommand.class,
-		ApplyCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
+		ApplyCommand.class, UndistortCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
 public final class Main implements Runnable {
 
 	/** Exit status for bad input or a failed run (picocli uses 2 for bad usage). */

@@ -65,8 +65,16 @@ public final class ApplyPipeline {
 			throw OverlapLensException.inFile(resultJson, "the model folds over within the " + tile[0] + " x " +
 				tile[1] + " tile (K r^2 reaches 1); it cannot be written as a correction");
 
-		return correct(TrakEM2ProjectReader.read(project), map, String.valueOf(model.get("type")), tile, out,
-			forceSize, degree, log);
+		// render's form of the same correction beside the corrected project
+		final Path renderSpec = out.toAbsolutePath().normalize().resolveSibling("render_transform.json");
+		TrakEM2ProjectWriter.refuseInput(project, renderSpec);
+		AtomicFiles.refuseInput(resultJson, renderSpec, "--model file");
+		final Summary s = correct(TrakEM2ProjectReader.read(project), map, String.valueOf(model.get("type")), tile,
+			out, forceSize, degree, log);
+		RenderTransformJson.write(renderSpec, s.fit);
+		log.println("render transform spec -> " + renderSpec);
+		log.flush();
+		return s;
 	}
 
 	/**

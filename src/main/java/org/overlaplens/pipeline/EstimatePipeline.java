@@ -37,7 +37,6 @@ import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
-import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 
 /**
@@ -98,7 +97,7 @@ public final class EstimatePipeline {
 	private EstimateResult estimate(final Path out) {
 		// 1. the project, the layer, the tiles
 		timer.start("read");
-		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
+		final TrakEM2Project project = TileSetSource.read(o.project).project; // TrakEM2 XML or render specs
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		removeEarlierOutputs(out, patches);
@@ -271,6 +270,7 @@ public final class EstimatePipeline {
 		final Map<String, List<List<String>>> tables = EstimateReport.tables(fit, analyses, sweep);
 		AtomicFiles.writeString(out.resolve("report.html"), EstimateReport.html(o, project, patches, result, fit,
 			analyses, sweep, figures, tables, applied));
+		RenderTransformJson.write(out.resolve("render_transform.json"), applied.fit);
 		move(out.resolve(".corrected.xml.pending"), out.resolve("corrected.xml"));
 		deleteQuietly(out.resolve("error.txt"));
 		AtomicFiles.writeString(out.resolve("result.json"), Json.write(result));
@@ -376,7 +376,7 @@ public final class EstimatePipeline {
 	static final String[] OUTPUT_NAMES = { "corrected.xml", ".corrected.xml.pending", "result.json", "error.txt",
 		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
-		"correction_field.png", "sweep.png" };
+		"correction_field.png", "sweep.png", "render_transform.json" };
 
 	/**
 	 * Once the project is read: no tile image may be one of the outputs, and the other files of an earlier run

@@ -27,7 +27,7 @@ import org.overlaplens.plot.SweepFigure;
  * The {@code fit} command: correspondences measured by any tool (matches.csv), one tile size, tiles
  * identified by id. The fixed tile is the first one seen; initial offsets come from the median
  * displacement per pair, chained over a maximum spanning tree (by match count) from the fixed tile.
- * Writes DIR/result.json and, with a sweep, DIR/sweep.csv and DIR/sweep.png.
+ * Writes DIR/result.json, DIR/render_transform.json and, with a sweep, DIR/sweep.csv and DIR/sweep.png.
  */
 public final class FitPipeline {
 
@@ -59,6 +59,7 @@ public final class FitPipeline {
 		}
 		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
 		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
+		RenderTransformJson.write(outDir.resolve("render_transform.json"), nlt);
 		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(ResultJson.build(fit, NonLinearTransformJson
 			.of(nlt))));
 		if (dxs != null) {

@@ -62,6 +62,50 @@ public final class TrakEM2ProjectWriter {
 		});
 	}
 
+	/**
+	 * A copy of the project whose patches {@code newImages} names show other image files (undistort's corrected
+	 * tiles): only their file_path changes, written relative to {@code out}'s folder when the image lies below it,
+	 * else absolute; the project gets a new unuid and mipmaps folder, as the old previews show the old pixels.
+	 */
+	public static void writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+		final Path out)
+	{
+		refuseInput(project.file, out);
+		final Path outDir = out.toAbsolutePath().normalize().getParent();
+		final List<Edit> edits = new ArrayList<>();
+		final java.util.Set<Integer> relinked = new java.util.HashSet<>();
+		final StringBuilder key = new StringBuilder(String.valueOf(project.unuid)).append("|relinked");
+		for (final Map.Entry<String, Path> e : new TreeMap<>(newImages).entrySet()) {
+			final TrakEM2Patch p = project.patch(e.getKey());
+			if (p == null) throw OverlapLensException.inFile(project.file, "has no patch with oid " + e.getKey());
+			final XmlTextScanner.Attr a = project.scan.elements.get(p.elementIndex).attr("file_path");
+			relinked.add(a.valueStart);
+			final Path img = e.getValue().toAbsolutePath().normalize();
+			final String path = img.startsWith(outDir) ? outDir.relativize(img).toString() : img.toString();
+			edits.add(new Edit(a.valueStart, a.valueEnd, XmlText.escapeAttribute(path.replace('\\', '/')), edits.size()));
+			key.append('|').append(e.getKey()).append(':').append(path);
+		}
+		// the other patches keep their images, relative paths rewritten for the new folder
+		final List<Edit> relocated = new ArrayList<>();
+		relocateImages(project, outDir, relocated);
+		for (final Edit r : relocated)
+			if (!relinked.contains(r.start)) edits.add(new Edit(r.start, r.end, r.text, edits.size()));
+		final String unuid = Unuid.fromKey(key.toString());
+		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
+		setAttribute(project.text, pe, "unuid", unuid, edits);
+		setAttribute(project.text, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
+		final byte[] bytes = apply(project.text, edits).getBytes(project.charset);
+		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
+		AtomicFiles.write(out, o -> {
+			if (gz) {
+				final GZIPOutputStream z = new GZIPOutputStream(o, 1 << 16);
+				z.write(bytes);
+				z.finish();
+			}
+			else o.write(bytes);
+		});
+	}
+
 	/** Refuses an output path that is the input (also through a link), before any work is done. */
 	public static void refuseInput(final Path input, final Path out) {
 		final Path a = input.toAbsolutePath().normalize(), b = out.toAbsolutePath().normalize();

@@ -1,0 +1,59 @@
+package org.overlaplens.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+
+import org.overlaplens.pipeline.UndistortPipeline;
+import org.overlaplens.resample.StripResampler;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+@Command(name = "undistort", mixinStandardHelpOptions = true,
+	description = { "Writes lens-corrected tile images (for BigStitcher, Fiji's Grid/Collection stitching and other " +
+		"plain-image tools) and a copy of the project or render specs pointing at them.",
+		"Each tile of the model's size becomes DIR/<name>.tif: same size and bit depth, inverse mapping, read and " +
+			"written strip by strip; corners with no raw pixel are 0. The project (or specs) is written to DIR under " +
+			"its own name, with render tiles' lens corrections removed from their transforms. Inputs are never " +
+			"overwritten: a DIR that holds them under the output names is refused." })
+public final class UndistortCommand implements Callable<Integer> {
+
+	@Mixin
+	CommonOptions common;
+
+	@Spec
+	CommandSpec spec;
+
+	@Parameters(index = "0", paramLabel = "PROJECT-or-SPECS",
+		description = "A TrakEM2 project (.xml, .xml.gz) or render tile specs (.json); not modified.")
+	Path input;
+
+	@Option(names = "--model", required = true, paramLabel = "RESULT.json", description = "result.json of estimate or fit (its \"model\").")
+	Path model;
+
+	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Folder for the corrected tiles and the project or specs.")
+	Path out;
+
+	@Option(names = "--interpolation", defaultValue = "bicubic", paramLabel = "bilinear|bicubic",
+		description = "Resampling of the raw tile (default: ${DEFAULT-VALUE}).")
+	String interpolation;
+
+	@Override
+	public Integer call() {
+		final StripResampler.Interpolation ip;
+		switch (interpolation) {
+			case "bilinear": ip = StripResampler.Interpolation.BILINEAR; break;
+			case "bicubic": ip = StripResampler.Interpolation.BICUBIC; break;
+			default: throw new org.overlaplens.OverlapLensException("--interpolation must be bilinear or bicubic, is '" +
+				interpolation + "'");
+		}
+		final PrintWriter log = spec.commandLine().getOut();
+		UndistortPipeline.run(input, model, out, ip, log);
+		return 0;
+	}
+}

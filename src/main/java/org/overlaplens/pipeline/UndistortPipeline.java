@@ -1,0 +1,179 @@
+package org.overlaplens.pipeline;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.io.GreyTileImage;
+import org.overlaplens.io.RenderSpecsFile;
+import org.overlaplens.model.LensModel;
+import org.overlaplens.model.ModelJson;
+import org.overlaplens.render.ImageUrl;
+import org.overlaplens.render.TilePlacementSpec;
+import org.overlaplens.render.TileSpec;
+import org.overlaplens.render.TransformSpec;
+import org.overlaplens.resample.InverseGrid;
+import org.overlaplens.resample.StripResampler;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2ProjectWriter;
+
+/**
+ * {@code undistort}: corrected tile images for tools that take plain images (BigStitcher, Fiji's Grid/Collection
+ * stitching). Each tile of the model's size is resampled by inverse mapping - output pixel (x, y) is the corrected
+ * coordinate (x, y), its value the raw tile's at the model's inverse there - into DIR/&lt;name&gt;.tif, same size
+ * and bit depth, strip by strip; corrected coordinates with no raw pixel are 0. Then the project (or the render
+ * specs) is written to DIR under its own name, pointing at the new images, with the lens correction removed
+ * from render tiles' transforms (it is now in the pixels). Images first, the project last: a failed run leaves
+ * no project pointing at missing tiles.
+ */
+public final class UndistortPipeline {
+
+	private UndistortPipeline() {}
+
+	/** Output rows resampled at a time (a strip of the TIFF). */
+	static final int STRIP_ROWS = 64;
+	/** Spacing of the inverse map's nodes (see {@link InverseGrid}). */
+	static final int GRID_STEP = 16;
+
+	/** What undistort wrote. */
+	public static final class Summary {
+		public final Path project;
+		/** Patch oid -> corrected image. */
+		public final Map<String, Path> images;
+		public final List<String> skipped;
+
+		Summary(final Path project, final Map<String, Path> images, final List<String> skipped) {
+			this.project = project;
+			this.images = images;
+			this.skipped = skipped;
+		}
+	}
+
+	public static Summary run(final Path input, final Path resultJson, final Path outDir,
+		final StripResampler.Interpolation interpolation, final PrintWriter log)
+	{
+		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
+		final LensModel lens = ModelJson.lensModel(model, resultJson);
+		final int[] tile = ModelJson.tileSize(model, resultJson);
+		final String fold = lens.foldProblem();
+		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it has no inverse to resample with");
+		final Path outProject = outDir.resolve(input.getFileName().toString());
+		if (AtomicFiles.sameFile(input, outProject)) throw OverlapLensException.inFile(outDir, "holds the input " +
+			input.getFileName() + ", which the undistorted copy would replace; choose another --out");
+		AtomicFiles.refuseInput(resultJson, outProject, "--model file");
+
+		final TileSetSource source = TileSetSource.read(input);
+		final List<TrakEM2Patch> patches = source.project.patches();
+		if (patches.isEmpty()) throw OverlapLensException.inFile(input, "has no tiles");
+		// which tiles, and where their images go: refuse every collision before anything is written
+		final Map<String, Path> images = new LinkedHashMap<>();
+		final Map<Path, TrakEM2Patch> byOutput = new LinkedHashMap<>();
+		final List<String> skipped = new ArrayList<>();
+		for (final TrakEM2Patch p : patches) {
+			if (p.sliceIndex >= 0) throw OverlapLensException.inFile(input, p + " is slice " + p.sliceIndex + " of a stack; " +
+				"undistort reads single images");
+			if (source.render == null && p.hasCoordinateTransform()) throw OverlapLensException.inFile(input, p +
+				" already has a coordinate transform; undistort the uncorrected project (the one estimate measured)");
+			if (p.oWidth != tile[0] || p.oHeight != tile[1]) {
+				log.println(String.format(Locale.ROOT, "warning: %s is %d x %d px, not the model's %d x %d; left as it is",
+					p, p.oWidth, p.oHeight, tile[0], tile[1]));
+				skipped.add(p.oid);
+				continue;
+			}
+			final Path out = outDir.resolve(baseName(p.imagePath) + ".tif").toAbsolutePath().normalize();
+			final TrakEM2Patch other = byOutput.put(out, p);
+			if (other != null) throw OverlapLensException.inFile(input, p + " and " + other + " both have images named " +
+				baseName(p.imagePath) + "; undistort writes DIR/<name>.tif and cannot keep both");
+			images.put(p.oid, out);
+		}
+		if (images.isEmpty()) throw OverlapLensException.inFile(input, "no tile has the model's size " + tile[0] + " x " +
+			tile[1] + " px");
+		for (final TrakEM2Patch p : patches) for (final Path out : byOutput.keySet())
+			if (AtomicFiles.sameFile(p.imagePath, out)) throw OverlapLensException.inFile(outDir, "holds the input image " +
+				p.imagePath.getFileName() + ", which its corrected tile would replace; choose another --out");
+		for (final Path out : byOutput.keySet()) if (AtomicFiles.sameFile(input, out) || AtomicFiles.sameFile(resultJson,
+			out)) throw OverlapLensException.inFile(out, "is an input; choose another --out");
+		prepareFolder(outDir);
+
+		// one inverse map for all tiles (one camera, one tile size)
+		final InverseGrid grid = new InverseGrid(lens::inverse, tile[0], tile[1], GRID_STEP);
+		for (final Map.Entry<String, Path> e : images.entrySet()) {
+			final TrakEM2Patch p = source.project.patch(e.getKey());
+			undistort(p, grid, interpolation, e.getValue());
+			log.println(String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e.getValue()));
+		}
+
+		if (source.render == null) TrakEM2ProjectWriter.writeRelinked(source.project, images, outProject);
+		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input));
+		log.println(String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(), patches.size(),
+			interpolation.name().toLowerCase(Locale.ROOT), outProject));
+		log.flush();
+		return new Summary(outProject, images, skipped);
+	}
+
+	private static void undistort(final TrakEM2Patch p, final InverseGrid grid,
+		final StripResampler.Interpolation interpolation, final Path out)
+	{
+		try (GreyTileImage raw = GreyTileImage.open(p.imagePath)) {
+			if (raw.width != p.oWidth || raw.height != p.oHeight) throw OverlapLensException.inFile(p.imagePath, "is " +
+				raw.width + " x " + raw.height + " px but the project says " + p.oWidth + " x " + p.oHeight);
+			final int w = raw.width, h = raw.height;
+			final float max = raw.bitDepth == 8 ? 255 : 65535;
+			final float[] strip = new float[STRIP_ROWS * w];
+			GreyTileImage.writeTiff(out, w, h, raw.bitDepth, STRIP_ROWS, (y0, rows, pixels) -> {
+				final int[] band = StripResampler.rawRows(grid, y0, rows, h);
+				final int n = band[1] - band[0];
+				final float[] rawRows = new float[Math.max(0, n) * w];
+				raw.readRows(band[0], n, rawRows);
+				StripResampler.resample(grid, y0, rows, rawRows, band[0], n, w, h, interpolation, 0f, strip);
+				for (int i = 0; i < rows * w; i++) {
+					final float v = Math.round(strip[i]);
+					pixels[i] = (short) (v < 0 ? 0 : v > max ? max : v);
+				}
+			});
+		}
+	}
+
+	/** The specs with each corrected tile's image replaced and its lens correction removed. */
+	private static Object renderSpecs(final TileSetSource source, final Map<String, Path> images, final Path file) {
+		final Map<String, Path> byTile = new LinkedHashMap<>();
+		for (final Map.Entry<String, Path> e : images.entrySet())
+			byTile.put(source.tileOf(source.project.patch(e.getKey())).tileId, e.getValue());
+		final List<Map<String, Object>> out = new ArrayList<>();
+		for (final TileSpec t : source.render.tiles()) {
+			final Path img = byTile.get(t.tileId);
+			if (img == null) {
+				out.add(t.toJson());
+				continue;
+			}
+			final TransformSpec kept = TilePlacementSpec.withoutLensCorrection(t.transforms, source.render.shared(), file,
+				"tile " + t.tileId);
+			out.add(t.toJson(ImageUrl.of(img), kept));
+		}
+		return source.render.toJson(out);
+	}
+
+	private static String baseName(final Path image) {
+		final String n = image.getFileName().toString();
+		final int dot = n.lastIndexOf('.');
+		return dot > 0 ? n.substring(0, dot) : n;
+	}
+
+	private static void prepareFolder(final Path out) {
+		try {
+			Files.createDirectories(out);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(out, "cannot create the output folder: " + AtomicFiles.describe(e));
+		}
+		if (!Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is not a folder");
+	}
+}
