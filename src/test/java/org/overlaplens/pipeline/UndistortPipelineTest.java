@@ -1,0 +1,154 @@
+package org.overlaplens.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.io.Json;
+import org.overlaplens.io.RenderSpecsFile;
+import org.overlaplens.render.TileSpec;
+import org.overlaplens.render.TileSpecCollection;
+import org.overlaplens.resample.StripResampler;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.trakem2.TrakEM2ProjectReader;
+
+/**
+ * A 2x2 montage of 768 px tiles with a strong distortion (about 9 px at the corners), estimated through
+ * project.xml and through render specs of the same tiles, undistorted, and estimated again.
+ */
+class UndistortPipelineTest {
+
+	@TempDir
+	static Path dir;
+
+	static SynthPipeline.Result montage;
+	static Path specs;
+	static EstimateResult viaXml, viaSpecs;
+
+	@BeforeAll
+	static void estimate() {
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("montage");
+		s.tile = 768;
+		s.k = 6e-8;
+		s.offsetError = 3;
+		s.seed = 3;
+		montage = SynthPipeline.run(s);
+		specs = RenderMontage.write(montage.project, dir.resolve("specs").resolve("tiles.json"));
+		viaXml = new EstimatePipeline(options(montage.project, "xml"), Progress.NONE).run();
+		viaSpecs = new EstimatePipeline(options(specs, "specs"), Progress.NONE).run();
+	}
+
+	static EstimateOptions options(final Path project, final String out) {
+		final EstimateOptions o = new EstimateOptions();
+		o.project = project;
+		o.outDir = dir.resolve(out);
+		return o;
+	}
+
+	@Test
+	void renderSpecsGiveTheSameModelAsTheProject() throws Exception {
+		assertEquals(viaXml.resultJson().get("model"), viaSpecs.resultJson().get("model"));
+		assertEquals(viaXml.resultJson().get("offsets"), viaSpecs.resultJson().get("offsets"));
+		assertEquals(montage.truth.k, viaXml.fit().modelValues[0], 0.03 * montage.truth.k);
+		// render_transform.json holds corrected.xml's data string
+		final String xml = new String(Files.readAllBytes(dir.resolve("xml").resolve("corrected.xml")),
+			StandardCharsets.ISO_8859_1);
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> spec = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(dir.resolve(
+			"specs").resolve("render_transform.json")), StandardCharsets.UTF_8));
+		assertTrue(xml.contains("data=\"" + spec.get("dataString") + "\""));
+		assertEquals("mpicbg.trakem2.transform.NonLinearCoordinateTransform", spec.get("className"));
+	}
+
+	@Test
+	void theOverlapsOfUndistortedTilesAgreeToTheFitsResidual() {
+		final StringWriter log = new StringWriter();
+		final UndistortPipeline.Summary u = UndistortPipeline.run(montage.project, viaXml.resultFile(), dir.resolve(
+			"undistorted"), StripResampler.Interpolation.BILINEAR, new PrintWriter(log, true));
+		assertEquals(4, u.images.size());
+		final TrakEM2Project p = TrakEM2ProjectReader.read(u.project);
+		for (final TrakEM2Patch patch : p.patches()) {
+			assertEquals(dir.resolve("undistorted").resolve(patch.title + ".tif").toAbsolutePath(), patch.imagePath);
+			assertFalse(patch.hasCoordinateTransform());
+		}
+		// measured again on the corrected tiles: no distortion left, and the residual without a correction is
+		// the first fit's residual with it
+		final LensFit first = viaXml.fit();
+		final LensFit again = new EstimatePipeline(options(u.project, "undistorted-estimate"), Progress.NONE).run().fit();
+		System.out.printf("undistort: raw tiles residual rms %.3f px -> fit %.3f px; undistorted tiles %.3f px " +
+			"(K %.3g -> %.3g)%n", first.before.rms, first.after.rms, again.before.rms, first.modelValues[0],
+			again.modelValues[0]);
+		assertTrue(again.before.rms < 1.15 * first.after.rms + 0.02, again.before.rms + " vs " + first.after.rms);
+		assertTrue(first.before.rms > 3 * again.before.rms, "the raw tiles disagree far more");
+		assertEquals(0, again.modelValues[0], 0.05 * first.modelValues[0], "no distortion left");
+	}
+
+	@Test
+	void renderSpecsAreWrittenWithTheNewImagesAndWithoutTheLensCorrection() throws Exception {
+		final Path out = dir.resolve("undistorted-specs");
+		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, viaSpecs.resultFile(), out,
+			StripResampler.Interpolation.BICUBIC, new PrintWriter(new StringWriter()));
+		final TileSpecCollection c = RenderSpecsFile.read(u.project);
+		assertEquals(TileSpecCollection.Shape.RESOLVED, c.shape);
+		for (final TileSpec t : c.tiles()) {
+			assertTrue(t.imageUrl.startsWith("file:") && t.imageUrl.endsWith(".tif"), t.imageUrl);
+			assertTrue(Files.isRegularFile(java.nio.file.Paths.get(java.net.URI.create(t.imageUrl))));
+			assertEquals(2, t.transforms.children().size(), "no lens correction was there, none is removed");
+		}
+		// a tile spec that carries the lens correction first gets it removed
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> json = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(specs),
+			StandardCharsets.UTF_8));
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> shared = (Map<String, Object>) json.get("transformIdToSpecMap");
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> lens = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(dir.resolve(
+			"specs").resolve("render_transform.json")), StandardCharsets.UTF_8));
+		shared.put((String) lens.get("id"), lens);
+		for (final Object t : ((Map<String, Object>) json.get("tileIdToSpecMap")).values()) {
+			@SuppressWarnings("unchecked")
+			final List<Object> list = (List<Object>) ((Map<String, Object>) ((Map<String, Object>) t).get("transforms"))
+				.get("specList");
+			list.add(0, RenderMontage.map("type", "ref", "refId", lens.get("id")));
+		}
+		final Path lensSpecs = dir.resolve("lens-specs").resolve("tiles.json");
+		RenderSpecsFile.write(lensSpecs, json);
+		final Path out2 = dir.resolve("undistorted-lens-specs");
+		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
+			StripResampler.Interpolation.BICUBIC, new PrintWriter(new StringWriter()));
+		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(2, t.transforms.children().size());
+		for (final Path img : u.images.values())
+			assertArrayEquals(Files.readAllBytes(img), Files.readAllBytes(out2.resolve(img.getFileName())));
+	}
+
+	@Test
+	void inputsAreNeverOverwritten() {
+		final Path folder = montage.project.getParent();
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(
+			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, new PrintWriter(
+				new StringWriter())));
+		assertTrue(e.getMessage().contains("choose another --out"), e.getMessage());
+		// the specs' folder does not hold the images, but the specs themselves would be replaced
+		final OverlapLensException s = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(specs,
+			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, new PrintWriter(
+				new StringWriter())));
+		assertTrue(s.getMessage().contains("holds the input tiles.json"), s.getMessage());
+	}
+}
