@@ -75,6 +75,20 @@ class ApplyCommandTest {
 			final double e = NonLinearTransformFit.error(CoordinateTransforms.toPointMap(patch.transforms.get(0)), truth, 640, 480)[0];
 			assertTrue(e < 0.01, "fit error " + e);
 		}
+		// render's form of the same correction beside it: the data string of the corrected patches
+		final Map<?, ?> spec = (Map<?, ?>) parse(dir.resolve("render_transform.json"));
+		assertEquals("mpicbg.trakem2.transform.NonLinearCoordinateTransform", spec.get("className"));
+		assertEquals(p.patches().get(0).transforms.get(0).data, spec.get("dataString"));
+		assertEquals(Arrays.asList("lens"), ((Map<?, ?>) spec.get("metaData")).get("labels"));
+	}
+
+	private static Object parse(final Path json) {
+		try {
+			return Json.parse(new String(Files.readAllBytes(json), StandardCharsets.UTF_8));
+		}
+		catch (final Exception e) {
+			throw new AssertionError(json + ": " + e);
+		}
 	}
 
 	@Test

@@ -53,6 +53,9 @@ class FitCommandTest {
 		final Map<String, Object> nlt = (Map<String, Object>) root.get("nonlinear_transform");
 		assertEquals("lenscorrection.NonLinearTransform", nlt.get("class"), "apply-ready, as estimate's");
 		assertTrue((Double) nlt.get("max_fit_error_px") < 0.01);
+		final Map<String, Object> render = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
+			"render_transform.json")), java.nio.charset.StandardCharsets.UTF_8));
+		assertEquals(nlt.get("data"), render.get("dataString"), "render's spec carries the same data string");
 		assertTrue(Files.size(out.resolve("sweep.png")) > 1000);
 		assertEquals(16, Files.readAllLines(out.resolve("sweep.csv")).size());
 		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(csv)), "input modified");

@@ -1,0 +1,51 @@
+package org.overlaplens.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class UndistortCommandTest {
+
+	@TempDir
+	Path dir;
+	final StringWriter out = new StringWriter(), err = new StringWriter();
+
+	private int run(final String... args) {
+		return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+	}
+
+	@Test
+	void helpNamesTheOptions() {
+		assertEquals(0, run("undistort", "--help"));
+		for (final String o : new String[] { "PROJECT-or-SPECS", "--model", "--out", "--interpolation" })
+			assertTrue(out.toString().contains(o), out.toString());
+		assertEquals(0, run("--help"));
+		assertTrue(out.toString().contains("undistort"), out.toString());
+	}
+
+	@Test
+	void badInputIsOneLine() throws Exception {
+		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json");
+		Files.write(specs, "[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": {\"imageUrl\": \"a.tif\"}}}]"
+			.getBytes(StandardCharsets.UTF_8));
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
+			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", dir.resolve("o")
+			.toString(), "--interpolation", "nearest"));
+		assertTrue(err.toString().contains("--interpolation must be bilinear or bicubic"), err.toString());
+		err.getBuffer().setLength(0);
+		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", dir.resolve("o").toString()));
+		assertTrue(err.toString().contains("a.tif: no such image file"), err.toString());
+		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
+		assertFalse(Files.exists(dir.resolve("o").resolve("s.json")), "no specs pointing at missing tiles");
+	}
+}
