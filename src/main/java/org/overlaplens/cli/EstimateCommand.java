@@ -21,10 +21,11 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "estimate", mixinStandardHelpOptions = true, sortOptions = false,
-	description = { "Estimates the lens distortion from the overlaps of a TrakEM2 project and writes the corrected " +
-		"project and a report.",
-		"Outputs in DIR: result.json, matches.csv, corrected.xml, report.html, patch_stats.csv, " +
-			"band_regression.csv, sweep.csv (when swept), figures (PNG), run.json (timings)." })
+	description = { "Estimates the lens distortion from the overlaps of a TrakEM2 project (or of render tile specs) and " +
+		"writes the corrected project and a report.",
+		"Outputs in DIR: result.json, matches.csv, corrected.xml, render_transform.json (the correction as a render " +
+			"transform spec), report.html, patch_stats.csv, band_regression.csv, sweep.csv (when swept), figures (PNG), " +
+			"run.json (timings)." })
 public final class EstimateCommand implements Callable<Integer> {
 
 	@Mixin
@@ -33,7 +34,8 @@ public final class EstimateCommand implements Callable<Integer> {
 	@Spec
 	CommandSpec spec;
 
-	@Parameters(index = "0", paramLabel = "PROJECT.xml", description = "TrakEM2 project (.xml or .xml.gz).")
+	@Parameters(index = "0", paramLabel = "PROJECT.xml", description = "TrakEM2 project (.xml or .xml.gz), or render " +
+		"tile specs (.json: an array of tile specs or render's resolved tiles; one layer per z; file: image URLs).")
 	Path project;
 
 	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")

@@ -17,7 +17,9 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "fit", mixinStandardHelpOptions = true,
-	description = "Fits a distortion model to correspondences measured by other tools (matches.csv).")
+	description = { "Fits a distortion model to correspondences measured by other tools (matches.csv).",
+		"Outputs in DIR: result.json, render_transform.json (the correction as a render transform spec), sweep.csv " +
+			"and sweep.png (when swept)." })
 public final class FitCommand implements Callable<Integer> {
 
 	@Mixin

@@ -13,7 +13,7 @@ import picocli.CommandLine.Command;
  */
 @Command(name = "overlap-lens", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
 	description = "Measures the lens distortion of TEM camera tiles from their overlaps and writes the " +
-		"correction into TrakEM2 projects.",
+		"correction into TrakEM2 projects, render transform specs or corrected tile images.",
 	subcommands = { SynthCommand.class, FeaturesCommand.class, EstimateCommand.class, FitCommand.class,
 		ApplyCommand.class, UndistortCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
 public final class Main implements Runnable {
