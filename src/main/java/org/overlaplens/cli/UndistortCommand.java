@@ -43,6 +43,9 @@ public final class UndistortCommand implements Callable<Integer> {
 		description = "Resampling of the raw tile (default: ${DEFAULT-VALUE}).")
 	String interpolation;
 
+	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores); the output is the same for any.")
+	Integer threads;
+
 	@Override
 	public Integer call() {
 		final StripResampler.Interpolation ip;
@@ -53,7 +56,8 @@ public final class UndistortCommand implements Callable<Integer> {
 				interpolation + "'");
 		}
 		final PrintWriter log = spec.commandLine().getOut();
-		UndistortPipeline.run(input, model, out, ip, log);
+		UndistortPipeline.run(input, model, out, ip, threads == null ? Runtime.getRuntime().availableProcessors() :
+			Math.max(1, threads), log);
 		return 0;
 	}
 }

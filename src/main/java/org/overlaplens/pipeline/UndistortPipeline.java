@@ -24,6 +24,7 @@ import org.overlaplens.resample.InverseGrid;
 import org.overlaplens.resample.StripResampler;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectWriter;
+import org.overlaplens.util.Parallel;
 
 /**
  * {@code undistort}: corrected tile images for tools that take plain images (BigStitcher, Fiji's Grid/Collection
@@ -59,6 +60,13 @@ public final class UndistortPipeline {
 
 	public static Summary run(final Path input, final Path resultJson, final Path outDir,
 		final StripResampler.Interpolation interpolation, final PrintWriter log)
+	{
+		return run(input, resultJson, outDir, interpolation, 1, log);
+	}
+
+	/** @param threads rows of a strip are resampled in parallel; the output is the same for any count */
+	public static Summary run(final Path input, final Path resultJson, final Path outDir,
+		final StripResampler.Interpolation interpolation, final int threads, final PrintWriter log)
 	{
 		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
 		final LensModel lens = ModelJson.lensModel(model, resultJson);
@@ -105,10 +113,13 @@ public final class UndistortPipeline {
 
 		// one inverse map for all tiles (one camera, one tile size)
 		final InverseGrid grid = new InverseGrid(lens::inverse, tile[0], tile[1], GRID_STEP);
-		for (final Map.Entry<String, Path> e : images.entrySet()) {
-			final TrakEM2Patch p = source.project.patch(e.getKey());
-			undistort(p, grid, interpolation, e.getValue());
-			log.println(String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e.getValue()));
+		try (Parallel parallel = new Parallel(threads)) {
+			for (final Map.Entry<String, Path> e : images.entrySet()) {
+				final TrakEM2Patch p = source.project.patch(e.getKey());
+				undistort(p, grid, interpolation, e.getValue(), parallel);
+				log.println(String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e.getValue()));
+				log.flush();
+			}
 		}
 
 		if (source.render == null) TrakEM2ProjectWriter.writeRelinked(source.project, images, outProject);
@@ -120,7 +131,7 @@ public final class UndistortPipeline {
 	}
 
 	private static void undistort(final TrakEM2Patch p, final InverseGrid grid,
-		final StripResampler.Interpolation interpolation, final Path out)
+		final StripResampler.Interpolation interpolation, final Path out, final Parallel parallel)
 	{
 		try (GreyTileImage raw = GreyTileImage.open(p.imagePath)) {
 			if (raw.width != p.oWidth || raw.height != p.oHeight) throw OverlapLensException.inFile(p.imagePath, "is " +
@@ -133,7 +144,8 @@ public final class UndistortPipeline {
 				final int n = band[1] - band[0];
 				final float[] rawRows = new float[Math.max(0, n) * w];
 				raw.readRows(band[0], n, rawRows);
-				StripResampler.resample(grid, y0, rows, rawRows, band[0], n, w, h, interpolation, 0f, strip);
+				parallel.forEach(rows, 4, (from, to) -> StripResampler.resample(grid, y0 + from, to - from, rawRows, band[0],
+					n, w, h, interpolation, 0f, strip, from * w));
 				for (int i = 0; i < rows * w; i++) {
 					final float v = Math.round(strip[i]);
 					pixels[i] = (short) (v < 0 ? 0 : v > max ? max : v);

@@ -30,6 +30,14 @@ public final class StripResampler {
 		final int bandRows, final int rawWidth, final int rawHeight, final Interpolation ip, final float fill,
 		final float[] out)
 	{
+		resample(g, y0, rows, band, bandY0, bandRows, rawWidth, rawHeight, ip, fill, out, 0);
+	}
+
+	/** As above, output row y0 + r written at out[outOffset + r * g.width] (threads share one strip buffer). */
+	public static void resample(final InverseGrid g, final int y0, final int rows, final float[] band, final int bandY0,
+		final int bandRows, final int rawWidth, final int rawHeight, final Interpolation ip, final float fill,
+		final float[] out, final int outOffset)
+	{
 		final double[] p = new double[2];
 		final int w = g.width;
 		for (int r = 0; r < rows; r++) {
@@ -41,7 +49,7 @@ public final class StripResampler {
 				if (!(sx >= -0.5 && sx <= rawWidth - 0.5 && sy >= -0.5 && sy <= rawHeight - 0.5)) v = fill;
 				else v = ip == Interpolation.BILINEAR ? bilinear(band, bandY0, bandRows, rawWidth, rawHeight, sx, sy)
 					: bicubic(band, bandY0, bandRows, rawWidth, rawHeight, sx, sy);
-				out[r * w + x] = v;
+				out[outOffset + r * w + x] = v;
 			}
 		}
 	}

@@ -132,8 +132,9 @@ class UndistortPipelineTest {
 		RenderSpecsFile.write(lensSpecs, json);
 		final Path out2 = dir.resolve("undistorted-lens-specs");
 		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
-			StripResampler.Interpolation.BICUBIC, new PrintWriter(new StringWriter()));
+			StripResampler.Interpolation.BICUBIC, 3, new PrintWriter(new StringWriter()));
 		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(2, t.transforms.children().size());
+		// the same pixels, with 3 threads as with 1
 		for (final Path img : u.images.values())
 			assertArrayEquals(Files.readAllBytes(img), Files.readAllBytes(out2.resolve(img.getFileName())));
 	}
