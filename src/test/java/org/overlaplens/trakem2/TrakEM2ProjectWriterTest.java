@@ -236,4 +236,26 @@ class TrakEM2ProjectWriterTest {
 		assertTrue(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).contains(
 			"file_path=\"../../tiles/a.tif\""));
 	}
+
+	@Test
+	void relinkedChangesOnlyTheImagePathsAndTheUnuid() throws Exception {
+		final Path in = dir.resolve("p.xml");
+		TrakEM2ProjectCreator.write(in, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
+			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "tiles/b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
+		final Path out = dir.resolve("undistorted").resolve("p.xml");
+		TrakEM2ProjectWriter.writeRelinked(p, Collections.singletonMap("5", dir.resolve("undistorted").resolve("a.tif")),
+			out);
+		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
+		assertEquals(dir.resolve("undistorted").resolve("a.tif").toAbsolutePath(), q.patches().get(0).imagePath);
+		assertEquals(p.patches().get(1).imagePath, q.patches().get(1).imagePath, "the other tile keeps its image");
+		assertNotEquals(p.unuid, q.unuid);
+		assertNotEquals(p.mipmapsFolder, q.mipmapsFolder);
+		final String t = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
+		assertTrue(t.contains("file_path=\"a.tif\"") && t.contains("file_path=\"../tiles/b.tif\""), t);
+		final String original = new String(Files.readAllBytes(in), StandardCharsets.ISO_8859_1);
+		assertEquals(original.replace(p.unuid, q.unuid).replace("tiles/a.tif", "a.tif").replace("tiles/b.tif",
+			"../tiles/b.tif"), t, "nothing else changes");
+		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeRelinked(p, Collections.emptyMap(), in));
+	}
 }
