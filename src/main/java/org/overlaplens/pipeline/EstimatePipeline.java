@@ -82,6 +82,7 @@ public final class EstimatePipeline {
 			// no result.json or corrected.xml from a failed run; say why in a clearly named file
 			deleteQuietly(out.resolve("result.json"));
 			deleteQuietly(out.resolve("corrected.xml"));
+			deleteQuietly(out.resolve("render_transform.json"));
 			deleteQuietly(out.resolve(".corrected.xml.pending"));
 			try {
 				AtomicFiles.writeString(out.resolve("error.txt"), "estimate failed: " +

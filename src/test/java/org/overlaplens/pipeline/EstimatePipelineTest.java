@@ -167,6 +167,7 @@ class EstimatePipelineTest {
 		final EstimateOptions o = options("failed");
 		new EstimatePipeline(options("failed"), Progress.NONE).run();
 		assertTrue(Files.exists(o.outDir.resolve("result.json")));
+		assertTrue(Files.exists(o.outDir.resolve("render_transform.json")));
 		o.tiles = new int[] { 0, 9 };
 		try {
 			new EstimatePipeline(o, Progress.NONE).run();
@@ -176,6 +177,7 @@ class EstimatePipelineTest {
 		}
 		assertFalse(Files.exists(o.outDir.resolve("result.json")), "the earlier result does not pass for this run's");
 		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
+		assertFalse(Files.exists(o.outDir.resolve("render_transform.json")), "nor the earlier render transform spec");
 		assertTrue(new String(Files.readAllBytes(o.outDir.resolve("error.txt")), "UTF-8").contains("out of range"));
 	}
 }
