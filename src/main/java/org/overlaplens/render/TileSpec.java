@@ -95,7 +95,8 @@ public final class TileSpec {
 
 	/**
 	 * The JSON object with the level-0 image replaced by {@code newImageUrl} (other levels and masks dropped:
-	 * they show the old pixels) and the transforms replaced by {@code newTransforms}; every other member kept.
+	 * they show the old pixels) and the transforms replaced by {@code newTransforms} (then without the bounding box
+	 * minX..maxY, which the old transforms gave); every other member kept.
 	 */
 	public Map<String, Object> toJson(final String newImageUrl, final TransformSpec newTransforms) {
 		final Map<String, Object> m = new LinkedHashMap<>(members);
@@ -106,7 +107,11 @@ public final class TileSpec {
 			levels.put("0", level);
 			m.put("mipmapLevels", levels);
 		}
-		if (newTransforms != null) m.put("transforms", newTransforms.toJson());
+		if (newTransforms != null) {
+			m.put("transforms", newTransforms.toJson());
+			// the bounding box came from the old transforms; render derives it again where it is missing
+			for (final String k : new String[] { "minX", "minY", "maxX", "maxY" }) m.remove(k);
+		}
 		return m;
 	}
 
