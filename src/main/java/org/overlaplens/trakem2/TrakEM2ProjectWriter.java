@@ -50,8 +50,12 @@ public final class TrakEM2ProjectWriter {
 	{
 		refuseInput(project.file, out);
 		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent());
+		writeProjectBytes(out, text.getBytes(project.charset));
+	}
+
+	/** The project's bytes to out, gzipped when its name ends in .gz, by a temporary name. */
+	private static void writeProjectBytes(final Path out, final byte[] bytes) {
 		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
-		final byte[] bytes = text.getBytes(project.charset);
 		AtomicFiles.write(out, o -> {
 			if (gz) {
 				final GZIPOutputStream z = new GZIPOutputStream(o, 1 << 16);
@@ -94,16 +98,7 @@ public final class TrakEM2ProjectWriter {
 		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
 		setAttribute(project.text, pe, "unuid", unuid, edits);
 		setAttribute(project.text, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
-		final byte[] bytes = apply(project.text, edits).getBytes(project.charset);
-		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
-		AtomicFiles.write(out, o -> {
-			if (gz) {
-				final GZIPOutputStream z = new GZIPOutputStream(o, 1 << 16);
-				z.write(bytes);
-				z.finish();
-			}
-			else o.write(bytes);
-		});
+		writeProjectBytes(out, apply(project.text, edits).getBytes(project.charset));
 	}
 
 	/** Refuses an output path that is the input (also through a link), before any work is done. */
