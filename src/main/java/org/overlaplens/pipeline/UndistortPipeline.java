@@ -109,6 +109,11 @@ public final class UndistortPipeline {
 				p.imagePath.getFileName() + ", which its corrected tile would replace; choose another --out");
 		for (final Path out : byOutput.keySet()) if (AtomicFiles.sameFile(input, out) || AtomicFiles.sameFile(resultJson,
 			out)) throw OverlapLensException.inFile(out, "is an input; choose another --out");
+		// a missing tile must fail the run before the first corrected tile is written
+		for (final String oid : images.keySet()) {
+			final Path raw = source.project.patch(oid).imagePath;
+			if (!Files.isRegularFile(raw)) throw OverlapLensException.inFile(raw, "no such image file");
+		}
 		prepareFolder(outDir);
 
 		// one inverse map for all tiles (one camera, one tile size)

@@ -48,4 +48,21 @@ class UndistortCommandTest {
 		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
 		assertFalse(Files.exists(dir.resolve("o").resolve("s.json")), "no specs pointing at missing tiles");
 	}
+
+	@Test
+	void aMissingTileIsFoundBeforeAnyCorrectedTileIsWritten() throws Exception {
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(dir.resolve("a.tif").toString());
+		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json"), o = dir.resolve("o");
+		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
+			"{\"imageUrl\": \"a.tif\"}}}, {\"tileId\": \"b\", \"width\": 64, \"height\": 64, \"mipmapLevels\": " +
+			"{\"0\": {\"imageUrl\": \"b.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
+			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", o.toString()));
+		assertTrue(err.toString().contains("b.tif: no such image file"), err.toString());
+		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
+		assertFalse(Files.exists(o.resolve("a.tif")), "no corrected tile from a run that fails on its input");
+	}
 }
