@@ -27,10 +27,7 @@ public final class ImageUrl {
 			throw OverlapLensException.inFile(file, "tile " + tileId + ": image URL scheme '" + m.group(1) + ":' is not " +
 				"supported (" + url + "); OverlapLens reads local files: use file: URLs or paths");
 		try {
-			if (!m.matches()) {
-				final Path p = Paths.get(url);
-				return p.isAbsolute() || baseFolder == null ? p : baseFolder.resolve(p).normalize();
-			}
+			if (!m.matches()) return against(baseFolder, Paths.get(url));
 			try {
 				final URI uri = new URI(url);
 				if (uri.getAuthority() != null && !uri.getAuthority().isEmpty() && !"localhost".equals(uri.getAuthority()))
@@ -42,13 +39,21 @@ public final class ImageUrl {
 			catch (final java.net.URISyntaxException e) {
 				// render writes unescaped paths too ("file:/data/my tiles/a.tif")
 				String s = url.substring(5);
-				if (s.startsWith("//")) s = s.substring(2);
-				return Paths.get(s);
+				if (s.startsWith("//")) {
+					s = s.substring(2);
+					if (!s.startsWith("/")) throw OverlapLensException.inFile(file, "tile " + tileId + ": image URL " + url +
+						" names a host; OverlapLens reads local files only");
+				}
+				return against(baseFolder, Paths.get(s)); // "file:tiles/a.tif" is relative, as a plain path
 			}
 		}
 		catch (final InvalidPathException e) {
 			throw OverlapLensException.inFile(file, "tile " + tileId + ": image URL " + url + " is not a valid path");
 		}
+	}
+
+	private static Path against(final Path baseFolder, final Path p) {
+		return p.isAbsolute() || baseFolder == null ? p : baseFolder.resolve(p).normalize();
 	}
 
 	/** The file: URL render writes for a local file. */

@@ -21,6 +21,9 @@ class ImageUrlTest {
 		assertEquals(Paths.get("/data/my tiles/a.tif"), ImageUrl.toPath("file:/data/my tiles/a.tif", base, "s.json", "t"));
 		assertEquals(Paths.get("/data/specs/tiles/a.tif"), ImageUrl.toPath("tiles/a.tif", base, "s.json", "t"));
 		assertEquals(Paths.get("/x/a.tif"), ImageUrl.toPath("/x/a.tif", base, "s.json", "t"));
+		// a relative file: URL is relative to the specs' folder, as a relative path is, not to the working folder
+		assertEquals(Paths.get("/data/specs/tiles/a.tif"), ImageUrl.toPath("file:tiles/a.tif", base, "s.json", "t"));
+		assertEquals(Paths.get("/data/specs/my tiles/a.tif"), ImageUrl.toPath("file:my tiles/a.tif", base, "s.json", "t"));
 		final Path p = Paths.get("/tmp/some dir/x.tif");
 		assertEquals(p, ImageUrl.toPath(ImageUrl.of(p), base, "s.json", "t"));
 	}
@@ -38,5 +41,8 @@ class ImageUrlTest {
 		final OverlapLensException host = assertThrows(OverlapLensException.class, () -> ImageUrl.toPath(
 			"file://server/share/a.tif", base, "specs.json", "t"));
 		assertTrue(host.getMessage().contains("names the host 'server'"), host.getMessage());
+		final OverlapLensException unescaped = assertThrows(OverlapLensException.class, () -> ImageUrl.toPath(
+			"file://server/my share/a.tif", base, "specs.json", "t"));
+		assertTrue(unescaped.getMessage().contains("names a host"), unescaped.getMessage());
 	}
 }
