@@ -23,14 +23,17 @@ public final class RenderSpecsFile {
 	}
 
 	public static TileSpecCollection read(final Path file) {
-		final byte[] bytes;
+		return parse(file, readBytes(file));
+	}
+
+	/** The file's bytes (a project or specs, told apart by {@link #isJson}), with a one-line error naming it. */
+	public static byte[] readBytes(final Path file) {
 		try {
-			bytes = Files.readAllBytes(file);
+			return Files.readAllBytes(file);
 		}
 		catch (final IOException e) {
 			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
 		}
-		return parse(file, bytes);
 	}
 
 	public static TileSpecCollection parse(final Path file, final byte[] bytes) {

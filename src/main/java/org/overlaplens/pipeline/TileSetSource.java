@@ -1,7 +1,5 @@
 package org.overlaplens.pipeline;
 
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -10,8 +8,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 
-import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.render.ImageUrl;
 import org.overlaplens.render.TilePlacementSpec;
@@ -45,13 +41,7 @@ public final class TileSetSource {
 	}
 
 	public static TileSetSource read(final Path file) {
-		final byte[] bytes;
-		try {
-			bytes = Files.readAllBytes(file);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
-		}
+		final byte[] bytes = RenderSpecsFile.readBytes(file);
 		if (!RenderSpecsFile.isJson(bytes))
 			return new TileSetSource(TrakEM2ProjectReader.parse(file, bytes), null, Collections.emptyMap());
 		final TileSpecCollection specs = RenderSpecsFile.parse(file, bytes);
