@@ -52,7 +52,8 @@ public final class TilePlacementSpec {
 
 	/**
 	 * The transforms without their lens corrections (leaves, and references to specs that are nothing but lens
-	 * corrections), for tiles whose pixels have been corrected; null when there was none to remove.
+	 * corrections; a reference to a spec that holds more, e.g. render's [lens, affine] calibrations, becomes the
+	 * rest of that spec), for tiles whose pixels have been corrected; null when there was none to remove.
 	 */
 	public static TransformSpec withoutLensCorrection(final TransformSpec transforms,
 		final Map<String, TransformSpec> shared, final Object file, final String where)
@@ -73,11 +74,18 @@ public final class TilePlacementSpec {
 				if (k != c) changed = true;
 				if (k != null) kept.add(k);
 			}
-			return changed ? TransformSpec.list(kept) : s;
+			return !changed ? s : kept.isEmpty() ? null : TransformSpec.list(kept);
 		}
-		final List<TransformSpec> leaves = s.leaves(shared, file, where);
-		for (final TransformSpec l : leaves) if (!isLensCorrection(l)) return s;
-		return leaves.isEmpty() ? s : null;
+		if (s.isRef()) {
+			// a shared calibration may hold more than the lens (render's are [lens, affine]): the reference stays
+			// when nothing in it is a lens correction, else what is left of it is written in its place
+			final TransformSpec target = shared.get(s.refId());
+			if (target == null) throw OverlapLensException.inFile(file, where + ": references transform \"" + s.refId() +
+				"\", which the file does not define (transformIdToSpecMap)");
+			final TransformSpec k = strip(target, shared, file, where);
+			return k == target ? s : k;
+		}
+		return s.isLeaf() && isLensCorrection(s) ? null : s;
 	}
 
 	static double[] affine(final TransformSpec leaf, final Object file, final String where) {

@@ -48,6 +48,27 @@ class TilePlacementSpecTest {
 	}
 
 	@Test
+	void aSharedCalibrationWithAnAffinePartLosesItsLensLeafAndKeepsItsAffine() throws Exception {
+		// render's production calibrations are lists: [NonLinearCoordinateTransform, AffineModel2D]
+		final TileSpecCollection c = TileSpecCollection.parse(Json.parse("{\"transformIdToSpecMap\": {\"cal\": " +
+			"{\"id\": \"cal\", \"type\": \"list\", \"specList\": [{\"className\": \"" + TilePlacementSpec.MPICBG_LENS +
+			"\", \"dataString\": \"1 2 \"}, {\"className\": \"mpicbg.trakem2.transform.AffineModel2D\", \"dataString\": " +
+			"\"1.01 0 0 0.99 0 0\"}]}}, \"tileIdToSpecMap\": {\"t\": {\"tileId\": \"t\", \"width\": 100, \"height\": 80, " +
+			"\"mipmapLevels\": {\"0\": {\"imageUrl\": \"file:/a.tif\"}}, \"transforms\": {\"type\": \"list\", " +
+			"\"specList\": [{\"type\": \"ref\", \"refId\": \"cal\"}, {\"className\": " +
+			"\"mpicbg.trakem2.transform.TranslationModel2D\", \"dataString\": \"10 20\"}]}}}}"), "s.json");
+		final TransformSpec kept = TilePlacementSpec.withoutLensCorrection(c.tiles().get(0).transforms, c.shared(),
+			"s.json", "t");
+		final java.util.List<String> data = new java.util.ArrayList<>();
+		for (final TransformSpec l : kept.leaves(c.shared(), "s.json", "t")) {
+			assertTrue(!TilePlacementSpec.isLensCorrection(l), l.toString());
+			data.add(l.dataString());
+		}
+		// the pixels now hold the lens part; the calibration's affine part and the placement still apply, in order
+		assertEquals(java.util.Arrays.asList("1.01 0 0 0.99 0 0", "10 20"), data);
+	}
+
+	@Test
 	void aBadAffineNamesTheTile() throws Exception {
 		final TileSpecCollection c = specs("[{\"className\": \"mpicbg.trakem2.transform.AffineModel2D\", " +
 			"\"dataString\": \"1 0 0 1 x 0\"}]");
