@@ -87,11 +87,23 @@ public final class ApplyPipeline {
 		// one fold check for every family (division as the radial family with one term)
 		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
 		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
+		// render's form of the same correction beside the corrected project: the same guards as the project
+		final Path renderSpec = out.toAbsolutePath().normalize().resolveSibling("render_transform.json");
+		TrakEM2ProjectWriter.refuseInput(project, renderSpec);
+		AtomicFiles.refuseInput(resultJson, renderSpec, "--model file");
 		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
-		for (final TrakEM2Patch patch : p.patches()) if (patch.imagePath != null)
+		for (final TrakEM2Patch patch : p.patches()) if (patch.imagePath != null) {
 			AtomicFiles.refuseInput(patch.imagePath, out, "image of patch " + patch.oid + " (" + patch.title + ")");
+			AtomicFiles.refuseInput(patch.imagePath, renderSpec, "image of patch " + patch.oid + " (" + patch.title +
+				")");
+		}
 		AtomicFiles.refuseExisting(out, options.force);
-		return correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options, log);
+		AtomicFiles.refuseExisting(renderSpec, options.force);
+		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options, log);
+		RenderTransformJson.write(renderSpec, s.fit);
+		log.println("render transform spec -> " + renderSpec);
+		log.flush();
+		return s;
 	}
 
 	/**

@@ -37,7 +37,6 @@ import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
-import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 
 /**
@@ -92,6 +91,7 @@ public final class EstimatePipeline {
 			// no result.json or corrected.xml from a failed run; say why in a clearly named file
 			folder.delete("result.json");
 			folder.delete("corrected.xml");
+			folder.delete("render_transform.json");
 			if (pending != null) deleteQuietly(pending);
 			TrakEM2ProjectWriter.removeFolders(mipmapsCreated);
 			try {
@@ -109,7 +109,7 @@ public final class EstimatePipeline {
 	private EstimateResult estimate(final Path out) {
 		// 1. the project, the layer, the tiles
 		timer.start("read");
-		final TrakEM2Project project = TrakEM2ProjectReader.read(o.project);
+		final TrakEM2Project project = TileSetSource.read(o.project).project; // TrakEM2 XML or render specs
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
@@ -308,6 +308,7 @@ public final class EstimatePipeline {
 		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
 		mipmapsCreated = TrakEM2ProjectWriter.createMipmapsFolder(out.resolve("corrected.xml"), applied.mipmapsFolder);
 		folder.createdFolder(applied.mipmapsFolder);
+		RenderTransformJson.write(out.resolve("render_transform.json"), applied.fit);
 		move(pending, out.resolve("corrected.xml"));
 		pending = null;
 		folder.delete("error.txt");
@@ -436,7 +437,7 @@ public final class EstimatePipeline {
 	static final String[] OUTPUT_NAMES = { "corrected.xml", "result.json", "error.txt",
 		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
-		"correction_field.png", "sweep.png" };
+		"correction_field.png", "sweep.png", "render_transform.json" };
 
 	/** A project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything. */
 	private static void refuseOverwritingTheProject(final Path project, final Path out) {

@@ -26,7 +26,7 @@ import org.overlaplens.plot.SweepFigure;
  * The {@code fit} command: correspondences measured by any tool (matches.csv), one tile size, tiles
  * identified by id. The fixed tile is the first one seen; initial offsets come from the median
  * displacement per pair, chained over a maximum spanning tree (by match count) from the fixed tile.
- * Writes DIR/result.json and, with a sweep, DIR/sweep.csv and DIR/sweep.png.
+ * Writes DIR/result.json, DIR/render_transform.json and, with a sweep, DIR/sweep.csv and DIR/sweep.png.
  */
 public final class FitPipeline {
 
@@ -84,6 +84,7 @@ public final class FitPipeline {
 				Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
 					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
 			}
+			RenderTransformJson.write(folder.path("render_transform.json"), nlt);
 			folder.writeString("result.json", result);
 		}
 		finally {
@@ -93,7 +94,7 @@ public final class FitPipeline {
 	}
 
 	/** Files fit writes into its folder. */
-	static final String[] OUTPUT_NAMES = { "result.json", "sweep.csv", "sweep.png" };
+	static final String[] OUTPUT_NAMES = { "result.json", "sweep.csv", "sweep.png", "render_transform.json" };
 
 	/** fit's options, bounded before any work (one line naming the option). */
 	static void validate(final FitOptions o, final int width, final int height) {

@@ -84,9 +84,13 @@ public final class TrakEM2ProjectWriter {
 		final String[] mipmaps = new String[1];
 		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent(),
 			replaceLens, mipmaps);
-		final boolean gz = out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz");
+		return new Corrected(projectBytes(out, text, project), mipmaps[0]);
+	}
+
+	/** The project text as the file out holds it: in the project's encoding, gzipped when out ends in .gz. */
+	private static byte[] projectBytes(final Path out, final String text, final TrakEM2Project project) {
 		final byte[] bytes = XmlText.encode(text, project.charset);
-		if (!gz) return new Corrected(bytes, mipmaps[0]);
+		if (!out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gz")) return bytes;
 		final java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream(bytes.length / 4 + 64);
 		try (GZIPOutputStream z = new GZIPOutputStream(b, 1 << 16)) {
 			z.write(bytes);
@@ -94,7 +98,7 @@ public final class TrakEM2ProjectWriter {
 		catch (final IOException e) {
 			throw new IllegalStateException("in-memory gzip cannot fail", e);
 		}
-		return new Corrected(b.toByteArray(), mipmaps[0]);
+		return b.toByteArray();
 	}
 
 	/**
@@ -131,6 +135,41 @@ public final class TrakEM2ProjectWriter {
 		catch (final IOException ignored) {
 			// not empty any more: someone uses it
 		}
+	}
+
+	/**
+	 * A copy of the project whose patches {@code newImages} names show other image files (undistort's corrected
+	 * tiles): only their file_path changes, written relative to {@code out}'s folder when the image lies below it,
+	 * else absolute; the project gets a new unuid and mipmaps folder, as the old previews show the old pixels.
+	 */
+	public static void writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+		final Path out)
+	{
+		refuseInput(project.file, out);
+		final Path outDir = out.toAbsolutePath().normalize().getParent();
+		final List<Edit> edits = new ArrayList<>();
+		final java.util.Set<Integer> relinked = new java.util.HashSet<>();
+		final StringBuilder key = new StringBuilder(String.valueOf(project.unuid)).append("|relinked");
+		for (final Map.Entry<String, Path> e : new TreeMap<>(newImages).entrySet()) {
+			final TrakEM2Patch p = project.patch(e.getKey());
+			if (p == null) throw OverlapLensException.inFile(project.file, "has no patch with oid " + e.getKey());
+			final XmlTextScanner.Attr a = project.scan.elements.get(p.elementIndex).attr("file_path");
+			relinked.add(a.valueStart);
+			final Path img = e.getValue().toAbsolutePath().normalize();
+			final String path = img.startsWith(outDir) ? outDir.relativize(img).toString() : img.toString();
+			edits.add(new Edit(a.valueStart, a.valueEnd, XmlText.escapeAttribute(path.replace('\\', '/')), edits.size()));
+			key.append('|').append(e.getKey()).append(':').append(path);
+		}
+		// the other patches keep their images, relative paths rewritten for the new folder
+		final List<Edit> relocated = new ArrayList<>();
+		relocateImages(project, outDir, relocated);
+		for (final Edit r : relocated)
+			if (!relinked.contains(r.start)) edits.add(new Edit(r.start, r.end, r.text, edits.size()));
+		final String unuid = Unuid.fromKey(key.toString());
+		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
+		setAttribute(project.text, pe, "unuid", unuid, edits);
+		setAttribute(project.text, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
+		AtomicFiles.writeBytes(out, projectBytes(out, apply(project.text, edits), project));
 	}
 
 	/** Refuses an output path that is the input (also through a link), before any work is done. */
