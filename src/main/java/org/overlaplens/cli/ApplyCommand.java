@@ -15,7 +15,7 @@ import picocli.CommandLine.Spec;
 
 @Command(name = "apply", mixinStandardHelpOptions = true,
 	description = { "Writes the lens correction of a result.json into every patch of a TrakEM2 project.",
-		"Also writes render_transform.json (the same correction as a render transform spec) beside CORRECTED.xml." })
+		"Also writes CORRECTED.render_transform.json (the same correction as a render transform spec) beside it." })
 public final class ApplyCommand implements Callable<Integer> {
 
 	@Mixin

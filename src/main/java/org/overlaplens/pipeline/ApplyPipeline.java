@@ -88,7 +88,7 @@ public final class ApplyPipeline {
 		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
 		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
 		// render's form of the same correction beside the corrected project: the same guards as the project
-		final Path renderSpec = out.toAbsolutePath().normalize().resolveSibling("render_transform.json");
+		final Path renderSpec = renderSpecBeside(out);
 		TrakEM2ProjectWriter.refuseInput(project, renderSpec);
 		AtomicFiles.refuseInput(resultJson, renderSpec, "--model file");
 		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
@@ -227,6 +227,16 @@ public final class ApplyPipeline {
 	}
 
 	/** result.json's "model" object, with one-line errors for a missing or garbled file. */
+	/**
+	 * render's form of the correction beside CORRECTED.xml, named after it ({@code CORRECTED.render_transform.json}),
+	 * so two corrected projects in one folder each keep their own.
+	 */
+	static Path renderSpecBeside(final Path out) {
+		final Path o = out.toAbsolutePath().normalize();
+		final String name = o.getFileName().toString().replaceFirst("(?i)(\\.xml)?(\\.gz)?$", "");
+		return o.resolveSibling(name + ".render_transform.json");
+	}
+
 	@SuppressWarnings("unchecked")
 	static Map<String, Object> readModel(final Path resultJson) {
 		final String text;

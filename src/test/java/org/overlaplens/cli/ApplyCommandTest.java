@@ -77,7 +77,7 @@ class ApplyCommandTest {
 			assertTrue(e < 0.01, "fit error " + e);
 		}
 		// render's form of the same correction beside it: the data string of the corrected patches
-		final Map<?, ?> spec = (Map<?, ?>) parse(dir.resolve("render_transform.json"));
+		final Map<?, ?> spec = (Map<?, ?>) parse(dir.resolve("corrected.render_transform.json"));
 		assertEquals("mpicbg.trakem2.transform.NonLinearCoordinateTransform", spec.get("className"));
 		assertEquals(p.patches().get(0).transforms.get(0).data, spec.get("dataString"));
 		assertEquals(Arrays.asList("lens"), ((Map<?, ?>) spec.get("metaData")).get("labels"));
@@ -198,6 +198,8 @@ class ApplyCommandTest {
 		assertTrue(r.startsWith("1|") && r.contains("already has a lens correction") && r.contains("--replace"), r);
 		assertFalse(Files.exists(twice));
 		assertTrue(apply("--out", twice.toString(), "--replace", "--append").startsWith("1|"));
+		assertTrue(Files.exists(dir.resolve("once.render_transform.json")), "each corrected project has its own spec");
+		assertFalse(Files.exists(dir.resolve("twice.render_transform.json")), "a refused run writes none");
 
 		// --replace: one lens correction per patch, the same box and transform as a single apply
 		assertTrue(apply("--out", twice.toString(), "--replace").startsWith("0|"), err.toString());

@@ -1,6 +1,7 @@
 package org.overlaplens.match;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -242,11 +243,17 @@ class TranslationEstimatorTest {
 				assertEquals(-d, y.dy, 1e-12, "y " + d);
 			}
 			for (final double bx : new double[] { Math.nextUp(Math.max(hi, 100 + Math.nextUp(tol))), Math.nextDown(Math.min(
-				lo, 100 - Math.nextUp(tol))), Double.NaN, Double.POSITIVE_INFINITY })
+				lo, 100 - Math.nextUp(tol))) })
 			{
 				final double d = bx - 100;
 				assertEquals(0, single(d, 0, tol).votes, "x " + d + " beyond " + tol);
 				assertEquals(0, single(0, d, tol).votes, "y " + d + " beyond " + tol);
+			}
+			// a non-finite feature position never reaches the histogram: the feature index refuses it
+			for (final double bad : new double[] { Double.NaN, Double.POSITIVE_INFINITY }) {
+				final double t = tol;
+				assertThrows(IllegalArgumentException.class, () -> single(bad, 0, t));
+				assertThrows(IllegalArgumentException.class, () -> single(0, bad, t));
 			}
 		}
 	}

@@ -77,6 +77,9 @@ class TileSetSourceTest {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = specs;
 		o.outDir = out;
+		// the specs' tiles are 64 x 48 px: tolerance and windows within half a tile (EstimateOptions.validateAgainst)
+		o.offsetTolerance = 10;
+		o.analysisWindow = 20;
 		return o;
 	}
 
