@@ -67,26 +67,44 @@ final class EmTextures {
 		return new EmTextures(images, size, true);
 	}
 
-	/** {@code count} procedural images of size x size px: dark cell outlines (rings of random radius) and grain. */
+	/**
+	 * {@code count} procedural images of size x size px: smooth grain, dark cell outlines (rings of random
+	 * radius and thickness) and dark vesicles (filled discs), as a crude stand-in for a section of tissue.
+	 */
 	static EmTextures procedural(final int size, final int count, final long seed) {
 		final Random random = new Random(seed);
 		final List<float[]> images = new ArrayList<>();
 		for (int n = 0; n < count; n++) {
-			final float[] img = new float[size * size];
-			for (int i = 0; i < img.length; i++) img[i] = (float) (0.3 * random.nextGaussian());
-			for (int c = 0; c < size * size / 3000; c++) {
+			float[] img = new float[size * size];
+			for (int i = 0; i < img.length; i++) img[i] = (float) (0.25 * random.nextGaussian());
+			img = smoothed(smoothed(img, size), size);
+			for (int c = 0; c < size * size / 700; c++) {
+				final boolean vesicle = random.nextInt(3) == 0;
 				final double cx = random.nextDouble() * size, cy = random.nextDouble() * size;
-				final double rad = 6 + random.nextDouble() * 40, thick = 1.2 + random.nextDouble() * 2;
+				final double rad = vesicle ? 2 + 5 * random.nextDouble() : 6 + random.nextDouble() * 40;
+				final double thick = vesicle ? 1 : 1.2 + random.nextDouble() * 2;
 				final int r = (int) Math.ceil(rad + 3 * thick);
 				for (int y = (int) cy - r; y <= cy + r; y++) for (int x = (int) cx - r; x <= cx + r; x++) {
 					if (x < 0 || y < 0 || x >= size || y >= size) continue;
 					final double d = (Math.hypot(x - cx, y - cy) - rad) / thick;
-					img[y * size + x] -= (float) Math.exp(-0.5 * d * d);
+					img[y * size + x] -= (float) (vesicle ? 0.8 / (1 + Math.exp(2 * d)) : Math.exp(-0.5 * d * d));
 				}
 			}
 			images.add(normalised(img));
 		}
 		return new EmTextures(images, size, false);
+	}
+
+	/** 3 x 3 box filter (edges clamped). */
+	private static float[] smoothed(final float[] v, final int size) {
+		final float[] out = new float[v.length];
+		for (int y = 0; y < size; y++) for (int x = 0; x < size; x++) {
+			double s = 0;
+			for (int j = -1; j <= 1; j++) for (int i = -1; i <= 1; i++)
+				s += v[Math.min(size - 1, Math.max(0, y + j)) * size + Math.min(size - 1, Math.max(0, x + i))];
+			out[y * size + x] = (float) (s / 9);
+		}
+		return out;
 	}
 
 	private static float[] normalised(final float[] v) {

@@ -45,7 +45,7 @@ final class MontageRenderer {
 		long seed = 1;
 		/** The specimen's source images; null: {@link EmTextures#best()}. */
 		EmTextures textures;
-		/** Defects of the specimen, in world pixels (seen by every tile). */
+		/** Defects of the specimen (seen by every tile), in world pixels relative to the first tile's true position. */
 		List<MosaicSpecimen.Defect> worldDefects = new ArrayList<>();
 		/** Defects of one tile's image only (a beam shadow, a saturated spot), in its pixels. */
 		Map<Integer, List<MosaicSpecimen.Defect>> tileDefects = new HashMap<>();
@@ -94,8 +94,11 @@ final class MontageRenderer {
 			maxY = Math.max(maxY, p[1] + h);
 		}
 		final double x0 = Math.floor(minX - margin), y0 = Math.floor(minY - margin);
+		final List<MosaicSpecimen.Defect> world = new ArrayList<>();
+		for (final MosaicSpecimen.Defect d : o.worldDefects)
+			world.add(new MosaicSpecimen.Defect(d.kind, d.x + plan.offsets[0][0], d.y + plan.offsets[0][1], d.w, d.h, d.period));
 		final MosaicSpecimen specimen = new MosaicSpecimen(textures, x0, y0, (int) Math.ceil(maxX + margin - x0),
-			(int) Math.ceil(maxY + margin - y0), o.seed, o.worldDefects);
+			(int) Math.ceil(maxY + margin - y0), o.seed, world);
 
 		Files.createDirectories(dir);
 		final List<ProjectXml.Patch> patches = new ArrayList<>();
