@@ -28,7 +28,7 @@ final class EmTextures {
 	final int size;
 	final boolean real;
 
-	private EmTextures(final List<float[]> images, final int size, final boolean real) {
+	EmTextures(final List<float[]> images, final int size, final boolean real) {
 		this.images = images;
 		this.size = size;
 		this.real = real;

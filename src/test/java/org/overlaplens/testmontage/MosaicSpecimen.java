@@ -7,7 +7,7 @@ import java.util.Random;
  * The specimen of the test renderer: a plane covered by source images ({@link EmTextures}), each block
  * one image in one of its 8 mirror/rotation orientations, neighbouring blocks cross-faded over
  * {@link #BLEND} px (weights sin^2 / cos^2, renormalised so the contrast does not dip), so the plane has no
- * seam and no period. It is baked into a raster over the montage's world extent and sampled with
+ * seam and no period (images smaller than 4 BLEND blend over a quarter of their size). It is baked into a raster over the montage's world extent and sampled with
  * {@link KeysBicubic}, so the specimen is a smooth function of world position: every tile that sees a
  * point sees the same value. Grey values are intensities, 0.5 + {@link #CONTRAST} x the normalised image.
  * <p>
@@ -68,7 +68,8 @@ final class MosaicSpecimen {
 		this.x0 = x0;
 		this.y0 = y0;
 		final Random random = new Random(seed ^ 0x5A17E5L);
-		final int s = textures.size, pitch = s - BLEND;
+		// a blend zone wider than half a block would need three blocks at a point
+		final int s = textures.size, pitch = s - Math.min(BLEND, s / 4);
 		final int ox = random.nextInt(pitch), oy = random.nextInt(pitch);
 		final int bx = (width + ox) / pitch + 2, by = (height + oy) / pitch + 2;
 		final int[] image = new int[bx * by], orientation = new int[bx * by];
