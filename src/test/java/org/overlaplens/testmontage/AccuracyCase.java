@@ -31,7 +31,7 @@ enum AccuracyCase {
 	/** The renderers compared. */
 	enum Renderer { TESTMONTAGE, SYNTH }
 
-	/** True K, centre and the project to estimate. */
+	/** True K, centre and the project to estimate; referenceK scales errors of K (|K|, or the report's K for K = 0). */
 	static final class Montage {
 		final Path project;
 		final double k, centerX, centerY, referenceK;
@@ -73,7 +73,7 @@ enum AccuracyCase {
 			o.seed = seed;
 			o.textures = textures;
 			final RenderedMontage m = MontageRenderer.render(o, dir);
-			return new Montage(m.project, m.k, m.centerX, m.centerY, ref);
+			return new Montage(m.project, m.k, m.centerX, m.centerY, k != 0 ? Math.abs(k) : ref);
 		}
 		if (!supports(renderer)) throw new IllegalArgumentException(this + " cannot be rendered by synth");
 		final SynthPipeline.Options s = new SynthPipeline.Options();
@@ -88,6 +88,6 @@ enum AccuracyCase {
 		s.seed = seed;
 		s.threads = 1;
 		final Truth t = SynthPipeline.run(s).truth;
-		return new Montage(dir.resolve(SynthPipeline.PROJECT), t.k, t.centerX, t.centerY, ref);
+		return new Montage(dir.resolve(SynthPipeline.PROJECT), t.k, t.centerX, t.centerY, k != 0 ? Math.abs(k) : ref);
 	}
 }

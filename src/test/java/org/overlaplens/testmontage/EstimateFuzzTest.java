@@ -37,7 +37,8 @@ class EstimateFuzzTest {
 	/** Small procedural images: fast, and no dependence on ../shared. */
 	private static final EmTextures TEXTURES = EmTextures.procedural(192, 5, 3);
 
-	@FuzzTest(maxDuration = "60s")
+	/** Longer than the parsers' 60 s: one execution renders a montage and runs the whole pipeline. */
+	@FuzzTest(maxDuration = "180s")
 	void estimate(final byte[] data) throws IOException {
 		final Path dir = Files.createTempDirectory("estimate-fuzz");
 		try {
