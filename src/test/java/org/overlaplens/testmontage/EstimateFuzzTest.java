@@ -22,7 +22,8 @@ import com.code_intelligence.jazzer.junit.FuzzTest;
  * estimate on tiny random montages of the test renderer (issue 13): the bytes choose the tile size
  * (96-256 px, square or not), 2-9 tiles, overlap, grid jitter, offset errors, K of either sign up to
  * |K| r^2 = 0.3 at the far corner, a centre up to half a tile outside it, noise, exposure, bit depth,
- * blank / saturated / periodic regions (in the specimen or in one tile's image) and duplicated images.
+ * blank / saturated / periodic regions (in the specimen or in one tile's image), duplicated images, and
+ * the texture (procedural, or the real EM images of ../shared where present).
  * Whatever comes, estimate must either succeed (exit 0 with a result.json) or refuse cleanly (exit 1, one
  * line on stderr, no result.json or corrected.xml); an internal error (an uncaught exception) fails with
  * the --debug stack trace.
@@ -34,8 +35,15 @@ import com.code_intelligence.jazzer.junit.FuzzTest;
  */
 class EstimateFuzzTest {
 
-	/** Small procedural images: fast, and no dependence on ../shared. */
-	private static final EmTextures TEXTURES = EmTextures.procedural(192, 5, 3);
+	/** Small procedural images (fast, no dependence on ../shared), and the real EM images where present. */
+	private static final EmTextures PROCEDURAL = EmTextures.procedural(192, 5, 3);
+	private static EmTextures real;
+
+	/** The real ssTEM texture gives many more matches, so more runs reach the fit; without ../shared, procedural. */
+	private static synchronized EmTextures real() {
+		if (real == null) real = EmTextures.realAvailable() ? EmTextures.real() : PROCEDURAL;
+		return real;
+	}
 
 	/** Longer than the parsers' 60 s: one execution renders a montage and runs the whole pipeline. */
 	@FuzzTest(maxDuration = "180s")
@@ -70,7 +78,6 @@ class EstimateFuzzTest {
 
 	static MontageRenderer.Options options(final FuzzChoices c) {
 		final MontageRenderer.Options o = new MontageRenderer.Options();
-		o.textures = TEXTURES;
 		o.tileWidth = c.pick(96, 256);
 		o.tileHeight = c.flag() ? o.tileWidth : c.pick(96, 256);
 		o.columns = c.pick(1, 3);
@@ -107,6 +114,7 @@ class EstimateFuzzTest {
 			o.duplicateOf[j] = c.pick(0, j - 1);
 			o.duplicateSameFile = c.flag();
 		}
+		o.textures = c.flag() ? real() : PROCEDURAL;
 		return o;
 	}
 
