@@ -6,8 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 
 /**
@@ -43,15 +45,34 @@ class EndToEndAccuracyTest {
 		check(AccuracyCase.Renderer.SYNTH, seed, null);
 	}
 
+	/**
+	 * Montages of the benchmark on which estimate stopped with an internal error (issue 13): SIFT's
+	 * ArrayIndexOutOfBoundsException (index 364, length 360) in DescriptorBuilder.accumulateUpright. Being
+	 * fixed in the sift branch; enable after merging it.
+	 */
+	@Disabled("sift/DescriptorBuilder AIOOBE: enable once the sift fix is merged")
+	@ParameterizedTest
+	@CsvSource({ "DEFAULT, 1024, 17", "K_NEGATIVE, 768, 8" })
+	void montagesThatCrashedSift(final AccuracyCase c, final int tile, final long seed) throws Exception {
+		Assumptions.assumeTrue(EmTextures.realAvailable(), EmTextures.ISBI + " is absent: skipping");
+		check(c, AccuracyCase.Renderer.TESTMONTAGE, tile, seed, EmTextures.real());
+	}
+
 	private void check(final AccuracyCase.Renderer renderer, final long seed, final EmTextures textures) throws Exception {
-		final AccuracyCase.Montage m = AccuracyCase.DEFAULT.render(renderer, TILE, seed, textures, dir.resolve("montage"));
+		check(AccuracyCase.DEFAULT, renderer, TILE, seed, textures);
+	}
+
+	private void check(final AccuracyCase c, final AccuracyCase.Renderer renderer, final int tile, final long seed,
+		final EmTextures textures) throws Exception
+	{
+		final AccuracyCase.Montage m = c.render(renderer, tile, seed, textures, dir.resolve("montage"));
 		final Path out = dir.resolve("estimate");
 		final Accuracy.Run run = Accuracy.estimate(m.project, out, 2);
 		assertEquals(0, run.rc, run.err);
 		final Accuracy a = Accuracy.read(out.resolve("result.json"), m.k, m.centerX, m.centerY);
 		final String what = renderer + " seed " + seed + ": " + a;
-		assertTrue(a.seK < 0.1 * m.k, "standard error of K below 10%: " + what);
-		assertTrue(a.seX < 0.05 * TILE && a.seY < 0.05 * TILE, "standard errors of the centre below 5% of the tile: " + what);
+		assertTrue(a.seK < 0.1 * Math.abs(m.k), "standard error of K below 10%: " + what);
+		assertTrue(a.seX < 0.05 * tile && a.seY < 0.05 * tile, "standard errors of the centre below 5% of the tile: " + what);
 		assertTrue(Math.abs(a.zK()) <= 4, "K within 4 standard errors: " + what);
 		assertTrue(Math.abs(a.zX()) <= 4 && Math.abs(a.zY()) <= 4, "centre within 4 standard errors: " + what);
 	}
