@@ -32,6 +32,9 @@ public final class FeaturesCommand implements Callable<Integer> {
 	@Option(names = "--out", required = true, paramLabel = "FEATURES.csv", description = "Output CSV.")
 	Path out;
 
+	@Option(names = "--force", description = "Replace FEATURES.csv if it exists (never the image).")
+	boolean force;
+
 	@Option(names = "--roi", paramLabel = "X,Y,W,H", description = "Only features inside this rectangle (pixels).")
 	String roi;
 
@@ -61,7 +64,7 @@ public final class FeaturesCommand implements Callable<Integer> {
 		p.contrastThreshold = contrastThreshold;
 		final int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
 		if (n < 1) throw new OverlapLensException("--threads must be at least 1, got " + n);
-		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out);
+		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out, force);
 		spec.commandLine().getOut().println(count + " features -> " + out);
 		return 0;
 	}

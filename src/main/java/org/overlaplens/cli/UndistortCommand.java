@@ -20,7 +20,8 @@ import picocli.CommandLine.Spec;
 		"Each tile of the model's size becomes DIR/<name>.tif: same size and bit depth, inverse mapping, read and " +
 			"written strip by strip; corners with no raw pixel are 0. The project (or specs) is written to DIR under " +
 			"its own name, with render tiles' lens corrections removed from their transforms. Inputs are never " +
-			"overwritten: a DIR that holds them under the output names is refused." })
+			"overwritten: a DIR that holds them under the output names is refused; other existing files of those names " +
+			"only with --force." })
 public final class UndistortCommand implements Callable<Integer> {
 
 	@Mixin
@@ -46,6 +47,9 @@ public final class UndistortCommand implements Callable<Integer> {
 	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores); the output is the same for any.")
 	Integer threads;
 
+	@Option(names = "--force", description = "Replace corrected tiles or the project/specs that exist already in DIR (never an input).")
+	boolean force;
+
 	@Override
 	public Integer call() {
 		final StripResampler.Interpolation ip;
@@ -57,7 +61,7 @@ public final class UndistortCommand implements Callable<Integer> {
 		}
 		final PrintWriter log = spec.commandLine().getOut();
 		UndistortPipeline.run(input, model, out, ip, threads == null ? Runtime.getRuntime().availableProcessors() :
-			Math.max(1, threads), log);
+			Math.max(1, threads), force, log);
 		return 0;
 	}
 }

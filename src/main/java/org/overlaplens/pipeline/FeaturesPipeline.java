@@ -38,7 +38,15 @@ public final class FeaturesPipeline {
 	public static int run(final Path image, final int slice, final Region roi, final SiftParameters params,
 		final int threads, final Path out)
 	{
+		return run(image, slice, roi, params, threads, out, false);
+	}
+
+	/** @param force replace an existing FEATURES.csv (never the image) */
+	public static int run(final Path image, final int slice, final Region roi, final SiftParameters params,
+		final int threads, final Path out, final boolean force)
+	{
 		AtomicFiles.refuseInput(image, out, "input image");
+		AtomicFiles.refuseExisting(out, force);
 		final List<Feature> features = extract(image, slice, roi, params, threads);
 		FeaturesCsv.write(out, features);
 		return features.size();

@@ -68,6 +68,13 @@ public final class UndistortPipeline {
 	public static Summary run(final Path input, final Path resultJson, final Path outDir,
 		final StripResampler.Interpolation interpolation, final int threads, final PrintWriter log)
 	{
+		return run(input, resultJson, outDir, interpolation, threads, false, log);
+	}
+
+	/** @param force replace output files that exist already in DIR (never an input) */
+	public static Summary run(final Path input, final Path resultJson, final Path outDir,
+		final StripResampler.Interpolation interpolation, final int threads, final boolean force, final PrintWriter log)
+	{
 		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
 		final LensModel lens = ModelJson.lensModel(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
@@ -109,6 +116,9 @@ public final class UndistortPipeline {
 				p.imagePath.getFileName() + ", which its corrected tile would replace; choose another --out");
 		for (final Path out : byOutput.keySet()) if (AtomicFiles.sameFile(input, out) || AtomicFiles.sameFile(resultJson,
 			out)) throw OverlapLensException.inFile(out, "is an input; choose another --out");
+		// nothing that was there before is replaced without --force
+		for (final Path out : byOutput.keySet()) AtomicFiles.refuseExisting(out, force);
+		AtomicFiles.refuseExisting(outProject, force);
 		// a missing tile must fail the run before the first corrected tile is written
 		for (final String oid : images.keySet()) {
 			final Path raw = source.project.patch(oid).imagePath;

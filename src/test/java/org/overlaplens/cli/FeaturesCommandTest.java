@@ -55,8 +55,13 @@ class FeaturesCommandTest {
 			assertTrue(g.x >= 19.5 && g.x < 119.5 && g.y >= 9.5 && g.y < 99.5, "outside the region: " + g.x + "," + g.y);
 		assertTrue(out.toString().contains(f.size() + " features"));
 		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(img)), "input modified");
+		// an existing FEATURES.csv is replaced only with --force
+		final byte[] first = Files.readAllBytes(csv);
+		assertEquals(1, run(out, err, "features", img.toString(), "--no-upright", "--out", csv.toString()));
+		assertTrue(err.toString().contains("exists already") && err.toString().contains("--force"), err.toString());
+		assertTrue(java.util.Arrays.equals(first, Files.readAllBytes(csv)), "refused run changed the file");
 		// Upright off: orientations are not all 0.
-		assertEquals(0, run(out, err, "features", img.toString(), "--no-upright", "--out", csv.toString()));
+		assertEquals(0, run(out, err, "features", img.toString(), "--no-upright", "--force", "--out", csv.toString()));
 		assertTrue(FeaturesCsv.read(csv).stream().anyMatch(g -> g.orientation != 0));
 	}
 

@@ -65,4 +65,26 @@ class UndistortCommandTest {
 		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
 		assertFalse(Files.exists(o.resolve("a.tif")), "no corrected tile from a run that fails on its input");
 	}
+
+	@Test
+	void existingOutputsAreReplacedOnlyWithForce() throws Exception {
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(dir.resolve("a.tif").toString());
+		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json"), o = dir.resolve("o");
+		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
+			"{\"imageUrl\": \"a.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
+			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		Files.createDirectories(o);
+		Files.write(o.resolve("a.tif"), "the user's own file".getBytes(StandardCharsets.UTF_8));
+		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", o.toString()));
+		assertTrue(err.toString().contains("a.tif: exists already") && err.toString().contains("--force"), err.toString());
+		assertEquals("the user's own file", new String(Files.readAllBytes(o.resolve("a.tif")), StandardCharsets.UTF_8));
+		assertFalse(Files.exists(o.resolve("s.json")), "a refused run writes nothing");
+		assertEquals(0, run("undistort", specs.toString(), "--model", model.toString(), "--out", o.toString(), "--force"),
+			err.toString());
+		assertTrue(Files.exists(o.resolve("s.json")));
+		assertFalse(new String(Files.readAllBytes(o.resolve("a.tif")), StandardCharsets.ISO_8859_1).startsWith("the user"));
+	}
 }
