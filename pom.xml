@@ -150,7 +150,8 @@
 			<plugin>
 				<artifactId>maven-surefire-plugin</artifactId>
 				<configuration>
-					<argLine>-Xmx3g -Djava.awt.headless=true</argLine>
+					<!-- the Fiji commands remember dialog values in java.util.prefs: keep the tests out of the user's -->
+					<argLine>-Xmx3g -Djava.awt.headless=true -Djava.util.prefs.userRoot=${project.build.directory}/java-prefs</argLine>
 					<trimStackTrace>true</trimStackTrace>
 				</configuration>
 			</plugin>
