@@ -37,8 +37,7 @@ class UndistortCommandTest {
 		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json");
 		Files.write(specs, "[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": {\"imageUrl\": \"a.tif\"}}}]"
 			.getBytes(StandardCharsets.UTF_8));
-		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
-			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		writeModel(model);
 		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", dir.resolve("o")
 			.toString(), "--interpolation", "nearest"));
 		assertTrue(err.toString().contains("--interpolation must be bilinear or bicubic"), err.toString());
@@ -51,15 +50,12 @@ class UndistortCommandTest {
 
 	@Test
 	void aMissingTileIsFoundBeforeAnyCorrectedTileIsWritten() throws Exception {
-		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
-		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
-		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(dir.resolve("a.tif").toString());
+		writeTileA();
 		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json"), o = dir.resolve("o");
 		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
 			"{\"imageUrl\": \"a.tif\"}}}, {\"tileId\": \"b\", \"width\": 64, \"height\": 64, \"mipmapLevels\": " +
 			"{\"0\": {\"imageUrl\": \"b.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
-		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
-			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		writeModel(model);
 		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", o.toString()));
 		assertTrue(err.toString().contains("b.tif: no such image file"), err.toString());
 		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
@@ -68,14 +64,11 @@ class UndistortCommandTest {
 
 	@Test
 	void existingOutputsAreReplacedOnlyWithForce() throws Exception {
-		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
-		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
-		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(dir.resolve("a.tif").toString());
+		writeTileA();
 		final Path specs = dir.resolve("s.json"), model = dir.resolve("result.json"), o = dir.resolve("o");
 		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
 			"{\"imageUrl\": \"a.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
-		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
-			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		writeModel(model);
 		Files.createDirectories(o);
 		Files.write(o.resolve("a.tif"), "the user's own file".getBytes(StandardCharsets.UTF_8));
 		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", o.toString()));
@@ -86,5 +79,18 @@ class UndistortCommandTest {
 			err.toString());
 		assertTrue(Files.exists(o.resolve("s.json")));
 		assertFalse(new String(Files.readAllBytes(o.resolve("a.tif")), StandardCharsets.ISO_8859_1).startsWith("the user"));
+	}
+
+	/** A 64 x 64 8-bit tile a.tif in the test folder. */
+	private void writeTileA() {
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(dir.resolve("a.tif").toString());
+	}
+
+	/** A division model for 64 x 64 px tiles. */
+	private static void writeModel(final Path model) throws java.io.IOException {
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], \"tile_size\": " +
+			"[64, 64]}}").getBytes(StandardCharsets.UTF_8));
 	}
 }
