@@ -33,18 +33,13 @@ public final class AtomicFiles {
 		try {
 			Files.createDirectories(dir);
 			tmp = temporary(abs);
-			// createTempFile makes the file private (0600); outputs are ordinary files others may read
+			// outputs are ordinary files others may read, whatever the umask gave the temporary
 			if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) Files.setPosixFilePermissions(tmp,
 				java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--"));
 			try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
 				content.writeTo(out);
 			}
-			try {
-				Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-			}
-			catch (final AtomicMoveNotSupportedException e) {
-				Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
-			}
+			moveIntoPlace(tmp, target);
 			tmp = null;
 		}
 		catch (final IOException e) {

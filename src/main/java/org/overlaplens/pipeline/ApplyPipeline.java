@@ -226,7 +226,6 @@ public final class ApplyPipeline {
 		return c.mipmapsFolder;
 	}
 
-	/** result.json's "model" object, with one-line errors for a missing or garbled file. */
 	/**
 	 * render's form of the correction beside CORRECTED.xml, named after it ({@code CORRECTED.render_transform.json}),
 	 * so two corrected projects in one folder each keep their own.
@@ -237,6 +236,7 @@ public final class ApplyPipeline {
 		return o.resolveSibling(name + ".render_transform.json");
 	}
 
+	/** result.json's "model" object, with one-line errors for a missing or garbled file. */
 	@SuppressWarnings("unchecked")
 	static Map<String, Object> readModel(final Path resultJson) {
 		final String text;

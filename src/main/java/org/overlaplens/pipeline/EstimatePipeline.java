@@ -309,7 +309,7 @@ public final class EstimatePipeline {
 		mipmapsCreated = TrakEM2ProjectWriter.createMipmapsFolder(out.resolve("corrected.xml"), applied.mipmapsFolder);
 		folder.createdFolder(applied.mipmapsFolder);
 		RenderTransformJson.write(out.resolve("render_transform.json"), applied.fit);
-		move(pending, out.resolve("corrected.xml"));
+		AtomicFiles.moveIntoPlace(pending, out.resolve("corrected.xml"));
 		pending = null;
 		folder.delete("error.txt");
 		AtomicFiles.writeString(out.resolve("result.json"), Json.write(result));
@@ -444,16 +444,6 @@ public final class EstimatePipeline {
 		for (final String name : OUTPUT_NAMES)
 			if (AtomicFiles.sameFile(project, out.resolve(name))) throw OverlapLensException.inFile(project, "is " +
 				name + " in the output folder " + out + ", which estimate replaces; choose another --out");
-	}
-
-	private static void move(final Path from, final Path to) {
-		try {
-			Files.move(from, to, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
-				java.nio.file.StandardCopyOption.ATOMIC_MOVE);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(to, "cannot write: " + AtomicFiles.describe(e));
-		}
 	}
 
 	static void deleteQuietly(final Path p) {
