@@ -137,7 +137,9 @@ public final class UndistortPipeline {
 			}
 		}
 
-		if (source.render == null) TrakEM2ProjectWriter.writeRelinked(source.project, images, outProject);
+		// the relinked project's fresh mipmaps folder exists with it, as apply's does (TrakEM2 warns otherwise)
+		if (source.render == null) TrakEM2ProjectWriter.createMipmapsFolder(outProject, TrakEM2ProjectWriter
+			.writeRelinked(source.project, images, outProject));
 		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input));
 		log.println(String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(), patches.size(),
 			interpolation.name().toLowerCase(Locale.ROOT), outProject));

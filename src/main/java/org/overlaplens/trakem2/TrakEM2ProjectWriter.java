@@ -141,8 +141,10 @@ public final class TrakEM2ProjectWriter {
 	 * A copy of the project whose patches {@code newImages} names show other image files (undistort's corrected
 	 * tiles): only their file_path changes, written relative to {@code out}'s folder when the image lies below it,
 	 * else absolute; the project gets a new unuid and mipmaps folder, as the old previews show the old pixels.
+	 *
+	 * @return the new {@code mipmaps_folder}, relative to out's folder (for {@link #createMipmapsFolder})
 	 */
-	public static void writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+	public static String writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
 		final Path out)
 	{
 		refuseInput(project.file, out);
@@ -168,8 +170,10 @@ public final class TrakEM2ProjectWriter {
 		final String unuid = Unuid.fromKey(key.toString());
 		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);
 		setAttribute(project.text, pe, "unuid", unuid, edits);
-		setAttribute(project.text, pe, "mipmaps_folder", Unuid.mipmapsFolder(unuid), edits);
+		final String mipmaps = Unuid.mipmapsFolder(unuid);
+		setAttribute(project.text, pe, "mipmaps_folder", mipmaps, edits);
 		AtomicFiles.writeBytes(out, projectBytes(out, apply(project.text, edits), project));
+		return mipmaps;
 	}
 
 	/** Refuses an output path that is the input (also through a link), before any work is done. */

@@ -84,6 +84,7 @@ class UndistortPipelineTest {
 			"undistorted"), StripResampler.Interpolation.BILINEAR, new PrintWriter(log, true));
 		assertEquals(4, u.images.size());
 		final TrakEM2Project p = TrakEM2ProjectReader.read(u.project);
+		assertTrue(Files.isDirectory(u.project.getParent().resolve(p.mipmapsFolder)), "the new mipmaps folder exists");
 		for (final TrakEM2Patch patch : p.patches()) {
 			assertEquals(dir.resolve("undistorted").resolve(patch.title + ".tif").toAbsolutePath(), patch.imagePath);
 			assertFalse(patch.hasCoordinateTransform());
