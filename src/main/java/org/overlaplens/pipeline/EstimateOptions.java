@@ -59,15 +59,9 @@ public final class EstimateOptions {
 		positive("--window", window, 1e4);
 		positive("--analysis-window", analysisWindow, 1e4);
 		positive("--offset-tolerance", offsetTolerance, MAX_OFFSET_TOLERANCE);
-		oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
-		oneOf("--objective", objective, "reprojection", "paper");
-		oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
+		validateFit(model, objective, regularizer, lambda, folds);
 		oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
-		if (!(lambda >= 0) || !Double.isFinite(lambda))
-			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + lambda);
 		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
-		if (folds < 2 || folds > MAX_FOLDS)
-			throw new OverlapLensException("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 		if (threads < 1 || threads > 1024) throw new OverlapLensException("--threads must be 1..1024, not " + threads);
 		if (layer != null && !Double.isFinite(layer)) throw new OverlapLensException("--layer must be a finite z");
 		if (tiles != null) {
@@ -78,6 +72,19 @@ public final class EstimateOptions {
 		}
 		if ((sweepDx == null) != (sweepDy == null)) throw new OverlapLensException("--sweep-dx and --sweep-dy go together");
 		if (sweepDx != null) checkSweep(sweepDx, sweepDy);
+	}
+
+	/** The fit's options that estimate and fit share, checked the same way for both. */
+	static void validateFit(final String model, final String objective, final String regularizer, final double lambda,
+		final int folds)
+	{
+		oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
+		oneOf("--objective", objective, "reprojection", "paper");
+		oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
+		if (!(lambda >= 0) || !Double.isFinite(lambda))
+			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + lambda);
+		if (folds < 2 || folds > MAX_FOLDS)
+			throw new OverlapLensException("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}
 
 	/** Options bounded by the tile size, once the project is read. */

@@ -100,18 +100,7 @@ public final class FitPipeline {
 	static void validate(final FitOptions o, final int width, final int height) {
 		if (width < 2 || height < 2 || width > 1 << 20 || height > 1 << 20)
 			throw new OverlapLensException("--tile-size must be 2..1048576 px per side, not " + width + "," + height);
-		if (o.folds < 2 || o.folds > EstimateOptions.MAX_FOLDS)
-			throw new OverlapLensException("--folds must be 2.." + EstimateOptions.MAX_FOLDS + ", not " + o.folds);
-		if (!(o.lambda >= 0) || !Double.isFinite(o.lambda))
-			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + o.lambda);
-		oneOf("--model", o.model, "division", "division2", "brown", "polynomial", "auto");
-		oneOf("--objective", o.objective, "reprojection", "paper");
-		oneOf("--regularizer", o.regularizer, "none", "r1", "r2", "r4");
-	}
-
-	private static void oneOf(final String name, final String v, final String... allowed) {
-		for (final String a : allowed) if (a.equals(v)) return;
-		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
+		EstimateOptions.validateFit(o.model, o.objective, o.regularizer, o.lambda, o.folds);
 	}
 
 	/** Refuses data where more than 5% of the points lie outside the tile. */
