@@ -6,7 +6,6 @@ import java.nio.file.Path;
 import org.overlaplens.OverlapLensException;
 
 import ij.ImagePlus;
-import ij.io.Opener;
 import ij.process.ImageProcessor;
 
 /**
@@ -44,14 +43,7 @@ public final class GreyTileImage implements AutoCloseable {
 			}
 			return new GreyTileImage(file, t.width, t.height, t.bitsPerSample, t, null);
 		}
-		final ImagePlus imp;
-		try {
-			imp = new Opener().openImage(file.toAbsolutePath().toString());
-		}
-		catch (final RuntimeException e) {
-			throw OverlapLensException.inFile(file, "cannot read the image: " + e);
-		}
-		if (imp == null) throw OverlapLensException.inFile(file, "not an image ImageJ can read (missing or corrupt?)");
+		final ImagePlus imp = ImageRegions.openImage(file);
 		if (imp.getStackSize() != 1) throw OverlapLensException.inFile(file, "is a stack of " + imp.getStackSize() +
 			" slices; undistort reads single images");
 		final int bits = imp.getBitDepth();

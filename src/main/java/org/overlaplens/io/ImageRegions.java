@@ -26,6 +26,14 @@ public final class ImageRegions {
 
 	/** Opens an image file (anything ImageJ reads) and gives slice {@code slice} (1-based) as a source. */
 	public static PixelSource open(final Path file, final int slice) {
+		return source(openImage(file), slice, file);
+	}
+
+	/**
+	 * An image file through ImageJ, with one-line errors; a TIFF whose IFD chain runs past the file or loops
+	 * is refused first, since ImageJ's decoder never returns on it.
+	 */
+	public static ImagePlus openImage(final Path file) {
 		if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "no such file");
 		TiffIfdChain.check(file);
 		final ImagePlus imp;
@@ -36,7 +44,7 @@ public final class ImageRegions {
 			throw OverlapLensException.inFile(file, "cannot read the image: " + e);
 		}
 		if (imp == null) throw OverlapLensException.inFile(file, "not an image ImageJ can read");
-		return source(imp, slice, file);
+		return imp;
 	}
 
 	/**

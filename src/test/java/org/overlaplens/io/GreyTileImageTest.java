@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
@@ -41,5 +42,19 @@ class GreyTileImageTest {
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> GreyTileImage.open(dir.resolve(
 			"nope.tif")));
 		assertTrue(e.getMessage().endsWith("nope.tif: no such image file"), e.getMessage());
+	}
+
+	@Test
+	void aTiffOnWhichImageJHangsIsRefusedNotWaitedFor() throws Exception {
+		// FeaturesPipelineFuzzTest's finding: its next-IFD offset points far past the end of the file
+		final Path f = dir.resolve("hang.tif");
+		try (java.io.InputStream in = getClass().getResourceAsStream(
+			"/org/overlaplens/pipeline/FeaturesPipelineFuzzTestInputs/run/ifd_past_end_hang"))
+		{
+			Files.write(f, in.readAllBytes());
+		}
+		final OverlapLensException e = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration
+			.ofSeconds(20), () -> assertThrows(OverlapLensException.class, () -> GreyTileImage.open(f)));
+		assertTrue(e.getMessage().startsWith(f.toString()), e.getMessage());
 	}
 }
