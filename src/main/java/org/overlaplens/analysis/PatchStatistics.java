@@ -5,7 +5,7 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Bins;
 
 /**

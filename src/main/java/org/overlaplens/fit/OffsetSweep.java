@@ -8,7 +8,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * The report's offset sweep (section 4.1, Figures 2-5): the second tile's origin is shifted by (dx, dy)

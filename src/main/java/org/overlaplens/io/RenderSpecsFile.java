@@ -1,5 +1,9 @@
 package org.overlaplens.io;
 
+import org.overlaplens.util.Json;
+
+import org.overlaplens.util.AtomicFiles;
+
 import java.io.IOException;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.CodingErrorAction;

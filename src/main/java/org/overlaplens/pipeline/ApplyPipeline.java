@@ -12,8 +12,8 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Json;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;

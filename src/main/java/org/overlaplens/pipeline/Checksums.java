@@ -8,7 +8,7 @@ import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /** SHA-256 of input files, so a report says exactly which data it was made from. */
 final class Checksums {

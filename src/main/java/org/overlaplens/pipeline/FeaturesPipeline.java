@@ -4,10 +4,10 @@ import java.nio.file.Path;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.ImageRegions;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.image.ImageRegions;
 import org.overlaplens.sift.Feature;
-import org.overlaplens.sift.FeaturesCsv;
+import org.overlaplens.io.FeaturesCsv;
 import org.overlaplens.sift.PixelSource;
 import org.overlaplens.sift.Region;
 import org.overlaplens.sift.Sift;

@@ -14,8 +14,8 @@ import java.util.Map;
 import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Json;
 
 /**
  * An output folder that a command ({@code estimate}, {@code fit}) fills with files of fixed names. A run

@@ -9,9 +9,9 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.ResultJson;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.Json;
-import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Json;
+import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 

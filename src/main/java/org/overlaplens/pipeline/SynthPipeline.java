@@ -8,9 +8,9 @@ import java.util.Locale;
 import java.util.SplittableRandom;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.TextureImages;
-import org.overlaplens.io.TiffStripWriter;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.image.TextureImages;
+import org.overlaplens.image.TiffStripWriter;
 import org.overlaplens.model.DivisionModel;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;

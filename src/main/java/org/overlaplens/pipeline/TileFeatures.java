@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.TilePixels;
+import org.overlaplens.image.TilePixels;
 import org.overlaplens.match.Rect;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.FeatureOrder;

@@ -11,8 +11,8 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.GreyTileImage;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.image.GreyTileImage;
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.ModelJson;

@@ -9,7 +9,7 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /** Figure canvases and PNG output (headless java.awt; written through {@link AtomicFiles}). */
 public final class Png {

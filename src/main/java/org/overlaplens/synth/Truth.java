@@ -11,8 +11,8 @@ import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Json;
 import org.overlaplens.model.DivisionModel;
 import org.overlaplens.model.ModelJson;
 

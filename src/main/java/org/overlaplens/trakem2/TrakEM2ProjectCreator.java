@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * Writes a new TrakEM2 project: one layer holding one patch per tile, each placed by a pure

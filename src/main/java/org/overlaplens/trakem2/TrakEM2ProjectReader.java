@@ -22,7 +22,7 @@ import javax.xml.parsers.SAXParser;
 import javax.xml.parsers.SAXParserFactory;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 import org.xml.sax.Attributes;
 import org.xml.sax.InputSource;
 import org.xml.sax.Locator;

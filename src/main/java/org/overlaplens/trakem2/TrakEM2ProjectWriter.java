@@ -12,7 +12,7 @@ import java.util.TreeMap;
 import java.util.zip.GZIPOutputStream;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.model.PointMap;
 
 /**

@@ -18,7 +18,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.model.DivisionModel;
 import org.overlaplens.trakem2.CoordinateTransforms;
 import org.overlaplens.trakem2.NonLinearTransform;

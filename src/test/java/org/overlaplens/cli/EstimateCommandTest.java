@@ -19,7 +19,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.pipeline.SynthPipeline;
 
 import ij.IJ;

@@ -13,7 +13,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.sift.Feature;
-import org.overlaplens.sift.FeaturesCsv;
+import org.overlaplens.io.FeaturesCsv;
 
 import ij.ImagePlus;
 import ij.io.FileSaver;

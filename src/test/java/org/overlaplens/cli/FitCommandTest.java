@@ -14,8 +14,8 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.SyntheticMatches;
-import org.overlaplens.io.Json;
-import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.util.Json;
+import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
 

@@ -17,7 +17,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.SyntheticMatches;
-import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 

@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.RadialDivisionModel;

@@ -10,7 +10,7 @@ import java.util.Map;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 /** The contract every family meets: Jacobians match finite differences, inverse, JSON round trip. */
 class LensModelTest {

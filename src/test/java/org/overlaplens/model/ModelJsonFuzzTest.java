@@ -4,7 +4,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 import com.code_intelligence.jazzer.junit.FuzzTest;
 

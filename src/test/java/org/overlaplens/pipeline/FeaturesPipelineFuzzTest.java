@@ -8,7 +8,7 @@ import java.util.List;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.sift.Feature;
-import org.overlaplens.sift.FeaturesCsv;
+import org.overlaplens.io.FeaturesCsv;
 import org.overlaplens.sift.SiftParameters;
 
 import com.code_intelligence.jazzer.junit.FuzzTest;

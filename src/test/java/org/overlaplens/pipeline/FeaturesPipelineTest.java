@@ -14,7 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.sift.ArrayPixelSource;
 import org.overlaplens.sift.Feature;
-import org.overlaplens.sift.FeaturesCsv;
+import org.overlaplens.io.FeaturesCsv;
 import org.overlaplens.sift.Region;
 import org.overlaplens.sift.Sift;
 import org.overlaplens.sift.SiftParameters;

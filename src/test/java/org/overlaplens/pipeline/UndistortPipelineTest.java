@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.render.TileSpec;
 import org.overlaplens.render.TileSpecCollection;

@@ -8,7 +8,7 @@ import java.util.HashMap;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 class LensCorrectionSpecTest {
 

@@ -10,7 +10,7 @@ import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 class TilePlacementSpecTest {
 

@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 class TileSpecTest {
 

@@ -16,7 +16,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.trakem2.NonLinearTransform;
 
 class TransformSpecTest {

@@ -15,7 +15,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 import org.overlaplens.model.DivisionModel;
 import org.overlaplens.model.ModelJson;
 

@@ -13,7 +13,7 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.cli.Main;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 /**
  * Runs the real {@code estimate} command on a montage and scores its result.json against the truth: the

@@ -13,7 +13,7 @@ import java.util.Map;
 
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
-import org.overlaplens.io.Json;
+import org.overlaplens.util.Json;
 
 class NonLinearTransformTest {
 

@@ -10,7 +10,7 @@ import java.util.Map;
 import org.apache.spark.api.java.JavaSparkContext;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
-import org.overlaplens.match.MatchesCsv;
+import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
@@ -22,7 +22,7 @@ import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import java.io.IOException;
 import java.nio.file.Files;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * estimate on Spark: the single-machine {@link EstimatePipeline} with {@link SparkMatching} as its backend,

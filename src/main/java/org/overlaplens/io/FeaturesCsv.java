@@ -1,4 +1,6 @@
-package org.overlaplens.sift;
+package org.overlaplens.io;
+
+import org.overlaplens.sift.Feature;
 
 import java.io.BufferedReader;
 import java.io.IOException;
@@ -11,7 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * features.csv: header {@code x,y,scale,orientation,d0,..,d127}, one feature per row, coordinates in the

@@ -1,4 +1,4 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
 
 import java.io.IOException;
 import java.io.OutputStream;

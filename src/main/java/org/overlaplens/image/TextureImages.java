@@ -1,4 +1,6 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
+
+import org.overlaplens.util.AtomicFiles;
 
 import java.io.IOException;
 import java.nio.file.DirectoryStream;

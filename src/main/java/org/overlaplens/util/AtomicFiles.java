@@ -1,4 +1,4 @@
-package org.overlaplens.io;
+package org.overlaplens.util;
 
 import java.io.IOException;
 import java.io.OutputStream;

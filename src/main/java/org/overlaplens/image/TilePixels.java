@@ -1,4 +1,4 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
 
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,4 +1,6 @@
-package org.overlaplens.sift;
+package org.overlaplens.io;
+
+import org.overlaplens.sift.Feature;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

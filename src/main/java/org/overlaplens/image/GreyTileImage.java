@@ -1,4 +1,6 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
+
+import org.overlaplens.util.AtomicFiles;
 
 import java.nio.file.Files;
 import java.nio.file.Path;

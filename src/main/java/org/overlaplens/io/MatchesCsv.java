@@ -1,4 +1,6 @@
-package org.overlaplens.match;
+package org.overlaplens.io;
+
+import org.overlaplens.match.PointMatch;
 
 import java.io.BufferedReader;
 import java.io.IOException;
@@ -10,7 +12,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.io.AtomicFiles;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * matches.csv of ../shared/spec/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per

@@ -1,4 +1,4 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

@@ -1,4 +1,6 @@
-package org.overlaplens.io;
+package org.overlaplens.image;
+
+import org.overlaplens.util.AtomicFiles;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;

@@ -1,4 +1,6 @@
-package org.overlaplens.match;
+package org.overlaplens.io;
+
+import org.overlaplens.match.PointMatch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
