@@ -1,11 +1,9 @@
 package org.overlaplens.analysis;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
-import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Bins;
 
 /**
@@ -97,17 +95,5 @@ public final class BandRegression {
 		final double r2 = syy > 0 ? sxy * sxy / (sxx * syy) : Double.NaN;
 		final double se = n > 2 ? Math.sqrt(Math.max(0, syy - slope * sxy) / (n - 2) / sxx) : Double.NaN;
 		return new Band(pair, direction, start, end, n, slope, intercept, r2, se);
-	}
-
-	public static final String HEADER = "pair,direction,band_start,band_end,n,slope,intercept,r2";
-
-	/** band_regression.csv. */
-	public static void writeCsv(final Path file, final List<Band> bands) {
-		final StringBuilder sb = new StringBuilder(HEADER).append('\n');
-		for (final Band b : bands)
-			sb.append(b.pair).append(',').append(b.direction).append(',').append(Csv.num(b.start)).append(',').append(
-				Csv.num(b.end)).append(',').append(b.n).append(',').append(Csv.num(b.slope)).append(',').append(Csv.num(
-					b.intercept)).append(',').append(Csv.num(b.r2)).append('\n');
-		AtomicFiles.writeString(file, sb.toString());
 	}
 }

@@ -1,11 +1,9 @@
 package org.overlaplens.analysis;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
-import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Bins;
 
 /**
@@ -72,18 +70,6 @@ public final class PatchStatistics {
 						my[r * divisions + c]));
 		}
 		return Collections.unmodifiableList(out);
-	}
-
-	public static final String HEADER = "pair,patch_row,patch_col,n,mean_dx,std_dx,mean_dy,std_dy";
-
-	/** patch_stats.csv; undefined values as NaN. */
-	public static void writeCsv(final Path file, final List<Patch> patches) {
-		final StringBuilder sb = new StringBuilder(HEADER).append('\n');
-		for (final Patch p : patches)
-			sb.append(p.pair).append(',').append(p.row).append(',').append(p.col).append(',').append(p.n).append(',')
-				.append(Csv.num(p.meanDx)).append(',').append(Csv.num(p.stdDx)).append(',').append(Csv.num(p.meanDy))
-				.append(',').append(Csv.num(p.stdDy)).append('\n');
-		AtomicFiles.writeString(file, sb.toString());
 	}
 
 	/** Running mean and variance (Welford), stable for many samples near a large mean. */

@@ -1,14 +1,11 @@
 package org.overlaplens.fit;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.util.AtomicFiles;
 
 /**
  * The report's offset sweep (section 4.1, Figures 2-5): the second tile's origin is shifted by (dx, dy)
@@ -96,13 +93,6 @@ public final class OffsetSweep {
 			if (pool != null) pool.shutdownNow();
 		}
 		return rows;
-	}
-
-	public static void writeCsv(final Path file, final List<Row> rows) {
-		final StringBuilder sb = new StringBuilder("dx,dy,K,xc,yc,D,converged,evaluations,objective\n");
-		for (final Row r : rows) sb.append(String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%b,%d,%s%n", r.dx, r.dy, r.k,
-			r.xc, r.yc, r.d, r.converged, r.evaluations, r.objective));
-		AtomicFiles.writeString(file, sb.toString());
 	}
 
 	/** The cell with the lowest objective. */

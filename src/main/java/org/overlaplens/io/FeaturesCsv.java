@@ -4,8 +4,6 @@ import org.overlaplens.sift.Feature;
 
 import java.io.BufferedReader;
 import java.io.IOException;
-import java.io.OutputStreamWriter;
-import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -14,6 +12,7 @@ import java.util.List;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.CsvWriter;
 
 /**
  * features.csv: header {@code x,y,scale,orientation,d0,..,d127}, one feature per row, coordinates in the
@@ -32,20 +31,13 @@ public final class FeaturesCsv {
 
 	public static void write(final Path file, final List<Feature> features) {
 		final int len = features.isEmpty() ? 128 : features.get(0).descriptor.length;
-		AtomicFiles.write(file, out -> {
-			final Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
-			w.write(header(len));
-			w.write('\n');
-			final StringBuilder sb = new StringBuilder(1024);
+		CsvWriter.write(file, header(len), csv -> {
 			for (final Feature f : features) {
-				sb.setLength(0);
-				sb.append(f.x).append(',').append(f.y).append(',').append(f.scale).append(',').append(f.orientation);
+				csv.add(f.x).add(f.y).add(f.scale).add(f.orientation);
 				for (final byte b : f.descriptor)
-					sb.append(',').append(b & 0xff);
-				sb.append('\n');
-				w.append(sb);
+					csv.add(b & 0xff);
+				csv.endRow();
 			}
-			w.flush();
 		});
 	}
 

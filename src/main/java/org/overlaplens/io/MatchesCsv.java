@@ -13,6 +13,7 @@ import java.util.List;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.CsvWriter;
 
 /**
  * matches.csv of ../shared/spec/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per
@@ -26,13 +27,10 @@ public final class MatchesCsv {
 	private MatchesCsv() {}
 
 	public static void write(final Path file, final List<PointMatch> matches) {
-		final StringBuilder sb = new StringBuilder(64 * (matches.size() + 1));
-		sb.append(HEADER).append('\n');
-		for (final PointMatch m : matches) {
-			sb.append(m.tileA).append(',').append(m.xa).append(',').append(m.ya).append(',').append(m.tileB)
-				.append(',').append(m.xb).append(',').append(m.yb).append('\n');
-		}
-		AtomicFiles.writeString(file, sb.toString());
+		CsvWriter.write(file, HEADER, csv -> {
+			for (final PointMatch m : matches)
+				csv.add(m.tileA).add(m.xa).add(m.ya).add(m.tileB).add(m.xb).add(m.yb).endRow();
+		});
 	}
 
 	public static List<PointMatch> read(final Path file) {

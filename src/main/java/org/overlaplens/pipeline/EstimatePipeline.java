@@ -12,9 +12,7 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.analysis.BandRegression;
 import org.overlaplens.analysis.PairDifferences;
-import org.overlaplens.analysis.PatchStatistics;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
@@ -24,7 +22,9 @@ import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
+import org.overlaplens.util.NumberText;
 import org.overlaplens.match.FeatureIndex;
+import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.OffsetSolver;
 import org.overlaplens.match.Overlap;
@@ -298,10 +298,10 @@ public final class EstimatePipeline {
 		final EstimateFigures figures = EstimateFigures.make(fit, matches, initial, analyses, sweep, o);
 		figures.writeAll(out);
 		if (analyses.patches != null) {
-			PatchStatistics.writeCsv(out.resolve("patch_stats.csv"), analyses.patches);
-			BandRegression.writeCsv(out.resolve("band_regression.csv"), analyses.bands);
+			AnalysisCsv.writePatchStatistics(out.resolve("patch_stats.csv"), analyses.patches);
+			AnalysisCsv.writeBandRegression(out.resolve("band_regression.csv"), analyses.bands);
 		}
-		if (sweep != null) OffsetSweep.writeCsv(out.resolve("sweep.csv"), sweep.rows);
+		if (sweep != null) AnalysisCsv.writeSweep(out.resolve("sweep.csv"), sweep.rows);
 		final Map<String, List<List<String>>> tables = EstimateReport.tables(fit, analyses, sweep);
 		AtomicFiles.writeString(out.resolve("report.html"), EstimateReport.html(o, project, patches, result, fit,
 			analyses, sweep, figures, tables, applied));
@@ -456,7 +456,7 @@ public final class EstimatePipeline {
 	}
 
 	static String fmt(final double v) {
-		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%.4g", v);
+		return NumberText.integerOrSignificant(v, 4);
 	}
 
 	/** The offset sweep's grid and rows. */

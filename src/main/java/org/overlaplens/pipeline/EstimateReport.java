@@ -14,6 +14,7 @@ import org.overlaplens.fit.ResidualStats;
 import org.overlaplens.report.HtmlReport;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.util.NumberText;
 
 /**
  * report.html of an estimate run and the tables it shares with Fiji's results tables: inputs with checksums,
@@ -201,10 +202,10 @@ final class EstimateReport {
 	}
 
 	private static String f3(final double v) {
-		return String.format(Locale.ROOT, "%.3f", v);
+		return NumberText.fixed(v, 3);
 	}
 
 	private static String g(final double v) {
-		return String.format(Locale.ROOT, "%.4g", v);
+		return NumberText.significant(v, 4);
 	}
 }

@@ -17,6 +17,7 @@ import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.util.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
+import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.Png;
@@ -80,7 +81,7 @@ public final class FitPipeline {
 		folder.removeEarlierOutputs();
 		try {
 			if (rows != null) {
-				OffsetSweep.writeCsv(folder.path("sweep.csv"), rows);
+				AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
 				Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
 					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
 			}

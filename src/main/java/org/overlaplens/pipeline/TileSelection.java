@@ -10,6 +10,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.util.NumberText;
 
 /** The layer and the patches an estimate works on ({@code --layer}, {@code --tiles}); the first is fixed. */
 final class TileSelection {
@@ -97,6 +98,6 @@ final class TileSelection {
 
 	/** A z with every digit that tells it from its neighbours (Java's shortest round-trip form). */
 	static String zText(final double z) {
-		return z == Math.rint(z) && Math.abs(z) < 1e15 ? Long.toString((long) z) : Double.toString(z);
+		return NumberText.integerOrShortest(z);
 	}
 }

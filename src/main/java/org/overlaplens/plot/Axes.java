@@ -8,7 +8,8 @@ import java.awt.Graphics2D;
 import java.awt.geom.AffineTransform;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
+
+import org.overlaplens.util.NumberText;
 
 /**
  * One plot panel: a data range mapped onto a pixel rectangle, with a frame, "nice" ticks, tick labels,
@@ -163,8 +164,8 @@ public final class Axes {
 		final double step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : Math.max(Math.abs(v), 1);
 		// at most 17 decimals (all a double has): a step of 0 or below 1e-300 must not ask for 2^31 digits
 		final int dec = (int) Math.max(0, Math.min(17, Math.ceil(-Math.log10(step) - 1e-9)));
-		if (Math.abs(v) >= 1e5 || (v != 0 && Math.abs(v) < 1e-4)) return String.format(Locale.ROOT, "%.1e", v);
-		return String.format(Locale.ROOT, "%." + dec + "f", v);
+		if (Math.abs(v) >= 1e5 || (v != 0 && Math.abs(v) < 1e-4)) return NumberText.scientific(v, 1);
+		return NumberText.fixed(v, dec);
 	}
 
 	/** {min, max} of the finite values (NaN, NaN when there are none). */

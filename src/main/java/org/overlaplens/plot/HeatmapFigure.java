@@ -6,7 +6,8 @@ import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
-import java.util.Locale;
+
+import org.overlaplens.util.NumberText;
 
 
 
@@ -102,8 +103,8 @@ public final class HeatmapFigure {
 	static String fmt(final double v) {
 		if (v == 0) return "0";
 		final double a = Math.abs(v);
-		if (a >= 1e5 || a < 1e-2) return String.format(Locale.ROOT, "%.2e", v);
-		if (a == Math.rint(a)) return String.format(Locale.ROOT, "%d", (long) v);
-		return String.format(Locale.ROOT, "%.3g", v);
+		if (a >= 1e5 || a < 1e-2) return NumberText.scientific(v, 2);
+		if (a == Math.rint(a)) return Long.toString((long) v);
+		return NumberText.significant(v, 3);
 	}
 }

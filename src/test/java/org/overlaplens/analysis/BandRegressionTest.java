@@ -3,14 +3,11 @@ package org.overlaplens.analysis;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
 class BandRegressionTest {
 
@@ -93,21 +90,6 @@ class BandRegressionTest {
 		assertEquals(0.5, b.get(2).slope, 1e-12);
 		assertEquals(-1, b.get(3).intercept, 1e-10);
 		assertEquals(b.get(2).n + b.get(3).n, n);
-	}
-
-	@Test
-	void writesTheCsvWithTheSpecifiedHeader(@TempDir final Path dir) throws Exception {
-		final List<BandRegression.Band> bands = BandRegression.compute(f.differences, f.width(), f.height(), 4);
-		final Path csv = dir.resolve("band_regression.csv");
-		BandRegression.writeCsv(csv, bands);
-		final List<String> lines = Files.readAllLines(csv);
-		assertEquals("pair,direction,band_start,band_end,n,slope,intercept,r2", lines.get(0));
-		assertEquals(49, lines.size());
-		final String[] row = lines.get(1).split(",");
-		assertEquals("T0T1", row[0]);
-		assertEquals("horizontal", row[1]);
-		assertEquals("0", row[2]);
-		assertEquals(bands.get(0).slope, Double.parseDouble(row[5]), 1e-5 * Math.abs(bands.get(0).slope));
 	}
 
 	@Test

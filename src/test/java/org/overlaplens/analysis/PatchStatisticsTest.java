@@ -3,14 +3,11 @@ package org.overlaplens.analysis;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
 class PatchStatisticsTest {
 
@@ -68,21 +65,6 @@ class PatchStatisticsTest {
 		final List<PatchStatistics.Patch> q = PatchStatistics.compute(Arrays.asList(d), 200, 100, 4);
 		assertEquals(50, q.get(1).x0, 0);
 		assertEquals(25, q.get(4).y0, 0);
-	}
-
-	@Test
-	void writesTheCsvWithTheSpecifiedHeader(@TempDir final Path dir) throws Exception {
-		final List<PatchStatistics.Patch> patches = PatchStatistics.compute(f.differences, f.width(), f.height(), 4);
-		final Path csv = dir.resolve("patch_stats.csv");
-		PatchStatistics.writeCsv(csv, patches);
-		final List<String> lines = Files.readAllLines(csv);
-		assertEquals("pair,patch_row,patch_col,n,mean_dx,std_dx,mean_dy,std_dy", lines.get(0));
-		assertEquals(97, lines.size());
-		final String[] first = lines.get(1).split(",");
-		assertEquals("T0T1", first[0]);
-		assertEquals(patches.get(0).n, Integer.parseInt(first[3]));
-		assertEquals(patches.get(0).meanDx, Double.parseDouble(first[4]), 1e-5 * Math.max(1, Math.abs(patches.get(
-			0).meanDx)));
 	}
 
 	@Test

@@ -47,7 +47,7 @@ class OffsetSweepTest {
 		assertEquals(5, best.dy, 0);
 		assertEquals(3e-9, best.k, 0.1 * 3e-9);
 		for (final OffsetSweep.Row r : rows) assertTrue(r.evaluations > 0 && Double.isFinite(r.d));
-		OffsetSweep.writeCsv(dir.resolve("sweep.csv"), rows);
+		org.overlaplens.io.AnalysisCsv.writeSweep(dir.resolve("sweep.csv"), rows);
 		final List<String> lines = Files.readAllLines(dir.resolve("sweep.csv"));
 		assertEquals("dx,dy,K,xc,yc,D,converged,evaluations,objective", lines.get(0));
 		assertEquals(106, lines.size());

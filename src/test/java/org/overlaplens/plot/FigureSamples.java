@@ -34,8 +34,8 @@ public final class FigureSamples {
 		final List<PairDifferences> d = PairDifferences.inRegion(region, m.tiles, m.features, pairs);
 		final double w = region.rect(0).width(), h = region.rect(0).height();
 		final List<PatchStatistics.Patch> patches = PatchStatistics.compute(d, w, h, 4);
-		PatchStatistics.writeCsv(out.resolve("patch_stats.csv"), patches);
-		BandRegression.writeCsv(out.resolve("band_regression.csv"), BandRegression.compute(d, w, h, 4));
+		org.overlaplens.io.AnalysisCsv.writePatchStatistics(out.resolve("patch_stats.csv"), patches);
+		org.overlaplens.io.AnalysisCsv.writeBandRegression(out.resolve("band_regression.csv"), BandRegression.compute(d, w, h, 4));
 		PatchStatsFigure.write(out.resolve("patch_stats.png"), patches, String.format(java.util.Locale.ROOT,
 			"4-way region %.0f x %.0f px in 16 patches; w = 59 px, t = 200", w, h));
 		// the model's displacement over tile 0, and residual vs radius of the matches of T0,T1
