@@ -17,6 +17,7 @@ import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
 import org.overlaplens.synth.TextureLayer;
 import org.overlaplens.synth.Truth;
+import org.overlaplens.io.TruthFile;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 
 /**
@@ -157,7 +158,7 @@ public final class SynthPipeline {
 		final Truth truth = new Truth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
 			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles);
 		final Path truthFile = dir.resolve(TRUTH);
-		truth.write(truthFile);
+		TruthFile.write(truthFile, truth);
 		TrakEM2ProjectCreator.write(project, "synthetic montage " + geometry.layout() + " seed " + o.seed, patches);
 		return new Result(dir, project, truthFile, files, truth, (System.nanoTime() - start) * 1e-9);
 	}

@@ -1,14 +1,10 @@
 package org.overlaplens.synth;
 
 import java.io.IOException;
-import java.util.ArrayDeque;
 import java.util.SplittableRandom;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 
 import org.overlaplens.model.DivisionModel;
+import org.overlaplens.util.Parallel;
 
 /**
  * Renders the tiles of a synthetic montage. Tile pixel x_d (pixel centres at integer coordinates) holds
@@ -67,35 +63,13 @@ public final class MontageSynthesizer {
 	/** Renders one tile with {@code threads} threads, handing its strips to {@code sink} in order. */
 	public void renderTile(final MontageGeometry.Tile tile, final int threads, final StripSink sink) throws IOException {
 		final int strips = (tileSize + STRIP_ROWS - 1) / STRIP_ROWS;
-		if (threads <= 1) {
-			final Worker worker = new Worker();
-			for (int s = 0; s < strips; s++) {
-				final int y0 = s * STRIP_ROWS, n = Math.min(STRIP_ROWS, tileSize - y0);
-				sink.strip(y0, n, worker.render(tile, y0, n));
-			}
-			return;
-		}
-		final ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
-			final Thread t = new Thread(r, "synth-render");
-			t.setDaemon(true);
-			return t;
-		});
+		// one Worker per thread (one in all with a single thread, which renders in the caller)
 		final ThreadLocal<Worker> workers = ThreadLocal.withInitial(Worker::new);
-		try {
-			final ArrayDeque<Future<short[]>> pending = new ArrayDeque<>();
-			int next = 0;
-			for (int s = 0; s < strips; s++) {
-				while (next < strips && pending.size() < 2 * threads) {
-					final int y0 = next * STRIP_ROWS, n = Math.min(STRIP_ROWS, tileSize - y0);
-					pending.add(pool.submit(() -> workers.get().render(tile, y0, n)));
-					next++;
-				}
+		try (Parallel parallel = new Parallel(threads)) {
+			parallel.inOrder(strips, s -> {
 				final int y0 = s * STRIP_ROWS;
-				sink.strip(y0, Math.min(STRIP_ROWS, tileSize - y0), await(pending.poll()));
-			}
-		}
-		finally {
-			pool.shutdownNow();
+				return workers.get().render(tile, y0, Math.min(STRIP_ROWS, tileSize - y0));
+			}, (s, pixels) -> sink.strip(s * STRIP_ROWS, Math.min(STRIP_ROWS, tileSize - s * STRIP_ROWS), pixels));
 		}
 	}
 
@@ -109,22 +83,6 @@ public final class MontageSynthesizer {
 			throw new IllegalStateException(e); // the in-memory sink does no I/O
 		}
 		return out;
-	}
-
-	private static short[] await(final Future<short[]> f) throws IOException {
-		try {
-			return f.get();
-		}
-		catch (final InterruptedException e) {
-			Thread.currentThread().interrupt();
-			throw new IOException("interrupted", e);
-		}
-		catch (final ExecutionException e) {
-			final Throwable c = e.getCause();
-			if (c instanceof RuntimeException) throw (RuntimeException) c;
-			if (c instanceof Error) throw (Error) c;
-			throw new IllegalStateException(c);
-		}
 	}
 
 	/** Seed of the noise of one row of one tile: independent of how rows are shared among threads. */

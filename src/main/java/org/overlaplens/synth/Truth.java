@@ -1,9 +1,5 @@
 package org.overlaplens.synth;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.LinkedHashMap;
@@ -11,13 +7,11 @@ import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.util.AtomicFiles;
-import org.overlaplens.util.Json;
 import org.overlaplens.model.DivisionModel;
 import org.overlaplens.model.ModelJson;
 
 /**
- * The ground truth of a synthetic montage, as written to truth.json: the distortion model (same
+ * The ground truth of a synthetic montage, as written to truth.json (by io.TruthFile): the distortion model (same
  * "model" object as result.json, so {@link ModelJson} reads it), the true offset of every tile, the
  * offsets written to the project XML (which differ by --offset-error), and how the tiles were made.
  * Tile ids are the patches' oids in project.xml, the ids result.json and matches.csv use.
@@ -145,31 +139,6 @@ public final class Truth {
 		m.put("xml_offsets", xml);
 		m.put("tiles", list);
 		return m;
-	}
-
-	public void write(final Path file) {
-		AtomicFiles.writeString(file, Json.write(toJson()));
-	}
-
-	public static Truth read(final Path file) {
-		final String text;
-		try {
-			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
-		}
-		final Object root;
-		try {
-			root = Json.parse(text);
-		}
-		catch (final Json.ParseException e) {
-			throw OverlapLensException.inFile(file, "not valid JSON: " + e.getMessage());
-		}
-		if (!(root instanceof Map)) throw OverlapLensException.inFile(file, "truth.json must hold a JSON object");
-		@SuppressWarnings("unchecked")
-		final Map<String, Object> m = (Map<String, Object>) root;
-		return fromJson(m, file);
 	}
 
 	@SuppressWarnings("unchecked")

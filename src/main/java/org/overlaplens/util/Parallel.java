@@ -1,14 +1,17 @@
 package org.overlaplens.util;
 
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.function.IntFunction;
 
 /**
- * Splits index ranges over a fixed number of threads (SIFT's scale space and keypoints, the window matcher).
+ * The one thread pool outside the fit: splits index ranges over a fixed number of threads (SIFT's scale space
+ * and keypoints, the window matcher) and streams ordered results (the synthesizer's tile strips).
  * Work is cut into the same chunks whatever the thread count and results come back in chunk order, so
  * output never depends on scheduling.
  */
@@ -53,9 +56,60 @@ public final class Parallel implements AutoCloseable {
 			final int from = start(c, chunks, n), to = start(c + 1, chunks, n);
 			futures.add(pool.submit(() -> task.run(from, to)));
 		}
+		for (final Future<T> f : futures)
+			out.add(join(f));
+		return out;
+	}
+
+	public void forEach(final int n, final int minChunk, final RangeAction action) {
+		map(n, minChunk, (from, to) -> {
+			action.run(from, to);
+			return null;
+		});
+	}
+
+	/** Receives the results of {@link #inOrder} one by one. */
+	public interface OrderedSink<T, E extends Exception> {
+		void accept(int index, T result) throws E;
+	}
+
+	/**
+	 * Computes task(0), ..., task(n-1) on the pool and hands each result to {@code sink} in index order on the
+	 * calling thread, with at most 2 x threads results computed ahead: a stream of large pieces (a tile's
+	 * strips) never has to be held whole. One thread computes each in turn in the caller.
+	 */
+	public <T, E extends Exception> void inOrder(final int n, final IntFunction<T> task, final OrderedSink<T, E> sink)
+		throws E
+	{
+		if (pool == null) {
+			for (int i = 0; i < n; i++)
+				sink.accept(i, task.apply(i));
+			return;
+		}
+		final ArrayDeque<Future<T>> pending = new ArrayDeque<>();
+		int next = 0;
 		try {
-			for (final Future<T> f : futures)
-				out.add(f.get());
+			for (int i = 0; i < n; i++) {
+				while (next < n && pending.size() < 2 * threads) {
+					final int k = next++;
+					pending.add(pool.submit(() -> task.apply(k)));
+				}
+				sink.accept(i, join(pending.poll()));
+			}
+		}
+		finally {
+			// a failed sink or task: what is still queued is of no use
+			for (final Future<T> f : pending) f.cancel(true);
+		}
+	}
+
+	/**
+	 * The result of a task on a pool: its own RuntimeException or Error rethrown as it is (not wrapped in an
+	 * ExecutionException), so a worker's one-line OverlapLensException reaches the user unchanged.
+	 */
+	public static <T> T join(final Future<T> f) {
+		try {
+			return f.get();
 		}
 		catch (final InterruptedException e) {
 			Thread.currentThread().interrupt();
@@ -67,14 +121,6 @@ public final class Parallel implements AutoCloseable {
 			if (c instanceof Error) throw (Error) c;
 			throw new IllegalStateException(c);
 		}
-		return out;
-	}
-
-	public void forEach(final int n, final int minChunk, final RangeAction action) {
-		map(n, minChunk, (from, to) -> {
-			action.run(from, to);
-			return null;
-		});
 	}
 
 	private static int start(final int c, final int chunks, final int n) {

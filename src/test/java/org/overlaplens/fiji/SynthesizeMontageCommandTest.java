@@ -36,7 +36,7 @@ class SynthesizeMontageCommandTest {
 		final CommandModule m = context.service(CommandService.class).run(SynthesizeMontageCommand.class, true, "out",
 			dir.toFile(), "tile", 256, "layout", "2x1", "k", "1e-7", "seed", 7L).get();
 		assertFalse(m.isCanceled(), String.valueOf(m.getCancelReason()));
-		final Truth t = Truth.read(dir.resolve("truth.json"));
+		final Truth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(1e-7, t.k);
 		assertEquals(2, t.tiles().size());
 		assertEquals(2, TrakEM2ProjectReader.read(dir.resolve("project.xml")).patches().size());

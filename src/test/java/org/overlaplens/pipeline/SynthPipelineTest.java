@@ -45,7 +45,7 @@ class SynthPipelineTest {
 		o.bitDepth = 16;
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		assertTrue(r.summary().contains("4 tiles of 256x256"), r.summary());
-		final Truth truth = Truth.read(dir.resolve("truth.json"));
+		final Truth truth = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(SynthPipeline.defaultK(256), truth.k);
 		assertEquals(2e-11 * 48 * 48, truth.k, 1e-20);
 		assertEquals(0.52 * 256, truth.centerX);
@@ -139,7 +139,7 @@ class SynthPipelineTest {
 		SynthPipeline.run(plain);
 		final SynthPipeline.Result r = SynthPipeline.run(textured);
 		assertEquals(isbi.toString(), r.truth.texture);
-		assertEquals(isbi.toString(), Truth.read(r.truthFile).texture);
+		assertEquals(isbi.toString(), org.overlaplens.io.TruthFile.read(r.truthFile).texture);
 		final short[] a = (short[]) IJ.openImage(plain.out.resolve("tile_r0_c0.tif").toString()).getProcessor().convertToShort(false).getPixels();
 		final short[] b = (short[]) IJ.openImage(textured.out.resolve("tile_r0_c0.tif").toString()).getProcessor().convertToShort(false).getPixels();
 		int differ = 0;

@@ -6,14 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.Json;
 import org.overlaplens.model.DivisionModel;
@@ -28,13 +24,13 @@ class TruthTest {
 					1848.1, -3.25)));
 	}
 
+	/** toJson and fromJson are inverses, field by field (io.TruthFile adds the file around them). */
 	@Test
-	void roundTripsThroughTruthJson(@TempDir final Path dir) throws Exception {
+	@SuppressWarnings("unchecked")
+	void roundTripsThroughItsJsonMap() throws Exception {
 		for (final String texture : new String[] { null, "/data/em" }) {
 			final Truth t = sample(texture);
-			final Path file = dir.resolve("truth.json");
-			t.write(file);
-			final Truth back = Truth.read(file);
+			final Truth back = Truth.fromJson((Map<String, Object>) Json.parse(Json.write(t.toJson())), "truth.json");
 			assertEquals(t.k, back.k);
 			assertEquals(t.centerX, back.centerX);
 			assertEquals(t.centerY, back.centerY);
@@ -63,10 +59,7 @@ class TruthTest {
 			}
 			assertArrayEquals(new double[] { 1848.1, -3.25 }, back.xmlOffsets().get("6"));
 			assertArrayEquals(new double[] { 1846.9666666666667, -1.6833333333333333 }, back.offsets().get("6"));
-			// writing what was read gives the same bytes
-			final Path again = dir.resolve("again.json");
-			back.write(again);
-			assertArrayEquals(Files.readAllBytes(file), Files.readAllBytes(again));
+			assertEquals(Json.write(t.toJson()), Json.write(back.toJson()));
 		}
 	}
 
@@ -83,12 +76,9 @@ class TruthTest {
 	}
 
 	@Test
-	void malformedTruthIsRefusedNamingTheFile(@TempDir final Path dir) throws Exception {
-		final Path file = dir.resolve("truth.json");
-		Files.write(file, "{\"model\": {\"type\": \"division\"}}".getBytes(StandardCharsets.UTF_8));
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> Truth.read(file));
-		assertTrue(e.getMessage().startsWith(file.toString()), e.getMessage());
-		Files.write(file, "not json".getBytes(StandardCharsets.UTF_8));
-		assertThrows(OverlapLensException.class, () -> Truth.read(file));
+	void aTruthWithoutItsFieldsIsRefused() {
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> Truth.fromJson(
+			new java.util.LinkedHashMap<>(), "truth.json"));
+		assertTrue(e.getMessage().startsWith("truth.json"), e.getMessage());
 	}
 }
