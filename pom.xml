@@ -102,6 +102,12 @@
 			<artifactId>commons-math3</artifactId>
 			<scope>provided</scope>
 		</dependency>
+		<!-- JSON parsing (util.Json); Fiji ships gson, the version is pom-scijava's -->
+		<dependency>
+			<groupId>com.google.code.gson</groupId>
+			<artifactId>gson</artifactId>
+			<scope>provided</scope>
+		</dependency>
 		<!-- The command line only; shaded into overlap-lens.jar, never needed by the Fiji plugin. -->
 		<dependency>
 			<groupId>info.picocli</groupId>

@@ -54,6 +54,12 @@
 			<version>3.6.1</version>
 		</dependency>
 		<dependency>
+			<groupId>com.google.code.gson</groupId>
+			<artifactId>gson</artifactId>
+			<!-- the version pom-scijava 45.1.0 manages for the plugin (util.Json reads JSON through it) -->
+			<version>2.14.0</version>
+		</dependency>
+		<dependency>
 			<groupId>info.picocli</groupId>
 			<artifactId>picocli</artifactId>
 			<version>4.7.7</version>

@@ -1,17 +1,26 @@
 package org.overlaplens.util;
 
+import java.io.IOException;
+import java.io.StringReader;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import com.google.gson.stream.JsonReader;
+import com.google.gson.stream.JsonToken;
 
 /**
- * A small JSON reader and writer (Fiji ships no JSON library we may rely on). Objects become
- * {@link LinkedHashMap} (key order kept), arrays {@link List}, numbers {@link Double}, and
+ * JSON reading through gson's streaming reader (Fiji ships gson) and a small writer of our own. Objects
+ * become {@link LinkedHashMap} (key order kept), arrays {@link List}, numbers {@link Double}, and
  * true/false/null their Java values. Writing is deterministic: keys in insertion order, two-space
- * indent, doubles as {@link Double#toString} (exact round trip), integral Integer/Long plainly,
- * non-finite numbers as null.
+ * indent, arrays of numbers and short strings on one line, doubles as {@link Double#toString} (exact round
+ * trip), integral Integer/Long plainly, non-finite numbers as null. gson's writer cannot give these bytes
+ * (it puts every array element on a line of its own when indenting, and writes NaN as NaN or refuses it),
+ * so result.json and the other outputs keep this writer.
  */
 public final class Json {
 
@@ -29,12 +38,92 @@ public final class Json {
 	public static Object parse(final String text) throws ParseException {
 		// a UTF-8 byte order mark (Windows editors write one) is no part of the JSON text
 		final String t = text.startsWith("\uFEFF") ? text.substring(1) : text;
-		final Parser p = new Parser(t);
-		p.skipWhitespace();
-		final Object value = p.value(0);
-		p.skipWhitespace();
-		if (p.pos != t.length()) throw p.error("unexpected text after the JSON value");
-		return value;
+		final JsonReader r = new JsonReader(new StringReader(t));
+		final Object value;
+		try {
+			value = value(r, 0);
+		}
+		catch (final IOException e) {
+			throw error(r, e.getMessage());
+		}
+		try {
+			if (r.peek() == JsonToken.END_DOCUMENT) return value;
+		}
+		catch (final IOException e) {
+			// gson refuses a second value or stray text with its advice to parse leniently: say what it is
+		}
+		throw error(r, "unexpected text after the JSON value");
+	}
+
+	/** Deeper nesting is refused (gson's own limit; old gson has none, so we count as well). */
+	private static final int MAX_DEPTH = 255;
+
+	private static Object value(final JsonReader r, final int depth) throws IOException, ParseException {
+		switch (r.peek()) {
+			case BEGIN_OBJECT: {
+				if (depth >= MAX_DEPTH) throw error(r, "nested too deeply");
+				final Map<String, Object> m = new LinkedHashMap<>();
+				r.beginObject();
+				while (r.hasNext()) {
+					final String key = r.nextName();
+					m.put(key, value(r, depth + 1));
+				}
+				r.endObject();
+				return m;
+			}
+			case BEGIN_ARRAY: {
+				if (depth >= MAX_DEPTH) throw error(r, "nested too deeply");
+				final List<Object> l = new ArrayList<>();
+				r.beginArray();
+				while (r.hasNext())
+					l.add(value(r, depth + 1));
+				r.endArray();
+				return l;
+			}
+			case STRING:
+				return r.nextString();
+			case NUMBER:
+				// gson checked the JSON number syntax; Double.valueOf gives the nearest double (1e999: infinity)
+				return Double.valueOf(r.nextString());
+			case BOOLEAN:
+				return r.nextBoolean();
+			case NULL:
+				r.nextNull();
+				return null;
+			default:
+				throw error(r, "unexpected end of JSON");
+		}
+	}
+
+	/** gson's " at line L column C path P" (its messages and its reader's toString end so). */
+	private static final Pattern LOCATION = Pattern.compile(" at line (\\d+) column (\\d+) path .*$");
+
+	/**
+	 * One line "line L, column C: what" from gson's message (its location moved to the front, the link to
+	 * its troubleshooting page that follows on a second line dropped) or from ours at the reader's place.
+	 */
+	private static ParseException error(final JsonReader r, final String message) {
+		String m = message == null ? "malformed JSON" : message;
+		final int nl = m.indexOf('\n');
+		if (nl >= 0) m = m.substring(0, nl);
+		Matcher at = LOCATION.matcher(m);
+		final String what;
+		if (at.find()) what = m.substring(0, at.start());
+		else {
+			what = m;
+			at = LOCATION.matcher(r.toString());
+			if (!at.find()) return new ParseException(describe(what));
+		}
+		return new ParseException("line " + at.group(1) + ", column " + at.group(2) + ": " + describe(what));
+	}
+
+	/** gson's wording in ours; its advice to parse leniently is not for the user of a file. */
+	private static String describe(final String what) {
+		if (what.startsWith("Use JsonReader.set")) return "malformed JSON";
+		if (what.equals("End of input")) return "unexpected end of JSON";
+		if (what.equals("Expected name")) return "expected a quoted key";
+		if (what.startsWith("Nesting limit")) return "nested too deeply";
+		return what.isEmpty() ? "malformed JSON" : Character.toLowerCase(what.charAt(0)) + what.substring(1);
 	}
 
 	public static String write(final Object value) {
@@ -133,125 +222,5 @@ public final class Json {
 			}
 		}
 		sb.append('"');
-	}
-
-	private static final class Parser {
-		private static final int MAX_DEPTH = 512;
-		final String s;
-		int pos;
-
-		Parser(final String s) {
-			this.s = s;
-		}
-
-		ParseException error(final String what) {
-			int line = 1;
-			for (int i = 0; i < Math.min(pos, s.length()); i++) if (s.charAt(i) == '\n') line++;
-			return new ParseException("line " + line + ": " + what);
-		}
-
-		void skipWhitespace() {
-			while (pos < s.length() && Character.isWhitespace(s.charAt(pos))) pos++;
-		}
-
-		Object value(final int depth) throws ParseException {
-			if (depth > MAX_DEPTH) throw error("nested too deeply");
-			if (pos >= s.length()) throw error("unexpected end of JSON");
-			final char c = s.charAt(pos);
-			if (c == '{') return object(depth);
-			if (c == '[') return array(depth);
-			if (c == '"') return string();
-			if (c == '-' || c >= '0' && c <= '9') return number();
-			if (s.startsWith("true", pos)) { pos += 4; return Boolean.TRUE; }
-			if (s.startsWith("false", pos)) { pos += 5; return Boolean.FALSE; }
-			if (s.startsWith("null", pos)) { pos += 4; return null; }
-			throw error("unexpected character '" + c + "'");
-		}
-
-		Map<String, Object> object(final int depth) throws ParseException {
-			final Map<String, Object> m = new LinkedHashMap<>();
-			pos++;
-			skipWhitespace();
-			if (pos < s.length() && s.charAt(pos) == '}') { pos++; return m; }
-			while (true) {
-				skipWhitespace();
-				if (pos >= s.length() || s.charAt(pos) != '"') throw error("expected a quoted key");
-				final String key = string();
-				skipWhitespace();
-				expect(':');
-				skipWhitespace();
-				m.put(key, value(depth + 1));
-				skipWhitespace();
-				if (pos < s.length() && s.charAt(pos) == ',') { pos++; continue; }
-				expect('}');
-				return m;
-			}
-		}
-
-		List<Object> array(final int depth) throws ParseException {
-			final List<Object> l = new ArrayList<>();
-			pos++;
-			skipWhitespace();
-			if (pos < s.length() && s.charAt(pos) == ']') { pos++; return l; }
-			while (true) {
-				skipWhitespace();
-				l.add(value(depth + 1));
-				skipWhitespace();
-				if (pos < s.length() && s.charAt(pos) == ',') { pos++; continue; }
-				expect(']');
-				return l;
-			}
-		}
-
-		void expect(final char c) throws ParseException {
-			if (pos >= s.length() || s.charAt(pos) != c) throw error("expected '" + c + "'");
-			pos++;
-		}
-
-		String string() throws ParseException {
-			pos++;
-			final StringBuilder sb = new StringBuilder();
-			while (true) {
-				if (pos >= s.length()) throw error("unterminated string");
-				final char c = s.charAt(pos++);
-				if (c == '"') return sb.toString();
-				if (c != '\\') { sb.append(c); continue; }
-				if (pos >= s.length()) throw error("unterminated string");
-				final char e = s.charAt(pos++);
-				switch (e) {
-					case '"': sb.append('"'); break;
-					case '\\': sb.append('\\'); break;
-					case '/': sb.append('/'); break;
-					case 'b': sb.append('\b'); break;
-					case 'f': sb.append('\f'); break;
-					case 'n': sb.append('\n'); break;
-					case 'r': sb.append('\r'); break;
-					case 't': sb.append('\t'); break;
-					case 'u':
-						if (pos + 4 > s.length()) throw error("bad \\u escape");
-						try {
-							sb.append((char) Integer.parseInt(s.substring(pos, pos + 4), 16));
-						}
-						catch (final NumberFormatException ex) {
-							throw error("bad \\u escape");
-						}
-						pos += 4;
-						break;
-					default: throw error("bad escape \\" + e);
-				}
-			}
-		}
-
-		Double number() throws ParseException {
-			final int start = pos;
-			if (s.charAt(pos) == '-') pos++;
-			while (pos < s.length() && "0123456789.eE+-".indexOf(s.charAt(pos)) >= 0) pos++;
-			try {
-				return Double.valueOf(s.substring(start, pos));
-			}
-			catch (final NumberFormatException ex) {
-				throw error("bad number '" + s.substring(start, pos) + "'");
-			}
-		}
 	}
 }

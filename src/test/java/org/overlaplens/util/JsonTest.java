@@ -2,6 +2,7 @@ package org.overlaplens.util;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 import java.util.LinkedHashMap;
@@ -42,6 +43,28 @@ class JsonTest {
 			final Json.ParseException e = assertThrows(Json.ParseException.class, () -> Json.parse(bad), bad);
 			assertEquals(true, e.getMessage().startsWith("line "), e.getMessage());
 		}
+	}
+
+	/** gson's reader underneath: its location goes to the front, its advice and troubleshooting link go. */
+	@Test
+	void refusalsAreOneLineWithLineAndColumn() throws Exception {
+		final String[][] cases = { { "\n\n{\"a\":}", "line 3, column 6: expected value" },
+			{ "[1,]", "line 1, column 5: malformed JSON" }, { "{\"a\":1,}", "line 1, column 9: expected a quoted key" },
+			{ "[[1]", "line 1, column 5: unexpected end of JSON" }, { "{} x", "line 1, column 5: unexpected text after " +
+				"the JSON value" }, { "[\"\\x\"]", "line 1, column 5: invalid escape sequence" } };
+		for (final String[] c : cases)
+			assertEquals(c[1], assertThrows(Json.ParseException.class, () -> Json.parse(c[0])).getMessage(), c[0]);
+		final String deep = "[".repeat(300) + "]".repeat(300);
+		assertTrue(assertThrows(Json.ParseException.class, () -> Json.parse(deep)).getMessage().endsWith(
+			": nested too deeply"));
+		assertEquals(1, ((List<?>) Json.parse("[".repeat(255) + "1" + "]".repeat(255))).size());
+	}
+
+	/** Numbers keep Double.valueOf's reading: exact nearest doubles, -0 stays negative, overflow is infinite. */
+	@Test
+	void numbersAreDoubles() throws Exception {
+		assertEquals(Arrays.asList(0.0015, -2.0, 325.0, -0.0, Double.POSITIVE_INFINITY), Json.parse(
+			"[1.5e-3, -2, 3.25E2, -0, 1e999]"));
 	}
 
 	@Test
