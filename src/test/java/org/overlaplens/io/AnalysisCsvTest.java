@@ -6,12 +6,20 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.analysis.BandRegression;
 import org.overlaplens.analysis.PairDifferences;
 import org.overlaplens.analysis.PatchStatistics;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.OffsetSweep;
+import org.overlaplens.fit.SweepObjective;
+import org.overlaplens.fit.SyntheticMatches;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.RadialDivisionModel;
 
 class AnalysisCsvTest {
 
@@ -40,5 +48,24 @@ class AnalysisCsvTest {
 			"T0T1,horizontal,50,100,0,NaN,NaN,NaN\n" +
 			"T0T1,vertical,0,50,2,0,0,NaN\n" +
 			"T0T1,vertical,50,100,1,NaN,NaN,NaN\n", new String(Files.readAllBytes(csv), StandardCharsets.UTF_8));
+	}
+
+	/** sweep.csv keeps every digit of a double and writes booleans and counts plainly (the old printf form). */
+	@Test
+	void sweepRowsKeepEveryDigit(@TempDir final Path dir) throws Exception {
+		final SyntheticMatches s = new SyntheticMatches(1024, 1024).tile("T0", 0, 0).tile("T1", 920, -2);
+		final List<PointMatch> m = s.matches(RadialDivisionModel.division(1024, 1024, 1e-8, 530, 500), 2000, 0.2, 0, 3);
+		final FitOptions o = new FitOptions();
+		o.regularizer = "r2";
+		final List<OffsetSweep.Row> rows = OffsetSweep.run(SweepObjective.of(m, s.sizes, s.offsets, "T0", o), 1,
+			new double[] { -2, 0, 2.5 }, new double[] { 0 });
+		final Path csv = dir.resolve("sweep.csv");
+		AnalysisCsv.writeSweep(csv, rows);
+		final StringBuilder want = new StringBuilder("dx,dy,K,xc,yc,D,converged,evaluations,objective\n");
+		for (final OffsetSweep.Row r : rows)
+			want.append(String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%b,%d,%s", r.dx, r.dy, r.k, r.xc, r.yc, r.d,
+				r.converged, r.evaluations, r.objective)).append('\n');
+		assertEquals(want.toString(), new String(Files.readAllBytes(csv), StandardCharsets.UTF_8));
+		assertEquals("2.5,0.0,", Files.readAllLines(csv).get(3).substring(0, 8));
 	}
 }
