@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.pipeline.ApplyPipeline;
+import org.overlaplens.pipeline.Progress;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -56,7 +57,7 @@ public final class ApplyCommand implements Callable<Integer> {
 		o.force = force;
 		o.replace = replace;
 		o.append = append;
-		ApplyPipeline.run(project, model, out, forceSize, degree, o, log);
+		ApplyPipeline.run(project, model, out, forceSize, degree, o, Progress.lines(log));
 		return 0;
 	}
 }

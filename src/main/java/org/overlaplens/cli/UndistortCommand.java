@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
+import org.overlaplens.pipeline.Progress;
 import org.overlaplens.pipeline.UndistortPipeline;
 import org.overlaplens.resample.StripResampler;
 
@@ -61,7 +62,7 @@ public final class UndistortCommand implements Callable<Integer> {
 		}
 		final PrintWriter log = spec.commandLine().getOut();
 		UndistortPipeline.run(input, model, out, ip, threads == null ? Runtime.getRuntime().availableProcessors() :
-			Math.max(1, threads), force, log);
+			Math.max(1, threads), force, Progress.lines(log));
 		return 0;
 	}
 }

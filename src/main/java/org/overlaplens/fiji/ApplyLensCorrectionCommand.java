@@ -34,7 +34,7 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 	@Override
 	protected void execute() {
 		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), output.toPath(), forceSize,
-			degree, logWriter("apply"));
+			degree, progress());
 		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + output);
 	}
 }

@@ -2,8 +2,6 @@ package org.overlaplens.fiji;
 
 import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
-import java.io.PrintWriter;
-import java.io.Writer;
 import java.util.List;
 import java.util.Map;
 
@@ -55,41 +53,6 @@ public abstract class OverlapLensCommand extends ContextCommand {
 			if ("warning".equals(stage)) log.warn("Overlap Lens: " + message);
 			else log.info("Overlap Lens [" + stage + "] " + message);
 		};
-	}
-
-	/** A PrintWriter whose lines go to the log and the status bar (for pipelines that print). */
-	protected PrintWriter logWriter(final String stage) {
-		final Progress p = progress();
-		return new PrintWriter(new Writer() {
-
-			private final StringBuilder line = new StringBuilder();
-
-			@Override
-			public void write(final char[] buf, final int off, final int len) {
-				for (int i = off; i < off + len; i++) {
-					if (buf[i] == '\n') flushLine();
-					else if (buf[i] != '\r') line.append(buf[i]);
-				}
-			}
-
-			private void flushLine() {
-				if (line.length() == 0) return;
-				final String l = line.toString();
-				line.setLength(0);
-				if (l.startsWith("warning: ")) p.warning(l.substring(9));
-				else p.stage(stage, l);
-			}
-
-			@Override
-			public void flush() {
-				flushLine();
-			}
-
-			@Override
-			public void close() {
-				flushLine();
-			}
-		}, true);
 	}
 
 	protected boolean headless() {

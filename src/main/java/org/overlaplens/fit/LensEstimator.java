@@ -75,7 +75,7 @@ public final class LensEstimator {
 		}
 		catch (final OverlapLensException e) {
 			if (distinct.size() == matches.size()) throw e;
-			throw new OverlapLensException(e.getMessage() + " (" + (matches.size() - distinct.size()) + " of the " +
+			throw new OverlapLensException(e.kind(), e.getMessage() + " (" + (matches.size() - distinct.size()) + " of the " +
 				matches.size() + " matches are exact repeats, counted once)");
 		}
 		data.repeats = matches.size() - distinct.size();
@@ -86,12 +86,13 @@ public final class LensEstimator {
 
 	static LensFit auto(final MatchData data, final FitOptions options) {
 		if (!"reprojection".equals(options.objective))
-			throw new OverlapLensException("--model auto needs the reprojection objective");
+			throw OverlapLensException.badOption("--model auto needs the reprojection objective");
 		final FitOptions o = copy(options);
 		if (o.folds < 2) o.folds = 5;
 		final List<LensFit.Candidate> cands = new ArrayList<>();
 		final List<LensFit> fits = new ArrayList<>();
 		LensFit division = null;
+		OverlapLensException.Kind firstRefusal = null; // the kind of the error the first family's refusal quotes
 		for (final String family : FitOptions.FAMILIES) {
 			try {
 				// division2 nests division: start it from division's optimum (K2 = 0), which saves
@@ -108,6 +109,7 @@ public final class LensEstimator {
 					null));
 			}
 			catch (final OverlapLensException e) {
+				if (fits.isEmpty()) firstRefusal = e.kind();
 				fits.add(null);
 				cands.add(new LensFit.Candidate(family, template(family, data, o).parameterCount(), Double.NaN,
 					Double.NaN, 0, e.getMessage()));
@@ -121,7 +123,8 @@ public final class LensEstimator {
 			if (c.refused != null || c.heldoutRms > best * (1 + o.autoTie)) continue;
 			if (pick < 0 || c.parameters < cands.get(pick).parameters) pick = i;
 		}
-		if (pick < 0) throw new OverlapLensException("no model family could be fitted: " + cands.get(0).refused);
+		if (pick < 0) throw new OverlapLensException(firstRefusal, "no model family could be fitted: " + cands.get(0)
+			.refused);
 		return fits.get(pick).withCandidates(cands);
 	}
 

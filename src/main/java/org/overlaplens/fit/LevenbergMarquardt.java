@@ -85,7 +85,8 @@ final class LevenbergMarquardt {
 				nu *= 2;
 			}
 		}
-		throw new OverlapLensException("the " + pr.template.type() + " fit did not converge (" + MAX_ITERATIONS +
+		throw new OverlapLensException(OverlapLensException.Kind.NOT_CONVERGED, "the " + pr.template.type() +
+			" fit did not converge (" + MAX_ITERATIONS +
 			" Levenberg-Marquardt iterations)");
 	}
 

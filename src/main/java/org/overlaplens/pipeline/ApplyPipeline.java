@@ -1,7 +1,6 @@
 package org.overlaplens.pipeline;
 
 import java.io.IOException;
-import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -35,6 +34,9 @@ public final class ApplyPipeline {
 
 	private ApplyPipeline() {}
 
+	/** The stage of apply's progress lines. */
+	static final String STAGE = "apply";
+
 	/** How apply treats an existing output and a patch that already has a lens correction. */
 	public static final class Options {
 		/** Replace an existing output file (never an input). */
@@ -65,16 +67,16 @@ public final class ApplyPipeline {
 
 	/**
 	 * @param forceSize also correct patches whose o_width x o_height differs from the model's tile size
-	 * @param log progress and warnings, one line each
+	 * @param progress what was done (stage "apply") and warnings, one line each
 	 */
 	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
-		final int degree, final PrintWriter log)
+		final int degree, final Progress progress)
 	{
-		return run(project, resultJson, out, forceSize, degree, new Options(), log);
+		return run(project, resultJson, out, forceSize, degree, new Options(), progress);
 	}
 
 	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
-		final int degree, final Options options, final PrintWriter log)
+		final int degree, final Options options, final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
 		if (options.replace && options.append) throw new OverlapLensException("--replace and --append exclude each other");
@@ -99,10 +101,10 @@ public final class ApplyPipeline {
 		}
 		AtomicFiles.refuseExisting(out, options.force);
 		AtomicFiles.refuseExisting(renderSpec, options.force);
-		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options, log);
+		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options,
+			progress);
 		RenderTransformJson.write(renderSpec, s.fit);
-		log.println("render transform spec -> " + renderSpec);
-		log.flush();
+		progress.stage(STAGE, "render transform spec -> " + renderSpec);
 		return s;
 	}
 
@@ -110,11 +112,11 @@ public final class ApplyPipeline {
 	 * The work of apply for a model already in memory (estimate calls this): fits the NonLinearTransform
 	 * over the tile and writes it into every patch of that source size.
 	 *
-	 * @param modelName for the log line only, e.g. "division"
+	 * @param modelName for the progress line only, e.g. "division"
 	 */
 	public static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName,
 		final int[] tile, final Path out, final boolean forceSize, final int degree, final Options options,
-		final PrintWriter log)
+		final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
 		if (map instanceof LensModel) {
@@ -141,7 +143,7 @@ public final class ApplyPipeline {
 					CoordinateTransforms.toPointMap(existing);
 				}
 				catch (final IllegalArgumentException e) {
-					log.println(String.format(Locale.ROOT, "warning: patch %s (%s) keeps its coordinate transform and " +
+					progress.warning(String.format(Locale.ROOT, "patch %s (%s) keeps its coordinate transform and " +
 						"is not corrected: %s", patch.oid, patch.title, e.getMessage()));
 					unknown.add(patch.oid);
 					it.remove();
@@ -167,11 +169,11 @@ public final class ApplyPipeline {
 		}
 
 		final NonLinearTransformFit.Result fit = NonLinearTransformFit.fit(map, tile[0], tile[1], degree);
-		log.println(String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over the model's %d x %d px " +
+		progress.stage(STAGE, String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over the model's %d x %d px " +
 			"tile: max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
 			tile[1], fit.maxErrorPx, fit.rmsErrorPx));
 		if (fit.maxErrorPx > 0.1)
-			log.println(String.format(Locale.ROOT, "warning: the fit is off by up to %.3g px; try a higher --degree",
+			progress.warning(String.format(Locale.ROOT, "the fit is off by up to %.3g px; try a higher --degree",
 				fit.maxErrorPx));
 		// --force-size: the transform is used over other patch sizes, where the polynomial extrapolates; its
 		// error there is what those patches get
@@ -179,28 +181,27 @@ public final class ApplyPipeline {
 		for (final TrakEM2Patch s : forced) forcedError.computeIfAbsent(s.oWidth + " x " + s.oHeight, k ->
 			NonLinearTransformFit.error(fit.transform, map, s.oWidth, s.oHeight));
 		for (final Map.Entry<String, double[]> e : forcedError.entrySet()) {
-			log.println(String.format(Locale.ROOT, "over the %s px patches corrected with --force-size: max error " +
+			progress.stage(STAGE, String.format(Locale.ROOT, "over the %s px patches corrected with --force-size: max error " +
 				"%.3g px, rms %.3g px", e.getKey(), e.getValue()[0], e.getValue()[1]));
-			if (!(e.getValue()[0] <= 0.1)) log.println(String.format(Locale.ROOT, "warning: on the %s px patches the " +
+			if (!(e.getValue()[0] <= 0.1)) progress.warning(String.format(Locale.ROOT, "on the %s px patches the " +
 				"fit is off by up to %.3g px (the model is fitted over %d x %d px only)", e.getKey(), e.getValue()[0],
 				tile[0], tile[1]));
 		}
 		for (final String oid : skipped) {
 			if (unknown.contains(oid)) continue;
 			final TrakEM2Patch s = p.patch(oid);
-			log.println(String.format(Locale.ROOT, "warning: patch %s (%s) is %d x %d px, not the model's %d x %d; " +
+			progress.warning(String.format(Locale.ROOT, "patch %s (%s) is %d x %d px, not the model's %d x %d; " +
 				"left as it is (--force-size corrects it anyway)", s.oid, s.title, s.oWidth, s.oHeight, tile[0], tile[1]));
 		}
 		for (final TrakEM2Patch s : forced)
-			log.println(String.format(Locale.ROOT, "warning: patch %s (%s) is %d x %d px, not the model's %d x %d; " +
+			progress.warning(String.format(Locale.ROOT, "patch %s (%s) is %d x %d px, not the model's %d x %d; " +
 				"corrected anyway (--force-size)", s.oid, s.title, s.oWidth, s.oHeight, tile[0], tile[1]));
 
 		final CoordinateTransformSpec ct = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, fit.transform.format());
 		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
 		for (final String oid : corrected) cts.put(oid, ct);
 		final String mipmaps = writeWithMipmaps(p, cts, out, options);
-		log.println("corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out);
-		log.flush();
+		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out);
 		return new Summary(fit, corrected, skipped, mipmaps);
 	}
 

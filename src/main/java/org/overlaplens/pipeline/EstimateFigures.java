@@ -30,14 +30,14 @@ final class EstimateFigures {
 	final Map<String, String> captions = new LinkedHashMap<>();
 
 	static EstimateFigures make(final LensFit fit, final List<PointMatch> matches, final Map<String, double[]> initial,
-		final Analyses analyses, final EstimatePipeline.Sweep sweep, final EstimateOptions o)
+		final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep, final EstimateOptions o)
 	{
 		final EstimateFigures f = new EstimateFigures();
 		final LensModel model = fit.model;
 		final int w = model.width, h = model.height;
 		if (analyses.patches != null) f.add("figure1_patch_stats.png", PatchStatsFigure.render(analyses.patches, String
 			.format(Locale.ROOT, "4-way overlap %.0f x %.0f px in 4 x 4 patches, w = %s px, t = %s", analyses.region.rect(
-				0).width(), analyses.region.rect(0).height(), EstimatePipeline.fmt(o.analysisWindow), EstimatePipeline.fmt(
+				0).width(), analyses.region.rect(0).height(), EstimateReport.fmt(o.analysisWindow), EstimateReport.fmt(
 					o.norm))), "Figure 1 (as in the report): mean dx, dy per patch and pair; bars: standard deviations");
 
 		final int n = matches.size();
@@ -85,7 +85,7 @@ final class EstimateFigures {
 			gu, gv).cells(0).render(760, 760 * h / w + 60), "How far the correction moves each raw pixel of the tile");
 
 		if (sweep != null) f.add("sweep.png", SweepFigure.draw("Offset sweep of tile " + sweep.movedTile +
-			", regularizer " + o.regularizer + (o.regularizer.equals("none") ? "" : ", lambda " + EstimatePipeline.fmt(
+			", regularizer " + o.regularizer + (o.regularizer.equals("none") ? "" : ", lambda " + EstimateReport.fmt(
 				o.lambda)), sweep.rows, sweep.dxs, sweep.dys), "The report's Figures 2-5: K, xc, yc and the final D per " +
 					"shift (dx, dy) of the second tile's origin; the best cell is marked");
 		return f;

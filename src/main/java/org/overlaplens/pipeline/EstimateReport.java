@@ -25,8 +25,8 @@ final class EstimateReport {
 	private EstimateReport() {}
 
 	/** Table title -> rows (first row = header), in report order. */
-	static Map<String, List<List<String>>> tables(final LensFit fit, final Analyses analyses,
-		final EstimatePipeline.Sweep sweep)
+	static Map<String, List<List<String>>> tables(final LensFit fit, final FourWayOverlapAnalysis analyses,
+		final LayerEstimate.Sweep sweep)
 	{
 		final Map<String, List<List<String>>> t = new LinkedHashMap<>();
 		final List<List<String>> model = new ArrayList<>();
@@ -67,8 +67,8 @@ final class EstimateReport {
 				b.add(Arrays.asList("pair", dir.equals(BandRegression.HORIZONTAL) ? "rows" : "columns", "n", "slope",
 					"intercept", "r2"));
 				for (final BandRegression.Band band : analyses.bands)
-					if (band.direction.equals(dir)) b.add(Arrays.asList(band.pair, "[" + EstimatePipeline.fmt(band.start) +
-						", " + EstimatePipeline.fmt(band.end) + ")", Integer.toString(band.n), String.format(Locale.ROOT,
+					if (band.direction.equals(dir)) b.add(Arrays.asList(band.pair, "[" + fmt(band.start) +
+						", " + fmt(band.end) + ")", Integer.toString(band.n), String.format(Locale.ROOT,
 							"%.4f", band.slope), String.format(Locale.ROOT, "%.2f", band.intercept), String.format(Locale.ROOT,
 								"%.3f", band.r2)));
 				t.put("Table 2 (" + dir + " comparison: " + (dir.equals(BandRegression.HORIZONTAL) ? "dx = slope * x + " +
@@ -79,7 +79,7 @@ final class EstimateReport {
 			final OffsetSweep.Row best = OffsetSweep.best(sweep.rows);
 			final List<List<String>> s = new ArrayList<>();
 			s.add(Arrays.asList("best cell", "dx", "dy", "K", "xc", "yc", "D", "converged"));
-			s.add(Arrays.asList("lowest objective", EstimatePipeline.fmt(best.dx), EstimatePipeline.fmt(best.dy), g(best.k),
+			s.add(Arrays.asList("lowest objective", fmt(best.dx), fmt(best.dy), g(best.k),
 				f3(best.xc), f3(best.yc), String.format(Locale.ROOT, "%.4f", best.d), Boolean.toString(best.converged)));
 			t.put("Offset sweep", s);
 		}
@@ -87,14 +87,14 @@ final class EstimateReport {
 	}
 
 	static String html(final EstimateOptions o, final TrakEM2Project project, final List<TrakEM2Patch> patches,
-		final Map<String, Object> result, final LensFit fit, final Analyses analyses, final EstimatePipeline.Sweep sweep,
+		final Map<String, Object> result, final LensFit fit, final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep,
 		final EstimateFigures figures, final Map<String, List<List<String>>> tables, final ApplyPipeline.Summary applied)
 	{
 		final HtmlReport r = new HtmlReport("Overlap Lens: lens distortion of " + project.file.getFileName());
 		r.section("Result");
 		r.paragraph(String.format(Locale.ROOT, "Model %s fitted by the %s objective with %s tile placement: %s. " +
 			"Residual rms %.3f px before, %.3f px after (%.3f px on held-out matches); %d of %d matches kept as inliers.",
-			fit.model.type(), fit.objective, fit.tileModel.label(), EstimatePipeline.describe(fit), fit.before.rms,
+			fit.model.type(), fit.objective, fit.tileModel.label(), describe(fit), fit.before.rms,
 			fit.after.rms, fit.heldout == null ? Double.NaN : fit.heldout.rms, fit.inliers, fit.total));
 		r.paragraph(String.format(Locale.ROOT, "Written to TrakEM2 as lenscorrection.NonLinearTransform of degree %d " +
 			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.degree, applied.fit.maxErrorPx,
@@ -133,8 +133,8 @@ final class EstimateReport {
 			r.paragraph(String.format(Locale.ROOT, "4-way overlap of tiles %s, %.0f x %.0f px, matched with w = %s px " +
 				"and t = %s. dx, dy = fixed tile's point minus the other's, after the offsets (patch_stats.csv, " +
 				"band_regression.csv).", String.join(", ", analyses.region.tiles().stream().map(x -> x.id).toArray(
-					String[]::new)), analyses.region.rect(0).width(), analyses.region.rect(0).height(), EstimatePipeline.fmt(
-						o.analysisWindow), EstimatePipeline.fmt(o.norm)));
+					String[]::new)), analyses.region.rect(0).width(), analyses.region.rect(0).height(), fmt(
+						o.analysisWindow), fmt(o.norm)));
 			figure(r, figures, "figure1_patch_stats.png");
 			for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {
 				if (!t.getKey().startsWith("Table 2")) continue;
@@ -183,6 +183,24 @@ final class EstimateReport {
 		r.section("Reproduce");
 		r.code(String.join(" ", quoteAll(o.commandLine)));
 		return r.toHtml();
+	}
+
+	/** The model's parameters with their standard errors, e.g. "K = 2.001e-11 +- 4e-15, xc = ...". */
+	static String describe(final LensFit fit) {
+		final String[] names = fit.model.reportNames();
+		final StringBuilder sb = new StringBuilder();
+		for (int i = 0; i < names.length; i++) {
+			if (i > 0) sb.append(", ");
+			sb.append(names[i]).append(" = ").append(String.format(Locale.ROOT, "%.4g", fit.modelValues[i]));
+			if (fit.modelStandardErrors != null && i < fit.modelStandardErrors.length)
+				sb.append(String.format(Locale.ROOT, " +- %.2g", fit.modelStandardErrors[i]));
+		}
+		return sb.toString();
+	}
+
+	/** An option's or a cell's value as typed: whole numbers without a decimal point, else 4 digits. */
+	static String fmt(final double v) {
+		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%.4g", v);
 	}
 
 	private static void figure(final HtmlReport r, final EstimateFigures figures, final String file) {

@@ -2,19 +2,16 @@ package org.overlaplens.pipeline;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
-import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.fit.PaperObjective;
 import org.overlaplens.fit.ResultJson;
-import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.util.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.io.MatchesCsv;
@@ -53,27 +50,28 @@ public final class FitPipeline {
 		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
 		checkInside(matches, width, height, matchesCsv);
 		final String fixed = matches.get(0).tileA;
-		final Map<String, double[]> offsets;
+		final TileSet tiles;
 		final LensFit fit;
-		final Map<String, int[]> sizes = new HashMap<>();
 		try {
-			offsets = initialOffsets(matches, fixed);
-			if (options.folds > matches.size()) throw new OverlapLensException("--folds " + options.folds + " is more " +
-				"than the " + matches.size() + " matches of " + matchesCsv + "; use fewer folds");
+			final Map<String, double[]> offsets = initialOffsets(matches, fixed);
+			if (options.folds > matches.size()) throw OverlapLensException.badOption("--folds " + options.folds +
+				" is more than the " + matches.size() + " matches of " + matchesCsv + "; use fewer folds");
+			final Map<String, int[]> sizes = new LinkedHashMap<>();
 			for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
-			fit = LensEstimator.estimate(matches, sizes, offsets, fixed, options);
+			tiles = new TileSet(sizes, offsets, fixed);
+			fit = tiles.fit(matches, options);
 		}
 		catch (final OverlapLensException e) {
 			// what the data cannot support is a problem of the file: say which
-			if (e.getMessage().startsWith("--")) throw e;
-			throw OverlapLensException.inFile(matchesCsv, e.getMessage());
+			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
+			throw OverlapLensException.inFile(e.kind(), matchesCsv, e.getMessage());
 		}
 		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
 		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
 		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
 		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
-			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
+			final PaperObjective base = tiles.sweepObjective(matches, options);
 			rows = OffsetSweep.run(base, 1, dxs, dys);
 		}
 		// everything computed: only now does the earlier run's output go

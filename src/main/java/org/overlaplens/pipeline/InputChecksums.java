@@ -4,36 +4,47 @@ import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.Parallel;
 
 /**
  * SHA-256 of the inputs for result.json. Hashing reads every byte of every tile (0.15 s per 150 MB 8-bit
  * 12288 px tile from the page cache, more from disk), while SIFT reads only the overlaps; so with more
- * than one thread the files are hashed on a background thread while the features are extracted, and the
- * digests are collected at the end. The digests are the same either way.
+ * than one thread the files are hashed one after another on one background thread while the features are
+ * extracted, and the digests are collected at the end. The digests are the same either way.
  */
 final class InputChecksums implements AutoCloseable {
 
-	private final ExecutorService pool;
-	private final Map<Path, Future<String>> digests = new LinkedHashMap<>();
+	/** The caller and one background thread; null when hashing on demand. */
+	private final Parallel parallel;
+	private final Map<Path, CompletableFuture<String>> digests = new LinkedHashMap<>();
+	private final Future<?> hashing;
 	private volatile long busyNanos;
 
 	InputChecksums(final List<Path> files, final boolean background) {
-		pool = background ? Executors.newSingleThreadExecutor(r -> {
-			final Thread t = new Thread(r, "input-checksums");
-			t.setDaemon(true);
-			return t;
-		}) : null;
-		for (final Path f : files) {
-			if (digests.containsKey(f)) continue;
-			if (pool != null) digests.put(f, pool.submit(() -> timed(f)));
+		if (!background) {
+			parallel = null;
+			hashing = null;
+			return;
 		}
-		if (pool != null) pool.shutdown();
+		for (final Path f : files) digests.putIfAbsent(f, new CompletableFuture<>());
+		parallel = new Parallel(2);
+		hashing = parallel.background(() -> {
+			for (final Map.Entry<Path, CompletableFuture<String>> e : digests.entrySet()) {
+				if (Thread.currentThread().isInterrupted()) break;
+				try {
+					e.getValue().complete(timed(e.getKey()));
+				}
+				catch (final RuntimeException | Error x) {
+					e.getValue().completeExceptionally(x);
+				}
+			}
+			return null;
+		});
 	}
 
 	private String timed(final Path f) {
@@ -73,6 +84,9 @@ final class InputChecksums implements AutoCloseable {
 	/** Stops hashing that is no longer wanted (a failed run). */
 	@Override
 	public void close() {
-		if (pool != null) pool.shutdownNow();
+		if (parallel == null) return;
+		hashing.cancel(true);
+		parallel.close();
+		for (final CompletableFuture<String> d : digests.values()) d.cancel(false);
 	}
 }

@@ -14,6 +14,7 @@ import java.util.Map;
 import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 
@@ -35,8 +36,11 @@ public final class OutputFolder {
 	private final Map<String, String> previous;
 	private final Set<String> previousFolders;
 	private final Set<String> folders = new LinkedHashSet<>();
-	/** Files this run wrote through {@link #writeString}. */
+	/** Files this run wrote through {@link #writeString} or {@link #moveIntoPlace}. */
 	private final Set<String> written = new LinkedHashSet<>();
+	/** Temporaries of outputs not yet moved into place, and folders this run made: both go if the run fails. */
+	private final Set<Path> pending = new LinkedHashSet<>();
+	private final List<Path> madeFolders = new ArrayList<>();
 	/** True once the earlier run's files are gone: every output file in the folder is then this run's. */
 	private boolean cleared;
 
@@ -93,8 +97,26 @@ public final class OutputFolder {
 
 	private boolean prepared;
 
+	public Path dir() {
+		return dir;
+	}
+
 	public Path path(final String name) {
 		return dir.resolve(name);
+	}
+
+	/**
+	 * Refuses, before the folder is even opened, an input that is one of the output files {@code names} of
+	 * {@code dir} (a project that is DIR/corrected.xml would be lost).
+	 *
+	 * @param command what replaces the outputs, for the message ("estimate")
+	 */
+	public static void refuseBeingAnOutput(final Path input, final Path dir, final String command,
+		final Collection<String> names)
+	{
+		for (final String name : names)
+			if (AtomicFiles.sameFile(input, dir.resolve(name))) throw OverlapLensException.inFile(input, "is " + name +
+				" in the output folder " + dir + ", which " + command + " replaces; choose another --out");
 	}
 
 	/** Refuses an input (the project, a tile image, the matches) that is one of the output files. */
@@ -141,6 +163,60 @@ public final class OutputFolder {
 	/** A folder (relative to this one) that this run created, e.g. the corrected project's mipmaps folder. */
 	public void createdFolder(final String relative) {
 		folders.add(relative);
+	}
+
+	/**
+	 * The same, with the folders actually made for it (innermost last, as
+	 * {@link TrakEM2ProjectWriter#createMipmapsFolder} returns them): removed again if the run fails.
+	 */
+	public void createdFolder(final String relative, final List<Path> made) {
+		madeFolders.addAll(made);
+		createdFolder(relative);
+	}
+
+	/** A temporary file for output {@code name}, to be moved into place with {@link #moveIntoPlace}. */
+	public Path temporary(final String name) {
+		final Path target = dir.resolve(name);
+		final Path tmp;
+		try {
+			tmp = AtomicFiles.temporary(target);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(target, "cannot write: " + AtomicFiles.describe(e));
+		}
+		pending.add(tmp);
+		return tmp;
+	}
+
+	/** Moves a temporary from {@link #temporary} into place as output {@code name}. */
+	public void moveIntoPlace(final Path temporary, final String name) {
+		AtomicFiles.moveIntoPlace(temporary, dir.resolve(name));
+		pending.remove(temporary);
+		written.add(name);
+	}
+
+	/**
+	 * After a failed run: deletes the outputs {@code discard} (those a failed run must not leave, e.g. a
+	 * result.json), the pending temporaries and the folders this run made, then says why in {@code error.txt}
+	 * and records the folder. A folder that cannot be written to any more keeps the original error the user's.
+	 */
+	public void failed(final String why, final String... discard) {
+		for (final String name : discard) delete(name);
+		for (final Path p : pending) try {
+			Files.deleteIfExists(p);
+		}
+		catch (final IOException ignored) {
+			// nothing to clean up
+		}
+		pending.clear();
+		TrakEM2ProjectWriter.removeFolders(madeFolders);
+		try {
+			writeString("error.txt", why + "\n");
+			record();
+		}
+		catch (final RuntimeException ignored) {
+			// the folder itself is the problem; the original error says more
+		}
 	}
 
 	/** Writes the manifest: every output file now in the folder that this run (or the unchanged earlier one) left. */

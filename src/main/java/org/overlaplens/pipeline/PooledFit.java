@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.util.AtomicFiles;
@@ -33,15 +32,22 @@ public final class PooledFit {
 		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
 		final EstimateOptions o, final Path outDir, final Map<String, Object> extra)
 	{
+		return run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, outDir, extra);
+	}
+
+	/** @param tiles every layer's tiles, each layer's gauge fixed by its own fixed tile */
+	public static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
+		final Path outDir, final Map<String, Object> extra)
+	{
 		final LensFit fit;
 		try {
-			fit = LensEstimator.estimate(matches, sizes, initial, fixed, alsoFixed, o.fitOptions());
+			fit = tiles.fit(matches, o.fitOptions());
 		}
 		catch (final OverlapLensException e) {
-			if (e.getMessage().startsWith("--")) throw e;
-			throw OverlapLensException.inFile(o.project, "pooled fit over the layers: " + e.getMessage());
+			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
+			throw OverlapLensException.inFile(e.kind(), o.project, "pooled fit over the layers: " + e.getMessage());
 		}
-		final int[] tile = sizes.get(fixed);
+		final int[] tile = tiles.tileSize();
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
 			fit.model, tile[0], tile[1], o.degree)));
 		result.putAll(extra);

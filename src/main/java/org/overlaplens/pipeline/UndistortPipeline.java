@@ -1,7 +1,6 @@
 package org.overlaplens.pipeline;
 
 import java.io.IOException;
-import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -39,6 +38,9 @@ public final class UndistortPipeline {
 
 	private UndistortPipeline() {}
 
+	/** The stage of undistort's progress lines. */
+	static final String STAGE = "undistort";
+
 	/** Output rows resampled at a time (a strip of the TIFF). */
 	static final int STRIP_ROWS = 64;
 	/** Spacing of the inverse map's nodes (see {@link InverseGrid}). */
@@ -59,21 +61,25 @@ public final class UndistortPipeline {
 	}
 
 	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final PrintWriter log)
+		final StripResampler.Interpolation interpolation, final Progress progress)
 	{
-		return run(input, resultJson, outDir, interpolation, 1, log);
+		return run(input, resultJson, outDir, interpolation, 1, progress);
 	}
 
 	/** @param threads rows of a strip are resampled in parallel; the output is the same for any count */
 	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final int threads, final PrintWriter log)
+		final StripResampler.Interpolation interpolation, final int threads, final Progress progress)
 	{
-		return run(input, resultJson, outDir, interpolation, threads, false, log);
+		return run(input, resultJson, outDir, interpolation, threads, false, progress);
 	}
 
-	/** @param force replace output files that exist already in DIR (never an input) */
+	/**
+	 * @param force replace output files that exist already in DIR (never an input)
+	 * @param progress each tile written (stage "undistort") and warnings, one line each
+	 */
 	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final int threads, final boolean force, final PrintWriter log)
+		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
+		final Progress progress)
 	{
 		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
 		final LensModel lens = ModelJson.lensModel(model, resultJson);
@@ -98,7 +104,7 @@ public final class UndistortPipeline {
 			if (source.render == null && p.hasCoordinateTransform()) throw OverlapLensException.inFile(input, p +
 				" already has a coordinate transform; undistort the uncorrected project (the one estimate measured)");
 			if (p.oWidth != tile[0] || p.oHeight != tile[1]) {
-				log.println(String.format(Locale.ROOT, "warning: %s is %d x %d px, not the model's %d x %d; left as it is",
+				progress.warning(String.format(Locale.ROOT, "%s is %d x %d px, not the model's %d x %d; left as it is",
 					p, p.oWidth, p.oHeight, tile[0], tile[1]));
 				skipped.add(p.oid);
 				continue;
@@ -132,8 +138,8 @@ public final class UndistortPipeline {
 			for (final Map.Entry<String, Path> e : images.entrySet()) {
 				final TrakEM2Patch p = source.project.patch(e.getKey());
 				undistort(p, grid, interpolation, e.getValue(), parallel);
-				log.println(String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e.getValue()));
-				log.flush();
+				progress.stage(STAGE, String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e
+					.getValue()));
 			}
 		}
 
@@ -141,9 +147,8 @@ public final class UndistortPipeline {
 		if (source.render == null) TrakEM2ProjectWriter.createMipmapsFolder(outProject, TrakEM2ProjectWriter
 			.writeRelinked(source.project, images, outProject));
 		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input));
-		log.println(String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(), patches.size(),
-			interpolation.name().toLowerCase(Locale.ROOT), outProject));
-		log.flush();
+		progress.stage(STAGE, String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(),
+			patches.size(), interpolation.name().toLowerCase(Locale.ROOT), outProject));
 		return new Summary(outProject, images, skipped);
 	}
 

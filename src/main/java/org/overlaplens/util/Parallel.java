@@ -2,10 +2,12 @@ package org.overlaplens.util;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.FutureTask;
 
 /**
  * Splits index ranges over a fixed number of threads (SIFT's scale space and keypoints, the window matcher).
@@ -75,6 +77,17 @@ public final class Parallel implements AutoCloseable {
 			action.run(from, to);
 			return null;
 		});
+	}
+
+	/**
+	 * Runs one task on a pool thread while the caller goes on (with one thread: now, on the caller's), e.g.
+	 * hashing the inputs while SIFT runs; its result or error comes from the future.
+	 */
+	public <T> Future<T> background(final Callable<T> task) {
+		if (pool != null) return pool.submit(task);
+		final FutureTask<T> now = new FutureTask<>(task);
+		now.run();
+		return now;
 	}
 
 	private static int start(final int c, final int chunks, final int n) {

@@ -81,7 +81,7 @@ class UndistortPipelineTest {
 	void theOverlapsOfUndistortedTilesAgreeToTheFitsResidual() {
 		final StringWriter log = new StringWriter();
 		final UndistortPipeline.Summary u = UndistortPipeline.run(montage.project, viaXml.resultFile(), dir.resolve(
-			"undistorted"), StripResampler.Interpolation.BILINEAR, new PrintWriter(log, true));
+			"undistorted"), StripResampler.Interpolation.BILINEAR, Progress.lines(new PrintWriter(log, true)));
 		assertEquals(4, u.images.size());
 		final TrakEM2Project p = TrakEM2ProjectReader.read(u.project);
 		assertTrue(Files.isDirectory(u.project.getParent().resolve(p.mipmapsFolder)), "the new mipmaps folder exists");
@@ -105,7 +105,7 @@ class UndistortPipelineTest {
 	void renderSpecsAreWrittenWithTheNewImagesAndWithoutTheLensCorrection() throws Exception {
 		final Path out = dir.resolve("undistorted-specs");
 		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, viaSpecs.resultFile(), out,
-			StripResampler.Interpolation.BICUBIC, new PrintWriter(new StringWriter()));
+			StripResampler.Interpolation.BICUBIC, Progress.NONE);
 		final TileSpecCollection c = RenderSpecsFile.read(u.project);
 		assertEquals(TileSpecCollection.Shape.RESOLVED, c.shape);
 		for (final TileSpec t : c.tiles()) {
@@ -133,7 +133,7 @@ class UndistortPipelineTest {
 		RenderSpecsFile.write(lensSpecs, json);
 		final Path out2 = dir.resolve("undistorted-lens-specs");
 		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
-			StripResampler.Interpolation.BICUBIC, 3, new PrintWriter(new StringWriter()));
+			StripResampler.Interpolation.BICUBIC, 3, Progress.NONE);
 		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(2, t.transforms.children().size());
 		// the same pixels, with 3 threads as with 1
 		for (final Path img : u.images.values())
@@ -144,13 +144,11 @@ class UndistortPipelineTest {
 	void inputsAreNeverOverwritten() {
 		final Path folder = montage.project.getParent();
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(
-			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, new PrintWriter(
-				new StringWriter())));
+			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, Progress.NONE));
 		assertTrue(e.getMessage().contains("choose another --out"), e.getMessage());
 		// the specs' folder does not hold the images, but the specs themselves would be replaced
 		final OverlapLensException s = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(specs,
-			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, new PrintWriter(
-				new StringWriter())));
+			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, Progress.NONE));
 		assertTrue(s.getMessage().contains("holds the input tiles.json"), s.getMessage());
 	}
 }

@@ -20,7 +20,7 @@ import org.overlaplens.sift.Feature;
  * analysis window (w = 59), cut into 4 x 4 patches for Figure 1 and into 4 row and 4 column bands for
  * Table 2. Null fields when the tiles share no 4-way overlap (then there is nothing to compare).
  */
-final class Analyses {
+final class FourWayOverlapAnalysis {
 
 	/** The 4-way region (null if none), its per-pair differences, Figure 1's patches and Table 2's bands. */
 	Overlap region;
@@ -29,10 +29,10 @@ final class Analyses {
 	List<BandRegression.Band> bands;
 	String note;
 
-	static Analyses run(final List<TileGeometry> placed, final List<List<Feature>> features,
+	static FourWayOverlapAnalysis run(final List<TileGeometry> placed, final List<List<Feature>> features,
 		final List<FeatureIndex> indices, final List<Overlap> overlaps, final EstimateOptions o, final Progress progress)
 	{
-		final Analyses a = new Analyses();
+		final FourWayOverlapAnalysis a = new FourWayOverlapAnalysis();
 		if (placed.size() < 4) {
 			a.note = "Figure 1 and Table 2 need four tiles sharing a 4-way overlap; this run has " + placed.size() + ".";
 			progress.stage("analyses", a.note);
@@ -58,7 +58,7 @@ final class Analyses {
 		int n = 0;
 		for (final PairDifferences d : a.differences) n += d.size();
 		progress.stage("analyses", String.format(Locale.ROOT, "4-way overlap %.0f x %.0f px: %d matches within %s px " +
-			"over %d pairs -> patch_stats.csv, band_regression.csv", w, h, n, EstimatePipeline.fmt(o.analysisWindow), a
+			"over %d pairs -> patch_stats.csv, band_regression.csv", w, h, n, EstimateReport.fmt(o.analysisWindow), a
 				.differences.size()));
 		return a;
 	}

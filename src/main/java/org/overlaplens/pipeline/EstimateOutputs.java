@@ -1,0 +1,127 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.overlaplens.analysis.BandRegression;
+import org.overlaplens.analysis.PatchStatistics;
+import org.overlaplens.fit.OffsetSweep;
+import org.overlaplens.fit.ResultJson;
+import org.overlaplens.io.MatchesCsv;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.trakem2.TrakEM2ProjectWriter;
+import org.overlaplens.util.Json;
+
+/**
+ * Writes an estimate's outputs from what it found on the layer: tables and figures first, the corrected
+ * project (with its mipmaps folder) and render_transform.json, result.json last, so a run that fails on the
+ * way leaves no result.json; then run.json with the timings.
+ */
+final class EstimateOutputs {
+
+	/** Files of DIR that a run replaces or deletes (a failed one too). */
+	static final String[] NAMES = { "corrected.xml", "result.json", "error.txt",
+		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
+		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
+		"correction_field.png", "sweep.png", "render_transform.json" };
+
+	/** What a failed run must not leave behind. */
+	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json" };
+
+	private EstimateOutputs() {}
+
+	static EstimateResult write(final OutputFolder folder, final EstimateOptions o, final TrakEM2Project project,
+		final TileSelection sel, final LayerEstimate layer, final InputChecksums checksums, final StageTimer timer,
+		final Progress progress)
+	{
+		timer.start("write");
+		final Path out = folder.dir();
+		final Path pending = folder.temporary("corrected.xml");
+		// the raw tiles were measured, so an earlier lens correction in the project is superseded, not stacked
+		final ApplyPipeline.Options ao = new ApplyPipeline.Options();
+		ao.replace = true;
+		ao.createMipmaps = false;
+		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, layer.fit.model, layer.fit.model.type(),
+			layer.placed.tileSize(), pending, false, o.degree, ao, progress.warningsOnly());
+		final Map<String, Object> result = ResultJson.build(layer.fit, NonLinearTransformJson.of(applied.fit));
+		addWarnings(result, layer.placementWarnings);
+		addWarnings(result, layer.layerWarnings);
+		result.put("input", inputSummary(project, sel, layer, checksums));
+		result.put("options", o.toMap());
+
+		MatchesCsv.write(folder.path("matches.csv"), layer.matches);
+		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
+			layer.analysis, layer.sweep, o);
+		figures.writeAll(out);
+		if (layer.analysis.patches != null) {
+			PatchStatistics.writeCsv(folder.path("patch_stats.csv"), layer.analysis.patches);
+			BandRegression.writeCsv(folder.path("band_regression.csv"), layer.analysis.bands);
+		}
+		if (layer.sweep != null) OffsetSweep.writeCsv(folder.path("sweep.csv"), layer.sweep.rows);
+		final Map<String, List<List<String>>> tables = EstimateReport.tables(layer.fit, layer.analysis, layer.sweep);
+		folder.writeString("report.html", EstimateReport.html(o, project, layer.patches, result, layer.fit,
+			layer.analysis, layer.sweep, figures, tables, applied));
+		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
+		folder.createdFolder(applied.mipmapsFolder, TrakEM2ProjectWriter.createMipmapsFolder(folder.path(
+			"corrected.xml"), applied.mipmapsFolder));
+		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
+		folder.moveIntoPlace(pending, "corrected.xml");
+		folder.delete("error.txt");
+		folder.writeString("result.json", Json.write(result));
+		timer.stop();
+		timer.background("checksums", checksums.seconds());
+		folder.writeString("run.json", Json.write(timer.toJson(o.threads)));
+		progress.stage("done", "wrote " + folder.path("result.json") + ", corrected.xml (" + applied.corrected.size() +
+			" patches) and report.html");
+		return new EstimateResult(out, layer.fit, result, figures.images, tables);
+	}
+
+	@SuppressWarnings("unchecked")
+	private static void addWarnings(final Map<String, Object> result, final List<String> extra) {
+		if (extra.isEmpty()) return;
+		final Object w = result.get("warnings");
+		final List<Object> all = w instanceof List ? new ArrayList<>((List<Object>) w) : new ArrayList<>();
+		all.addAll(extra);
+		result.put("warnings", all);
+	}
+
+	/** result.json's "input": the project and images with their SHA-256, per tile and per pair what was found. */
+	private static Map<String, Object> inputSummary(final TrakEM2Project project, final TileSelection sel,
+		final LayerEstimate layer, final InputChecksums checksums)
+	{
+		final Map<String, Object> in = new LinkedHashMap<>();
+		in.put("project", project.file.getFileName().toString());
+		in.put("project_sha256", checksums.get(project.file));
+		in.put("layer_z", sel.layer.z);
+		final List<Object> ts = new ArrayList<>();
+		for (int i = 0; i < layer.patches.size(); i++) {
+			final TrakEM2Patch p = layer.patches.get(i);
+			final Map<String, Object> t = new LinkedHashMap<>();
+			t.put("index", sel.indices[i]);
+			t.put("oid", p.oid);
+			t.put("title", p.title);
+			t.put("image", p.imagePath.getFileName().toString());
+			t.put("image_sha256", checksums.get(p.imagePath));
+			t.put("features", layer.featureCounts[i]);
+			t.put("offset_correction", new double[] { layer.shift[i][0], layer.shift[i][1] });
+			ts.add(t);
+		}
+		in.put("tiles", ts);
+		final List<Object> ps = new ArrayList<>();
+		for (int k = 0; k < layer.overlaps.size(); k++) {
+			final Map<String, Object> p = new LinkedHashMap<>();
+			p.put("pair", layer.overlaps.get(k).label());
+			p.put("kind", layer.overlaps.get(k).kind());
+			p.put("translation_estimate", new double[] { layer.estimates.get(k).dx, layer.estimates.get(k).dy });
+			p.put("translation_support", layer.estimates.get(k).support);
+			p.put("matches", layer.pairs.get(k).size());
+			ps.add(p);
+		}
+		in.put("pairs", ps);
+		return in;
+	}
+}
