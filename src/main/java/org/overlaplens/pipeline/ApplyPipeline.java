@@ -169,8 +169,8 @@ public final class ApplyPipeline {
 		}
 
 		final NonLinearTransformFit.Result fit = NonLinearTransformFit.fit(map, tile[0], tile[1], degree);
-		progress.stage(STAGE, String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over the model's %d x %d px " +
-			"tile: max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
+		progress.stage(STAGE, String.format(Locale.ROOT, "fitted %s of degree %d to the %s model over the model's " +
+			"%d x %d px tile: max error %.3g px, rms %.3g px", NonLinearTransform.CLASS_NAME, degree, modelName, tile[0],
 			tile[1], fit.maxErrorPx, fit.rmsErrorPx));
 		if (fit.maxErrorPx > 0.1)
 			progress.warning(String.format(Locale.ROOT, "the fit is off by up to %.3g px; try a higher --degree",
@@ -181,8 +181,8 @@ public final class ApplyPipeline {
 		for (final TrakEM2Patch s : forced) forcedError.computeIfAbsent(s.oWidth + " x " + s.oHeight, k ->
 			NonLinearTransformFit.error(fit.transform, map, s.oWidth, s.oHeight));
 		for (final Map.Entry<String, double[]> e : forcedError.entrySet()) {
-			progress.stage(STAGE, String.format(Locale.ROOT, "over the %s px patches corrected with --force-size: max error " +
-				"%.3g px, rms %.3g px", e.getKey(), e.getValue()[0], e.getValue()[1]));
+			progress.stage(STAGE, String.format(Locale.ROOT, "over the %s px patches corrected with --force-size: max " +
+				"error %.3g px, rms %.3g px", e.getKey(), e.getValue()[0], e.getValue()[1]));
 			if (!(e.getValue()[0] <= 0.1)) progress.warning(String.format(Locale.ROOT, "on the %s px patches the " +
 				"fit is off by up to %.3g px (the model is fitted over %d x %d px only)", e.getKey(), e.getValue()[0],
 				tile[0], tile[1]));

@@ -3,10 +3,8 @@ package org.overlaplens.pipeline;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
@@ -81,11 +79,11 @@ public final class EstimatePipeline {
 	/** Reads the project, chooses the layer's tiles, estimates on them and writes the outputs. */
 	private EstimateResult estimate(final OutputFolder folder) {
 		timer.start("read");
-		final TrakEM2Project project = TileSetSource.read(o.project).project; // TrakEM2 XML or render specs
+		final TrakEM2Project project = MontageInput.read(o.project).project; // TrakEM2 XML or render specs
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
-		refuseSharedImages(o.project, patches);
+		sel.refuseSharedImages(o.project);
 		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
 		folder.removeEarlierOutputs();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
@@ -253,28 +251,6 @@ public final class EstimatePipeline {
 			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.regularizer, best.d, EstimateReport.fmt(best.dx),
 			EstimateReport.fmt(best.dy), best.k, best.xc, best.yc));
 		timer.stop();
-	}
-
-	/**
-	 * Two chosen patches that show one image (file and slice; also through another spelling or a link)
-	 * would match each other perfectly and tell nothing about the lens: named, not fitted.
-	 */
-	static void refuseSharedImages(final Path project, final List<TrakEM2Patch> patches) {
-		final Map<String, TrakEM2Patch> seen = new LinkedHashMap<>();
-		for (final TrakEM2Patch p : patches) {
-			Path real;
-			try {
-				real = p.imagePath.toRealPath();
-			}
-			catch (final java.io.IOException | SecurityException e) {
-				real = p.imagePath.toAbsolutePath().normalize(); // missing: reported when it is read
-			}
-			final TrakEM2Patch first = seen.putIfAbsent(real + "#" + p.sliceIndex, p);
-			if (first != null) throw OverlapLensException.inFile(project, "patches " + first.oid + " (" + first.title +
-				") and " + p.oid + " (" + p.title + ") show the same image " + p.imagePath.getFileName() + (p.sliceIndex
-					> 0 ? " slice " + p.sliceIndex : "") + ": their overlap would match itself and say nothing about the " +
-				"lens; remove one of them or choose tiles with --tiles");
-		}
 	}
 
 	static String featureLine(final TrakEM2Patch p, final int features) {

@@ -3,7 +3,9 @@ package org.overlaplens.pipeline;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
@@ -66,6 +68,28 @@ final class TileSelection {
 				") already has a coordinate transform; estimate the lens distortion on the uncorrected project");
 		}
 		return new TileSelection(layer, chosen, idx);
+	}
+
+	/**
+	 * Two chosen patches that show one image (file and slice; also through another spelling or a link)
+	 * would match each other perfectly and tell nothing about the lens: named, not fitted.
+	 */
+	void refuseSharedImages(final Path project) {
+		final Map<String, TrakEM2Patch> seen = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : patches) {
+			Path real;
+			try {
+				real = p.imagePath.toRealPath();
+			}
+			catch (final java.io.IOException | SecurityException e) {
+				real = p.imagePath.toAbsolutePath().normalize(); // missing: reported when it is read
+			}
+			final TrakEM2Patch first = seen.putIfAbsent(real + "#" + p.sliceIndex, p);
+			if (first != null) throw OverlapLensException.inFile(project, "patches " + first.oid + " (" + first.title +
+				") and " + p.oid + " (" + p.title + ") show the same image " + p.imagePath.getFileName() + (p.sliceIndex
+					> 0 ? " slice " + p.sliceIndex : "") + ": their overlap would match itself and say nothing about the " +
+				"lens; remove one of them or choose tiles with --tiles");
+		}
 	}
 
 	String describe() {

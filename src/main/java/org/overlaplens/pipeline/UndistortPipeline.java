@@ -91,7 +91,7 @@ public final class UndistortPipeline {
 			input.getFileName() + ", which the undistorted copy would replace; choose another --out");
 		AtomicFiles.refuseInput(resultJson, outProject, "--model file");
 
-		final TileSetSource source = TileSetSource.read(input);
+		final MontageInput source = MontageInput.read(input);
 		final List<TrakEM2Patch> patches = source.project.patches();
 		if (patches.isEmpty()) throw OverlapLensException.inFile(input, "has no tiles");
 		// which tiles, and where their images go: refuse every collision before anything is written
@@ -177,7 +177,7 @@ public final class UndistortPipeline {
 	}
 
 	/** The specs with each corrected tile's image replaced and its lens correction removed. */
-	private static Object renderSpecs(final TileSetSource source, final Map<String, Path> images, final Path file) {
+	private static Object renderSpecs(final MontageInput source, final Map<String, Path> images, final Path file) {
 		final Map<String, Path> byTile = new LinkedHashMap<>();
 		for (final Map.Entry<String, Path> e : images.entrySet())
 			byTile.put(source.tileOf(source.project.patch(e.getKey())).tileId, e.getValue());

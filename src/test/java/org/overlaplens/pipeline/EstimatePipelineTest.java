@@ -205,4 +205,25 @@ class EstimatePipelineTest {
 			": .*"), e.getMessage());
 		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
 	}
+
+	@Test
+	void aFitErrorNamesTheProjectAndHintsAtTheOverlapsOnlyWhenTheFitDidNotConverge() {
+		final Path project = Path.of("p.xml");
+		final List<org.overlaplens.match.Overlap> overlaps = org.overlaplens.match.OverlapFinder.pairs(java.util.Arrays
+			.asList(org.overlaplens.match.TileGeometry.translated("a", 100, 100, 0, 0), org.overlaplens.match.TileGeometry
+				.translated("b", 100, 100, 90, 0)), 16);
+		final org.overlaplens.OverlapLensException option = org.overlaplens.OverlapLensException.badOption(
+			"--model auto needs the reprojection objective");
+		assertTrue(option == EstimatePipeline.fitError(option, project, overlaps), "an option error stays as it is");
+		final org.overlaplens.OverlapLensException slow = EstimatePipeline.fitError(new org.overlaplens
+			.OverlapLensException(org.overlaplens.OverlapLensException.Kind.NOT_CONVERGED, "the division fit did not " +
+				"converge"), project, overlaps);
+		assertTrue(slow.getMessage().startsWith("p.xml: the division fit did not converge; the overlaps of the chosen " +
+			"tiles (largest 10 x 100 px) may be too small"), slow.getMessage());
+		assertEquals(org.overlaplens.OverlapLensException.Kind.NOT_CONVERGED, slow.kind());
+		// a tile named after the word is no convergence problem (the message was matched before)
+		final org.overlaplens.OverlapLensException few = EstimatePipeline.fitError(new org.overlaplens
+			.OverlapLensException("too few matches to place tile 'converge-2'"), project, overlaps);
+		assertEquals("p.xml: too few matches to place tile 'converge-2'", few.getMessage());
+	}
 }

@@ -86,4 +86,53 @@ class OutputFolderTest {
 		assertFalse(Files.exists(dir.resolve("trakem2.1")), "empty: removed");
 		assertTrue(Files.exists(dir.resolve("trakem2.2/trakem2.mipmaps/tile.jpg")), "TrakEM2 filled it: kept");
 	}
+
+	@Test
+	void aFailedRunLeavesOnlyErrorTxtAndTheFilesItMayKeep() throws Exception {
+		final List<String> names = Arrays.asList("result.json", "sweep.csv", "corrected.xml", "error.txt");
+		final OutputFolder f = OutputFolder.open(dir, "estimate", names);
+		f.removeEarlierOutputs();
+		f.writeString("result.json", "{}");
+		f.writeString("sweep.csv", "dx,dy\n");
+		final Path pending = f.temporary("corrected.xml");
+		Files.write(pending, new byte[] { 1 });
+		final Path made = dir.resolve("trakem2.1/trakem2.mipmaps");
+		Files.createDirectories(made);
+		f.createdFolder("trakem2.1/trakem2.mipmaps/", Arrays.asList(dir.resolve("trakem2.1"), made));
+		f.failed("estimate failed: no matches", "result.json", "corrected.xml");
+		assertFalse(Files.exists(dir.resolve("result.json")));
+		assertTrue(Files.exists(dir.resolve("sweep.csv")), "not asked to go");
+		assertFalse(Files.exists(pending), "the temporary corrected.xml");
+		assertFalse(Files.exists(dir.resolve("trakem2.1")), "the folders it made");
+		assertEquals("estimate failed: no matches\n", read(dir.resolve("error.txt")));
+		// the manifest vouches for what is left, so the next run may replace it
+		OutputFolder.open(dir, "estimate", names).removeEarlierOutputs();
+		assertFalse(Files.exists(dir.resolve("error.txt")));
+		assertFalse(Files.exists(dir.resolve("sweep.csv")));
+	}
+
+	@Test
+	void aTemporaryMovedIntoPlaceIsAnOutputOfThisRun() throws Exception {
+		final OutputFolder f = OutputFolder.open(dir, "fit", NAMES);
+		f.prepare();
+		final Path t = f.temporary("result.json");
+		Files.write(t, "{3}".getBytes(StandardCharsets.UTF_8));
+		f.moveIntoPlace(t, "result.json");
+		f.record();
+		assertEquals("{3}", read(dir.resolve("result.json")));
+		assertFalse(Files.exists(t));
+		run("{4}", false);
+		assertEquals("{4}", read(dir.resolve("result.json")), "vouched for: replaced");
+	}
+
+	@Test
+	void anInputThatIsAnOutputIsRefusedBeforeTheFolderIsOpened() throws Exception {
+		final Path project = dir.resolve("result.json");
+		Files.write(project, new byte[] { 1 });
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> OutputFolder.refuseBeingAnOutput(
+			project, dir, "estimate", NAMES));
+		assertEquals(project + ": is result.json in the output folder " + dir + ", which estimate replaces; choose " +
+			"another --out", e.getMessage());
+		OutputFolder.refuseBeingAnOutput(project, dir.resolve("elsewhere"), "estimate", NAMES);
+	}
 }

@@ -151,4 +151,28 @@ class UndistortPipelineTest {
 			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, Progress.NONE));
 		assertTrue(s.getMessage().contains("holds the input tiles.json"), s.getMessage());
 	}
+
+	@Test
+	void aTileOfAnotherSizeIsAWarningThroughProgress() throws Exception {
+		final Path f = dir.resolve("sizes");
+		Files.createDirectories(f);
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(f.resolve("a.tif").toString());
+		final Path specs = f.resolve("s.json"), model = f.resolve("result.json");
+		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
+			"{\"imageUrl\": \"a.tif\"}}}, {\"tileId\": \"b\", \"width\": 32, \"height\": 32, \"mipmapLevels\": " +
+			"{\"0\": {\"imageUrl\": \"b.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], " +
+			"\"tile_size\": [64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		final List<String> lines = new java.util.ArrayList<>();
+		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, model, f.resolve("out"), StripResampler
+			.Interpolation.BILINEAR, (stage, message) -> lines.add(stage + ": " + message));
+		assertEquals(1, u.skipped.size(), u.skipped.toString());
+		assertEquals(3, lines.size(), lines.toString());
+		assertTrue(lines.get(0).matches("warning: .* is 32 x 32 px, not the model's 64 x 64; left as it is"), lines
+			.get(0));
+		assertTrue(lines.get(1).startsWith("undistort: ") && lines.get(1).endsWith("a.tif"), lines.get(1));
+		assertTrue(lines.get(2).startsWith("undistort: undistorted 1 of 2 tiles (bilinear) -> "), lines.get(2));
+	}
 }

@@ -16,7 +16,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 
-class TileSetSourceTest {
+class MontageInputTest {
 
 	@TempDir
 	Path dir;
@@ -43,7 +43,7 @@ class TileSetSourceTest {
 			"file:/data/a.tif", "[{\"className\": \"mpicbg.trakem2.transform.NonLinearCoordinateTransform\", " +
 				"\"dataString\": \"1 2\"}, {\"className\": \"mpicbg.trakem2.transform.AffineModel2D\", \"dataString\": " +
 				"\"1 0 0 1 5 6\"}]") + ", " + tile("c", 2, "c.png", translation(0, 30)) + "]");
-		final TileSetSource s = TileSetSource.read(f);
+		final MontageInput s = MontageInput.read(f);
 		final TrakEM2Project p = s.project;
 		assertEquals(2, p.layers().size());
 		assertEquals(1.0, p.layers().get(0).z);
@@ -63,7 +63,7 @@ class TileSetSourceTest {
 		assertEquals(dir.resolve("tiles").resolve("b.tif").toAbsolutePath(), b.imagePath);
 		assertEquals("b", s.tileOf(b).tileId);
 		// a TrakEM2 project is read as before
-		assertTrue(TileSetSource.read(writeProject()).render == null);
+		assertTrue(MontageInput.read(writeProject()).render == null);
 	}
 
 	Path writeProject() {

@@ -21,12 +21,12 @@ import org.overlaplens.trakem2.TrakEM2ProjectBuilder;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 
 /**
- * The tiles a command works on, from a TrakEM2 project or from render tile specs (JSON, told apart by their
+ * The montage a command reads, from a TrakEM2 project or from render tile specs (JSON, told apart by their
  * first character), always as a {@link TrakEM2Project}: render tiles become one layer per z (ascending), patches
  * in file order titled by tileId, placed by the product of their trailing affine and translation transforms;
  * transforms before those (a lens correction) become the patch's coordinate transforms.
  */
-public final class TileSetSource {
+public final class MontageInput {
 
 	public final TrakEM2Project project;
 	/** The render specs, or null for a TrakEM2 project. */
@@ -34,16 +34,16 @@ public final class TileSetSource {
 	/** Patch oid -> its render tile (empty for a TrakEM2 project). */
 	private final Map<String, TileSpec> tiles;
 
-	private TileSetSource(final TrakEM2Project project, final TileSpecCollection render, final Map<String, TileSpec> tiles) {
+	private MontageInput(final TrakEM2Project project, final TileSpecCollection render, final Map<String, TileSpec> tiles) {
 		this.project = project;
 		this.render = render;
 		this.tiles = Collections.unmodifiableMap(tiles);
 	}
 
-	public static TileSetSource read(final Path file) {
+	public static MontageInput read(final Path file) {
 		final byte[] bytes = RenderSpecsFile.readBytes(file);
 		if (!RenderSpecsFile.isJson(bytes))
-			return new TileSetSource(TrakEM2ProjectReader.parse(file, bytes), null, Collections.emptyMap());
+			return new MontageInput(TrakEM2ProjectReader.parse(file, bytes), null, Collections.emptyMap());
 		final TileSpecCollection specs = RenderSpecsFile.parse(file, bytes);
 		final Path folder = file.toAbsolutePath().getParent();
 		final TreeMap<Double, List<TileSpec>> byZ = new TreeMap<>();
@@ -65,7 +65,7 @@ public final class TileSetSource {
 		final Map<String, TileSpec> tiles = new LinkedHashMap<>();
 		final List<TrakEM2Patch> patches = project.patches();
 		for (int i = 0; i < patches.size(); i++) tiles.put(patches.get(i).oid, order.get(i));
-		return new TileSetSource(project, specs, tiles);
+		return new MontageInput(project, specs, tiles);
 	}
 
 	/** The render tile of a patch (null for a TrakEM2 project). */
