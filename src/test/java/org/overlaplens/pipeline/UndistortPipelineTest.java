@@ -81,7 +81,7 @@ class UndistortPipelineTest {
 	void theOverlapsOfUndistortedTilesAgreeToTheFitsResidual() {
 		final StringWriter log = new StringWriter();
 		final UndistortPipeline.Summary u = UndistortPipeline.run(montage.project, viaXml.resultFile(), dir.resolve(
-			"undistorted"), StripResampler.Interpolation.BILINEAR, new PrintWriter(log, true));
+			"undistorted"), StripResampler.Interpolation.BILINEAR, Progress.lines(new PrintWriter(log, true)));
 		assertEquals(4, u.images.size());
 		final TrakEM2Project p = TrakEM2ProjectReader.read(u.project);
 		assertTrue(Files.isDirectory(u.project.getParent().resolve(p.mipmapsFolder)), "the new mipmaps folder exists");
@@ -105,7 +105,7 @@ class UndistortPipelineTest {
 	void renderSpecsAreWrittenWithTheNewImagesAndWithoutTheLensCorrection() throws Exception {
 		final Path out = dir.resolve("undistorted-specs");
 		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, viaSpecs.resultFile(), out,
-			StripResampler.Interpolation.BICUBIC, new PrintWriter(new StringWriter()));
+			StripResampler.Interpolation.BICUBIC, Progress.NONE);
 		final TileSpecCollection c = RenderSpecsFile.read(u.project);
 		assertEquals(TileSpecCollection.Shape.RESOLVED, c.shape);
 		for (final TileSpec t : c.tiles()) {
@@ -133,7 +133,7 @@ class UndistortPipelineTest {
 		RenderSpecsFile.write(lensSpecs, json);
 		final Path out2 = dir.resolve("undistorted-lens-specs");
 		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
-			StripResampler.Interpolation.BICUBIC, 3, new PrintWriter(new StringWriter()));
+			StripResampler.Interpolation.BICUBIC, 3, Progress.NONE);
 		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(2, t.transforms.children().size());
 		// the same pixels, with 3 threads as with 1
 		for (final Path img : u.images.values())
@@ -144,13 +144,35 @@ class UndistortPipelineTest {
 	void inputsAreNeverOverwritten() {
 		final Path folder = montage.project.getParent();
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(
-			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, new PrintWriter(
-				new StringWriter())));
+			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, Progress.NONE));
 		assertTrue(e.getMessage().contains("choose another --out"), e.getMessage());
 		// the specs' folder does not hold the images, but the specs themselves would be replaced
 		final OverlapLensException s = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(specs,
-			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, new PrintWriter(
-				new StringWriter())));
+			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, Progress.NONE));
 		assertTrue(s.getMessage().contains("holds the input tiles.json"), s.getMessage());
+	}
+
+	@Test
+	void aTileOfAnotherSizeIsAWarningThroughProgress() throws Exception {
+		final Path f = dir.resolve("sizes");
+		Files.createDirectories(f);
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(f.resolve("a.tif").toString());
+		final Path specs = f.resolve("s.json"), model = f.resolve("result.json");
+		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
+			"{\"imageUrl\": \"a.tif\"}}}, {\"tileId\": \"b\", \"width\": 32, \"height\": 32, \"mipmapLevels\": " +
+			"{\"0\": {\"imageUrl\": \"b.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
+		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], " +
+			"\"tile_size\": [64, 64]}}").getBytes(StandardCharsets.UTF_8));
+		final List<String> lines = new java.util.ArrayList<>();
+		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, model, f.resolve("out"), StripResampler
+			.Interpolation.BILINEAR, (stage, message) -> lines.add(stage + ": " + message));
+		assertEquals(1, u.skipped.size(), u.skipped.toString());
+		assertEquals(3, lines.size(), lines.toString());
+		assertTrue(lines.get(0).matches("warning: .* is 32 x 32 px, not the model's 64 x 64; left as it is"), lines
+			.get(0));
+		assertTrue(lines.get(1).startsWith("undistort: ") && lines.get(1).endsWith("a.tif"), lines.get(1));
+		assertTrue(lines.get(2).startsWith("undistort: undistorted 1 of 2 tiles (bilinear) -> "), lines.get(2));
 	}
 }
