@@ -31,8 +31,8 @@ public final class LensFit {
 	public final double residualSigma;
 	public final ResidualStats before, after, heldout;
 	public final int total, inliers;
-	/** The paper objective's final mean D (eq. 3), NaN for reprojection. */
-	public final double paperD;
+	/** The mean-distance objective's final mean D (eq. 3) in px, NaN for reprojection. */
+	public final double meanDistance;
 	public final List<String> warnings;
 	/** --model auto: every family tried; else just this one. */
 	public final List<Candidate> candidates;
@@ -58,40 +58,92 @@ public final class LensFit {
 		}
 	}
 
-	LensFit(final LensModel model, final String objective, final TilePlacement tileModel, final List<String> tiles,
-		final String fixedTile, final Map<String, double[]> placements, final Map<String, double[]> offsets,
-		final Map<String, double[]> offsetStandardErrors, final double[] modelValues,
-		final double[] modelStandardErrors, final double[][] modelCorrelation, final double conditionNumber,
-		final double residualSigma, final ResidualStats before, final ResidualStats after,
-		final ResidualStats heldout, final int total, final int inliers, final double paperD,
-		final List<String> warnings, final List<Candidate> candidates)
+	/** The model and its uncertainty (report units). */
+	static final class ModelEstimate {
+		final LensModel model;
+		final double[] values, standardErrors;
+		final double[][] correlation;
+		final double conditionNumber;
+
+		ModelEstimate(final LensModel model, final double[] values, final double[] standardErrors,
+			final double[][] correlation, final double conditionNumber)
+		{
+			this.model = model;
+			this.values = values;
+			this.standardErrors = standardErrors;
+			this.correlation = correlation;
+			this.conditionNumber = conditionNumber;
+		}
+	}
+
+	/** Where the tiles went: per tile id, placement parameters, offset and its standard error. */
+	static final class TileEstimate {
+		final TilePlacement tileModel;
+		final List<String> tiles;
+		final String fixedTile;
+		final Map<String, double[]> placements, offsets, offsetStandardErrors;
+
+		TileEstimate(final TilePlacement tileModel, final List<String> tiles, final String fixedTile,
+			final Map<String, double[]> placements, final Map<String, double[]> offsets,
+			final Map<String, double[]> offsetStandardErrors)
+		{
+			this.tileModel = tileModel;
+			this.tiles = tiles;
+			this.fixedTile = fixedTile;
+			this.placements = placements;
+			this.offsets = offsets;
+			this.offsetStandardErrors = offsetStandardErrors;
+		}
+	}
+
+	/** Residual figures: noise per coordinate, before / after / held out, match counts. */
+	static final class Residuals {
+		final double sigma;
+		final ResidualStats before, after, heldout;
+		final int total, inliers;
+
+		Residuals(final double sigma, final ResidualStats before, final ResidualStats after,
+			final ResidualStats heldout, final int total, final int inliers)
+		{
+			this.sigma = sigma;
+			this.before = before;
+			this.after = after;
+			this.heldout = heldout;
+			this.total = total;
+			this.inliers = inliers;
+		}
+	}
+
+	LensFit(final ModelEstimate m, final TileEstimate t, final Residuals r, final String objective,
+		final double meanDistance, final List<String> warnings, final List<Candidate> candidates)
 	{
-		this.model = model;
+		this.model = m.model;
+		this.modelValues = m.values;
+		this.modelStandardErrors = m.standardErrors;
+		this.modelCorrelation = m.correlation;
+		this.conditionNumber = m.conditionNumber;
+		this.tileModel = t.tileModel;
+		this.tiles = t.tiles;
+		this.fixedTile = t.fixedTile;
+		this.placements = t.placements;
+		this.offsets = t.offsets;
+		this.offsetStandardErrors = t.offsetStandardErrors;
+		this.residualSigma = r.sigma;
+		this.before = r.before;
+		this.after = r.after;
+		this.heldout = r.heldout;
+		this.total = r.total;
+		this.inliers = r.inliers;
 		this.objective = objective;
-		this.tileModel = tileModel;
-		this.tiles = tiles;
-		this.fixedTile = fixedTile;
-		this.placements = placements;
-		this.offsets = offsets;
-		this.offsetStandardErrors = offsetStandardErrors;
-		this.modelValues = modelValues;
-		this.modelStandardErrors = modelStandardErrors;
-		this.modelCorrelation = modelCorrelation;
-		this.conditionNumber = conditionNumber;
-		this.residualSigma = residualSigma;
-		this.before = before;
-		this.after = after;
-		this.heldout = heldout;
-		this.total = total;
-		this.inliers = inliers;
-		this.paperD = paperD;
+		this.meanDistance = meanDistance;
 		this.warnings = warnings;
 		this.candidates = candidates;
 	}
 
+	/** This fit with another list of candidates (--model auto). */
 	LensFit withCandidates(final List<Candidate> c) {
-		return new LensFit(model, objective, tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors,
-			modelValues, modelStandardErrors, modelCorrelation, conditionNumber, residualSigma, before, after, heldout,
-			total, inliers, paperD, warnings, c);
+		return new LensFit(new ModelEstimate(model, modelValues, modelStandardErrors, modelCorrelation,
+			conditionNumber), new TileEstimate(tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors),
+			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c);
 	}
 }

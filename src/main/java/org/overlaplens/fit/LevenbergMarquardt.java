@@ -3,7 +3,7 @@ package org.overlaplens.fit;
 import org.overlaplens.OverlapLensException;
 
 /**
- * Levenberg-Marquardt for {@link ReprojectionProblem} on the normal equations: each iteration is one pass
+ * Levenberg-Marquardt for {@link ReprojectionProblem} on its {@link NormalEquations}: each iteration is one pass
  * over the matches accumulating J^T J and J^T r (a few parameters, 10^5 matches), instead of a QR
  * decomposition of the whole 4n x p Jacobian (which dominated the fit at the report's scale: ~15 s of
  * column-wise passes over 6 x 10^5 rows per solve). Damping is Marquardt's diagonal scaling,
@@ -19,13 +19,13 @@ final class LevenbergMarquardt {
 
 	private LevenbergMarquardt() {}
 
-	/** The minimiser of the weighted sum of squares from theta0 (the problem's current weights). */
-	static double[] minimize(final ReprojectionProblem pr, final double[] theta0) {
+	/** The minimiser of the weighted sum of squares of eq (its problem and weights) from theta0. */
+	static double[] minimize(final NormalEquations eq, final double[] theta0) {
 		final int p = theta0.length;
 		final double[][] a = new double[p][p], m = new double[p][p], na = new double[p][p];
 		final double[] g = new double[p], delta = new double[p], d = new double[p], ng = new double[p];
 		double[] theta = theta0.clone();
-		double cost = pr.normalEquations(theta, a, g);
+		double cost = eq.at(theta, a, g);
 		double mu = 1e-3, nu = 2;
 		for (int iter = 0; iter < MAX_ITERATIONS; iter++) {
 			double maxDiag = 0;
@@ -62,7 +62,7 @@ final class LevenbergMarquardt {
 				final double[] next = new double[p];
 				for (int i = 0; i < p; i++) next[i] = theta[i] + delta[i];
 				// the normal equations at the trial point in the same pass as its cost: most steps are taken
-				final double nextCost = pr.normalEquations(next, na, ng);
+				final double nextCost = eq.at(next, na, ng);
 				final double actual = cost - nextCost;
 				if (actual > 0 && Double.isFinite(nextCost)) {
 					final double rho = predicted > 0 ? actual / predicted : 1;
@@ -85,7 +85,7 @@ final class LevenbergMarquardt {
 				nu *= 2;
 			}
 		}
-		throw new OverlapLensException("the " + pr.template.type() + " fit did not converge (" + MAX_ITERATIONS +
+		throw new OverlapLensException("the " + eq.problem.template.type() + " fit did not converge (" + MAX_ITERATIONS +
 			" Levenberg-Marquardt iterations)");
 	}
 

@@ -4,15 +4,14 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Parallel;
 
 /**
  * The report's offset sweep (section 4.1, Figures 2-5): the second tile's origin is shifted by (dx, dy)
- * over a grid; in each cell the offsets stay fixed and the report's objective is minimised. Each cell
+ * over a grid; in each cell the offsets stay fixed and the report's mean-distance objective is minimised. Each cell
  * starts from the neighbouring cell's optimum and from the undistorted middle, the better end wins.
  */
 public final class OffsetSweep {
@@ -61,39 +60,33 @@ public final class OffsetSweep {
 	 * Sweeps tile index moved of the objective over dxs x dys (rows in dy-major order: all dx for the first
 	 * dy, then the next).
 	 */
-	public static List<Row> run(final PaperObjective base, final int moved, final double[] dxs, final double[] dys) {
+	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs, final double[] dys) {
 		return run(base, moved, dxs, dys, 1);
 	}
 
 	/**
-	 * As {@link #run(PaperObjective, int, double[], double[])}; with threads > 1 each cell's two starts are
+	 * As {@link #run(MeanDistanceObjective, int, double[], double[])}; with threads > 1 each cell's two starts are
 	 * minimised side by side (the cells themselves form a chain of warm starts). Same rows for any threads.
 	 */
-	public static List<Row> run(final PaperObjective base, final int moved, final double[] dxs, final double[] dys,
+	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs, final double[] dys,
 		final int threads)
 	{
 		final List<Row> rows = new ArrayList<>();
 		final double mx = base.mx, my = base.my;
-		final ExecutorService pool = threads > 1 ? Executors.newSingleThreadExecutor(r -> {
-			final Thread t = new Thread(r, "offset-sweep");
-			t.setDaemon(true);
-			return t;
-		}) : null;
-		try {
+		// two starts per cell: more threads than that would idle
+		try (Parallel parallel = threads > 1 ? new Parallel(Math.min(threads, 2)) : null) {
 			double[] warm = { 0, 0, 0 };
 			for (final double dy : dys) for (final double dx : dxs) {
 				final double[] ox = base.ox.clone(), oy = base.oy.clone();
 				ox[moved] += dx;
 				oy[moved] += dy;
-				final PaperObjective f = base.withOffsets(ox, oy);
-				final PaperFit.Result r = PaperFit.minimise(f, new double[][] { warm, { 0, 0, 0 } }, pool);
+				final MeanDistanceObjective f = base.withOffsets(ox, oy);
+				final MeanDistanceMinimizer.Result r = MeanDistanceMinimizer.minimise(f, new double[][] { warm, { 0, 0,
+					0 } }, parallel);
 				warm = new double[] { r.k, r.cx, r.cy };
 				rows.add(new Row(dx, dy, r.k / (mx * mx), mx + r.cx * mx, my + r.cy * my, r.meanD, r.objective,
 					r.converged, r.evaluations));
 			}
-		}
-		finally {
-			if (pool != null) pool.shutdownNow();
 		}
 		return rows;
 	}

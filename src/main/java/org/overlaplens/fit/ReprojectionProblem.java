@@ -1,12 +1,5 @@
 package org.overlaplens.fit;
 
-import java.util.ArrayList;
-import java.util.List;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.TilePlacement;
 
@@ -21,6 +14,9 @@ import org.overlaplens.model.TilePlacement;
  * <p>
  * Parameter vector: the model's normalised parameters, then the placement parameters of every tile
  * but the fixed ones (one, or one per separately matched montage such as a layer), in tile order.
+ * <p>
+ * This class is the residual and its Jacobian, match by match; {@link NormalEquations} sums them into
+ * J^T J and J^T r for given weights. The problem itself holds no weights and is not changed by a fit.
  */
 public final class ReprojectionProblem {
 
@@ -35,34 +31,25 @@ public final class ReprojectionProblem {
 	final int n;
 	final int[] ta, tb;
 	final double[] xa, ya, xb, yb;
-	/** Per-match weight (robust weight; 0 = excluded). */
-	final double[] weight;
 
 	private static final double HALF = Math.sqrt(0.5);
 	/** Residual given to a point whose inverse does not exist (folded model): large but finite. */
 	static final double INVALID = 1e6;
 
-	ReprojectionProblem(final LensModel template, final TilePlacement placement, final int tiles, final int fixed,
-		final double[] fixedQ, final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb,
-		final double[] yb)
-	{
-		this(template, placement, tiles, only(tiles, fixed, fixedQ), ta, xa, ya, tb, xb, yb);
-	}
-
-	/** Several fixed tiles: {@code fixedQ[t]} non-null for each (the first of them names the gauge). */
-	ReprojectionProblem(final LensModel template, final TilePlacement placement, final int tiles,
-		final double[][] fixedQ, final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb,
-		final double[] yb)
-	{
+	/**
+	 * The matches' problem for a model family (template) and tile model: the anchors of the matches (the fixed
+	 * tile and any further ones) keep their initial placements, every other tile's are unknowns.
+	 */
+	ReprojectionProblem(final IndexedMatches m, final LensModel template, final TilePlacement placement) {
 		this.template = template;
 		this.placement = placement;
-		this.tiles = tiles;
+		this.tiles = m.ids.size();
 		this.fixedQ = new double[tiles][];
 		base = new int[tiles];
 		int first = -1, k = 0;
 		for (int t = 0; t < tiles; t++) {
-			if (fixedQ[t] != null) {
-				this.fixedQ[t] = fixedQ[t].clone();
+			if (m.anchor[t]) {
+				fixedQ[t] = placement.fromOffset(m.offsets[t][0], m.offsets[t][1]);
 				base[t] = -1;
 				if (first < 0) first = t;
 			}
@@ -71,21 +58,13 @@ public final class ReprojectionProblem {
 		if (first < 0) throw new IllegalArgumentException("no fixed tile");
 		this.fixed = first;
 		this.estimated = k;
-		this.n = ta.length;
-		this.ta = ta;
-		this.tb = tb;
-		this.xa = xa;
-		this.ya = ya;
-		this.xb = xb;
-		this.yb = yb;
-		this.weight = new double[n];
-		java.util.Arrays.fill(weight, 1);
-	}
-
-	private static double[][] only(final int tiles, final int fixed, final double[] q) {
-		final double[][] all = new double[tiles][];
-		all[fixed] = q;
-		return all;
+		this.n = m.ta.length;
+		this.ta = m.ta;
+		this.tb = m.tb;
+		this.xa = m.xa;
+		this.ya = m.ya;
+		this.xb = m.xb;
+		this.yb = m.yb;
 	}
 
 	int modelCount() {
@@ -121,174 +100,61 @@ public final class ReprojectionProblem {
 		return theta;
 	}
 
-	/**
-	 * Residuals (4 per match: A->B x, y, B->A x, y, weighted) into r and, when jac is not null, the
-	 * Jacobian rows. Returns the unweighted per-match residual magnitude sqrt((|r_ab|^2 + |r_ba|^2) / 2)
-	 * into rho when not null.
-	 */
-	void evaluate(final double[] theta, final double[] r, final double[][] jac, final double[] rho) {
-		final int nm = template.parameterCount();
-		final LensModel model = template.withParameters(java.util.Arrays.copyOf(theta, nm));
-		final double[][] q = placements(theta);
-		final Work w = new Work(nm, placement.count);
-		for (int i = 0; i < n; i++) {
-			final double s = Math.sqrt(weight[i]) * HALF;
-			final int row = 4 * i;
-			final double e1 = direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], theta.length, w,
-				r, row, jac, s);
-			final double e2 = direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], theta.length, w,
-				r, row + 2, jac, s);
-			if (rho != null) rho[i] = Math.sqrt(0.5 * (e1 + e2));
-		}
+	/** A model of the template's family with theta's model part. */
+	LensModel model(final double[] theta) {
+		return template.withParameters(java.util.Arrays.copyOf(theta, template.parameterCount()));
+	}
+
+	/** All ones: every match counted fully. */
+	double[] unitWeights() {
+		final double[] w = new double[n];
+		java.util.Arrays.fill(w, 1);
+		return w;
 	}
 
 	/**
-	 * The weighted sum of squared residuals at theta and, when jtj is not null, the normal equations J^T J
-	 * (upper triangle and diagonal; the lower triangle is left alone) and J^T r, accumulated match by match
-	 * without storing J (the Jacobian of 10^5 matches would be 4 x 10^5 rows). Each row is non-zero only in
-	 * the model's columns and the two tiles' placement columns, so only those are summed. Matches with
-	 * weight 0 are skipped (they add exact zeros). The summation order is fixed: the same bits every time.
+	 * Residuals (4 per match: A->B x, y, B->A x, y, each scaled by sqrt(weight[i] / 2)) into r and, when jac is
+	 * not null, the Jacobian rows. Returns the unweighted per-match residual magnitude
+	 * sqrt((|r_ab|^2 + |r_ba|^2) / 2) into rho when not null.
 	 */
-	double normalEquations(final double[] theta, final double[][] jtj, final double[] jtr) {
-		final int nm = template.parameterCount(), p = theta.length;
-		final LensModel model = template.withParameters(java.util.Arrays.copyOf(theta, nm));
-		final double[][] q = placements(theta);
-		// Fixed chunks (by n and p only, not by the thread count), summed in chunk order: the same bits for
-		// any number of threads. Large p (many tiles) stays in one chunk: a p x p partial per chunk.
-		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
-		if (chunks == 1) return accumulate(model, q, 0, n, p, jtj, jtr);
-		final double[] cost = new double[chunks];
-		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
-		final double[][] pg = jtj == null ? null : new double[chunks][p];
-		// the caller and the helpers take chunks from one counter until none is left: no thread waits while
-		// work remains (each chunk still writes only its own partial sums)
-		final java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
-		final Runnable worker = () -> {
-			for (int k; (k = next.getAndIncrement()) < chunks;) {
-				final int from = (int) ((long) n * k / chunks), to = (int) ((long) n * (k + 1) / chunks);
-				cost[k] = accumulate(model, q, from, to, p, pj == null ? null : pj[k], pg == null ? null : pg[k]);
-			}
-		};
-		final List<Future<?>> pending = new ArrayList<>();
-		if (pool != null) for (int h = 0; h < helpers; h++) pending.add(pool.submit(worker));
-		worker.run();
-		for (final Future<?> f : pending) join(f);
-		double sum = 0;
-		for (int c = 0; c < chunks; c++) sum += cost[c];
-		if (jtj != null) {
-			for (int a = 0; a < p; a++) {
-				java.util.Arrays.fill(jtj[a], a, p, 0);
-				jtr[a] = 0;
-			}
-			for (int c = 0; c < chunks; c++)
-				for (int a = 0; a < p; a++) {
-					jtr[a] += pg[c][a];
-					for (int b = a; b < p; b++) jtj[a][b] += pj[c][a][b];
-				}
-		}
-		return sum;
-	}
-
-	/** Matches per chunk of the parallel passes (at least; at most 8 chunks). */
-	static final int CHUNK = 8192;
-
-	private ExecutorService pool;
-
-	private int helpers;
-
-	/** Runs this problem's passes over the matches on threads - 1 helper threads (closing stops them). */
-	Threads threads(final int threads) {
-		final Threads t = new Threads(threads);
-		pool = t.pool;
-		helpers = Math.max(0, threads - 1);
-		return t;
-	}
-
-	/** The helper threads of {@link #threads(int)}. */
-	final class Threads implements AutoCloseable {
-		final ExecutorService pool;
-
-		Threads(final int threads) {
-			pool = threads > 1 ? Executors.newFixedThreadPool(threads - 1, r -> {
-				final Thread t = new Thread(r, "reprojection");
-				t.setDaemon(true);
-				return t;
-			}) : null;
-		}
-
-		@Override
-		public void close() {
-			if (pool != null) pool.shutdownNow();
-			ReprojectionProblem.this.pool = null;
-		}
-	}
-
-	private static void join(final Future<?> f) {
-		try {
-			f.get();
-		}
-		catch (final InterruptedException e) {
-			Thread.currentThread().interrupt();
-			throw new IllegalStateException("interrupted", e);
-		}
-		catch (final ExecutionException e) {
-			final Throwable c = e.getCause();
-			if (c instanceof RuntimeException) throw (RuntimeException) c;
-			if (c instanceof Error) throw (Error) c;
-			throw new IllegalStateException(c);
-		}
-	}
-
-	/** Cost and (when jtj is not null: zeroed first) normal equations of matches [from, to). */
-	private double accumulate(final LensModel model, final double[][] q, final int from, final int to, final int p,
-		final double[][] jtj, final double[] jtr)
+	void evaluate(final double[] theta, final double[] weight, final double[] r, final double[][] jac,
+		final double[] rho)
 	{
-		final int nm = template.parameterCount(), np = placement.count;
-		final Work w = new Work(nm, np);
-		final double[] r = new double[4];
-		final double[][] jac = jtj == null ? null : new double[4][p];
-		final int[] cols = new int[nm + 2 * np];
-		if (jtj != null) {
-			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
-			java.util.Arrays.fill(jtr, 0);
+		final LensModel model = model(theta);
+		final double[][] q = placements(theta);
+		final Scratch w = scratch();
+		for (int i = 0; i < n; i++) {
+			final double e = rows(model, q, i, weight[i], theta.length, w, r, 4 * i, jac);
+			if (rho != null) rho[i] = Math.sqrt(0.5 * e);
 		}
-		double cost = 0;
-		for (int i = from; i < to; i++) {
-			if (weight[i] == 0) continue;
-			final double s = Math.sqrt(weight[i]) * HALF;
-			direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], p, w, r, 0, jac, s);
-			direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], p, w, r, 2, jac, s);
-			cost += r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-			if (jtj == null) continue;
-			// the row's non-zero columns, ascending: the model's, then the two tiles' blocks by position
-			int nc = 0;
-			for (int j = 0; j < nm; j++) cols[nc++] = j;
-			final int b1 = Math.min(base(ta[i]), base(tb[i])), b2 = Math.max(base(ta[i]), base(tb[i]));
-			if (b1 >= 0) for (int j = 0; j < np; j++) cols[nc++] = b1 + j;
-			if (b2 >= 0 && b2 != b1) for (int j = 0; j < np; j++) cols[nc++] = b2 + j;
-			for (int k = 0; k < 4; k++) {
-				final double[] row = jac[k];
-				final double rk = r[k];
-				for (int u = 0; u < nc; u++) {
-					final int a = cols[u];
-					final double ja = row[a];
-					if (ja == 0) continue;
-					jtr[a] += ja * rk;
-					final double[] out = jtj[a];
-					for (int v = u; v < nc; v++) out[cols[v]] += ja * row[cols[v]];
-				}
-			}
-		}
-		return cost;
 	}
 
-	private static final class Work {
+	/**
+	 * The 4 residual rows of match i, scaled by sqrt(weight / 2), into r[row..row+3] and (when jac is not null)
+	 * jac[row..row+3] over pc columns; returns the unweighted |r_ab|^2 + |r_ba|^2.
+	 */
+	double rows(final LensModel model, final double[][] q, final int i, final double weight, final int pc,
+		final Scratch w, final double[] r, final int row, final double[][] jac)
+	{
+		final double s = Math.sqrt(weight) * HALF;
+		final double e1 = direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], pc, w, r, row, jac, s);
+		final double e2 = direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], pc, w, r, row + 2, jac, s);
+		return e1 + e2;
+	}
+
+	/** Scratch for one thread's passes over the matches. */
+	Scratch scratch() {
+		return new Scratch(template.parameterCount(), placement.count);
+	}
+
+	/** Per-thread temporaries of {@link #direction}, allocated once per pass. */
+	static final class Scratch {
 		final double[] c = new double[2], y = new double[2], qd = new double[2], a = new double[4],
 			ad = new double[4], adInv = new double[4], jq = new double[4];
 		final double[] jsx, jsy, jqx, jqy;
 		final double[][] da;
 
-		Work(final int nm, final int np) {
+		Scratch(final int nm, final int np) {
 			jsx = new double[nm];
 			jsy = new double[nm];
 			jqx = new double[nm];
@@ -303,7 +169,7 @@ public final class ReprojectionProblem {
 	 * dq = J_C(q)^-1 (dy - dC/dtheta(q) dtheta).
 	 */
 	private double direction(final LensModel model, final double[][] q, final int s, final double xs,
-		final double ys, final int d, final double xd, final double yd, final int pc, final Work w, final double[] r,
+		final double ys, final int d, final double xd, final double yd, final int pc, final Scratch w, final double[] r,
 		final int row, final double[][] jac, final double weight)
 	{
 		final double mx = 0.5 * template.width, my = 0.5 * template.height, rad = 0.5 * template.width;

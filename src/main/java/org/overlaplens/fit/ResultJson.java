@@ -55,7 +55,7 @@ public final class ResultJson {
 		res.put("sigma_per_coordinate", fit.residualSigma);
 		res.put("definition", "per match sqrt((|e_ab|^2 + |e_ba|^2) / 2), e = raw-pixel reprojection error, inliers");
 		root.put("residual_px", res);
-		if (!Double.isNaN(fit.paperD)) root.put("paper_mean_D_px", fit.paperD);
+		if (!Double.isNaN(fit.meanDistance)) root.put("paper_mean_D_px", fit.meanDistance);
 		final Map<String, Object> matches = new LinkedHashMap<>();
 		matches.put("total", fit.total);
 		matches.put("inliers", fit.inliers);

@@ -16,7 +16,7 @@ public final class Tracks {
 	public final int[] start, tile;
 	public final double[] x, y;
 	/**
-	 * The same tracks laid out for {@link PaperObjective}'s inner loop: the 2-observation tracks (all but the
+	 * The same tracks laid out for {@link MeanDistanceObjective}'s inner loop: the 2-observation tracks (all but the
 	 * 4-way points) grouped by tile pair, group g of tiles pairTiles[2g], pairTiles[2g+1] holding pairs
 	 * [pairStart[g], pairStart[g+1]) of (pxa, pya) in the first tile and (pxb, pyb) in the second; the
 	 * indices of the other tracks in multi.

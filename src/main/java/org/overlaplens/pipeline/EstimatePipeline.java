@@ -19,7 +19,7 @@ import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
-import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.MeanDistanceObjective;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.util.AtomicFiles;
@@ -258,7 +258,7 @@ public final class EstimatePipeline {
 		Sweep sweep = null;
 		if (o.sweepDx != null) {
 			timer.start("sweep");
-			final PaperObjective base = SweepObjective.of(matches, sizes, initial, placed.get(0).id, fo);
+			final MeanDistanceObjective base = SweepObjective.of(matches, sizes, initial, placed.get(0).id, fo);
 			final int moved = SweepObjective.tileIndex(matches, placed.get(0).id, placed.get(1).id);
 			sweep = new Sweep(placed.get(1).id, o.sweepDx.values(), o.sweepDy.values());
 			sweep.rows = OffsetSweep.run(base, moved, sweep.dxs, sweep.dys, o.threads);

@@ -12,7 +12,7 @@ import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
-import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.MeanDistanceObjective;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.util.Json;
@@ -73,7 +73,7 @@ public final class FitPipeline {
 		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
 		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
-			final PaperObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
+			final MeanDistanceObjective base = SweepObjective.of(matches, sizes, offsets, fixed, options);
 			rows = OffsetSweep.run(base, 1, dxs, dys);
 		}
 		// everything computed: only now does the earlier run's output go

@@ -40,9 +40,17 @@ public final class Parallel implements AutoCloseable {
 
 	/** Runs task over [0, n) in chunks of at least minChunk; returns the chunks' results in order. */
 	public <T> List<T> map(final int n, final int minChunk, final RangeTask<T> task) {
+		if (n <= 0) return new ArrayList<>();
+		return mapChunks(n, (int) Math.max(1, Math.min(4L * threads, n / Math.max(1, minChunk))), task);
+	}
+
+	/**
+	 * Runs task over [0, n) cut into exactly {@code chunks} ranges, whatever the thread count (for sums whose
+	 * bits must not depend on it: the caller adds the results in order); returns the chunks' results in order.
+	 */
+	public <T> List<T> mapChunks(final int n, final int chunks, final RangeTask<T> task) {
 		final List<T> out = new ArrayList<>();
 		if (n <= 0) return out;
-		final int chunks = (int) Math.max(1, Math.min(4L * threads, n / Math.max(1, minChunk)));
 		if (pool == null || chunks == 1) {
 			for (int c = 0; c < chunks; c++)
 				out.add(task.run(start(c, chunks, n), start(c + 1, chunks, n)));

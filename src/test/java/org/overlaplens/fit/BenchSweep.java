@@ -32,7 +32,7 @@ public final class BenchSweep {
 		for (final String reg : new String[] { "none", "r1", "r2", "r4" }) {
 			final FitOptions o = new FitOptions();
 			o.regularizer = reg;
-			final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
+			final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 			OffsetSweep.run(f, 1, dxs, dys); // warm-up (JIT)
 			final long t0 = System.nanoTime();
 			final List<OffsetSweep.Row> rows = OffsetSweep.run(f, 1, dxs, dys);

@@ -161,7 +161,7 @@ class LensEstimatorTest {
 		assertEquals("paper", f.objective);
 		assertEquals(3e-9, f.modelValues[0], 0.05 * 3e-9);
 		for (final String id : s.ids) assertEquals(s.offsets.get(id)[0], f.offsets.get(id)[0], 0);
-		assertTrue(f.paperD > 0 && f.heldout != null && f.after.rms < f.before.rms);
+		assertTrue(f.meanDistance > 0 && f.heldout != null && f.after.rms < f.before.rms);
 		o.model = "polynomial";
 		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
 	}
@@ -171,15 +171,17 @@ class LensEstimatorTest {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1024, 1024);
 		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0, 52);
-		final MatchData d = MatchData.of(m, s.sizes, s.offsets, "T0");
-		final ReprojectionProblem pr = d.problem(truth.identity(), org.overlaplens.model.TilePlacement.TRANSLATION);
+		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.offsets, "T0");
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), org.overlaplens.model.TilePlacement.TRANSLATION);
 		final double corner = Math.hypot(1024, 1024);
 		final double[] theta = pr.pack(RadialDivisionModel.division(W, W, 1.2 / (corner * corner), 1024, 1024),
 			d.initialPlacements(org.overlaplens.model.TilePlacement.TRANSLATION));
 		final boolean[] all = new boolean[pr.n];
 		java.util.Arrays.fill(all, true);
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.finish(d, pr,
-			new FitOptions(), theta, all, new double[pr.n], "reprojection", Double.NaN, true, true));
+		final Solution folded = new Solution(theta, all, new double[pr.n], true, Double.NaN, new java.util.ArrayList<>());
+		final Estimator e0 = new ReprojectionEstimator(d, pr, new FitOptions(), null, "division", null);
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FitSummary.of(d, pr, e0, folded,
+			0, 1));
 		assertTrue(e.getMessage().startsWith("refusing the fitted model: division model folds"), e.getMessage());
 	}
 
@@ -269,7 +271,7 @@ class LensEstimatorTest {
 		m.addAll(s.matches(truth, 500, 0.03, 0, 56));
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions());
 		assertEquals(f.total, f.inliers, "of " + exact + " exact and " + (m.size() - exact) + " noisy");
-		assertTrue(f.residualSigma >= LensEstimator.NOISE_FLOOR, "sigma " + f.residualSigma);
-		assertEquals(LensEstimator.NOISE_FLOOR, LensEstimator.robustSigma(new double[] { 0, 0, 0, 1 }));
+		assertTrue(f.residualSigma >= ReprojectionEstimator.NOISE_FLOOR, "sigma " + f.residualSigma);
+		assertEquals(ReprojectionEstimator.NOISE_FLOOR, ReprojectionEstimator.robustSigma(new double[] { 0, 0, 0, 1 }));
 	}
 }

@@ -19,15 +19,15 @@ import org.overlaplens.model.TilePlacement;
 class LevenbergMarquardtTest {
 
 	/** commons-math's Levenberg-Marquardt on the stored Jacobian: the reference minimiser. */
-	private static double[] reference(final ReprojectionProblem pr, final double[] theta0) {
+	private static double[] reference(final ReprojectionProblem pr, final double[] weight, final double[] theta0) {
 		final int rows = 4 * pr.n, p = theta0.length;
 		return new LevenbergMarquardtOptimizer().optimize(new LeastSquaresBuilder().start(theta0).model(point -> {
 			final double[] r = new double[rows];
-			pr.evaluate(point, r, null, null);
+			pr.evaluate(point, weight, r, null, null);
 			return r;
 		}, point -> {
 			final double[][] j = new double[rows][p];
-			pr.evaluate(point, new double[rows], j, null);
+			pr.evaluate(point, weight, new double[rows], j, null);
 			return j;
 		}).target(new double[rows]).maxEvaluations(2000).maxIterations(500).build()).getPoint().toArray();
 	}
@@ -41,22 +41,24 @@ class LevenbergMarquardtTest {
 		for (final LensModel t : templates) for (final TilePlacement kind : new TilePlacement[] {
 			TilePlacement.TRANSLATION, TilePlacement.AFFINE })
 		{
-			final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(3, 2), "T0");
-			final ReprojectionProblem pr = d.problem(t, kind);
-			for (int i = 0; i < pr.n; i++) pr.weight[i] = i % 5 == 0 ? 0.3 : 1;
+			final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(3, 2), "T0");
+			final ReprojectionProblem pr = new ReprojectionProblem(d, t, kind);
+			final double[] weight = new double[pr.n];
+			for (int i = 0; i < pr.n; i++) weight[i] = i % 5 == 0 ? 0.3 : 1;
+			final NormalEquations eq = new NormalEquations(pr, weight, null);
 			final double[] theta0 = pr.pack(t, d.initialPlacements(kind));
-			final double[] ours = LevenbergMarquardt.minimize(pr, theta0), ref = reference(pr, theta0);
-			final double costOurs = pr.normalEquations(ours, null, null), costRef = pr.normalEquations(ref, null, null);
+			final double[] ours = LevenbergMarquardt.minimize(eq, theta0), ref = reference(pr, weight, theta0);
+			final double costOurs = eq.at(ours, null, null), costRef = eq.at(ref, null, null);
 			assertEquals(costRef, costOurs, 1e-8 * costRef, t.type() + " " + kind + " cost at the minimum");
 			// the parameters agree to a small fraction of their standard errors (both stop within the tolerance)
 			final double[][] jac = new double[4 * pr.n][ours.length];
-			pr.evaluate(ours, new double[4 * pr.n], jac, null);
+			pr.evaluate(ours, weight, new double[4 * pr.n], jac, null);
 			final double[][] cov = new Covariance(jac).inverse;
 			final double s2 = costOurs / (2 * pr.n - ours.length);
 			for (int j = 0; j < ours.length; j++)
 				assertEquals(ref[j], ours[j], 0.01 * Math.sqrt(cov[j][j] * s2), t.type() + " " + kind + " parameter " + j);
 			// a distorted start is fitted: the identity is not the answer
-			assertTrue(pr.normalEquations(theta0, null, null) > 2 * costOurs, "the start was already optimal");
+			assertTrue(eq.at(theta0, null, null) > 2 * costOurs, "the start was already optimal");
 		}
 	}
 
@@ -65,10 +67,11 @@ class LevenbergMarquardtTest {
 		final SyntheticMatches s = SyntheticMatches.report(1024);
 		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
 		final List<PointMatch> m = s.matches(truth, 300, 0, 0, 5);
-		final MatchData d = MatchData.of(m, s.sizes, s.offsets, "T0");
-		final ReprojectionProblem pr = d.problem(truth.identity(), TilePlacement.TRANSLATION);
+		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.offsets, "T0");
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
 		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION));
-		assertArrayEquals(theta, LevenbergMarquardt.minimize(pr, theta), 1e-9);
+		assertArrayEquals(theta, LevenbergMarquardt.minimize(new NormalEquations(pr, pr.unitWeights(), null), theta),
+			1e-9);
 	}
 
 	@Test

@@ -37,7 +37,7 @@ class OffsetSweepTest {
 		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
 		final FitOptions o = new FitOptions();
 		o.regularizer = "r2";
-		final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		assertEquals(1, SweepObjective.tileIndex(m, "T0", "T1"));
 		final List<OffsetSweep.Row> rows = OffsetSweep.run(f, SweepObjective.tileIndex(m, "T0", "T1"), dxs, dys);

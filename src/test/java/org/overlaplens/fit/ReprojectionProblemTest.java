@@ -1,8 +1,6 @@
 package org.overlaplens.fit;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
@@ -28,22 +26,22 @@ class ReprojectionProblemTest {
 			new BrownConradyModel(1024, 1024, new double[] { 0.01, 0.001, 0.002, -0.001 }),
 			RadialDivisionModel.division2(1024, 1024, 6e-9, 2e-15, 520, 510) };
 		for (final LensModel model : models) for (final TilePlacement kind : TilePlacement.values()) {
-			final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(2, 1), "T0");
-			final ReprojectionProblem pr = d.problem(model.identity(), kind);
+			final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(2, 1), "T0");
+			final ReprojectionProblem pr = new ReprojectionProblem(d, model.identity(), kind);
 			final double[][] q = d.initialPlacements(kind);
 			for (int t = 1; t < q.length; t++) for (int k = 2; k < kind.count; k++) q[t][k] = 0.3 * (k - 1) * t;
 			final double[] theta = pr.pack(model, q);
 			final int rows = 4 * pr.n, p = theta.length;
 			final double[] r = new double[rows], rp = new double[rows], rm = new double[rows];
 			final double[][] jac = new double[rows][p];
-			pr.evaluate(theta, r, jac, null);
+			pr.evaluate(theta, pr.unitWeights(), r, jac, null);
 			for (int j = 0; j < p; j++) {
 				final double h = j < model.parameterCount() ? 1e-7 : 1e-4;
 				final double[] tp = theta.clone(), tm = theta.clone();
 				tp[j] += h;
 				tm[j] -= h;
-				pr.evaluate(tp, rp, null, null);
-				pr.evaluate(tm, rm, null, null);
+				pr.evaluate(tp, pr.unitWeights(), rp, null, null);
+				pr.evaluate(tm, pr.unitWeights(), rm, null, null);
 				double maxErr = 0, maxVal = 0;
 				for (int i = 0; i < rows; i++) {
 					final double fd = (rp[i] - rm[i]) / (2 * h);
@@ -60,79 +58,11 @@ class ReprojectionProblemTest {
 		final SyntheticMatches s = SyntheticMatches.report(1024);
 		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
 		final List<PointMatch> m = s.matches(truth, 300, 0, 0, 5);
-		final MatchData d = MatchData.of(m, s.sizes, s.offsets, "T0");
-		final ReprojectionProblem pr = d.problem(truth.identity(), TilePlacement.TRANSLATION);
+		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.offsets, "T0");
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
 		final double[] rho = new double[pr.n];
-		pr.evaluate(pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION)), new double[4 * pr.n], null, rho);
+		pr.evaluate(pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION)), pr.unitWeights(),
+			new double[4 * pr.n], null, rho);
 		for (final double v : rho) assertEquals(0, v, 1e-7);
-	}
-
-	/** The streamed normal equations equal J^T J and J^T r of the stored Jacobian, weights included. */
-	@Test
-	void normalEquationsEqualThoseOfTheFullJacobian() {
-		final SyntheticMatches s = SyntheticMatches.report(1024);
-		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
-		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0.1, 5);
-		for (final TilePlacement kind : TilePlacement.values()) {
-			final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(2, 1), "T1");
-			final ReprojectionProblem pr = d.problem(truth.identity(), kind);
-			for (int i = 0; i < pr.n; i++) pr.weight[i] = i % 7 == 0 ? 0 : 0.5 + (i % 3);
-			final double[] theta = pr.pack(truth, d.initialPlacements(kind));
-			final int rows = 4 * pr.n, p = theta.length;
-			final double[] r = new double[rows];
-			final double[][] jac = new double[rows][p];
-			pr.evaluate(theta, r, jac, null);
-			final double[][] jtj = new double[p][p];
-			final double[] jtr = new double[p];
-			final double cost = pr.normalEquations(theta, jtj, jtr);
-			double ss = 0;
-			for (final double v : r) ss += v * v;
-			assertEquals(ss, cost, 1e-9 * ss, kind + " cost");
-			assertEquals(cost, pr.normalEquations(theta, null, null), 0, kind + " cost without the Jacobian");
-			for (int a = 0; a < p; a++) {
-				double g = 0;
-				for (int i = 0; i < rows; i++) g += jac[i][a] * r[i];
-				assertEquals(g, jtr[a], 1e-9 * (1 + Math.abs(g)), kind + " J'r " + a);
-				for (int b = a; b < p; b++) {
-					double v = 0;
-					for (int i = 0; i < rows; i++) v += jac[i][a] * jac[i][b];
-					assertEquals(v, jtj[a][b], 1e-9 * (1 + Math.abs(v)), kind + " J'J " + a + "," + b);
-				}
-			}
-		}
-	}
-
-	/** Chunked, threaded passes give the same bits for any thread count (the pipeline promises that). */
-	@Test
-	void normalEquationsDoNotDependOnTheThreadCount() {
-		final SyntheticMatches s = SyntheticMatches.report(1024);
-		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
-		final List<PointMatch> m = s.matches(truth, 60000, 0.3, 0.02, 9);
-		final MatchData d = MatchData.of(m, s.sizes, s.perturbedOffsets(2, 1), "T0");
-		final ReprojectionProblem pr = d.problem(truth.identity(), TilePlacement.AFFINE);
-		assertTrue(pr.n >= 3 * ReprojectionProblem.CHUNK, pr.n + " matches: too few for several chunks");
-		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.AFFINE));
-		final int p = theta.length;
-		double[][] first = null;
-		double[] firstG = null;
-		double firstCost = 0;
-		for (final int threads : new int[] { 1, 2, 5 }) {
-			final double[][] jtj = new double[p][p];
-			final double[] jtr = new double[p];
-			final double cost;
-			try (ReprojectionProblem.Threads t = pr.threads(threads)) {
-				cost = pr.normalEquations(theta, jtj, jtr);
-				assertEquals(cost, pr.normalEquations(theta, null, null), 0, "cost without the Jacobian");
-			}
-			if (first == null) {
-				first = jtj;
-				firstG = jtr;
-				firstCost = cost;
-				continue;
-			}
-			assertEquals(firstCost, cost, 0, threads + " threads: cost");
-			assertArrayEquals(firstG, jtr, 0, threads + " threads: J'r");
-			for (int a = 0; a < p; a++) assertArrayEquals(first[a], jtj[a], 0, threads + " threads: J'J row " + a);
-		}
 	}
 }

@@ -12,12 +12,12 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
 
 /** The report's section 4.2 finding, reproduced: unregularised D collapses, R2 keeps the centre. */
-class PaperFitTest {
+class MeanDistanceMinimizerTest {
 
 	static final int W = 2048;
 
 	/** The report's setting 1 (T0, T1: a tall overlap) with T1's fixed offset a few px off. */
-	static PaperObjective settingOne(final String regularizer) {
+	static MeanDistanceObjective settingOne(final String regularizer) {
 		final SyntheticMatches s = new SyntheticMatches(W, W).tile("T0", 0, 0).tile("T1", 11081.8 / 6, -10.1 / 6);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final List<PointMatch> m = s.matches(truth, 2000, 0.3, 0, 1);
@@ -30,9 +30,9 @@ class PaperFitTest {
 
 	@Test
 	void withoutARegulariserTheCentreRunsAwayAndDShrinks() {
-		final PaperObjective none = settingOne("none");
-		final PaperFit.Result free = PaperFit.minimise(none, PaperFit.defaultStarts());
-		final PaperFit.Result r2 = PaperFit.minimise(settingOne("r2"), PaperFit.defaultStarts());
+		final MeanDistanceObjective none = settingOne("none");
+		final MeanDistanceMinimizer.Result free = MeanDistanceMinimizer.minimise(none, MeanDistanceMinimizer.defaultStarts());
+		final MeanDistanceMinimizer.Result r2 = MeanDistanceMinimizer.minimise(settingOne("r2"), MeanDistanceMinimizer.defaultStarts());
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final double[] t = truth.parameters();
 		// the collapse: centre many tile widths away, K far below the truth, and D below that of the truth
@@ -48,12 +48,12 @@ class PaperFitTest {
 	}
 
 	@Test
-	void withTheRightOffsetsThePaperObjectiveFindsTheTruth() {
+	void withTheRightOffsetsTheMeanDistanceObjectiveFindsTheTruth() {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 2);
-		final PaperObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", new FitOptions());
-		final PaperFit.Result r = PaperFit.minimise(f, PaperFit.defaultStarts());
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", new FitOptions());
+		final MeanDistanceMinimizer.Result r = MeanDistanceMinimizer.minimise(f, MeanDistanceMinimizer.defaultStarts());
 		assertEquals(3e-9, r.k / (0.25 * W * W), 0.03 * 3e-9);
 		assertEquals(1060, W / 2 * (1 + r.cx), 0.01 * W);
 	}

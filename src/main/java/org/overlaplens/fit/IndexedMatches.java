@@ -7,11 +7,14 @@ import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
-import org.overlaplens.model.LensModel;
 import org.overlaplens.model.TilePlacement;
 
-/** Matches as flat arrays with tiles indexed (the fixed tile is index 0), plus the checks on them. */
-final class MatchData {
+/**
+ * The fit's one form of the matches: pairwise correspondences as flat arrays with the tiles indexed (the
+ * fixed tile is index 0, then tiles in order of first appearance), the tiles' initial offsets and the checks
+ * that the data can place every tile. {@link ReprojectionProblem} and {@link Tracks} read these arrays.
+ */
+final class IndexedMatches {
 
 	final List<String> ids;
 	final int width, height;
@@ -25,7 +28,7 @@ final class MatchData {
 	/** Lines about the data for the fit's warnings. */
 	final List<String> notes = new ArrayList<>();
 
-	private MatchData(final List<String> ids, final int width, final int height, final double[][] offsets,
+	private IndexedMatches(final List<String> ids, final int width, final int height, final double[][] offsets,
 		final int[] ta, final double[] xa, final double[] ya, final int[] tb, final double[] xb, final double[] yb)
 	{
 		this.ids = ids;
@@ -42,7 +45,7 @@ final class MatchData {
 		this.yb = yb;
 	}
 
-	static MatchData of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
+	static IndexedMatches of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> initialOffsets, final String fixedTile)
 	{
 		return of(matches, tileSizes, initialOffsets, fixedTile, java.util.Collections.<String> emptyList());
@@ -52,7 +55,7 @@ final class MatchData {
 	 * With further fixed tiles: one per montage that no match links to the fixed tile's (e.g. the other
 	 * layers of a project), so that each has its own gauge.
 	 */
-	static MatchData of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
+	static IndexedMatches of(final List<PointMatch> matches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> initialOffsets, final String fixedTile, final java.util.Collection<String> alsoFixed)
 	{
 		final Map<String, Integer> index = new LinkedHashMap<>();
@@ -96,7 +99,7 @@ final class MatchData {
 			xb[i] = m.xb;
 			yb[i] = m.yb;
 		}
-		final MatchData d = new MatchData(ids, w, h, off, ta, xa, ya, tb, xb, yb);
+		final IndexedMatches d = new IndexedMatches(ids, w, h, off, ta, xa, ya, tb, xb, yb);
 		for (final String t : alsoFixed) {
 			final Integer i = index.get(t);
 			if (i == null) throw new OverlapLensException("the fixed tile '" + t + "' has no matches");
@@ -160,13 +163,6 @@ final class MatchData {
 		final double[][] q = new double[ids.size()][];
 		for (int t = 0; t < q.length; t++) q[t] = kind.fromOffset(offsets[t][0], offsets[t][1]);
 		return q;
-	}
-
-	ReprojectionProblem problem(final LensModel template, final TilePlacement kind) {
-		final double[][] fixedQ = new double[ids.size()][];
-		for (int t = 0; t < fixedQ.length; t++)
-			if (anchor[t]) fixedQ[t] = kind.fromOffset(offsets[t][0], offsets[t][1]);
-		return new ReprojectionProblem(template, kind, ids.size(), fixedQ, ta, xa, ya, tb, xb, yb);
 	}
 
 	Tracks tracks(final boolean[] use) {

@@ -1,10 +1,6 @@
 package org.overlaplens.fit;
 
-import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Future;
 
 import org.apache.commons.math3.exception.TooManyEvaluationsException;
 import org.apache.commons.math3.optim.InitialGuess;
@@ -14,14 +10,15 @@ import org.apache.commons.math3.optim.nonlinear.scalar.GoalType;
 import org.apache.commons.math3.optim.nonlinear.scalar.ObjectiveFunction;
 import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.NelderMeadSimplex;
 import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.SimplexOptimizer;
+import org.overlaplens.util.Parallel;
 
 /**
- * Minimises the report's objective ({@link PaperObjective}) by Nelder-Mead (Commons Math
+ * Minimises the report's mean-distance objective ({@link MeanDistanceObjective}) by Nelder-Mead (Commons Math
  * SimplexOptimizer + NelderMeadSimplex) over the normalised (k, cx, cy) from several starts; the best
  * end point wins. Normalising matters: K ~ 1e-11 px^-2 beside a centre ~ 6e3 px gives a simplex
  * nothing to work with, while k = K R^2 and the centre in half-tile units are all of order 0.01-1.
  */
-public final class PaperFit {
+public final class MeanDistanceMinimizer {
 
 	/** One minimisation's outcome, normalised parameters. */
 	public static final class Result {
@@ -45,34 +42,30 @@ public final class PaperFit {
 	static final double[] STEPS = { 2e-3, 0.1, 0.1 };
 	public static final int MAX_EVAL = 3000;
 
-	private PaperFit() {}
+	private MeanDistanceMinimizer() {}
 
 	/** The default starts: no distortion, centre at the middle, and slight barrel / pincushion. */
 	public static double[][] defaultStarts() {
 		return new double[][] { { 0, 0, 0 }, { 5e-3, 0.2, -0.2 }, { -5e-3, -0.2, 0.2 } };
 	}
 
-	public static Result minimise(final PaperObjective f, final double[][] starts) {
+	public static Result minimise(final MeanDistanceObjective f, final double[][] starts) {
 		return minimise(f, starts, null);
 	}
 
 	/**
-	 * As {@link #minimise(PaperObjective, double[][])}, the starts run side by side on pool (null: one after
-	 * the other). Each run has its own copy of the objective and the best is chosen in start order, so the
-	 * result does not depend on the pool.
+	 * As {@link #minimise(MeanDistanceObjective, double[][])}, the starts run side by side on parallel (null:
+	 * one after the other). Each run has its own copy of the objective and the best is chosen in start order,
+	 * so the result does not depend on the threads.
 	 */
-	public static Result minimise(final PaperObjective f, final double[][] starts, final ExecutorService pool) {
+	public static Result minimise(final MeanDistanceObjective f, final double[][] starts, final Parallel parallel) {
 		final Result[] runs = new Result[starts.length];
-		if (pool == null || starts.length < 2) for (int i = 0; i < starts.length; i++) runs[i] = once(f, starts[i]);
+		if (parallel == null || starts.length < 2) for (int i = 0; i < starts.length; i++) runs[i] = once(f, starts[i]);
 		else {
-			final List<Future<Result>> futures = new ArrayList<>();
-			for (int i = 1; i < starts.length; i++) {
-				final double[] s = starts[i];
-				final PaperObjective copy = f.withOffsets(f.ox, f.oy);
-				futures.add(pool.submit(() -> once(copy, s)));
-			}
-			runs[0] = once(f, starts[0]);
-			for (int i = 1; i < starts.length; i++) runs[i] = join(futures.get(i - 1));
+			// one chunk per start; the first keeps f, the others a copy (the objective's scratch is per thread)
+			final List<Result> r = parallel.mapChunks(starts.length, starts.length, (i, end) -> once(i == 0 ? f : f
+				.withOffsets(f.ox, f.oy), starts[i]));
+			for (int i = 0; i < starts.length; i++) runs[i] = r.get(i);
 		}
 		Result best = null;
 		int evals = 0;
@@ -84,23 +77,7 @@ public final class PaperFit {
 			evals);
 	}
 
-	private static Result join(final Future<Result> f) {
-		try {
-			return f.get();
-		}
-		catch (final InterruptedException e) {
-			Thread.currentThread().interrupt();
-			throw new IllegalStateException("interrupted", e);
-		}
-		catch (final ExecutionException e) {
-			final Throwable c = e.getCause();
-			if (c instanceof RuntimeException) throw (RuntimeException) c;
-			if (c instanceof Error) throw (Error) c;
-			throw new IllegalStateException(c);
-		}
-	}
-
-	static Result once(final PaperObjective f, final double[] start) {
+	static Result once(final MeanDistanceObjective f, final double[] start) {
 		final double[] bestP = start.clone();
 		final double[] bestV = { f.value(start[0], start[1], start[2]) };
 		final int[] count = { 1 };

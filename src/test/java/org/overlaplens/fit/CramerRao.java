@@ -12,7 +12,8 @@ import org.overlaplens.model.TilePlacement;
  * sigma per coordinate in both points of a match, the pairwise raw-pixel residual has covariance
  * 2 sigma^2 per coordinate, so the Fisher information is J^T J / (2 sigma^2) with J the Jacobian of
  * {@link ReprojectionProblem} (each match counted once) at the truth, on noise-free matches. Placements
- * are unknowns (estimated jointly), as in method.md's table.
+ * are unknowns (estimated jointly), as in method.md's table. Only the tests and the benchmark use it, so it
+ * lives beside them.
  */
 public final class CramerRao {
 
@@ -25,11 +26,11 @@ public final class CramerRao {
 	public static double[] modelBound(final List<PointMatch> exactMatches, final Map<String, int[]> tileSizes,
 		final Map<String, double[]> trueOffsets, final String fixedTile, final LensModel truth, final double sigma)
 	{
-		final MatchData d = MatchData.of(exactMatches, tileSizes, trueOffsets, fixedTile);
-		final ReprojectionProblem pr = d.problem(truth.identity(), TilePlacement.TRANSLATION);
+		final IndexedMatches d = IndexedMatches.of(exactMatches, tileSizes, trueOffsets, fixedTile);
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
 		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION));
 		final double[][] jac = new double[4 * pr.n][theta.length];
-		pr.evaluate(theta, new double[4 * pr.n], jac, null);
+		pr.evaluate(theta, pr.unitWeights(), new double[4 * pr.n], jac, null);
 		final Covariance c = new Covariance(jac);
 		final double[] scale = truth.reportScale();
 		final double[] sd = new double[truth.parameterCount()];

@@ -1,7 +1,7 @@
 package org.overlaplens.fit;
 
 /**
- * The report's objective exactly, eq. (1)-(6): per observation X_i (tile pixel) -> X_ii (pixel in the
+ * The method report's mean-distance objective exactly, eq. (1)-(6): per observation X_i (tile pixel) -> X_ii (pixel in the
  * full tile frame: our matches are already in it, so the crop origin is 0) -> X_iii (undistorted by
  * eq. 1-2) -> X_iv (+ the tile's offset, held fixed); per track D = sqrt(sum_j |X_iv_j - mean X_iv|^2)
  * (eq. 3) over the tiles that see it; the objective is the mean D plus lambda R^sigma (eq. 4-6) with
@@ -10,7 +10,7 @@ package org.overlaplens.fit;
  * R2 is cx^2 + cy^2. Flat arrays, scratch allocated once per objective: the offset sweep calls this
  * about 10^5 times.
  */
-public final class PaperObjective {
+public final class MeanDistanceObjective {
 
 	final Tracks tracks;
 	final double[] ox, oy;
@@ -22,7 +22,7 @@ public final class PaperObjective {
 	private double[] qa, qb, qy;
 
 	/** sigma = 0 (none), 1, 2 or 4. */
-	public PaperObjective(final Tracks tracks, final double[] ox, final double[] oy, final int width,
+	public MeanDistanceObjective(final Tracks tracks, final double[] ox, final double[] oy, final int width,
 		final int height, final int sigma, final double lambda)
 	{
 		this.tracks = tracks;
@@ -45,8 +45,8 @@ public final class PaperObjective {
 		}
 	}
 
-	public PaperObjective withOffsets(final double[] nox, final double[] noy) {
-		return new PaperObjective(tracks, nox, noy, (int) Math.round(2 * mx), (int) Math.round(2 * my), sigma,
+	public MeanDistanceObjective withOffsets(final double[] nox, final double[] noy) {
+		return new MeanDistanceObjective(tracks, nox, noy, (int) Math.round(2 * mx), (int) Math.round(2 * my), sigma,
 			lambda);
 	}
 

@@ -1,0 +1,124 @@
+package org.overlaplens.fit;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.LensModel;
+import org.overlaplens.model.RadialDivisionModel;
+
+/**
+ * Turns an estimator's {@link Solution} into a {@link LensFit}, the same way for every {@link Estimator}:
+ * refuses a folded or diverged model, residuals before and after on the inliers, the covariance
+ * sigma^2 (J^T J)^-1 of the raw-pixel residuals with the standard errors and correlations derived from it,
+ * the warnings about what the data cannot pin, and the k-fold held-out residual.
+ */
+final class FitSummary {
+
+	private FitSummary() {}
+
+	/**
+	 * @param folds k of the held-out residual; below 2 there is none
+	 * @param seed the folds' shuffle
+	 */
+	static LensFit of(final IndexedMatches d, final ReprojectionProblem pr, final Estimator estimator,
+		final Solution s, final int folds, final long seed)
+	{
+		final double[] theta = s.theta;
+		final boolean[] inlier = s.inlier;
+		for (final double v : theta) if (!Double.isFinite(v))
+			throw new OverlapLensException("the " + pr.template.type() + " fit diverged (non-finite parameters)");
+		final int nm = pr.modelCount();
+		final LensModel model = pr.model(theta);
+		final String fold = model.foldProblem();
+		if (fold != null) throw new OverlapLensException("refusing the fitted model: " + fold);
+		final double[] weight = new double[pr.n];
+		for (int i = 0; i < pr.n; i++) weight[i] = inlier[i] ? 1 : 0;
+		final double[] r = new double[4 * pr.n], rho = new double[pr.n];
+		final double[][] jac = new double[4 * pr.n][theta.length];
+		pr.evaluate(theta, weight, r, jac, rho);
+		int nIn = 0;
+		double ss = 0;
+		for (int i = 0; i < pr.n; i++) if (inlier[i]) nIn++;
+		for (final double v : r) ss += v * v;
+		final double[] before = new double[nIn], after = new double[nIn];
+		for (int i = 0, k = 0; i < pr.n; i++) if (inlier[i]) {
+			before[k] = s.rhoBefore[i];
+			after[k++] = rho[i];
+		}
+		// Covariance: sigma^2 (J^T J)^-1, sigma^2 from 2 scalar residuals per inlier match.
+		final double[][] jUse = s.placementsEstimated ? jac : modelColumns(jac, nm);
+		final Covariance cov = new Covariance(jUse);
+		final int dof = Math.max(1, 2 * nIn - jUse[0].length);
+		// floored: duplicated or noise-free data must not make the errors vanish (see NOISE_FLOOR)
+		final double floor = ReprojectionEstimator.NOISE_FLOOR;
+		final double s2 = Math.max(ss / dof, floor * floor);
+		final double[] scale = model.reportScale();
+		final double[] se = new double[nm];
+		for (int j = 0; j < nm; j++) se[j] = Math.sqrt(Math.max(0, cov.inverse[j][j] * s2)) * Math.abs(scale[j]);
+		final double[][] corr = new double[nm][nm];
+		for (int a = 0; a < nm; a++) for (int b = 0; b < nm; b++) {
+			final double den = Math.sqrt(cov.inverse[a][a] * cov.inverse[b][b]);
+			corr[a][b] = den > 0 ? cov.inverse[a][b] / den : (a == b ? 1 : 0);
+		}
+		final LensFit.TileEstimate tiles = tiles(d, pr, theta, cov, s2, s.placementsEstimated);
+		final List<String> warnings = new ArrayList<>(d.notes);
+		centreWarning(model, se, corr, warnings);
+		if (cov.condition > 1e8) warnings.add(String.format("the problem is badly conditioned (condition number " +
+			"%.3g): some parameters are barely constrained by these overlaps", cov.condition));
+		warnings.addAll(s.warnings);
+		final ResidualStats held = folds >= 2 ? KFold.heldout(estimator, pr, s, folds, seed) : null;
+		final LensFit.Residuals res = new LensFit.Residuals(Math.sqrt(s2), new ResidualStats(before),
+			new ResidualStats(after), held, pr.n, nIn);
+		final List<LensFit.Candidate> c = new ArrayList<>();
+		c.add(new LensFit.Candidate(model.type(), nm, held == null ? Double.NaN : held.rms, res.after.rms, nIn, null));
+		return new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition), tiles, res,
+			estimator.objective(), s.meanDistance, warnings, c);
+	}
+
+	/** Placements, offsets (montage position of the tile's pixel (0, 0)) and their standard errors. */
+	private static LensFit.TileEstimate tiles(final IndexedMatches d, final ReprojectionProblem pr,
+		final double[] theta, final Covariance cov, final double s2, final boolean placementsEstimated)
+	{
+		final double[][] q = pr.placements(theta);
+		final Map<String, double[]> placements = new LinkedHashMap<>(), offsets = new LinkedHashMap<>(),
+			offsetSe = new LinkedHashMap<>();
+		final double[] g = new double[2];
+		for (int t = 0; t < pr.tiles; t++) {
+			final String id = d.ids.get(t);
+			placements.put(id, q[t]);
+			pr.placement.apply(q[t], 0, 0.5 * d.width, 0.5 * d.height, 0.5 * d.width, 0, 0, g);
+			offsets.put(id, g.clone());
+			final int b = pr.base(t);
+			offsetSe.put(id, b < 0 || !placementsEstimated ? new double[2] : new double[] {
+				Math.sqrt(Math.max(0, cov.inverse[b][b] * s2)), Math.sqrt(Math.max(0, cov.inverse[b + 1][b + 1] * s2)) });
+		}
+		return new LensFit.TileEstimate(pr.placement, d.ids, d.ids.get(pr.fixed), placements, offsets, offsetSe);
+	}
+
+	static double[][] modelColumns(final double[][] jac, final int nm) {
+		final double[][] out = new double[jac.length][];
+		for (int i = 0; i < jac.length; i++) out[i] = Arrays.copyOf(jac[i], nm);
+		return out;
+	}
+
+	/** The centre is pinned when its standard error is below 2% of the tile and it is not tied to K. */
+	static void centreWarning(final LensModel model, final double[] se, final double[][] corr,
+		final List<String> warnings)
+	{
+		if (!(model instanceof RadialDivisionModel)) return;
+		final int c = ((RadialDivisionModel) model).terms();
+		final double sx = se[c], sy = se[c + 1];
+		final double maxCorr = Math.max(Math.abs(corr[0][c]), Math.abs(corr[0][c + 1]));
+		if (sx > 0.02 * model.width || sy > 0.02 * model.height || maxCorr > 0.99 || !Double.isFinite(sx) ||
+			!Double.isFinite(sy))
+		{
+			warnings.add(String.format("the data cannot pin the optical centre (standard error %.1f, %.1f px; " +
+				"correlation with K %.3f): acquire a 4-way overlap (2x2 tiles sharing a corner) or a wider overlap, " +
+				"in both directions", sx, sy, maxCorr));
+		}
+	}
+}

@@ -1,0 +1,124 @@
+package org.overlaplens.fit;
+
+import java.util.List;
+
+import org.overlaplens.model.LensModel;
+import org.overlaplens.util.Parallel;
+
+/**
+ * The weighted least-squares cost of a {@link ReprojectionProblem} and its normal equations J^T J, J^T r,
+ * accumulated match by match without storing J (the Jacobian of 10^5 matches would be 4 x 10^5 rows). Each
+ * row is non-zero only in the model's columns and the two tiles' placement columns, so only those are summed.
+ * The weights are this object's own (robust weights, or 0/1 for a k-fold's training set): a fit on other
+ * weights makes another NormalEquations over the same problem.
+ * <p>
+ * Same bits for any thread count: the matches are cut into chunks fixed by the match and parameter counts
+ * only, each chunk sums into its own partials, and the partials are added in chunk order.
+ */
+final class NormalEquations {
+
+	/** Matches per chunk of the parallel passes (at least; at most 8 chunks). */
+	static final int CHUNK = 8192;
+
+	final ReprojectionProblem problem;
+	/** Per-match weight (robust weight; 0 = excluded). */
+	private final double[] weight;
+	/** Runs the chunks; null: one after the other on the caller's thread. */
+	private final Parallel parallel;
+
+	NormalEquations(final ReprojectionProblem problem, final double[] weight, final Parallel parallel) {
+		if (weight.length != problem.n) throw new IllegalArgumentException(weight.length + " weights for " +
+			problem.n + " matches");
+		this.problem = problem;
+		this.weight = weight.clone();
+		this.parallel = parallel;
+	}
+
+	/**
+	 * The weighted sum of squared residuals at theta and, when jtj is not null, J^T J (upper triangle and
+	 * diagonal; the lower triangle is left alone) and J^T r. Matches with weight 0 are skipped (they add
+	 * exact zeros).
+	 */
+	double at(final double[] theta, final double[][] jtj, final double[] jtr) {
+		final int n = problem.n, p = theta.length;
+		final LensModel model = problem.model(theta);
+		final double[][] q = problem.placements(theta);
+		// Large p (many tiles) stays in one chunk: a p x p partial per chunk.
+		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
+		if (chunks == 1) return accumulate(model, q, 0, n, p, jtj, jtr);
+		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
+		final double[][] pg = jtj == null ? null : new double[chunks][p];
+		// one task per chunk (mapChunks over the chunk indices), each writing only its own partial sums
+		final Parallel.RangeTask<Double> task = (k, end) -> accumulate(model, q, start(k, n, chunks), start(k + 1, n,
+			chunks), p, pj == null ? null : pj[k], pg == null ? null : pg[k]);
+		final List<Double> cost = parallel != null ? parallel.mapChunks(chunks, chunks, task) : serial(chunks, task);
+		double sum = 0;
+		for (int c = 0; c < chunks; c++) sum += cost.get(c);
+		if (jtj != null) {
+			for (int a = 0; a < p; a++) {
+				java.util.Arrays.fill(jtj[a], a, p, 0);
+				jtr[a] = 0;
+			}
+			for (int c = 0; c < chunks; c++)
+				for (int a = 0; a < p; a++) {
+					jtr[a] += pg[c][a];
+					for (int b = a; b < p; b++) jtj[a][b] += pj[c][a][b];
+				}
+		}
+		return sum;
+	}
+
+	private static List<Double> serial(final int chunks, final Parallel.RangeTask<Double> task) {
+		final List<Double> out = new java.util.ArrayList<>(chunks);
+		for (int k = 0; k < chunks; k++) out.add(task.run(k, k + 1));
+		return out;
+	}
+
+	/** First match of chunk k of n matches. */
+	private static int start(final int k, final int n, final int chunks) {
+		return (int) ((long) n * k / chunks);
+	}
+
+	/** Cost and (when jtj is not null: zeroed first) normal equations of matches [from, to). */
+	private double accumulate(final LensModel model, final double[][] q, final int from, final int to, final int p,
+		final double[][] jtj, final double[] jtr)
+	{
+		final ReprojectionProblem pr = problem;
+		final int nm = pr.modelCount(), np = pr.placement.count;
+		final ReprojectionProblem.Scratch w = pr.scratch();
+		final double[] r = new double[4];
+		final double[][] jac = jtj == null ? null : new double[4][p];
+		final int[] cols = new int[nm + 2 * np];
+		if (jtj != null) {
+			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
+			java.util.Arrays.fill(jtr, 0);
+		}
+		double cost = 0;
+		for (int i = from; i < to; i++) {
+			if (weight[i] == 0) continue;
+			pr.rows(model, q, i, weight[i], p, w, r, 0, jac);
+			cost += r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+			if (jtj == null) continue;
+			// the row's non-zero columns, ascending: the model's, then the two tiles' blocks by position
+			int nc = 0;
+			for (int j = 0; j < nm; j++) cols[nc++] = j;
+			final int ba = pr.base(pr.ta[i]), bb = pr.base(pr.tb[i]);
+			final int b1 = Math.min(ba, bb), b2 = Math.max(ba, bb);
+			if (b1 >= 0) for (int j = 0; j < np; j++) cols[nc++] = b1 + j;
+			if (b2 >= 0 && b2 != b1) for (int j = 0; j < np; j++) cols[nc++] = b2 + j;
+			for (int k = 0; k < 4; k++) {
+				final double[] row = jac[k];
+				final double rk = r[k];
+				for (int u = 0; u < nc; u++) {
+					final int a = cols[u];
+					final double ja = row[a];
+					if (ja == 0) continue;
+					jtr[a] += ja * rk;
+					final double[] out = jtj[a];
+					for (int v = u; v < nc; v++) out[cols[v]] += ja * row[cols[v]];
+				}
+			}
+		}
+		return cost;
+	}
+}
