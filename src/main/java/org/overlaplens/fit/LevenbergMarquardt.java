@@ -91,7 +91,8 @@ final class LevenbergMarquardt {
 
 	/**
 	 * Solves m x = -g by Cholesky (m symmetric, upper triangle used, overwritten by the factor). False when m
-	 * is not numerically positive definite.
+	 * is not numerically positive definite. Kept instead of commons-math3's CholeskyDecomposition: that one sums
+	 * in another order, which moves result.json's K by ~1e-14 relative and the held-out rms by ~1e-9.
 	 */
 	static boolean solveCholesky(final double[][] m, final double[] g, final double[] x) {
 		final int p = g.length;
