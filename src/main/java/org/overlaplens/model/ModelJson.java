@@ -18,7 +18,9 @@ public final class ModelJson {
 		switch (type) {
 			case "division":
 				final double[] c = numbers(model, "center", 2, file);
-				return new DivisionModel(number(model, "K", file), c[0], c[1]);
+				final double k = number(model, "K", file);
+				final int[] size = tileSize(model, file);
+				return RadialDivisionModel.exact(size[0], size[1], k, c[0], c[1]);
 			case "division2":
 			case "brown":
 			case "polynomial":

@@ -27,6 +27,29 @@ public final class RadialDivisionModel extends LensModel {
 		this.yc = my + p[terms + 1] * 0.5 * height;
 	}
 
+	/**
+	 * The one-term model with K and the centre exactly as given: apply computes with these very numbers (the
+	 * synthetic montage's truth, a result.json read back by apply), where {@link #division} derives them from
+	 * the normalised parameters and may differ in the last bit. The normalised parameters are those of
+	 * {@link #division}.
+	 */
+	public static RadialDivisionModel exact(final int width, final int height, final double k, final double xc,
+		final double yc)
+	{
+		return new RadialDivisionModel(width, height, division(width, height, k, xc, yc).p, k, xc, yc);
+	}
+
+	private RadialDivisionModel(final int width, final int height, final double[] p, final double k,
+		final double xc, final double yc)
+	{
+		super(width, height, p);
+		this.terms = 1;
+		this.k1 = k;
+		this.k2 = 0;
+		this.xc = xc;
+		this.yc = yc;
+	}
+
 	/** The model from the report's units (K in px^-2, centre in px). */
 	public static RadialDivisionModel division(final int width, final int height, final double k, final double xc,
 		final double yc)
@@ -134,6 +157,19 @@ public final class RadialDivisionModel extends LensModel {
 		j[1] = -g * dx * dy;
 		j[2] = -g * dx * dy;
 		j[3] = s - g * dy * dy;
+	}
+
+	/**
+	 * True when the model has no fold and no pole over the w x h rectangle from (0, 0): for one term, when
+	 * |K| r^2 < 1 out to the farthest corner (K > 0 folds at K r^2 = 1, K < 0 has its pole at K r^2 = -1).
+	 */
+	public boolean isMonotoneOver(final double w, final double h) {
+		double rMax = 0;
+		for (final double cx : new double[] { 0, w }) for (final double cy : new double[] { 0, h })
+			rMax = Math.max(rMax, Math.hypot(cx - xc, cy - yc));
+		final double limit = terms == 2 ? monotoneLimit() : k1 == 0 ? Double.POSITIVE_INFINITY : 1.0 / Math.sqrt(
+			Math.abs(k1));
+		return rMax < limit;
 	}
 
 	/** Largest distorted radius up to which r -> r / D(r^2) is increasing with D > 0 (cached). */

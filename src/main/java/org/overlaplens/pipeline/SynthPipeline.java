@@ -11,7 +11,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.image.TextureImages;
 import org.overlaplens.image.TiffStripWriter;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
@@ -110,7 +110,7 @@ public final class SynthPipeline {
 		final double k = o.k != null ? o.k : defaultK(o.tile);
 		final double cx = o.center != null ? o.center[0] : CENTER_X * o.tile;
 		final double cy = o.center != null ? o.center[1] : CENTER_Y * o.tile;
-		final DivisionModel model = new DivisionModel(k, cx, cy);
+		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, o.tile, k, cx, cy);
 		if (!model.isMonotoneOver(o.tile - 1, o.tile - 1))
 			throw new OverlapLensException(String.format(Locale.ROOT,
 				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));

@@ -8,11 +8,11 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 
 /**
  * Renders the tiles of a synthetic montage. Tile pixel x_d (pixel centres at integer coordinates) holds
- * the specimen at offset + x_u(x_d), where x_u = {@link DivisionModel#apply} is the report's eq. (1)-(2)
+ * the specimen at offset + x_u(x_d), where x_u = {@link RadialDivisionModel#apply} is the report's eq. (1)-(2)
  * (distorted -> undistorted): so correcting a tile with the true model and placing it at its true offset
  * lines it up with the specimen. Each pixel averages ss x ss samples over its area (anti-aliasing), gets
  * Gaussian noise of its own (seeded per tile and row, so tiles are independent exposures and the result
@@ -33,7 +33,7 @@ public final class MontageSynthesizer {
 	}
 
 	private final Specimen specimen;
-	private final DivisionModel model;
+	private final RadialDivisionModel model;
 	private final int tileSize, bitDepth, supersampling;
 	private final double noise;
 	private final long seed;
@@ -45,7 +45,7 @@ public final class MontageSynthesizer {
 	 * @param supersampling samples per pixel along each axis (1 = one sample at the pixel centre)
 	 * @param seed seeds the noise
 	 */
-	public MontageSynthesizer(final Specimen specimen, final DivisionModel model, final int tileSize,
+	public MontageSynthesizer(final Specimen specimen, final RadialDivisionModel model, final int tileSize,
 		final double noise, final int bitDepth, final int supersampling, final long seed)
 	{
 		if (bitDepth != 8 && bitDepth != 16) throw new IllegalArgumentException("bit depth must be 8 or 16");

@@ -13,7 +13,7 @@ import java.util.Map;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.ModelJson;
 
 /**
@@ -81,8 +81,8 @@ public final class Truth {
 	}
 
 	/** The true distortion (distorted -> undistorted tile pixels). */
-	public DivisionModel model() {
-		return new DivisionModel(k, centerX, centerY);
+	public RadialDivisionModel model() {
+		return RadialDivisionModel.exact(tileWidth, tileHeight, k, centerX, centerY);
 	}
 
 	public String layout() {

@@ -11,7 +11,7 @@ import org.overlaplens.match.Rect;
 import org.overlaplens.match.SyntheticMontage;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.WindowMatcher;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.sift.Feature;
 
 /**
@@ -55,7 +55,7 @@ final class FourWayFixture {
 	 * specimen point there is P = o_a + model(seen - o_a) (eq. 1-2), tile b sees it at inverse(P - o_b).
 	 */
 	double[] predicted(final int a, final int b, final double x, final double y) {
-		final DivisionModel model = montage.model;
+		final RadialDivisionModel model = montage.model;
 		final Rect rr = region.rect(0);
 		final TileGeometry frame = montage.tiles.get(0), ta = montage.tiles.get(a), tb = montage.tiles.get(b);
 		final double[] w = new double[2], u = new double[2], d = new double[2];

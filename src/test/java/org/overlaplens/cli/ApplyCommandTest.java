@@ -19,7 +19,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.util.Json;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.CoordinateTransforms;
 import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.trakem2.NonLinearTransformFit;
@@ -66,7 +66,7 @@ class ApplyCommandTest {
 		assertTrue(o.contains("warning: patch 7 (odd) is 320 x 240 px"), o);
 		assertTrue(o.contains("corrected 2 of 3 patches"), o);
 		final TrakEM2Project p = TrakEM2ProjectReader.read(corrected);
-		final DivisionModel truth = new DivisionModel(5e-8, 330, 250);
+		final RadialDivisionModel truth = RadialDivisionModel.exact(640, 480, 5e-8, 330, 250);
 		for (final TrakEM2Patch patch : p.patches()) {
 			if (patch.title.equals("odd")) {
 				assertTrue(patch.transforms.isEmpty());

@@ -5,7 +5,7 @@ import java.util.Collections;
 import java.util.List;
 import java.util.SplittableRandom;
 
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.sift.Feature;
 
 /**
@@ -22,7 +22,7 @@ public final class SyntheticMontage {
 	public static final double[][] TABLE1 = { { 0, 0 }, { 11081.8, -10.1 }, { 90.4, 11012.2 }, { 11027.6, 11019.8 } };
 
 	public final int tile;
-	public final DivisionModel model;
+	public final RadialDivisionModel model;
 	public final List<TileGeometry> tiles = new ArrayList<>();
 	public final List<List<Feature>> features = new ArrayList<>();
 	/** Specimen point id of each feature per tile, -1 for distractors and confusers. */
@@ -47,7 +47,7 @@ public final class SyntheticMontage {
 		final double confuserMax, final long seed, final double[] box)
 	{
 		this.tile = tile;
-		model = new DivisionModel(k, xc, yc);
+		model = RadialDivisionModel.exact(tile, tile, k, xc, yc);
 		final double s = tile / 12288.0;
 		for (int t = 0; t < 4; t++)
 			tiles.add(TileGeometry.translated("p" + (100 + t), tile, tile, TABLE1[t][0] * s, TABLE1[t][1] * s));

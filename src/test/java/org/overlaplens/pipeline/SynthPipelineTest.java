@@ -15,7 +15,7 @@ import javax.xml.parsers.DocumentBuilderFactory;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
@@ -81,8 +81,8 @@ class SynthPipelineTest {
 		assertEquals(truth.tiles().get(0).x, truth.tiles().get(0).xmlX, "the first tile keeps its offset");
 
 		// each tile file is what the renderer makes, as ImageJ reads it
-		final MontageSynthesizer synth = new MontageSynthesizer(new Specimen(42), new DivisionModel(truth.k, truth.centerX,
-			truth.centerY), 256, o.noise, 16, 1, 42);
+		final MontageSynthesizer synth = new MontageSynthesizer(new Specimen(42), RadialDivisionModel.exact(256, 256, truth.k,
+			truth.centerX, truth.centerY), 256, o.noise, 16, 1, 42);
 		final Truth.TileTruth t3 = truth.tiles().get(3);
 		final short[] expected = synth.renderTile(MontageGeometry.grid(256, 2, 2, 42).tiles().get(3), 1);
 		final ImagePlus imp = IJ.openImage(dir.resolve(t3.file).toString());

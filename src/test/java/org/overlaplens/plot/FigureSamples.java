@@ -61,7 +61,7 @@ public final class FigureSamples {
 				k).indexB);
 			m.tiles.get(0).toWorld(a.x, a.y, wa);
 			m.tiles.get(1).toWorld(b.x, b.y, wb);
-			r[k] = Math.hypot(a.x - m.model.xc, a.y - m.model.yc);
+			r[k] = Math.hypot(a.x - m.model.xc(), a.y - m.model.yc());
 			res[k] = Math.hypot(wa[0] - wb[0], wa[1] - wb[1]);
 			flat[k] = 0.2 + 0.05 * Math.sin(k);
 		}

@@ -7,13 +7,13 @@ import java.awt.Color;
 import java.awt.image.BufferedImage;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 
 class QuiverPlotTest {
 
 	/** The residual field of a radial model: arrows point outwards, longest at the corners. */
 	private static QuiverPlot radialField() {
-		final DivisionModel m = new DivisionModel(2e-11 * 36, 1024, 1024);
+		final RadialDivisionModel m = RadialDivisionModel.exact(2048, 2048, 2e-11 * 36, 1024, 1024);
 		final int n = 4000;
 		final double[] x = new double[n], y = new double[n], u = new double[n], v = new double[n];
 		final double[] d = new double[2];

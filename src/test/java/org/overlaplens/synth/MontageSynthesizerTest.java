@@ -9,7 +9,7 @@ import java.util.Arrays;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 
 import boofcv.abst.feature.detdesc.DetectDescribePoint;
 import boofcv.factory.feature.detdesc.FactoryDetectDescribe;
@@ -20,7 +20,8 @@ class MontageSynthesizerTest {
 
 	static final int TILE = 320;
 	/** Strong distortion for a small tile: about 6 px shift at the corners. */
-	static final DivisionModel MODEL = new DivisionModel(2.5e-7, 0.53 * TILE, 0.46 * TILE);
+	static final RadialDivisionModel MODEL = RadialDivisionModel.exact(TILE, TILE, 2.5e-7, 0.53 * TILE, 0.46 *
+		TILE);
 
 	static MontageGeometry.Tile tile(final MontageGeometry g, final int i) {
 		return g.tiles().get(i);
@@ -45,7 +46,7 @@ class MontageSynthesizerTest {
 			final double expected = 65535 * sampler.value(t.x + p[0], t.y + p[1]);
 			assertEquals(expected, value, 0.51, "pixel " + x + "," + y);
 			// the opposite direction (the inverse of eq. 1-2) must not fit where the distortion is large
-			if (Math.hypot(x - MODEL.xc, y - MODEL.yc) > 0.35 * TILE) {
+			if (Math.hypot(x - MODEL.xc(), y - MODEL.yc()) > 0.35 * TILE) {
 				MODEL.inverse(x, y, p);
 				wrong += Math.abs(65535 * sampler.value(t.x + p[0], t.y + p[1]) - value);
 				right += Math.abs(expected - value);
@@ -106,7 +107,7 @@ class MontageSynthesizerTest {
 	void noiseHasTheRequestedSpreadAndIsIndependentPerTile() {
 		final Specimen specimen = new Specimen(2);
 		final MontageGeometry g = MontageGeometry.grid(TILE, 2, 2, 2);
-		final DivisionModel none = new DivisionModel(0, 0, 0);
+		final RadialDivisionModel none = RadialDivisionModel.exact(TILE, TILE, 0, 0, 0);
 		final short[] clean = new MontageSynthesizer(specimen, none, TILE, 0, 16, 1, 2).renderTile(tile(g, 0), 2);
 		final MontageSynthesizer noisy = new MontageSynthesizer(specimen, none, TILE, 0.02, 16, 1, 2);
 		final short[] n0 = noisy.renderTile(tile(g, 0), 2);
@@ -133,7 +134,7 @@ class MontageSynthesizerTest {
 	void siftFindsManyTrueMatchesInTheOverlap() {
 		final int tile = 1024;
 		final double k = 2e-11 * Math.pow(12288.0 / tile, 2);
-		final DivisionModel model = new DivisionModel(k, 0.52 * tile, 0.48 * tile);
+		final RadialDivisionModel model = RadialDivisionModel.exact(tile, tile, k, 0.52 * tile, 0.48 * tile);
 		final MontageGeometry g = MontageGeometry.grid(tile, 2, 2, 1);
 		final MontageSynthesizer s = new MontageSynthesizer(new Specimen(1), model, tile, 0.02, 8, 1, 1);
 		final MontageGeometry.Tile a = tile(g, 0), b = tile(g, 1);

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.Json;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.ModelJson;
 
 class TruthTest {
@@ -75,9 +75,9 @@ class TruthTest {
 	void modelObjectIsTheResultJsonSchema() throws Exception {
 		final Map<String, Object> m = (Map<String, Object>) Json.parse(Json.write(sample(null).toJson()));
 		final Map<String, Object> model = (Map<String, Object>) m.get("model");
-		final DivisionModel d = (DivisionModel) ModelJson.fromJson(model, "truth.json");
-		assertEquals(7.2e-10, d.k, 1e-24);
-		assertEquals(1065.0, d.xc);
+		final RadialDivisionModel d = (RadialDivisionModel) ModelJson.fromJson(model, "truth.json");
+		assertEquals(7.2e-10, d.k1(), 1e-24);
+		assertEquals(1065.0, d.xc());
 		assertArrayEquals(new int[] { 2048, 2048 }, ModelJson.tileSize(model, "truth.json"));
 		assertTrue(m.containsKey("offsets") && m.containsKey("xml_offsets"));
 	}

@@ -26,7 +26,7 @@ import ij.process.ShortProcessor;
  * Geometry, the same convention as synth's truth.json so results compare: tile pixel x_d (pixel centres
  * at integer coordinates) shows the specimen at offset + x_u(x_d), with the report's division model,
  * eq. (1)-(2), x_u = c + (x_d - c) / (1 + K r^2), r = |x_d - c|. Evaluated here from the formula, not
- * through the project's DivisionModel, so a sign slip there would show.
+ * through the project's RadialDivisionModel, so a sign slip there would show.
  */
 final class MontageRenderer {
 

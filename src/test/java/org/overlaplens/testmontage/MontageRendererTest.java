@@ -10,7 +10,7 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 
@@ -23,11 +23,11 @@ class MontageRendererTest {
 	@TempDir
 	Path dir;
 
-	/** The renderer's own eq. (1)-(2) agrees with the project's DivisionModel (same sign and centre convention). */
+	/** The renderer's own eq. (1)-(2) agrees with the project's division model (same sign and centre convention). */
 	@Test
 	void undistortIsTheReportsDivisionModel() {
 		for (final double k : new double[] { 3e-8, -2e-8 }) {
-			final DivisionModel model = new DivisionModel(k, 300.5, 211.25);
+			final RadialDivisionModel model = RadialDivisionModel.exact(512, 512, k, 300.5, 211.25);
 			final double[] want = new double[2];
 			for (final double[] p : new double[][] { { 0, 0 }, { 511, 7 }, { 123.4, 400.2 } }) {
 				model.apply(p[0], p[1], want);

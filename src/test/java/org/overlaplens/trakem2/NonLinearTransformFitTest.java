@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.PointMap;
 
 class NonLinearTransformFitTest {
@@ -24,7 +24,7 @@ class NonLinearTransformFitTest {
 
 	@Test
 	void reportScaleDivisionModelWithinOneHundredthPixel() {
-		final DivisionModel m = new DivisionModel(2e-11, 6144, 6144);
+		final RadialDivisionModel m = RadialDivisionModel.exact(12288, 12288, 2e-11, 6144, 6144);
 		final NonLinearTransformFit.Result r = NonLinearTransformFit.fit(m, 12288, 12288, 5);
 		final double e = maxError(r.transform, m, 12288, 12288);
 		assertTrue(e < 0.01, "max error " + e);
@@ -41,7 +41,7 @@ class NonLinearTransformFitTest {
 	@Test
 	void errorShrinksWithDegreeAsTheSpecCheckSays() {
 		// trakem2.md: 2048 x 1536, K = 2e-8: 0.25 px at d = 3, 2.6e-3 px at d = 5, 2.4e-5 at d = 7
-		final DivisionModel m = new DivisionModel(2e-8, 1024, 768);
+		final RadialDivisionModel m = RadialDivisionModel.exact(2048, 1536, 2e-8, 1024, 768);
 		final double e3 = NonLinearTransformFit.fit(m, 2048, 1536, 3).maxErrorPx;
 		final double e5 = NonLinearTransformFit.fit(m, 2048, 1536, 5).maxErrorPx;
 		final double e7 = NonLinearTransformFit.fit(m, 2048, 1536, 7).maxErrorPx;

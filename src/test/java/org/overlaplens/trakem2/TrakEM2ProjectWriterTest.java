@@ -21,7 +21,7 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.model.DivisionModel;
+import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.PointMap;
 
 class TrakEM2ProjectWriterTest {
@@ -30,7 +30,8 @@ class TrakEM2ProjectWriterTest {
 	Path dir;
 
 	private static CoordinateTransformSpec lens(final int w, final int h) {
-		final NonLinearTransform t = NonLinearTransformFit.fit(new DivisionModel(3e-8, w / 2.0, h / 2.0), w, h, 5).transform;
+		final NonLinearTransform t = NonLinearTransformFit.fit(RadialDivisionModel.exact(w, h, 3e-8, w / 2.0, h / 2.0), w, h,
+			5).transform;
 		return CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, t.format());
 	}
 
@@ -257,7 +258,8 @@ class TrakEM2ProjectWriterTest {
 		final Path two = dir.resolve("two.xml");
 		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(once), Collections.singletonMap("5", shift), two);
 		final CoordinateTransformSpec other = lens(100, 80);
-		final NonLinearTransform t = NonLinearTransformFit.fit(new DivisionModel(-2e-8, 40, 50), 100, 80, 5).transform;
+		final NonLinearTransform t = NonLinearTransformFit.fit(RadialDivisionModel.exact(100, 80, -2e-8, 40, 50), 100, 80,
+			5).transform;
 		final CoordinateTransformSpec newLens = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, t.format());
 		final Path swapped = dir.resolve("swapped.xml");
 		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(two), Collections.singletonMap("5", newLens),
