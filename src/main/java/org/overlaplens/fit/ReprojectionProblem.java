@@ -164,13 +164,13 @@ public final class ReprojectionProblem {
 	}
 
 	/**
-	 * One direction: the point (xs, ys) of tile s mapped into tile d's raw pixels, minus (xd, yd).
-	 * Returns the squared unweighted residual. Derivatives by implicit differentiation of C(q) = y:
+	 * One direction: the point (xs, ys) of tile s mapped into tile d's raw pixels, minus (xd, yd), into r (and
+	 * jac) times scale. Returns the squared unscaled residual. Derivatives by implicit differentiation of C(q) = y:
 	 * dq = J_C(q)^-1 (dy - dC/dtheta(q) dtheta).
 	 */
 	private double direction(final LensModel model, final double[][] q, final int s, final double xs,
 		final double ys, final int d, final double xd, final double yd, final int pc, final Scratch w, final double[] r,
-		final int row, final double[][] jac, final double weight)
+		final int row, final double[][] jac, final double scale)
 	{
 		final double mx = 0.5 * template.width, my = 0.5 * template.height, rad = 0.5 * template.width;
 		model.apply(xs, ys, w.c);
@@ -188,8 +188,8 @@ public final class ReprojectionProblem {
 		final double yx = w.adInv[0] * zx + w.adInv[1] * zy + mx, yy = w.adInv[2] * zx + w.adInv[3] * zy + my;
 		model.inverse(yx, yy, xd, yd, w.qd);
 		if (!Double.isFinite(w.qd[0])) {
-			r[row] = INVALID * weight;
-			r[row + 1] = INVALID * weight;
+			r[row] = INVALID * scale;
+			r[row + 1] = INVALID * scale;
 			if (jac != null) {
 				java.util.Arrays.fill(jac[row], 0);
 				java.util.Arrays.fill(jac[row + 1], 0);
@@ -197,8 +197,8 @@ public final class ReprojectionProblem {
 			return 2 * INVALID * INVALID;
 		}
 		final double ex = w.qd[0] - xd, ey = w.qd[1] - yd;
-		r[row] = ex * weight;
-		r[row + 1] = ey * weight;
+		r[row] = ex * scale;
+		r[row + 1] = ey * scale;
 		if (jac == null) return ex * ex + ey * ey;
 		final double[] jx = jac[row], jy = jac[row + 1];
 		java.util.Arrays.fill(jx, 0);
@@ -218,42 +218,42 @@ public final class ReprojectionProblem {
 			final double gxj = as[0] * w.jsx[j] + as[1] * w.jsy[j], gyj = as[2] * w.jsx[j] + as[3] * w.jsy[j];
 			final double dqx = m0 * gxj + m1 * gyj - (k0 * w.jqx[j] + k1 * w.jqy[j]);
 			final double dqy = m2 * gxj + m3 * gyj - (k2 * w.jqx[j] + k3 * w.jqy[j]);
-			jx[j] = dqx * weight;
-			jy[j] = dqy * weight;
+			jx[j] = dqx * scale;
+			jy[j] = dqy * scale;
 		}
 		final int np = placement.count;
 		// source placement: dg = dt + dA (c - m)
 		final int bs = base(s);
 		if (bs >= 0) {
-			jx[bs] = m0 * weight;
-			jy[bs] = m2 * weight;
-			jx[bs + 1] = m1 * weight;
-			jy[bs + 1] = m3 * weight;
+			jx[bs] = m0 * scale;
+			jy[bs] = m2 * scale;
+			jx[bs + 1] = m1 * scale;
+			jy[bs + 1] = m3 * scale;
 			if (np > 2) {
 				placement.linearDerivative(q[s], 0, rad, w.da);
 				for (int k = 0; k < np - 2; k++) {
 					final double[] a = w.da[k];
 					final double gxk = a[0] * cx + a[1] * cy, gyk = a[2] * cx + a[3] * cy;
-					jx[bs + 2 + k] = (m0 * gxk + m1 * gyk) * weight;
-					jy[bs + 2 + k] = (m2 * gxk + m3 * gyk) * weight;
+					jx[bs + 2 + k] = (m0 * gxk + m1 * gyk) * scale;
+					jy[bs + 2 + k] = (m2 * gxk + m3 * gyk) * scale;
 				}
 			}
 		}
 		// destination placement: P_d(y) = g, so dy = -A_d^-1 dP_d(y): dq = -M dP_d(y)
 		final int bd = base(d);
 		if (bd >= 0) {
-			jx[bd] = -m0 * weight;
-			jy[bd] = -m2 * weight;
-			jx[bd + 1] = -m1 * weight;
-			jy[bd + 1] = -m3 * weight;
+			jx[bd] = -m0 * scale;
+			jy[bd] = -m2 * scale;
+			jx[bd + 1] = -m1 * scale;
+			jy[bd + 1] = -m3 * scale;
 			if (np > 2) {
 				placement.linearDerivative(q[d], 0, rad, w.da);
 				final double vx = yx - mx, vy = yy - my;
 				for (int k = 0; k < np - 2; k++) {
 					final double[] a = w.da[k];
 					final double gxk = a[0] * vx + a[1] * vy, gyk = a[2] * vx + a[3] * vy;
-					jx[bd + 2 + k] = -(m0 * gxk + m1 * gyk) * weight;
-					jy[bd + 2 + k] = -(m2 * gxk + m3 * gyk) * weight;
+					jx[bd + 2 + k] = -(m0 * gxk + m1 * gyk) * scale;
+					jy[bd + 2 + k] = -(m2 * gxk + m3 * gyk) * scale;
 				}
 			}
 		}
