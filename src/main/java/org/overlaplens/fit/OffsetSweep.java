@@ -11,8 +11,8 @@ import org.overlaplens.util.Parallel;
 
 /**
  * The report's offset sweep (section 4.1, Figures 2-5): the second tile's origin is shifted by (dx, dy)
- * over a grid; in each cell the offsets stay fixed and the report's mean-distance objective is minimised. Each cell
- * starts from the neighbouring cell's optimum and from the undistorted middle, the better end wins.
+ * over a grid; in each cell the offsets stay fixed and the report's mean-distance objective is minimised.
+ * Each cell starts from the neighbouring cell's optimum and from the undistorted middle, the better end wins.
  */
 public final class OffsetSweep {
 
@@ -60,16 +60,18 @@ public final class OffsetSweep {
 	 * Sweeps tile index moved of the objective over dxs x dys (rows in dy-major order: all dx for the first
 	 * dy, then the next).
 	 */
-	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs, final double[] dys) {
+	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs,
+		final double[] dys)
+	{
 		return run(base, moved, dxs, dys, 1);
 	}
 
 	/**
-	 * As {@link #run(MeanDistanceObjective, int, double[], double[])}; with threads > 1 each cell's two starts are
-	 * minimised side by side (the cells themselves form a chain of warm starts). Same rows for any threads.
+	 * As {@link #run(MeanDistanceObjective, int, double[], double[])}; with threads > 1 each cell's two starts
+	 * are minimised side by side (the cells themselves form a chain of warm starts). Same rows for any threads.
 	 */
-	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs, final double[] dys,
-		final int threads)
+	public static List<Row> run(final MeanDistanceObjective base, final int moved, final double[] dxs,
+		final double[] dys, final int threads)
 	{
 		final List<Row> rows = new ArrayList<>();
 		final double mx = base.mx, my = base.my;

@@ -5,7 +5,10 @@ import java.util.Map;
 
 import org.overlaplens.match.PointMatch;
 
-/** The report's mean-distance objective ({@link MeanDistanceObjective}) for matches and given offsets, as the sweep starts from. */
+/**
+ * The report's mean-distance objective ({@link MeanDistanceObjective}) for matches and given offsets, as the
+ * sweep starts from.
+ */
 public final class SweepObjective {
 
 	private SweepObjective() {}
