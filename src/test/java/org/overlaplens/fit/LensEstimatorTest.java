@@ -1,5 +1,6 @@
 package org.overlaplens.fit;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -273,5 +274,33 @@ class LensEstimatorTest {
 		assertEquals(f.total, f.inliers, "of " + exact + " exact and " + (m.size() - exact) + " noisy");
 		assertTrue(f.residualSigma >= ReprojectionEstimator.NOISE_FLOOR, "sigma " + f.residualSigma);
 		assertEquals(ReprojectionEstimator.NOISE_FLOOR, ReprojectionEstimator.robustSigma(new double[] { 0, 0, 0, 1 }));
+	}
+
+	/**
+	 * Enough matches for several chunks of the normal equations: the fit, its standard errors and the k-fold
+	 * figure are the same bits on 1 and 3 threads.
+	 */
+	@Test
+	void resultDoesNotDependOnTheThreadCount() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
+		final List<PointMatch> m = s.matches(truth, 40000, 0.3, 0.02, 9);
+		assertTrue(m.size() >= 2 * NormalEquations.CHUNK, m.size() + " matches: too few for several chunks");
+		LensFit first = null;
+		for (final int threads : new int[] { 1, 3 }) {
+			final FitOptions o = new FitOptions();
+			o.folds = 2;
+			o.threads = threads;
+			final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 1), "T0", o);
+			if (first == null) {
+				first = f;
+				continue;
+			}
+			assertArrayEquals(first.modelValues, f.modelValues, 0);
+			assertArrayEquals(first.modelStandardErrors, f.modelStandardErrors, 0);
+			for (final String id : s.ids) assertArrayEquals(first.offsets.get(id), f.offsets.get(id), 0, id);
+			assertEquals(first.heldout.rms, f.heldout.rms, 0);
+			assertEquals(first.inliers, f.inliers);
+		}
 	}
 }

@@ -52,4 +52,25 @@ class OffsetSweepTest {
 		assertEquals("dx,dy,K,xc,yc,D,converged,evaluations,objective", lines.get(0));
 		assertEquals(106, lines.size());
 	}
+
+	/** The two starts of each cell run side by side with threads > 1: the same rows as one after the other. */
+	@Test
+	void rowsDoNotDependOnTheThreadCount() {
+		final int w = 1024;
+		final SyntheticMatches s = new SyntheticMatches(w, w).tile("T0", 0, 0).tile("T1", 11081.8 / 12, -10.1 / 12);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 495);
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 4);
+		final FitOptions o = new FitOptions();
+		o.regularizer = "r2";
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", o);
+		final double[] dxs = { -4, 0, 4 }, dys = { -2, 2 };
+		final List<OffsetSweep.Row> one = OffsetSweep.run(f, 1, dxs, dys, 1), two = OffsetSweep.run(f, 1, dxs, dys, 3);
+		assertEquals(one.size(), two.size());
+		for (int i = 0; i < one.size(); i++) {
+			final OffsetSweep.Row a = one.get(i), b = two.get(i);
+			assertArrayEquals(new double[] { a.dx, a.dy, a.k, a.xc, a.yc, a.d, a.objective }, new double[] { b.dx, b.dy,
+				b.k, b.xc, b.yc, b.d, b.objective }, 0, "cell " + i);
+			assertEquals(a.evaluations, b.evaluations);
+		}
+	}
 }
