@@ -10,7 +10,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
-import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.MeanDistanceObjective;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.match.FeatureIndex;
 import org.overlaplens.match.OffsetSolver;
@@ -241,7 +241,7 @@ public final class EstimatePipeline {
 	private void sweep(final LayerEstimate r) {
 		timer.start("sweep");
 		final FitOptions fo = o.fitOptions();
-		final PaperObjective base = r.placed.sweepObjective(r.matches, fo);
+		final MeanDistanceObjective base = r.placed.sweepObjective(r.matches, fo);
 		final List<String> ids = r.placed.ids();
 		final int moved = SweepObjective.tileIndex(r.matches, ids.get(0), ids.get(1));
 		final double[] dxs = o.sweepDx.values(), dys = o.sweepDy.values();

@@ -10,7 +10,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
-import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.MeanDistanceObjective;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.util.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
@@ -72,7 +72,7 @@ public final class FitPipeline {
 		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
 		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
-			final PaperObjective base = tiles.sweepObjective(matches, options);
+			final MeanDistanceObjective base = tiles.sweepObjective(matches, options);
 			rows = OffsetSweep.run(base, 1, dxs, dys);
 		}
 		// everything computed: only now does the earlier run's output go

@@ -11,7 +11,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensEstimator;
 import org.overlaplens.fit.LensFit;
-import org.overlaplens.fit.PaperObjective;
+import org.overlaplens.fit.MeanDistanceObjective;
 import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.match.TileGeometry;
@@ -141,7 +141,7 @@ public final class TileSet {
 	}
 
 	/** The report's objective at these placements, for the offset sweep. */
-	public PaperObjective sweepObjective(final List<PointMatch> matches, final FitOptions options) {
+	public MeanDistanceObjective sweepObjective(final List<PointMatch> matches, final FitOptions options) {
 		return SweepObjective.of(matches, sizes, offsets, fixed, options);
 	}
 }

@@ -37,7 +37,7 @@ class OffsetSweepTest {
 		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
 		final FitOptions o = new FitOptions();
 		o.regularizer = "r2";
-		final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		assertEquals(1, SweepObjective.tileIndex(m, "T0", "T1"));
 		final List<OffsetSweep.Row> rows = OffsetSweep.run(f, SweepObjective.tileIndex(m, "T0", "T1"), dxs, dys);
@@ -51,5 +51,26 @@ class OffsetSweepTest {
 		final List<String> lines = Files.readAllLines(dir.resolve("sweep.csv"));
 		assertEquals("dx,dy,K,xc,yc,D,converged,evaluations,objective", lines.get(0));
 		assertEquals(106, lines.size());
+	}
+
+	/** The two starts of each cell run side by side with threads > 1: the same rows as one after the other. */
+	@Test
+	void rowsDoNotDependOnTheThreadCount() {
+		final int w = 1024;
+		final SyntheticMatches s = new SyntheticMatches(w, w).tile("T0", 0, 0).tile("T1", 11081.8 / 12, -10.1 / 12);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 495);
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 4);
+		final FitOptions o = new FitOptions();
+		o.regularizer = "r2";
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", o);
+		final double[] dxs = { -4, 0, 4 }, dys = { -2, 2 };
+		final List<OffsetSweep.Row> one = OffsetSweep.run(f, 1, dxs, dys, 1), two = OffsetSweep.run(f, 1, dxs, dys, 3);
+		assertEquals(one.size(), two.size());
+		for (int i = 0; i < one.size(); i++) {
+			final OffsetSweep.Row a = one.get(i), b = two.get(i);
+			assertArrayEquals(new double[] { a.dx, a.dy, a.k, a.xc, a.yc, a.d, a.objective }, new double[] { b.dx, b.dy,
+				b.k, b.xc, b.yc, b.d, b.objective }, 0, "cell " + i);
+			assertEquals(a.evaluations, b.evaluations);
+		}
 	}
 }
