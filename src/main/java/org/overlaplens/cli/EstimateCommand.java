@@ -6,7 +6,6 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
@@ -27,6 +26,9 @@ import picocli.CommandLine.Model.CommandSpec;
 			"transform spec), report.html, patch_stats.csv, band_regression.csv, sweep.csv (when swept), figures (PNG), " +
 			"run.json (timings)." })
 public final class EstimateCommand implements Callable<Integer> {
+
+	/** Where every default shown by --help comes from. */
+	static final EstimateOptions DEFAULTS = new EstimateOptions();
 
 	@Mixin
 	CommonOptions common;
@@ -53,50 +55,22 @@ public final class EstimateCommand implements Callable<Integer> {
 
 	@Option(names = "--norm", paramLabel = "T", description = "Descriptor L2 distance threshold, OpenCV units " +
 		"(default: ${DEFAULT-VALUE}, the report's t).")
-	double norm = 200;
+	double norm = DEFAULTS.norm;
 
 	@Option(names = "--window", paramLabel = "W", description = "Matching window in px for the fit (default: " +
 		"${DEFAULT-VALUE}).")
-	double window = 10;
+	double window = DEFAULTS.window;
 
 	@Option(names = "--analysis-window", paramLabel = "W", description = "Matching window in px for Figure 1 and " +
 		"Table 2 (default: ${DEFAULT-VALUE}, as in the report).")
-	double analysisWindow = 59;
+	double analysisWindow = DEFAULTS.analysisWindow;
 
 	@Option(names = "--offset-tolerance", paramLabel = "PX", description = "Largest error of the project's offsets " +
 		"to correct before matching, at most 2000 and half the tile (default: ${DEFAULT-VALUE}).")
-	double offsetTolerance = 50;
+	double offsetTolerance = DEFAULTS.offsetTolerance;
 
-	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto " +
-		"(default: ${DEFAULT-VALUE}).")
-	String model = "division";
-
-	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
-		"estimated jointly) | paper (the report's eq. 3-6) (default: ${DEFAULT-VALUE}).")
-	String objective = "reprojection";
-
-	@Option(names = "--regularizer", paramLabel = "R", description = "none|r1|r2|r4 for the paper objective " +
-		"(default: ${DEFAULT-VALUE}).")
-	String regularizer = "none";
-
-	@Option(names = "--lambda", paramLabel = "L", description = "Regularizer weight (default: ${DEFAULT-VALUE}).")
-	double lambda = 1;
-
-	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine " +
-		"(default: ${DEFAULT-VALUE}).")
-	String tileModel = "translation";
-
-	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the model and of the " +
-		"NonLinearTransform written to TrakEM2 (default: ${DEFAULT-VALUE}).")
-	int degree = 5;
-
-	@Option(names = "--folds", paramLabel = "K", description = "Folds of the held-out validation, 2..100 (default: " +
-		"${DEFAULT-VALUE}).")
-	int folds = 5;
-
-	@Option(names = "--seed", paramLabel = "N", description = "Seed of every random choice (default: " +
-		"${DEFAULT-VALUE}).")
-	long seed = 1;
+	@Mixin
+	FitArguments fitArguments;
 
 	@Option(names = "--sweep-dx", paramLabel = "A:B:S", description = "The report's offset sweep of the second " +
 		"tile's origin in x, e.g. -50:50:5 (at most 10000 cells in all).")
@@ -125,29 +99,14 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.outDir = out;
 		o.tiles = tiles;
 		o.layer = layer;
-		o.norm = positive("--norm", norm);
-		o.window = positive("--window", window);
-		o.analysisWindow = positive("--analysis-window", analysisWindow);
-		o.offsetTolerance = positive("--offset-tolerance", offsetTolerance);
-		o.model = oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
-		o.objective = oneOf("--objective", objective, "reprojection", "paper");
-		o.regularizer = oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
-		o.lambda = lambda;
-		o.tileModel = oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
-		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
-		o.degree = degree;
-		o.folds = folds;
-		o.seed = seed;
-		if ((sweepDx == null) != (sweepDy == null))
-			throw new OverlapLensException("--sweep-dx and --sweep-dy go together");
-		if (sweepDx != null) {
-			o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
-			o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
-		}
-		if (threads != null) {
-			if (threads < 1) throw new OverlapLensException("--threads must be 1 or more");
-			o.threads = threads;
-		}
+		o.norm = norm;
+		o.window = window;
+		o.analysisWindow = analysisWindow;
+		o.offsetTolerance = offsetTolerance;
+		fitArguments.into(o.fit);
+		if (sweepDx != null) o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
+		if (sweepDy != null) o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
+		if (threads != null) o.threads = threads;
 		o.validate();
 		return o;
 	}
@@ -156,15 +115,5 @@ public final class EstimateCommand implements Callable<Integer> {
 		final List<String> c = new ArrayList<>(Arrays.asList("java", "-jar", "overlap-lens.jar"));
 		c.addAll(spec.commandLine().getParseResult().originalArgs());
 		return c;
-	}
-
-	static double positive(final String name, final double v) {
-		if (!(v > 0) || !Double.isFinite(v)) throw new OverlapLensException(name + " must be a positive number");
-		return v;
-	}
-
-	static String oneOf(final String name, final String v, final String... allowed) {
-		for (final String a : allowed) if (a.equals(v)) return v;
-		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
 	}
 }

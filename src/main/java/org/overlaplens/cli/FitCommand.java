@@ -6,7 +6,6 @@ import java.util.concurrent.Callable;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
-import org.overlaplens.model.TilePlacement;
 import org.overlaplens.pipeline.FitPipeline;
 
 import picocli.CommandLine.Command;
@@ -38,33 +37,8 @@ public final class FitCommand implements Callable<Integer> {
 		"replaces only files an earlier fit wrote there and nobody changed since.")
 	Path out;
 
-	@Option(names = "--model", defaultValue = "division",
-		description = "division, division2, brown, polynomial or auto (lowest held-out residual). Default: ${DEFAULT-VALUE}.")
-	String model;
-
-	@Option(names = "--objective", defaultValue = "reprojection",
-		description = "reprojection (raw-pixel residuals, offsets estimated) or paper (the report's D, offsets fixed). " +
-			"Default: ${DEFAULT-VALUE}.")
-	String objective;
-
-	@Option(names = "--regularizer", defaultValue = "none", description = "none, r1, r2, r4 (paper objective and sweep).")
-	String regularizer;
-
-	@Option(names = "--lambda", defaultValue = "1", description = "Regulariser weight. Default: ${DEFAULT-VALUE}.")
-	double lambda;
-
-	@Option(names = "--tile-model", defaultValue = "translation",
-		description = "translation, rigid, similarity or affine placement per tile. Default: ${DEFAULT-VALUE}.")
-	String tileModel;
-
-	@Option(names = "--degree", defaultValue = "5", description = "Polynomial degree. Default: ${DEFAULT-VALUE}.")
-	int degree;
-
-	@Option(names = "--folds", defaultValue = "5", description = "k of the k-fold held-out residual, 2..100. Default: ${DEFAULT-VALUE}.")
-	int folds;
-
-	@Option(names = "--seed", defaultValue = "1", description = "Seed of the fold assignment. Default: ${DEFAULT-VALUE}.")
-	long seed;
+	@Mixin
+	FitArguments fitArguments;
 
 	@Option(names = "--sweep-dx", paramLabel = "FROM:TO:STEP", description = "Offset sweep of the second tile (sweep.csv, sweep.png).")
 	String sweepDx;
@@ -86,17 +60,9 @@ public final class FitCommand implements Callable<Integer> {
 			throw new OverlapLensException("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + tileSize + "')");
 		}
 		final FitOptions o = new FitOptions();
-		o.model = model;
-		o.objective = objective;
-		o.regularizer = regularizer;
-		o.lambda = lambda;
-		o.tileModel = TilePlacement.parse(tileModel);
-		if (o.tileModel == null) throw new OverlapLensException("--tile-model must be translation, rigid, similarity " +
-			"or affine (got '" + tileModel + "')");
-		if (degree < 2 || degree > 12) throw new OverlapLensException("--degree must be 2 to 12");
-		o.degree = degree;
-		o.folds = folds;
-		o.seed = seed;
+		fitArguments.into(o);
+		// fit's polynomial may go higher than estimate's (whose degree is also the NonLinearTransform's, 1..9)
+		if (o.degree < 2 || o.degree > 12) throw new OverlapLensException("--degree must be 2 to 12");
 		final LensFit fit = FitPipeline.run(matches, w, h, out, o, sweepDx, sweepDy);
 		spec.commandLine().getOut().println(String.format(java.util.Locale.ROOT,
 			"%s model: residual rms %.3f -> %.3f px (held-out %s), %d of %d matches inliers; %s", fit.model.type(),

@@ -18,6 +18,9 @@ import org.scijava.widget.FileWidget;
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Estimate Lens Distortion...")
 public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
+	/** Where every default comes from: the command line's, so a macro without an option means what the CLI does. */
+	private static final EstimateOptions DEFAULTS = new EstimateOptions();
+
 	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE)
 	private File project;
 
@@ -31,25 +34,41 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	private String layer = "";
 
 	@Parameter(label = "Descriptor distance threshold t (OpenCV units)", min = "1")
-	private double norm = 200;
+	private double norm = DEFAULTS.norm;
 
 	@Parameter(label = "Matching window w (px)", min = "1")
-	private double window = 10;
+	private double window = DEFAULTS.window;
 
+	@Parameter(label = "Matching window of the report's analyses (px)", min = "1")
+	private double analysisWindow = DEFAULTS.analysisWindow;
+
+	@Parameter(label = "Largest error of the project's offsets (px)", min = "1")
+	private double offsetTolerance = DEFAULTS.offsetTolerance;
+
+	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
 	@Parameter(label = "Model", choices = { "division", "division2", "brown", "polynomial", "auto" })
-	private String model = "division";
+	private String model = DEFAULTS.fit.model.toString();
 
 	@Parameter(label = "Objective", choices = { "reprojection", "paper" })
-	private String objective = "reprojection";
+	private String objective = DEFAULTS.fit.objective.toString();
 
 	@Parameter(label = "Regularizer (paper objective)", choices = { "none", "r1", "r2", "r4" })
-	private String regularizer = "none";
+	private String regularizer = DEFAULTS.fit.regularizer.toString();
 
 	@Parameter(label = "Regularizer weight lambda")
-	private double lambda = 1;
+	private double lambda = DEFAULTS.fit.lambda;
 
 	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine" })
-	private String tileModel = "translation";
+	private String tileModel = DEFAULTS.fit.tileModel.toString();
+
+	@Parameter(label = "Degree of the NonLinearTransform (and polynomial model)", min = "1", max = "9")
+	private int degree = DEFAULTS.fit.degree;
+
+	@Parameter(label = "Folds of the held-out validation", min = "2", max = "100")
+	private int folds = DEFAULTS.fit.folds;
+
+	@Parameter(label = "Seed")
+	private long seed = DEFAULTS.fit.seed;
 
 	@Parameter(label = "Offset sweep dx START:STOP:STEP (empty = none)", required = false)
 	private String sweepDx = "";
@@ -62,9 +81,17 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	@Override
 	protected void execute() {
+		final EstimateOptions o = options();
+		final EstimateResult result = new EstimatePipeline(o, progress()).run();
+		show(result.figures(), result.tables());
+		log().info("Overlap Lens: report written to " + result.report());
+	}
+
+	/** The parameters as estimate's options, checked as on the command line (names as there, --model ...). */
+	EstimateOptions options() {
 		final EstimateOptions o = new EstimateOptions();
-		o.project = project.toPath();
-		o.outDir = outputDir.toPath();
+		o.project = project == null ? null : project.toPath();
+		o.outDir = outputDir == null ? null : outputDir.toPath();
 		o.tiles = parseTiles(tiles);
 		if (layer != null && !layer.trim().isEmpty()) {
 			try {
@@ -76,11 +103,13 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		}
 		o.norm = norm;
 		o.window = window;
-		o.model = model;
-		o.objective = objective;
-		o.regularizer = regularizer;
-		o.lambda = lambda;
-		o.tileModel = tileModel;
+		o.analysisWindow = analysisWindow;
+		o.offsetTolerance = offsetTolerance;
+		o.fit.parseChoices(model, objective, regularizer, tileModel);
+		o.fit.lambda = lambda;
+		o.fit.degree = degree;
+		o.fit.folds = folds;
+		o.fit.seed = seed;
 		final boolean dx = sweepDx != null && !sweepDx.trim().isEmpty(), dy = sweepDy != null && !sweepDy.trim().isEmpty();
 		if (dx != dy) throw new org.overlaplens.OverlapLensException("sweepDx and sweepDy go together");
 		if (dx) {
@@ -90,12 +119,12 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		if (threads > 0) o.threads = threads;
 		o.commandLine = java.util.Arrays.asList("run(\"Estimate Lens Distortion...\", \"project=[" + project +
 			"] outputdir=[" + outputDir + "] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] norm=" + norm +
-			" window=" + window + " model=" + model + " objective=" + objective + " regularizer=" + regularizer +
-			" lambda=" + lambda + " tilemodel=" + tileModel + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
-			"] threads=" + threads + "\");");
-		final EstimateResult result = new EstimatePipeline(o, progress()).run();
-		show(result.figures(), result.tables());
-		log().info("Overlap Lens: report written to " + result.report());
+			" window=" + window + " analysiswindow=" + analysisWindow + " offsettolerance=" + offsetTolerance +
+			" model=" + model + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + lambda +
+			" tilemodel=" + tileModel + " degree=" + degree + " folds=" + folds + " seed=" + seed + " sweepdx=[" +
+			nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) + "] threads=" + threads + "\");");
+		o.validate();
+		return o;
 	}
 
 	private static String nz(final String s) {

@@ -1,21 +1,26 @@
 package org.overlaplens.fit;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.model.TilePlacement;
+import org.overlaplens.util.Choices;
 
-/** Options of {@link LensEstimator}; public fields with the command line's defaults. */
-public final class FitOptions {
+/**
+ * Options of {@link LensEstimator}: public fields whose initial values are the defaults of {@code estimate},
+ * {@code fit}, the Fiji command and the Spark job (all of them read them from here).
+ */
+public final class FitOptions implements Cloneable {
 
-	/** division, division2, brown, polynomial or auto. */
-	public String model = "division";
+	/** One family, or auto (lowest held-out residual). */
+	public ModelChoice model = ModelChoice.DIVISION;
 	/** reprojection (default) or paper (the report's D, eq. 3-6, Nelder-Mead, offsets fixed). */
-	public String objective = "reprojection";
-	/** none, r1, r2 or r4 (eq. 4-6); the paper objective only. */
-	public String regularizer = "none";
+	public Objective objective = Objective.REPROJECTION;
+	/** eq. 4-6; the paper objective and the offset sweep only. */
+	public Regularizer regularizer = Regularizer.NONE;
 	public double lambda = 1;
 	public TilePlacement tileModel = TilePlacement.TRANSLATION;
-	/** Polynomial degree. */
+	/** Polynomial degree (of the polynomial family and of the NonLinearTransform written to TrakEM2). */
 	public int degree = 5;
-	/** k of the k-fold held-out residual; 0 or 1 skips it. */
+	/** k of the k-fold held-out residual; 0 or 1 skips it (the command line asks for 2..{@link #MAX_FOLDS}). */
 	public int folds = 5;
 	public long seed = 1;
 	/** Outlier rejection threshold in robust sigmas (MAD-based). */
@@ -28,5 +33,44 @@ public final class FitOptions {
 	/** Threads for the estimator's passes over the matches; the result does not depend on it. */
 	public int threads = 1;
 
-	public static final String[] FAMILIES = { "division", "division2", "brown", "polynomial" };
+	/** Most folds of the held-out validation; each fold is a full fit. */
+	public static final int MAX_FOLDS = 100;
+
+	/**
+	 * Refuses what the command line and the Fiji command must not pass, with one line naming the option
+	 * as the command line spells it (estimate and fit share these checks).
+	 */
+	public void validate() {
+		if (model == null) throw new OverlapLensException("--model is missing");
+		if (objective == null) throw new OverlapLensException("--objective is missing");
+		if (regularizer == null) throw new OverlapLensException("--regularizer is missing");
+		if (tileModel == null) throw new OverlapLensException("--tile-model is missing");
+		if (!(lambda >= 0) || !Double.isFinite(lambda))
+			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + lambda);
+		if (folds < 2 || folds > MAX_FOLDS)
+			throw new OverlapLensException("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
+	}
+
+	/**
+	 * Sets the four options that are words, as the command line and the Fiji command spell them; an unknown
+	 * word is refused with one line naming the option and the words it takes.
+	 */
+	public void parseChoices(final String model, final String objective, final String regularizer,
+		final String tileModel)
+	{
+		this.model = Choices.parse("--model", model, ModelChoice.values());
+		this.objective = Choices.parse("--objective", objective, Objective.values());
+		this.regularizer = Choices.parse("--regularizer", regularizer, Regularizer.values());
+		this.tileModel = Choices.parse("--tile-model", tileModel, TilePlacement.values());
+	}
+
+	/** An independent copy (every field is a value). */
+	public FitOptions copy() {
+		try {
+			return (FitOptions) clone();
+		}
+		catch (final CloneNotSupportedException e) {
+			throw new AssertionError(e);
+		}
+	}
 }

@@ -9,9 +9,8 @@ import java.util.SplittableRandom;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
-import org.overlaplens.model.BrownConradyModel;
+import org.overlaplens.model.LensFamily;
 import org.overlaplens.model.LensModel;
-import org.overlaplens.model.PolynomialModel;
 import org.overlaplens.model.RadialDivisionModel;
 
 /**
@@ -80,36 +79,36 @@ public final class LensEstimator {
 		}
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);
-		if ("auto".equals(options.model)) return auto(data, options);
-		return fitFamily(data, options, options.model, true, null);
+		if (options.model == ModelChoice.AUTO) return auto(data, options);
+		return fitFamily(data, options, options.model.family(), true, null);
 	}
 
 	static LensFit auto(final MatchData data, final FitOptions options) {
-		if (!"reprojection".equals(options.objective))
+		if (options.objective != Objective.REPROJECTION)
 			throw new OverlapLensException("--model auto needs the reprojection objective");
-		final FitOptions o = copy(options);
-		if (o.folds < 2) o.folds = 5;
+		final FitOptions o = options.copy();
+		if (o.folds < 2) o.folds = new FitOptions().folds;
 		final List<LensFit.Candidate> cands = new ArrayList<>();
 		final List<LensFit> fits = new ArrayList<>();
 		LensFit division = null;
-		for (final String family : FitOptions.FAMILIES) {
+		for (final LensFamily family : LensFamily.values()) {
 			try {
 				// division2 nests division: start it from division's optimum (K2 = 0), which saves
 				// the slow crawl along its nearly degenerate K1-K2 valley
 				double[] start = null;
-				if ("division2".equals(family) && division != null) {
+				if (family == LensFamily.DIVISION2 && division != null) {
 					final double[] d = division.model.parameters();
 					start = new double[] { d[0], 0, d[1], d[2] };
 				}
 				final LensFit f = fitFamily(data, o, family, true, start);
-				if ("division".equals(family)) division = f;
+				if (family == LensFamily.DIVISION) division = f;
 				fits.add(f);
-				cands.add(new LensFit.Candidate(family, f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
+				cands.add(new LensFit.Candidate(family.toString(), f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
 					null));
 			}
 			catch (final OverlapLensException e) {
 				fits.add(null);
-				cands.add(new LensFit.Candidate(family, template(family, data, o).parameterCount(), Double.NaN,
+				cands.add(new LensFit.Candidate(family.toString(), template(family, data, o).parameterCount(), Double.NaN,
 					Double.NaN, 0, e.getMessage()));
 			}
 		}
@@ -125,43 +124,17 @@ public final class LensEstimator {
 		return fits.get(pick).withCandidates(cands);
 	}
 
-	static FitOptions copy(final FitOptions o) {
-		final FitOptions c = new FitOptions();
-		c.model = o.model;
-		c.objective = o.objective;
-		c.regularizer = o.regularizer;
-		c.lambda = o.lambda;
-		c.tileModel = o.tileModel;
-		c.degree = o.degree;
-		c.folds = o.folds;
-		c.seed = o.seed;
-		c.rejectSigma = o.rejectSigma;
-		c.huberSigma = o.huberSigma;
-		c.maxRobustRounds = o.maxRobustRounds;
-		c.autoTie = o.autoTie;
-		c.threads = o.threads;
-		return c;
-	}
-
 	/** The identity model of a family. */
-	public static LensModel template(final String family, final int width, final int height, final int degree) {
-		switch (family) {
-			case "division": return new RadialDivisionModel(width, height, 1, new double[3]);
-			case "division2": return new RadialDivisionModel(width, height, 2, new double[4]);
-			case "brown": return new BrownConradyModel(width, height, new double[4]);
-			case "polynomial": return PolynomialModel.identity(width, height, degree);
-			default:
-				throw new OverlapLensException("model '" + family + "' is not known (division, division2, brown, " +
-					"polynomial, auto)");
-		}
+	public static LensModel template(final LensFamily family, final int width, final int height, final int degree) {
+		return family.identity(width, height, degree);
 	}
 
-	static LensModel template(final String family, final MatchData d, final FitOptions o) {
+	static LensModel template(final LensFamily family, final MatchData d, final FitOptions o) {
 		return template(family, d.width, d.height, o.degree);
 	}
 
 	/** One family; start = the model's initial normalised parameters (null: the identity). */
-	static LensFit fitFamily(final MatchData d, final FitOptions o, final String family, final boolean validate,
+	static LensFit fitFamily(final MatchData d, final FitOptions o, final LensFamily family, final boolean validate,
 		final double[] start)
 	{
 		final LensModel t = template(family, d, o);
@@ -171,13 +144,11 @@ public final class LensEstimator {
 		}
 	}
 
-	private static LensFit fitFamily(final MatchData d, final FitOptions o, final String family,
+	private static LensFit fitFamily(final MatchData d, final FitOptions o, final LensFamily family,
 		final boolean validate, final double[] start, final LensModel t, final ReprojectionProblem pr)
 	{
-		d.requireEnough(pr.parameterCount(), family, o.tileModel.label());
-		if ("paper".equals(o.objective)) return PaperEstimate.fit(d, pr, o);
-		if (!"reprojection".equals(o.objective))
-			throw new OverlapLensException("objective '" + o.objective + "' is not known (reprojection, paper)");
+		d.requireEnough(pr.parameterCount(), family.toString(), o.tileModel.label());
+		if (o.objective == Objective.PAPER) return PaperEstimate.fit(d, pr, o);
 		final double[] theta00 = pr.pack(t, d.initialPlacements(o.tileModel));
 		final double[] rho = new double[pr.n];
 		pr.evaluate(theta00, new double[4 * pr.n], null, rho);
@@ -212,7 +183,7 @@ public final class LensEstimator {
 			pr.weight[i] = inlier[i] ? 1 : 0;
 			if (inlier[i]) nIn++;
 		}
-		d.requireInliers(nIn, pr.parameterCount(), family);
+		d.requireInliers(nIn, pr.parameterCount(), family.toString());
 		theta = solve(pr, theta);
 		return finish(d, pr, o, theta, inlier, rhoBefore, "reprojection", Double.NaN, validate, true);
 	}

@@ -1,6 +1,7 @@
 package org.overlaplens.fit;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.LensFamily;
 
 /**
  * The report's estimator as a whole: tracks from all matches (no outlier rejection, as in the report),
@@ -13,9 +14,7 @@ final class PaperEstimate {
 	private PaperEstimate() {}
 
 	static PaperObjective objective(final MatchData d, final FitOptions o, final boolean[] use) {
-		final int sigma = PaperObjective.sigma(o.regularizer);
-		if (sigma < 0) throw new OverlapLensException("regularizer '" + o.regularizer + "' is not known (none, r1, " +
-			"r2, r4)");
+		final int sigma = o.regularizer.sigma;
 		final double[] ox = new double[d.ids.size()], oy = new double[d.ids.size()];
 		for (int t = 0; t < ox.length; t++) {
 			ox[t] = d.offsets[t][0];
@@ -25,7 +24,7 @@ final class PaperEstimate {
 	}
 
 	static LensFit fit(final MatchData d, final ReprojectionProblem pr, final FitOptions o) {
-		if (pr.template.parameterCount() != 3 || !"division".equals(pr.template.type()))
+		if (pr.template.parameterCount() != 3 || LensFamily.of(pr.template) != LensFamily.DIVISION)
 			throw new OverlapLensException("the paper objective fits the division model only (eq. 1-2)");
 		final boolean[] all = new boolean[pr.n];
 		java.util.Arrays.fill(all, true);

@@ -35,16 +35,6 @@ public final class PaperObjective {
 		this.lambda = lambda;
 	}
 
-	public static int sigma(final String regularizer) {
-		switch (regularizer) {
-			case "none": return 0;
-			case "r1": return 1;
-			case "r2": return 2;
-			case "r4": return 4;
-			default: return -1;
-		}
-	}
-
 	public PaperObjective withOffsets(final double[] nox, final double[] noy) {
 		return new PaperObjective(tracks, nox, noy, (int) Math.round(2 * mx), (int) Math.round(2 * my), sigma,
 			lambda);

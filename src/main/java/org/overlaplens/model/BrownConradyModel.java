@@ -26,7 +26,7 @@ public final class BrownConradyModel extends LensModel {
 
 	@Override
 	public String type() {
-		return "brown";
+		return LensFamily.BROWN.toString();
 	}
 
 	@Override

@@ -7,7 +7,7 @@ import org.overlaplens.OverlapLensException;
 
 /**
  * Reads the "model" object of a result.json (schema in ../shared/spec/cli.md) into a {@link PointMap}
- * (distorted -> corrected tile pixels). Other model families add their "type" here.
+ * (distorted -> corrected tile pixels). The families and their fields are {@link LensFamily}'s.
  */
 public final class ModelJson {
 
@@ -15,54 +15,26 @@ public final class ModelJson {
 
 	public static PointMap fromJson(final Map<String, Object> model, final Object file) {
 		final String type = string(model, "type", file);
-		switch (type) {
-			case "division":
-				final double[] c = numbers(model, "center", 2, file);
-				return new DivisionModel(number(model, "K", file), c[0], c[1]);
-			case "division2":
-			case "brown":
-			case "polynomial":
-				return lensModel(model, file);
-			default:
-				throw OverlapLensException.inFile(file, "model type '" + type + "' is not known");
+		final LensFamily family = LensFamily.find(type);
+		if (family == null) throw OverlapLensException.inFile(file, "model type '" + type + "' is not known");
+		if (family == LensFamily.DIVISION) {
+			// the report's model needs no tile size
+			final double[] c = numbers(model, "center", 2, file);
+			return new DivisionModel(number(model, "K", file), c[0], c[1]);
 		}
+		return lensModel(model, file);
 	}
 
 	/**
 	 * The "model" object as a {@link LensModel} (any family; needs tile_size). The inverse of
-	 * {@link LensModel#toJson()}.
+	 * {@link LensModel#toJson()}; each family reads its own fields ({@link LensFamily}).
 	 */
 	public static LensModel lensModel(final Map<String, Object> model, final Object file) {
 		final String type = string(model, "type", file);
 		final int[] size = tileSize(model, file);
-		final int w = size[0], h = size[1];
-		switch (type) {
-			case "division": {
-				final double[] c = numbers(model, "center", 2, file);
-				return RadialDivisionModel.division(w, h, number(model, "K", file), c[0], c[1]);
-			}
-			case "division2": {
-				final double[] c = numbers(model, "center", 2, file);
-				return RadialDivisionModel.division2(w, h, number(model, "K1", file), number(model, "K2", file), c[0],
-					c[1]);
-			}
-			case "brown":
-				return new BrownConradyModel(w, h, new double[] { number(model, "k1", file), number(model, "k2", file),
-					number(model, "p1", file), number(model, "p2", file) });
-			case "polynomial": {
-				final double d = number(model, "degree", file);
-				if (d < 2 || d > 12 || d != Math.rint(d))
-					throw OverlapLensException.inFile(file, "model.degree must be an integer from 2 to 12");
-				final int n = PolynomialModel.termCount((int) d);
-				final double[] a = numbers(model, "coefficients_x", n, file), b = numbers(model, "coefficients_y", n, file);
-				final double[] p = new double[2 * n];
-				System.arraycopy(a, 0, p, 0, n);
-				System.arraycopy(b, 0, p, n, n);
-				return new PolynomialModel(w, h, (int) d, p);
-			}
-			default:
-				throw OverlapLensException.inFile(file, "model type '" + type + "' is not known");
-		}
+		final LensFamily family = LensFamily.find(type);
+		if (family == null) throw OverlapLensException.inFile(file, "model type '" + type + "' is not known");
+		return family.read(size[0], size[1], model, file);
 	}
 
 	/** model.tile_size as {w, h}. */

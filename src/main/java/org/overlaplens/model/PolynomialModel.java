@@ -51,7 +51,7 @@ public final class PolynomialModel extends LensModel {
 
 	@Override
 	public String type() {
-		return "polynomial";
+		return LensFamily.POLYNOMIAL.toString();
 	}
 
 	@Override

@@ -66,7 +66,7 @@ public final class RadialDivisionModel extends LensModel {
 
 	@Override
 	public String type() {
-		return terms == 1 ? "division" : "division2";
+		return (terms == 1 ? LensFamily.DIVISION : LensFamily.DIVISION2).toString();
 	}
 
 	@Override

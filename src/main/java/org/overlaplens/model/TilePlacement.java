@@ -20,10 +20,17 @@ public enum TilePlacement {
 		this.count = count;
 	}
 
+	/** As spelled by {@code --tile-model} and result.json. */
 	public String label() {
 		return name().toLowerCase(Locale.ROOT);
 	}
 
+	@Override
+	public String toString() {
+		return label();
+	}
+
+	/** The placement of this spelling, or null. */
 	public static TilePlacement parse(final String s) {
 		for (final TilePlacement t : values()) if (t.label().equals(s)) return t;
 		return null;

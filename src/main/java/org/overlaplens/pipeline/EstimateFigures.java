@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.Regularizer;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.PatchStatsFigure;
@@ -85,8 +86,8 @@ final class EstimateFigures {
 			gu, gv).cells(0).render(760, 760 * h / w + 60), "How far the correction moves each raw pixel of the tile");
 
 		if (sweep != null) f.add("sweep.png", SweepFigure.draw("Offset sweep of tile " + sweep.movedTile +
-			", regularizer " + o.regularizer + (o.regularizer.equals("none") ? "" : ", lambda " + EstimatePipeline.fmt(
-				o.lambda)), sweep.rows, sweep.dxs, sweep.dys), "The report's Figures 2-5: K, xc, yc and the final D per " +
+			", regularizer " + o.fit.regularizer + (o.fit.regularizer == Regularizer.NONE ? "" : ", lambda " + EstimatePipeline.fmt(
+				o.fit.lambda)), sweep.rows, sweep.dxs, sweep.dys), "The report's Figures 2-5: K, xc, yc and the final D per " +
 					"shift (dx, dy) of the second tile's origin; the best cell is marked");
 		return f;
 	}

@@ -2,19 +2,25 @@ package org.overlaplens.pipeline;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
-import org.overlaplens.model.TilePlacement;
+import org.overlaplens.match.WindowMatcher;
+import org.overlaplens.sift.SiftParameters;
 
 /**
- * Every option of {@code estimate} (../shared/spec/cli.md), with the defaults the command line and the Fiji
- * command share. Field names are the option names in camel case.
+ * Every option of {@code estimate}, the one place their defaults and bounds are declared: the command
+ * line, the Fiji command and the Spark job start from {@code new EstimateOptions()} and end in
+ * {@link #validate()}. Field names are the option names in camel case; the fit's options are {@link #fit},
+ * SIFT's (not on the command line) {@link #sift}.
  */
-public final class EstimateOptions {
+public final class EstimateOptions implements Cloneable {
 
 	public Path project;
 	public Path outDir;
@@ -23,21 +29,16 @@ public final class EstimateOptions {
 	/** The layer's z; null = the first layer with at least two patches. */
 	public Double layer;
 	/** Descriptor L2 distance threshold t, OpenCV units (the report's t = 200). */
-	public double norm = 200;
+	public double norm = WindowMatcher.DEFAULT_NORM;
 	/** Matching window w in px for the fit (the report's w = 10). */
-	public double window = 10;
+	public double window = WindowMatcher.DEFAULT_WINDOW;
 	/** Matching window for the report's analyses (Figure 1, Table 2; the report's w = 59). */
 	public double analysisWindow = 59;
 	/** Largest error of the project's offsets that the translation pre-estimate must tolerate, px. */
 	public double offsetTolerance = 50;
-	public String model = "division";
-	public String objective = "reprojection";
-	public String regularizer = "none";
-	public double lambda = 1;
-	public String tileModel = "translation";
-	public int degree = 5;
-	public int folds = 5;
-	public long seed = 1;
+	/** Model, objective, regulariser, lambda, tile model, degree, folds, seed. */
+	public FitOptions fit = new FitOptions();
+	public SiftParameters sift = new SiftParameters();
 	public SweepRange sweepDx, sweepDy;
 	public int threads = Runtime.getRuntime().availableProcessors();
 	/** The command that reproduces this run, for the report. */
@@ -46,54 +47,49 @@ public final class EstimateOptions {
 	/** Most cells of an offset sweep (the report's sweep has 105); each cell is a full fit. */
 	public static final int MAX_SWEEP_CELLS = 10_000;
 	/** Most folds of the held-out validation; each fold is a full fit. */
-	public static final int MAX_FOLDS = 100;
+	public static final int MAX_FOLDS = FitOptions.MAX_FOLDS;
 	/** Largest offset tolerance in px (the pre-estimate's vote histogram has (2 t + 1)^2 cells). */
 	public static final double MAX_OFFSET_TOLERANCE = 2000;
+	/** Degrees of the NonLinearTransform written to TrakEM2 (and of the polynomial family). */
+	public static final int MIN_DEGREE = 1, MAX_DEGREE = 9;
+	public static final int MAX_THREADS = 1024;
 
 	/**
-	 * Refuses options out of their range with one line naming the option, before any work: the command line,
-	 * the Fiji command and the Spark job all pass through here (EstimatePipeline.run calls it).
+	 * Refuses options out of their range with one line naming the option as the command line spells it,
+	 * before any work: the command line, the Fiji command and the Spark job all pass through here
+	 * (EstimatePipeline.run calls it).
 	 */
 	public void validate() {
 		positive("--norm", norm, 1e4);
 		positive("--window", window, 1e4);
 		positive("--analysis-window", analysisWindow, 1e4);
 		positive("--offset-tolerance", offsetTolerance, MAX_OFFSET_TOLERANCE);
-		validateFit(model, objective, regularizer, lambda, folds);
-		oneOf("--tile-model", tileModel, "translation", "rigid", "similarity", "affine");
-		if (degree < 1 || degree > 9) throw new OverlapLensException("--degree must be 1..9, not " + degree);
-		if (threads < 1 || threads > 1024) throw new OverlapLensException("--threads must be 1..1024, not " + threads);
+		if (fit == null) throw new OverlapLensException("estimate needs the fit's options");
+		fit.validate();
+		if (fit.degree < MIN_DEGREE || fit.degree > MAX_DEGREE)
+			throw new OverlapLensException("--degree must be " + MIN_DEGREE + ".." + MAX_DEGREE + ", not " + fit.degree);
+		if (threads < 1 || threads > MAX_THREADS)
+			throw new OverlapLensException("--threads must be 1.." + MAX_THREADS + ", not " + threads);
 		if (layer != null && !Double.isFinite(layer)) throw new OverlapLensException("--layer must be a finite z");
 		if (tiles != null) {
-			final java.util.Set<Integer> seen = new java.util.HashSet<>();
+			final Set<Integer> seen = new HashSet<>();
 			for (final int t : tiles) {
 				if (!seen.add(t)) throw new OverlapLensException("--tiles lists index " + t + " twice");
 			}
 		}
 		if ((sweepDx == null) != (sweepDy == null)) throw new OverlapLensException("--sweep-dx and --sweep-dy go together");
 		if (sweepDx != null) checkSweep(sweepDx, sweepDy);
-	}
-
-	/** The fit's options that estimate and fit share, checked the same way for both. */
-	static void validateFit(final String model, final String objective, final String regularizer, final double lambda,
-		final int folds)
-	{
-		oneOf("--model", model, "division", "division2", "brown", "polynomial", "auto");
-		oneOf("--objective", objective, "reprojection", "paper");
-		oneOf("--regularizer", regularizer, "none", "r1", "r2", "r4");
-		if (!(lambda >= 0) || !Double.isFinite(lambda))
-			throw new OverlapLensException("--lambda must be a finite number >= 0, not " + lambda);
-		if (folds < 2 || folds > MAX_FOLDS)
-			throw new OverlapLensException("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
+		if (sift == null) throw new OverlapLensException("estimate needs SIFT parameters");
+		sift.validate();
 	}
 
 	/** Options bounded by the tile size, once the project is read. */
 	public void validateAgainst(final int tileWidth, final int tileHeight) {
 		final double half = 0.5 * Math.min(tileWidth, tileHeight);
-		if (offsetTolerance > half) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+		if (offsetTolerance > half) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimatePipeline.fmt(
 				offsetTolerance), tileWidth, tileHeight, EstimatePipeline.fmt(Math.floor(half))));
-		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimatePipeline.fmt(Math.max(
 				window, analysisWindow)), tileWidth, tileHeight));
 	}
@@ -101,7 +97,7 @@ public final class EstimateOptions {
 	/** An offset sweep of at most {@link #MAX_SWEEP_CELLS} cells (shared with {@code fit}). */
 	public static void checkSweep(final SweepRange dx, final SweepRange dy) {
 		final double cells = dx.count() * dy.count();
-		if (!(cells <= MAX_SWEEP_CELLS)) throw new OverlapLensException(String.format(java.util.Locale.ROOT,
+		if (!(cells <= MAX_SWEEP_CELLS)) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--sweep-dx %s --sweep-dy %s has %.3g cells, at most %d (each is a fit): use a coarser step", dx, dy, cells,
 			MAX_SWEEP_CELLS));
 	}
@@ -112,50 +108,27 @@ public final class EstimateOptions {
 			EstimatePipeline.fmt(max) + ")");
 	}
 
-	private static void oneOf(final String name, final String v, final String... allowed) {
-		for (final String a : allowed) if (a.equals(v)) return;
-		throw new OverlapLensException(name + " '" + v + "': expected one of " + String.join(", ", allowed));
-	}
-
-	/** The fit's share of the options. */
+	/** The fit's share of the options, with estimate's thread count. */
 	public FitOptions fitOptions() {
-		final FitOptions f = new FitOptions();
-		f.model = model;
-		f.objective = objective;
-		f.regularizer = regularizer;
-		f.lambda = lambda;
-		f.tileModel = TilePlacement.parse(tileModel);
-		f.degree = degree;
-		f.folds = folds;
-		f.seed = seed;
+		final FitOptions f = fit.copy();
 		f.threads = threads;
 		return f;
 	}
 
 	/** An independent copy (the same options for another output folder or layer). */
 	public EstimateOptions copy() {
-		final EstimateOptions o = this;
-		final EstimateOptions c = new EstimateOptions();
-		c.project = o.project;
-		c.outDir = o.outDir;
-		c.tiles = o.tiles == null ? null : o.tiles.clone();
-		c.layer = o.layer;
-		c.norm = o.norm;
-		c.window = o.window;
-		c.analysisWindow = o.analysisWindow;
-		c.offsetTolerance = o.offsetTolerance;
-		c.model = o.model;
-		c.objective = o.objective;
-		c.regularizer = o.regularizer;
-		c.lambda = o.lambda;
-		c.tileModel = o.tileModel;
-		c.degree = o.degree;
-		c.folds = o.folds;
-		c.seed = o.seed;
-		c.sweepDx = o.sweepDx;
-		c.sweepDy = o.sweepDy;
-		c.threads = o.threads;
-		c.commandLine = new ArrayList<>(o.commandLine);
+		final EstimateOptions c;
+		try {
+			c = (EstimateOptions) clone();
+		}
+		catch (final CloneNotSupportedException e) {
+			throw new AssertionError(e);
+		}
+		// the rest are values or immutable (Path, Double, SweepRange)
+		c.tiles = tiles == null ? null : tiles.clone();
+		c.fit = fit == null ? null : fit.copy();
+		c.sift = sift == null ? null : sift.copy();
+		c.commandLine = commandLine == null ? null : new ArrayList<>(commandLine);
 		return c;
 	}
 
@@ -168,14 +141,14 @@ public final class EstimateOptions {
 		m.put("window", window);
 		m.put("analysis_window", analysisWindow);
 		m.put("offset_tolerance", offsetTolerance);
-		m.put("model", model);
-		m.put("objective", objective);
-		m.put("regularizer", regularizer);
-		m.put("lambda", lambda);
-		m.put("tile_model", tileModel);
-		m.put("degree", degree);
-		m.put("folds", folds);
-		m.put("seed", seed);
+		m.put("model", fit.model.toString());
+		m.put("objective", fit.objective.toString());
+		m.put("regularizer", fit.regularizer.toString());
+		m.put("lambda", fit.lambda);
+		m.put("tile_model", fit.tileModel.toString());
+		m.put("degree", fit.degree);
+		m.put("folds", fit.folds);
+		m.put("seed", fit.seed);
 		m.put("sweep_dx", sweepDx == null ? null : sweepDx.toString());
 		m.put("sweep_dy", sweepDy == null ? null : sweepDy.toString());
 		return m;

@@ -140,7 +140,7 @@ public final class EstimatePipeline {
 		final int n = patches.size();
 
 		// 2. SIFT once per tile, only in its overlaps plus a margin that covers the offset tolerance
-		final SiftParameters sift = new SiftParameters();
+		final SiftParameters sift = o.sift.copy();
 		final double margin = o.offsetTolerance + Math.max(o.window, o.analysisWindow) + 8;
 		final List<List<Rect>> regions = new ArrayList<>();
 		for (int i = 0; i < n; i++) regions.add(OverlapFinder.featureRegion(i, overlaps, margin));
@@ -222,9 +222,9 @@ public final class EstimatePipeline {
 			fixedTile.toLocal(t.offsetX(), t.offsetY(), local);
 			initial.put(t.id, new double[] { fixedTile.offsetX() + local[0], fixedTile.offsetY() + local[1] });
 		}
-		final List<String> extraWarnings = linearPartWarnings(placed, o.tileModel);
+		final List<String> extraWarnings = linearPartWarnings(placed, o.fit.tileModel.toString());
 		for (final String w : extraWarnings) progress.warning(w);
-		if (o.folds > matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.folds + " is more " +
+		if (o.fit.folds > matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.fit.folds + " is more " +
 			"than the " + matches.size() + " matches found; use fewer folds");
 		final LensFit fit;
 		try {
@@ -264,7 +264,7 @@ public final class EstimatePipeline {
 			sweep.rows = OffsetSweep.run(base, moved, sweep.dxs, sweep.dys, o.threads);
 			final OffsetSweep.Row best = OffsetSweep.best(sweep.rows);
 			progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
-				"(K=%.3g, centre %.0f, %.0f)", sweep.rows.size(), o.regularizer, best.d, fmt(best.dx), fmt(best.dy),
+				"(K=%.3g, centre %.0f, %.0f)", sweep.rows.size(), o.fit.regularizer, best.d, fmt(best.dx), fmt(best.dy),
 				best.k, best.xc, best.yc));
 			timer.stop();
 		}
@@ -284,7 +284,7 @@ public final class EstimatePipeline {
 		ao.replace = true;
 		ao.createMipmaps = false;
 		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, fit.model, fit.model.type(), tile, pending,
-			false, o.degree, ao, new PrintWriter(applyLog, true));
+			false, o.fit.degree, ao, new PrintWriter(applyLog, true));
 		for (final String line : applyLog.toString().split("\n"))
 			if (line.startsWith("warning: ")) progress.warning(line.substring(9));
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(applied.fit));

@@ -97,7 +97,7 @@ final class EstimateReport {
 			fit.model.type(), fit.objective, fit.tileModel.label(), EstimatePipeline.describe(fit), fit.before.rms,
 			fit.after.rms, fit.heldout == null ? Double.NaN : fit.heldout.rms, fit.inliers, fit.total));
 		r.paragraph(String.format(Locale.ROOT, "Written to TrakEM2 as lenscorrection.NonLinearTransform of degree %d " +
-			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.degree, applied.fit.maxErrorPx,
+			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.fit.degree, applied.fit.maxErrorPx,
 			applied.corrected.size(), applied.skipped.isEmpty() ? "" : "; " + applied.skipped.size() +
 				" patches of another size left as they were"));
 		r.paragraph("corrected.xml keeps the project's tile positions (the fitted ones are in result.json, offsets): " +

@@ -100,7 +100,7 @@ public final class FitPipeline {
 	static void validate(final FitOptions o, final int width, final int height) {
 		if (width < 2 || height < 2 || width > 1 << 20 || height > 1 << 20)
 			throw new OverlapLensException("--tile-size must be 2..1048576 px per side, not " + width + "," + height);
-		EstimateOptions.validateFit(o.model, o.objective, o.regularizer, o.lambda, o.folds);
+		o.validate();
 	}
 
 	/** Refuses data where more than 5% of the points lie outside the tile. */

@@ -43,7 +43,7 @@ public final class PooledFit {
 		}
 		final int[] tile = sizes.get(fixed);
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
-			fit.model, tile[0], tile[1], o.degree)));
+			fit.model, tile[0], tile[1], o.fit.degree)));
 		result.putAll(extra);
 		result.put("options", o.toMap());
 		MatchesCsv.write(outDir.resolve("matches.csv"), matches);

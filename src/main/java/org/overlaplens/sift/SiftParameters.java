@@ -2,9 +2,12 @@ package org.overlaplens.sift;
 
 /**
  * SIFT settings, named as mpicbg's Fiji users know them, plus Lowe's/OpenCV's thresholds. The defaults
- * work at full resolution: unlike Fiji's maxOctaveSize 1024, nothing is shrunk silently.
+ * work at full resolution: unlike Fiji's maxOctaveSize 1024, nothing is shrunk silently. Serializable so
+ * that the Spark job sends the driver's settings to its executors as they are.
  */
-public final class SiftParameters {
+public final class SiftParameters implements Cloneable, java.io.Serializable {
+
+	private static final long serialVersionUID = 1L;
 
 	/** Blur of each octave's first level, in that octave's pixels (Lowe: 1.6). */
 	public double initialSigma = 1.6;
@@ -35,21 +38,14 @@ public final class SiftParameters {
 	/** Pixels read beyond a region of interest so filters near its border see real data. */
 	public int roiMargin = 64;
 
+	/** An independent copy (every field is a value). */
 	public SiftParameters copy() {
-		final SiftParameters p = new SiftParameters();
-		p.initialSigma = initialSigma;
-		p.inputSigma = inputSigma;
-		p.steps = steps;
-		p.minOctaveSize = minOctaveSize;
-		p.maxOctaveSize = maxOctaveSize;
-		p.fdSize = fdSize;
-		p.fdBins = fdBins;
-		p.contrastThreshold = contrastThreshold;
-		p.edgeThreshold = edgeThreshold;
-		p.upsample = upsample;
-		p.upright = upright;
-		p.roiMargin = roiMargin;
-		return p;
+		try {
+			return (SiftParameters) clone();
+		}
+		catch (final CloneNotSupportedException e) {
+			throw new AssertionError(e);
+		}
 	}
 
 	/** Throws IllegalArgumentException naming the first setting out of range. */

@@ -31,7 +31,7 @@ public final class BenchSweep {
 		System.out.println(m.size() + " matches; truth K 3e-9, centre (1060, 990); T1 offset error (+5, -3)");
 		for (final String reg : new String[] { "none", "r1", "r2", "r4" }) {
 			final FitOptions o = new FitOptions();
-			o.regularizer = reg;
+			o.regularizer = org.overlaplens.util.Choices.parse("--regularizer", reg, Regularizer.values());
 			final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 			OffsetSweep.run(f, 1, dxs, dys); // warm-up (JIT)
 			final long t0 = System.nanoTime();

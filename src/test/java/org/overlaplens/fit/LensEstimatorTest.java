@@ -100,7 +100,7 @@ class LensEstimatorTest {
 		final Map<String, double[]> xml = s.perturbedOffsets(3, 22);
 		final FitOptions o = new FitOptions();
 		o.degree = 3;
-		o.model = "auto";
+		o.model = ModelChoice.AUTO;
 		o.folds = 3;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, s.ids.get(0), o);
 		assertEquals("polynomial", f.model.type(), "auto's choice");
@@ -154,15 +154,15 @@ class LensEstimatorTest {
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final List<PointMatch> m = s.matches(truth, 800, 0.3, 0, 51);
 		final FitOptions o = new FitOptions();
-		o.objective = "paper";
-		o.regularizer = "r2";
+		o.objective = Objective.PAPER;
+		o.regularizer = Regularizer.R2;
 		o.folds = 2;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o);
 		assertEquals("paper", f.objective);
 		assertEquals(3e-9, f.modelValues[0], 0.05 * 3e-9);
 		for (final String id : s.ids) assertEquals(s.offsets.get(id)[0], f.offsets.get(id)[0], 0);
 		assertTrue(f.paperD > 0 && f.heldout != null && f.after.rms < f.before.rms);
-		o.model = "polynomial";
+		o.model = ModelChoice.POLYNOMIAL;
 		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
 	}
 
@@ -192,15 +192,6 @@ class LensEstimatorTest {
 			() -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions()));
 		assertTrue(e.getMessage().contains("too few matches"), e.getMessage());
 		assertTrue(e.getMessage().matches(".*(found \\d+, need at least \\d+|has \\d+).*"), e.getMessage());
-	}
-
-	@Test
-	void unknownModelIsRefused() {
-		final SyntheticMatches s = SyntheticMatches.report(W);
-		final List<PointMatch> m = s.matches(RadialDivisionModel.division(W, W, 0, 1024, 1024), 500, 0.3, 0, 1);
-		final FitOptions o = new FitOptions();
-		o.model = "fisheye";
-		assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o));
 	}
 
 	@Test

@@ -36,7 +36,7 @@ class OffsetSweepTest {
 		final java.util.Map<String, double[]> off = new java.util.LinkedHashMap<>(s.offsets);
 		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
 		final FitOptions o = new FitOptions();
-		o.regularizer = "r2";
+		o.regularizer = Regularizer.R2;
 		final PaperObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		assertEquals(1, SweepObjective.tileIndex(m, "T0", "T1"));

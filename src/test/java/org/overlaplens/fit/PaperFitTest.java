@@ -24,7 +24,7 @@ class PaperFitTest {
 		final Map<String, double[]> off = new LinkedHashMap<>(s.offsets);
 		off.put("T1", new double[] { s.offsets.get("T1")[0] + 5, s.offsets.get("T1")[1] - 3 });
 		final FitOptions o = new FitOptions();
-		o.regularizer = regularizer;
+		o.regularizer = org.overlaplens.util.Choices.parse("--regularizer", regularizer, Regularizer.values());
 		return SweepObjective.of(m, s.sizes, off, "T0", o);
 	}
 

@@ -144,8 +144,8 @@ class EstimatePipelineTest {
 	void paperObjectiveWithTheOffsetSweepWritesTheHeatmaps() throws Exception {
 		final EstimateOptions o = options("paper");
 		o.tiles = new int[] { 0, 1 };
-		o.objective = "paper";
-		o.regularizer = "r2";
+		o.fit.objective = org.overlaplens.fit.Objective.PAPER;
+		o.fit.regularizer = org.overlaplens.fit.Regularizer.R2;
 		o.sweepDx = SweepRange.parse("--sweep-dx", "-4:4:2");
 		o.sweepDy = SweepRange.parse("--sweep-dy", "-2:2:2");
 		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();

@@ -49,9 +49,10 @@ public final class SparkMatching implements MatchingBackend {
 	{
 		final List<TileTask> tasks = new ArrayList<>();
 		for (int i = 0; i < patches.size(); i++) tasks.add(new TileTask(i, patches.get(i), regions.get(i)));
-		final SiftSettings settings = new SiftSettings(sift);
+		// the driver's settings travel to the executors in the closure (SiftParameters is Serializable)
+		final SiftParameters settings = sift.copy();
 		final JavaPairRDD<Integer, FeatureBlock> features = sc.parallelize(tasks, Math.max(1, tasks.size()))
-			.mapToPair(t -> new Tuple2<>(t.tile, t.extract(settings.parameters(), cpusOfThisTask())))
+			.mapToPair(t -> new Tuple2<>(t.tile, t.extract(settings, cpusOfThisTask())))
 			.persist(StorageLevel.MEMORY_AND_DISK_SER());
 		return new OnSpark(features, patches.size());
 	}

@@ -1,0 +1,54 @@
+package org.overlaplens.cli;
+
+import org.overlaplens.fit.FitOptions;
+
+import picocli.CommandLine.Option;
+
+/**
+ * The fit's options, shared by {@code estimate} and {@code fit} (mixed in): defaults from
+ * {@link FitOptions}, words parsed into its enums with one line naming the option when unknown.
+ */
+public final class FitArguments {
+
+	private static final FitOptions DEFAULTS = new FitOptions();
+
+	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto (auto: " +
+		"the family with the lowest held-out residual; default: ${DEFAULT-VALUE}).")
+	String model = DEFAULTS.model.toString();
+
+	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
+		"estimated jointly) | paper (the report's eq. 3-6, offsets fixed) (default: ${DEFAULT-VALUE}).")
+	String objective = DEFAULTS.objective.toString();
+
+	@Option(names = "--regularizer", paramLabel = "R", description = "none|r1|r2|r4 for the paper objective and the " +
+		"sweep (default: ${DEFAULT-VALUE}).")
+	String regularizer = DEFAULTS.regularizer.toString();
+
+	@Option(names = "--lambda", paramLabel = "L", description = "Regularizer weight (default: ${DEFAULT-VALUE}).")
+	double lambda = DEFAULTS.lambda;
+
+	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine placement " +
+		"per tile (default: ${DEFAULT-VALUE}).")
+	String tileModel = DEFAULTS.tileModel.toString();
+
+	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the polynomial model and of the " +
+		"NonLinearTransform written to TrakEM2 (default: ${DEFAULT-VALUE}).")
+	int degree = DEFAULTS.degree;
+
+	@Option(names = "--folds", paramLabel = "K", description = "Folds of the held-out validation, 2..100 (default: " +
+		"${DEFAULT-VALUE}).")
+	int folds = DEFAULTS.folds;
+
+	@Option(names = "--seed", paramLabel = "N", description = "Seed of every random choice (default: " +
+		"${DEFAULT-VALUE}).")
+	long seed = DEFAULTS.seed;
+
+	/** The parsed values into {@code f}; unknown words are refused here, bounds by {@link FitOptions#validate()}. */
+	void into(final FitOptions f) {
+		f.parseChoices(model, objective, regularizer, tileModel);
+		f.lambda = lambda;
+		f.degree = degree;
+		f.folds = folds;
+		f.seed = seed;
+	}
+}

@@ -1,0 +1,28 @@
+package org.overlaplens.fit;
+
+import java.util.Locale;
+
+import org.overlaplens.model.LensFamily;
+
+/** What {@code --model} asks for: one lens family, or auto (the family with the lowest held-out residual). */
+public enum ModelChoice {
+	DIVISION(LensFamily.DIVISION), DIVISION2(LensFamily.DIVISION2), BROWN(LensFamily.BROWN),
+	POLYNOMIAL(LensFamily.POLYNOMIAL), AUTO(null);
+
+	private final LensFamily family;
+
+	ModelChoice(final LensFamily family) {
+		this.family = family;
+	}
+
+	/** The family to fit; null for {@link #AUTO}, which tries every family. */
+	public LensFamily family() {
+		return family;
+	}
+
+	/** As spelled on the command line and in result.json (a family's own name). */
+	@Override
+	public String toString() {
+		return family == null ? name().toLowerCase(Locale.ROOT) : family.toString();
+	}
+}
