@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
+import org.overlaplens.fit.FitOptions;
 import org.overlaplens.pipeline.ApplyPipeline;
 
 import picocli.CommandLine.Command;
@@ -45,9 +46,9 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Option(names = "--force-size", description = "Also correct patches whose source size differs from the model's tile size.")
 	boolean forceSize;
 
-	@Option(names = "--degree", defaultValue = "5", paramLabel = "D",
+	@Option(names = "--degree", paramLabel = "D",
 		description = "Degree of the NonLinearTransform fitted to the model (default: ${DEFAULT-VALUE}).")
-	int degree;
+	int degree = new FitOptions().degree;
 
 	@Override
 	public Integer call() {

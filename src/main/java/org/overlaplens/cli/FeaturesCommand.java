@@ -20,6 +20,8 @@ import picocli.CommandLine.Spec;
 		"(header x,y,scale,orientation,d0..d127; coordinates in the image's pixels, descriptors in OpenCV units).")
 public final class FeaturesCommand implements Callable<Integer> {
 
+	private static final SiftParameters DEFAULTS = new SiftParameters();
+
 	@Mixin
 	CommonOptions common;
 
@@ -44,17 +46,17 @@ public final class FeaturesCommand implements Callable<Integer> {
 	@Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: all cores).")
 	Integer threads;
 
-	@Option(names = "--upright", negatable = true, defaultValue = "true", fallbackValue = "true",
+	@Option(names = "--upright", negatable = true, defaultValue = "" + SiftParameters.UPRIGHT, fallbackValue = "true",
 		description = "All orientations 0 (tiles of one camera share orientation; default on). --no-upright " +
 			"assigns Lowe's dominant orientations.")
 	boolean upright;
 
 	@Option(names = "--upsample", description = "Double the image first (more, finer features; slower).")
-	boolean upsample;
+	boolean upsample = DEFAULTS.upsample;
 
-	@Option(names = "--contrast-threshold", defaultValue = "0.04",
+	@Option(names = "--contrast-threshold",
 		description = "OpenCV-style contrast threshold on [0,1] intensities (default ${DEFAULT-VALUE}).")
-	double contrastThreshold;
+	double contrastThreshold = DEFAULTS.contrastThreshold;
 
 	@Override
 	public Integer call() {

@@ -2,6 +2,7 @@ package org.overlaplens.fiji;
 
 import java.io.File;
 
+import org.overlaplens.fit.FitOptions;
 import org.overlaplens.pipeline.ApplyPipeline;
 import org.scijava.command.Command;
 import org.scijava.plugin.Parameter;
@@ -29,7 +30,7 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 	private boolean forceSize = false;
 
 	@Parameter(label = "Degree of the NonLinearTransform", min = "1", max = "12")
-	private int degree = 5;
+	private int degree = new FitOptions().degree;
 
 	@Override
 	protected void execute() {

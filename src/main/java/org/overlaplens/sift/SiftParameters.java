@@ -34,7 +34,9 @@ public final class SiftParameters implements Cloneable, java.io.Serializable {
 	 * shifted renderings and real EM crops it matched 1-3% more distinct points than rotation-invariant
 	 * features from 22-27% fewer features (no duplicates per extra orientation), hence the default.
 	 */
-	public boolean upright = true;
+	public boolean upright = UPRIGHT;
+	/** The default of {@link #upright}, a constant for the command line's negatable --upright. */
+	public static final boolean UPRIGHT = true;
 	/** Pixels read beyond a region of interest so filters near its border see real data. */
 	public int roiMargin = 64;
 

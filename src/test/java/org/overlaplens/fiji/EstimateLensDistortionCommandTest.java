@@ -8,6 +8,9 @@ import java.io.File;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
+import java.lang.reflect.Field;
+import java.lang.reflect.Modifier;
+
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -16,6 +19,18 @@ import org.scijava.Context;
 import org.scijava.command.CommandInfo;
 import org.scijava.command.CommandModule;
 import org.scijava.command.CommandService;
+import org.scijava.module.Module;
+import org.scijava.module.ModuleService;
+import org.scijava.prefs.PrefService;
+import org.overlaplens.cli.EstimateCommand;
+import org.overlaplens.fit.ModelChoice;
+import org.overlaplens.fit.Objective;
+import org.overlaplens.fit.Regularizer;
+import org.overlaplens.model.TilePlacement;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.util.Choices;
+
+import picocli.CommandLine;
 
 class EstimateLensDistortionCommandTest {
 
@@ -24,6 +39,8 @@ class EstimateLensDistortionCommandTest {
 	@BeforeEach
 	void start() {
 		context = new Context();
+		// the dialog's remembered values (java.util.prefs, in target/ for tests) would leak from test to test
+		context.service(PrefService.class).clear(EstimateLensDistortionCommand.class);
 	}
 
 	@AfterEach
@@ -37,9 +54,60 @@ class EstimateLensDistortionCommandTest {
 		assertNotNull(info, "discovered through the annotation index");
 		assertEquals("Plugins>Transform>Overlap Lens>Estimate Lens Distortion...", info.getMenuPath().getMenuString()
 			.replace(" > ", ">"));
-		for (final String name : new String[] { "project", "outputDir", "tiles", "layer", "norm", "window", "model",
-			"objective", "regularizer", "lambda", "tileModel", "sweepDx", "sweepDy", "threads" })
+		for (final String name : new String[] { "project", "outputDir", "tiles", "layer", "norm", "window",
+			"analysisWindow", "offsetTolerance", "model", "objective", "regularizer", "lambda", "tileModel", "degree",
+			"folds", "seed", "sweepDx", "sweepDy", "threads" })
 			assertNotNull(info.getInput(name), "parameter " + name);
+	}
+
+	/** The choices an annotation must spell out are the options model's words, in its order. */
+	@Test
+	void choicesAreTheEnumsWords() {
+		final CommandInfo info = context.service(CommandService.class).getCommand(EstimateLensDistortionCommand.class);
+		assertEquals(Choices.labels(ModelChoice.values()), info.getInput("model").getChoices());
+		assertEquals(Choices.labels(Objective.values()), info.getInput("objective").getChoices());
+		assertEquals(Choices.labels(Regularizer.values()), info.getInput("regularizer").getChoices());
+		assertEquals(Choices.labels(TilePlacement.values()), info.getInput("tileModel").getChoices());
+	}
+
+	/** A macro or dialog that leaves an option out means what the command line means without it. */
+	@Test
+	void defaultsGiveTheCommandLinesOptions(@TempDir final Path dir) throws Exception {
+		final Path project = dir.resolve("p.xml"), out = dir.resolve("out");
+		final CommandInfo info = context.service(CommandService.class).getCommand(EstimateLensDistortionCommand.class);
+		final Module module = context.service(ModuleService.class).createModule(info);
+		module.setInput("project", project.toFile());
+		module.setInput("outputDir", out.toFile());
+		final EstimateOptions fiji = ((EstimateLensDistortionCommand) ((CommandModule) module).getCommand()).options();
+
+		final CommandLine cl = new CommandLine(new EstimateCommand());
+		cl.parseArgs(project.toString(), "--out", out.toString());
+		final EstimateOptions cli = ((EstimateCommand) cl.getCommand()).options();
+
+		assertEquals(cli.toMap(), fiji.toMap());
+		assertEquals(cli.threads, fiji.threads);
+		assertEquals(cli.project, fiji.project);
+		assertEquals(cli.outDir, fiji.outDir);
+		// what the map does not show: every field of the fit's and SIFT's options
+		for (final Object[] pair : new Object[][] { { cli.fit, fiji.fit }, { cli.sift, fiji.sift } })
+			for (final Field f : pair[0].getClass().getFields())
+				if (!Modifier.isStatic(f.getModifiers())) assertEquals(f.get(pair[0]), f.get(pair[1]), f.getName());
+		assertEquals(new EstimateOptions().toMap(), fiji.toMap(), "and both are the options model's");
+	}
+
+	@Test
+	void badChoiceNamesTheOptionAsTheCommandLine(@TempDir final Path dir) throws Exception {
+		final CommandModule m = context.service(CommandService.class).run(EstimateLensDistortionCommand.class, true,
+			"project", dir.resolve("p.xml").toFile(), "outputDir", dir.resolve("out").toFile(), "model", "fisheye",
+			"folds", 1).get();
+		assertTrue(m.isCanceled(), "refused");
+		assertTrue(m.getCancelReason().startsWith("--model 'fisheye': expected one of division, division2"), m
+			.getCancelReason());
+		context.service(PrefService.class).clear(EstimateLensDistortionCommand.class); // the run remembered fisheye
+		final CommandModule f = context.service(CommandService.class).run(EstimateLensDistortionCommand.class, true,
+			"project", dir.resolve("p.xml").toFile(), "outputDir", dir.resolve("out").toFile(), "folds", 1).get();
+		assertTrue(f.isCanceled(), "refused");
+		assertTrue(f.getCancelReason().startsWith("--folds must be 2..100"), f.getCancelReason());
 	}
 
 	@Test

@@ -1,0 +1,82 @@
+package org.overlaplens.fit;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Arrays;
+
+import org.junit.jupiter.api.Test;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.LensFamily;
+import org.overlaplens.model.TilePlacement;
+import org.overlaplens.util.Choices;
+
+class FitOptionsTest {
+
+	/** The words of --model, --objective, --regularizer and --tile-model, as result.json and macros spell them. */
+	@Test
+	void choicesAreSpelledAsOnTheCommandLine() {
+		assertEquals(Arrays.asList("division", "division2", "brown", "polynomial", "auto"), Choices.labels(ModelChoice
+			.values()));
+		assertEquals(Arrays.asList("reprojection", "paper"), Choices.labels(Objective.values()));
+		assertEquals(Arrays.asList("none", "r1", "r2", "r4"), Choices.labels(Regularizer.values()));
+		assertEquals(Arrays.asList("translation", "rigid", "similarity", "affine"), Choices.labels(TilePlacement
+			.values()));
+		// eq. (4)-(6): R^sigma
+		assertEquals(Arrays.asList(0, 1, 2, 4), Arrays.asList(Regularizer.NONE.sigma, Regularizer.R1.sigma,
+			Regularizer.R2.sigma, Regularizer.R4.sigma));
+		for (final ModelChoice m : ModelChoice.values())
+			assertSame(m == ModelChoice.AUTO ? null : LensFamily.find(m.toString()), m.family(), m.toString());
+	}
+
+	@Test
+	void parseChoicesSetsTheEnumsAndRefusesUnknownWordsNamingTheOption() {
+		final FitOptions o = new FitOptions();
+		o.parseChoices("auto", "paper", "r2", "affine");
+		assertSame(ModelChoice.AUTO, o.model);
+		assertSame(Objective.PAPER, o.objective);
+		assertSame(Regularizer.R2, o.regularizer);
+		assertSame(TilePlacement.AFFINE, o.tileModel);
+		final String[][] bad = { { "fisheye", "paper", "r2", "affine", "--model 'fisheye': expected one of division, " +
+			"division2, brown, polynomial, auto" }, { "auto", "nm", "r2", "affine", "--objective 'nm': expected one of " +
+				"reprojection, paper" }, { "auto", "paper", "r3", "affine", "--regularizer 'r3': expected one of none, " +
+					"r1, r2, r4" }, { "auto", "paper", "r2", "warp", "--tile-model 'warp': expected one of translation, " +
+						"rigid, similarity, affine" }, { "Division", "paper", "r2", "affine", "--model 'Division'" } };
+		for (final String[] b : bad) {
+			final OverlapLensException e = assertThrows(OverlapLensException.class, () -> new FitOptions().parseChoices(
+				b[0], b[1], b[2], b[3]));
+			assertTrue(e.getMessage().startsWith(b[4]), e.getMessage());
+		}
+	}
+
+	@Test
+	void validateNamesTheOption() {
+		new FitOptions().validate();
+		final FitOptions f = new FitOptions();
+		f.folds = 101;
+		assertEquals("--folds must be 2..100, not 101", assertThrows(OverlapLensException.class, f::validate)
+			.getMessage());
+		final FitOptions l = new FitOptions();
+		l.lambda = -1;
+		assertTrue(assertThrows(OverlapLensException.class, l::validate).getMessage().startsWith("--lambda"));
+		final FitOptions r = new FitOptions();
+		r.regularizer = null;
+		assertTrue(assertThrows(OverlapLensException.class, r::validate).getMessage().startsWith("--regularizer"));
+	}
+
+	@Test
+	void copyIsIndependent() {
+		final FitOptions o = new FitOptions();
+		o.model = ModelChoice.BROWN;
+		o.autoTie = 0.5;
+		final FitOptions c = o.copy();
+		assertNotSame(o, c);
+		assertSame(ModelChoice.BROWN, c.model);
+		assertEquals(0.5, c.autoTie);
+		c.folds = 9;
+		assertEquals(5, o.folds);
+	}
+}
