@@ -15,6 +15,8 @@ import picocli.CommandLine.Model.CommandSpec;
 	description = "Writes a synthetic montage with known distortion and offsets (tiles, TrakEM2 project, truth.json).")
 public final class SynthCommand implements Callable<Integer> {
 
+	private static final SynthPipeline.Options DEFAULTS = new SynthPipeline.Options();
+
 	@Mixin
 	CommonOptions common;
 
@@ -24,12 +26,12 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
 	Path out;
 
-	@Option(names = "--tile", paramLabel = "PX", defaultValue = "2048", description = "Tile width = height (default: ${DEFAULT-VALUE}).")
-	int tile;
+	@Option(names = "--tile", paramLabel = "PX", description = "Tile width = height (default: ${DEFAULT-VALUE}).")
+	int tile = DEFAULTS.tile;
 
-	@Option(names = "--layout", paramLabel = "CxR", defaultValue = "2x2",
+	@Option(names = "--layout", paramLabel = "CxR",
 		description = "Columns x rows; 2x2 is the report's Table 1 scaled to the tile (default: ${DEFAULT-VALUE}).")
-	String layout;
+	String layout = DEFAULTS.columns + "x" + DEFAULTS.rows;
 
 	@Option(names = "--k", paramLabel = "K", description = "Division-model K in px^-2 (default: 2e-11 (12288/tile)^2).")
 	Double k;
@@ -37,26 +39,26 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--center", paramLabel = "X,Y", description = "Distortion centre in tile pixels (default: 0.52,0.48 x tile).")
 	String center;
 
-	@Option(names = "--noise", paramLabel = "SIGMA", defaultValue = "0.02",
+	@Option(names = "--noise", paramLabel = "SIGMA",
 		description = "Gaussian noise sd as a fraction of the full grey range (default: ${DEFAULT-VALUE}).")
-	double noise;
+	double noise = DEFAULTS.noise;
 
-	@Option(names = "--offset-error", paramLabel = "PX", defaultValue = "0",
+	@Option(names = "--offset-error", paramLabel = "PX",
 		description = "Perturb the offsets written to project.xml by up to +-PX per axis (truth keeps the true ones).")
-	double offsetError;
+	double offsetError = DEFAULTS.offsetError;
 
-	@Option(names = "--bit-depth", paramLabel = "8|16", defaultValue = "8", description = "Bits per pixel (default: ${DEFAULT-VALUE}).")
-	int bitDepth;
+	@Option(names = "--bit-depth", paramLabel = "8|16", description = "Bits per pixel (default: ${DEFAULT-VALUE}).")
+	int bitDepth = DEFAULTS.bitDepth;
 
-	@Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed of specimen, noise and offsets (default: ${DEFAULT-VALUE}).")
-	long seed;
+	@Option(names = "--seed", paramLabel = "N", description = "Seed of specimen, noise and offsets (default: ${DEFAULT-VALUE}).")
+	long seed = DEFAULTS.seed;
 
 	@Option(names = "--threads", paramLabel = "N", description = "Rendering threads (default: all cores).")
 	Integer threads;
 
-	@Option(names = "--supersample", paramLabel = "N", defaultValue = "1",
+	@Option(names = "--supersample", paramLabel = "N",
 		description = "Samples per pixel along each axis (default: ${DEFAULT-VALUE}).")
-	int supersample;
+	int supersample = DEFAULTS.supersampling;
 
 	@Option(names = "--texture", paramLabel = "DIR", description = "Folder of real EM images (PNG/TIFF) used as a detail layer.")
 	Path texture;

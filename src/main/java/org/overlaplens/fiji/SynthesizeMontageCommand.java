@@ -16,14 +16,17 @@ import org.scijava.widget.FileWidget;
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Make Synthetic Montage...")
 public class SynthesizeMontageCommand extends OverlapLensCommand {
 
+	/** The command line's defaults. */
+	private static final SynthPipeline.Options DEFAULTS = new SynthPipeline.Options();
+
 	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE)
 	private File out;
 
 	@Parameter(label = "Tile size (px)", min = "64")
-	private int tile = 2048;
+	private int tile = DEFAULTS.tile;
 
 	@Parameter(label = "Layout (columns x rows)")
-	private String layout = "2x2";
+	private String layout = DEFAULTS.columns + "x" + DEFAULTS.rows;
 
 	@Parameter(label = "K (px^-2; empty = the report's regime)", required = false)
 	private String k = "";
@@ -32,16 +35,16 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	private String center = "";
 
 	@Parameter(label = "Noise (fraction of the grey range)", min = "0")
-	private double noise = 0.02;
+	private double noise = DEFAULTS.noise;
 
 	@Parameter(label = "Offset error in the project (px)", min = "0")
-	private double offsetError = 0;
+	private double offsetError = DEFAULTS.offsetError;
 
 	@Parameter(label = "Bit depth", choices = { "8", "16" })
-	private String bitDepth = "8";
+	private String bitDepth = String.valueOf(DEFAULTS.bitDepth);
 
 	@Parameter(label = "Seed")
-	private long seed = 1;
+	private long seed = DEFAULTS.seed;
 
 	@Parameter(label = "Overwrite an existing project")
 	private boolean force = false;

@@ -34,7 +34,7 @@ final class KFold {
 				train[i] = fold[i] >= 0 && fold[i] != f;
 				pr.weight[i] = train[i] ? 1 : 0;
 			}
-			final double[] t = "paper".equals(objective) ? PaperEstimate.refit(d, pr, o, train) :
+			final double[] t = Objective.PAPER.toString().equals(objective) ? PaperEstimate.refit(d, pr, o, train) :
 				LensEstimator.solve(pr, theta);
 			pr.evaluate(t, r, null, rho);
 			for (int i = 0; i < pr.n; i++) if (fold[i] == f) held[h++] = rho[i];

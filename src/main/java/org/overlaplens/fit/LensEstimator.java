@@ -185,7 +185,7 @@ public final class LensEstimator {
 		}
 		d.requireInliers(nIn, pr.parameterCount(), family.toString());
 		theta = solve(pr, theta);
-		return finish(d, pr, o, theta, inlier, rhoBefore, "reprojection", Double.NaN, validate, true);
+		return finish(d, pr, o, theta, inlier, rhoBefore, Objective.REPROJECTION.toString(), Double.NaN, validate, true);
 	}
 
 	/** Builds the LensFit: refuses folded/diverged models, residual stats, covariance, k-fold. */

@@ -36,7 +36,7 @@ final class PaperEstimate {
 		theta[0] = r.k;
 		theta[1] = r.cx;
 		theta[2] = r.cy;
-		final LensFit f = LensEstimator.finish(d, pr, o, theta, all, rhoBefore, "paper", r.meanD, true, false);
+		final LensFit f = LensEstimator.finish(d, pr, o, theta, all, rhoBefore, Objective.PAPER.toString(), r.meanD, true, false);
 		final double dist = Math.hypot(r.cx * 0.5 * d.width, r.cy * 0.5 * d.height);
 		if (dist > Math.max(d.width, d.height)) f.warnings.add(String.format(java.util.Locale.ROOT, "the centre ended " +
 			"%.0f px from the tile middle: the collapse of the report's objective (D shrinks in undistorted space); " +
