@@ -8,7 +8,7 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
 /**
- * The command line of ../shared/spec/cli.md. Each subcommand only parses options and calls one
+ * The command line (README, "Command line"). Each subcommand only parses options and calls one
  * pipeline; errors reach the user as one line on stderr (stack traces only with --debug).
  */
 @Command(name = "overlap-lens", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,

@@ -6,7 +6,7 @@ import java.util.Map;
 import org.overlaplens.OverlapLensException;
 
 /**
- * Reads the "model" object of a result.json (schema in ../shared/spec/cli.md) into a {@link PointMap}
+ * Reads the "model" object of a result.json (one object per {@link LensFamily}) into a {@link PointMap}
  * (distorted -> corrected tile pixels). The families and their fields are {@link LensFamily}'s.
  */
 public final class ModelJson {

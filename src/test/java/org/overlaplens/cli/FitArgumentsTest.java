@@ -1,0 +1,65 @@
+package org.overlaplens.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.lang.reflect.Field;
+import java.lang.reflect.Modifier;
+
+import org.junit.jupiter.api.Test;
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.ModelChoice;
+import org.overlaplens.fit.Objective;
+import org.overlaplens.fit.Regularizer;
+import org.overlaplens.model.TilePlacement;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+
+class FitArgumentsTest {
+
+	@Command(name = "t")
+	static final class WithFitArguments {
+		@Mixin
+		FitArguments fit;
+	}
+
+	static FitOptions parse(final String... args) {
+		final WithFitArguments c = new WithFitArguments();
+		new CommandLine(c).parseArgs(args);
+		final FitOptions o = new FitOptions();
+		o.threads = 3;
+		c.fit.into(o);
+		return o;
+	}
+
+	/** Nothing on the command line: FitOptions' defaults, field by field (threads is not the fit's to set). */
+	@Test
+	void noArgumentsGiveFitOptionsDefaults() throws Exception {
+		final FitOptions parsed = parse(), defaults = new FitOptions();
+		for (final Field f : FitOptions.class.getFields()) {
+			if (Modifier.isStatic(f.getModifiers()) || f.getName().equals("threads")) continue;
+			assertEquals(f.get(defaults), f.get(parsed), f.getName());
+		}
+		assertEquals(3, parsed.threads);
+	}
+
+	@Test
+	void wordsAndNumbersAreParsed() {
+		final FitOptions o = parse("--model", "division2", "--objective", "paper", "--regularizer", "r4", "--lambda",
+			"0.25", "--tile-model", "similarity", "--degree", "7", "--folds", "3", "--seed", "11");
+		assertSame(ModelChoice.DIVISION2, o.model);
+		assertSame(Objective.PAPER, o.objective);
+		assertSame(Regularizer.R4, o.regularizer);
+		assertEquals(0.25, o.lambda);
+		assertSame(TilePlacement.SIMILARITY, o.tileModel);
+		assertEquals(7, o.degree);
+		assertEquals(3, o.folds);
+		assertEquals(11, o.seed);
+		assertEquals("--objective 'lm': expected one of reprojection, paper", assertThrows(OverlapLensException.class,
+			() -> parse("--objective", "lm")).getMessage());
+	}
+}
