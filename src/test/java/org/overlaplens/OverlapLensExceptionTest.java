@@ -47,8 +47,8 @@ class OverlapLensExceptionTest {
 		offsets.put("A", new double[] { 0, 0 });
 		offsets.put("B", new double[] { 900, -2 });
 		final FitOptions o = new FitOptions();
-		o.model = "auto";
-		o.objective = "paper";
+		o.model = org.overlaplens.fit.ModelChoice.AUTO;
+		o.objective = org.overlaplens.fit.Objective.PAPER;
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, sizes,
 			offsets, "A", o));
 		assertEquals(OverlapLensException.Kind.BAD_OPTION, e.kind(), e.getMessage());

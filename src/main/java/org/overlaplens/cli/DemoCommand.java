@@ -35,7 +35,7 @@ public final class DemoCommand implements Callable<Integer> {
 
 	@Override
 	public Integer call() {
-		if (threads != null && threads < 1) throw new OverlapLensException("--threads must be 1 or more");
+		if (threads != null && threads < 1) throw OverlapLensException.badOption("--threads must be 1 or more");
 		final EstimateResult r = DemoPipeline.run(out, threads == null ? Runtime.getRuntime().availableProcessors()
 			: threads, Progress.console(spec.commandLine().getOut()));
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());

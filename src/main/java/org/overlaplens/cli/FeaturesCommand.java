@@ -20,6 +20,8 @@ import picocli.CommandLine.Spec;
 		"(header x,y,scale,orientation,d0..d127; coordinates in the image's pixels, descriptors in OpenCV units).")
 public final class FeaturesCommand implements Callable<Integer> {
 
+	private static final SiftParameters DEFAULTS = new SiftParameters();
+
 	@Mixin
 	CommonOptions common;
 
@@ -44,17 +46,17 @@ public final class FeaturesCommand implements Callable<Integer> {
 	@Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: all cores).")
 	Integer threads;
 
-	@Option(names = "--upright", negatable = true, defaultValue = "true", fallbackValue = "true",
+	@Option(names = "--upright", negatable = true, defaultValue = "" + SiftParameters.UPRIGHT, fallbackValue = "true",
 		description = "All orientations 0 (tiles of one camera share orientation; default on). --no-upright " +
 			"assigns Lowe's dominant orientations.")
 	boolean upright;
 
 	@Option(names = "--upsample", description = "Double the image first (more, finer features; slower).")
-	boolean upsample;
+	boolean upsample = DEFAULTS.upsample;
 
-	@Option(names = "--contrast-threshold", defaultValue = "0.04",
+	@Option(names = "--contrast-threshold",
 		description = "OpenCV-style contrast threshold on [0,1] intensities (default ${DEFAULT-VALUE}).")
-	double contrastThreshold;
+	double contrastThreshold = DEFAULTS.contrastThreshold;
 
 	@Override
 	public Integer call() {
@@ -63,7 +65,7 @@ public final class FeaturesCommand implements Callable<Integer> {
 		p.upsample = upsample;
 		p.contrastThreshold = contrastThreshold;
 		final int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-		if (n < 1) throw new OverlapLensException("--threads must be at least 1, got " + n);
+		if (n < 1) throw OverlapLensException.badOption("--threads must be at least 1, got " + n);
 		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out, force);
 		spec.commandLine().getOut().println(count + " features -> " + out);
 		return 0;
@@ -71,15 +73,15 @@ public final class FeaturesCommand implements Callable<Integer> {
 
 	static Region parseRoi(final String s) {
 		final String[] f = s.split(",");
-		if (f.length != 4) throw new OverlapLensException("--roi must be X,Y,W,H, got '" + s + "'");
+		if (f.length != 4) throw OverlapLensException.badOption("--roi must be X,Y,W,H, got '" + s + "'");
 		try {
 			final int x = Integer.parseInt(f[0].trim()), y = Integer.parseInt(f[1].trim());
 			final int w = Integer.parseInt(f[2].trim()), h = Integer.parseInt(f[3].trim());
-			if (w <= 0 || h <= 0) throw new OverlapLensException("--roi width and height must be positive, got '" + s + "'");
+			if (w <= 0 || h <= 0) throw OverlapLensException.badOption("--roi width and height must be positive, got '" + s + "'");
 			return new Region(x, y, w, h);
 		}
 		catch (final NumberFormatException e) {
-			throw new OverlapLensException("--roi must be four integers X,Y,W,H, got '" + s + "'");
+			throw OverlapLensException.badOption("--roi must be four integers X,Y,W,H, got '" + s + "'");
 		}
 	}
 }

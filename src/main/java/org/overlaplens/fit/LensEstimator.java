@@ -6,9 +6,8 @@ import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
-import org.overlaplens.model.BrownConradyModel;
+import org.overlaplens.model.LensFamily;
 import org.overlaplens.model.LensModel;
-import org.overlaplens.model.PolynomialModel;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.util.Parallel;
 
@@ -67,39 +66,39 @@ public final class LensEstimator {
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);
 		try (Parallel parallel = new Parallel(options.threads)) {
-			if ("auto".equals(options.model)) return auto(data, options, parallel);
-			return fitFamily(data, options, options.model, null, options.folds, parallel);
+			if (options.model == ModelChoice.AUTO) return auto(data, options, parallel);
+			return fitFamily(data, options, options.model.family(), null, options.folds, parallel);
 		}
 	}
 
 	/** Every family, each with k-fold (5 folds unless options say 2 or more): the simplest near-best wins. */
 	static LensFit auto(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
-		if (!"reprojection".equals(o.objective))
+		if (o.objective != Objective.REPROJECTION)
 			throw OverlapLensException.badOption("--model auto needs the reprojection objective");
 		final int folds = o.folds < 2 ? 5 : o.folds;
 		final List<LensFit.Candidate> cands = new ArrayList<>();
 		final List<LensFit> fits = new ArrayList<>();
 		LensFit division = null;
 		OverlapLensException.Kind firstRefusal = null; // the kind of the error the first family's refusal quotes
-		for (final String family : FitOptions.FAMILIES) {
+		for (final LensFamily family : LensFamily.values()) {
 			try {
 				// division2 nests division: start it from division's optimum (K2 = 0), which saves
 				// the slow crawl along its nearly degenerate K1-K2 valley
 				double[] start = null;
-				if ("division2".equals(family) && division != null) {
+				if (family == LensFamily.DIVISION2 && division != null) {
 					final double[] d = division.model.parameters();
 					start = new double[] { d[0], 0, d[1], d[2] };
 				}
 				final LensFit f = fitFamily(data, o, family, start, folds, parallel);
-				if ("division".equals(family)) division = f;
+				if (family == LensFamily.DIVISION) division = f;
 				fits.add(f);
-				cands.add(new LensFit.Candidate(family, f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
+				cands.add(new LensFit.Candidate(family.toString(), f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
 					null));
 			}
 			catch (final OverlapLensException e) {
 				if (fits.isEmpty()) firstRefusal = e.kind();
 				fits.add(null);
-				cands.add(new LensFit.Candidate(family, template(family, data.width, data.height, o.degree)
+				cands.add(new LensFit.Candidate(family.toString(), template(family, data.width, data.height, o.degree)
 					.parameterCount(), Double.NaN, Double.NaN, 0, e.getMessage()));
 			}
 		}
@@ -117,36 +116,26 @@ public final class LensEstimator {
 	}
 
 	/** The identity model of a family. */
-	public static LensModel template(final String family, final int width, final int height, final int degree) {
-		switch (family) {
-			case "division": return new RadialDivisionModel(width, height, 1, new double[3]);
-			case "division2": return new RadialDivisionModel(width, height, 2, new double[4]);
-			case "brown": return new BrownConradyModel(width, height, new double[4]);
-			case "polynomial": return PolynomialModel.identity(width, height, degree);
-			default:
-				throw new OverlapLensException("model '" + family + "' is not known (division, division2, brown, " +
-					"polynomial, auto)");
-		}
+	public static LensModel template(final LensFamily family, final int width, final int height, final int degree) {
+		return family.identity(width, height, degree);
 	}
 
 	/** One family; start = the model's initial normalised parameters (null: the identity). */
-	static LensFit fitFamily(final IndexedMatches d, final FitOptions o, final String family, final double[] start,
+	static LensFit fitFamily(final IndexedMatches d, final FitOptions o, final LensFamily family, final double[] start,
 		final int folds, final Parallel parallel)
 	{
 		final ReprojectionProblem pr = new ReprojectionProblem(d, template(family, d.width, d.height, o.degree),
 			o.tileModel);
-		d.requireEnough(pr.parameterCount(), family, o.tileModel.label());
+		d.requireEnough(pr.parameterCount(), family.toString(), o.tileModel.label());
 		final Estimator e = estimator(d, pr, o, start, family, parallel);
 		return FitSummary.of(d, pr, e, e.fit(), folds, o.seed);
 	}
 
 	/** The estimator options.objective names. */
 	static Estimator estimator(final IndexedMatches d, final ReprojectionProblem pr, final FitOptions o,
-		final double[] start, final String family, final Parallel parallel)
+		final double[] start, final LensFamily family, final Parallel parallel)
 	{
-		if ("paper".equals(o.objective)) return new MeanDistanceEstimator(d, pr, o);
-		if (!"reprojection".equals(o.objective))
-			throw new OverlapLensException("objective '" + o.objective + "' is not known (reprojection, paper)");
-		return new ReprojectionEstimator(d, pr, o, start, family, parallel);
+		if (o.objective == Objective.PAPER) return new MeanDistanceEstimator(d, pr, o);
+		return new ReprojectionEstimator(d, pr, o, start, family.toString(), parallel);
 	}
 }

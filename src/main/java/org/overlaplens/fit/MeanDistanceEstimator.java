@@ -3,6 +3,7 @@ package org.overlaplens.fit;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.overlaplens.model.LensFamily;
 import org.overlaplens.OverlapLensException;
 
 /**
@@ -22,7 +23,7 @@ final class MeanDistanceEstimator implements Estimator {
 
 	/** Refuses a template other than the one-term division model (eq. 1-2). */
 	MeanDistanceEstimator(final IndexedMatches data, final ReprojectionProblem problem, final FitOptions options) {
-		if (problem.template.parameterCount() != 3 || !"division".equals(problem.template.type()))
+		if (problem.template.parameterCount() != 3 || !LensFamily.DIVISION.toString().equals(problem.template.type()))
 			throw new OverlapLensException("the paper objective fits the division model only (eq. 1-2)");
 		this.data = data;
 		this.problem = problem;
@@ -31,12 +32,12 @@ final class MeanDistanceEstimator implements Estimator {
 
 	@Override
 	public String objective() {
-		return "paper";
+		return Objective.PAPER.toString();
 	}
 
 	/** The objective of eq. 3-6 on the matches where use[i] (null: all), offsets as given. */
 	static MeanDistanceObjective objective(final IndexedMatches d, final FitOptions o, final boolean[] use) {
-		final int sigma = MeanDistanceObjective.sigma(o.regularizer);
+		final int sigma = o.regularizer.sigma;
 		if (sigma < 0) throw new OverlapLensException("regularizer '" + o.regularizer + "' is not known (none, r1, " +
 			"r2, r4)");
 		final double[] ox = new double[d.ids.size()], oy = new double[d.ids.size()];

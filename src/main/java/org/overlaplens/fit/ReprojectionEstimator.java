@@ -53,7 +53,7 @@ final class ReprojectionEstimator implements Estimator {
 
 	@Override
 	public String objective() {
-		return "reprojection";
+		return Objective.REPROJECTION.toString();
 	}
 
 	@Override

@@ -78,8 +78,8 @@ public final class ApplyPipeline {
 	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
 		final int degree, final Options options, final Progress progress)
 	{
-		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
-		if (options.replace && options.append) throw new OverlapLensException("--replace and --append exclude each other");
+		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
+		if (options.replace && options.append) throw OverlapLensException.badOption("--replace and --append exclude each other");
 		// the output is never an input, whatever --force says; nor an existing file without it
 		TrakEM2ProjectWriter.refuseInput(project, out);
 		AtomicFiles.refuseInput(resultJson, out, "--model file");
@@ -118,7 +118,7 @@ public final class ApplyPipeline {
 		final int[] tile, final Path out, final boolean forceSize, final int degree, final Options options,
 		final Progress progress)
 	{
-		if (degree < 1 || degree > 12) throw new OverlapLensException("--degree must be 1..12, is " + degree);
+		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
 		if (map instanceof LensModel) {
 			final String fold = ((LensModel) map).foldProblem();
 			if (fold != null) throw OverlapLensException.inFile(p.file, "refusing to write the model: " + fold);

@@ -44,7 +44,7 @@ final class EstimateOutputs {
 		ao.replace = true;
 		ao.createMipmaps = false;
 		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, layer.fit.model, layer.fit.model.type(),
-			layer.placed.tileSize(), pending, false, o.degree, ao, progress.warningsOnly());
+			layer.placed.tileSize(), pending, false, o.fit.degree, ao, progress.warningsOnly());
 		final Map<String, Object> result = ResultJson.build(layer.fit, NonLinearTransformJson.of(applied.fit));
 		addWarnings(result, layer.placementWarnings);
 		addWarnings(result, layer.layerWarnings);

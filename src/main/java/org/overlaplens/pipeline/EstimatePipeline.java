@@ -114,7 +114,7 @@ public final class EstimatePipeline {
 		final int n = patches.size();
 
 		// 1. SIFT once per tile, only in its overlaps plus a margin that covers the offset tolerance
-		final SiftParameters sift = new SiftParameters();
+		final SiftParameters sift = o.sift.copy();
 		final double margin = o.offsetTolerance + Math.max(o.window, o.analysisWindow) + 8;
 		final List<List<Rect>> regions = new ArrayList<>();
 		for (int i = 0; i < n; i++) regions.add(OverlapFinder.featureRegion(i, overlaps, margin));
@@ -194,9 +194,10 @@ public final class EstimatePipeline {
 	/** 5. The fit: a problem of the data is one of this project's tiles (named), an option error stays one. */
 	private void fit(final LayerEstimate r) {
 		timer.start("fit");
-		r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.tileModel));
+		r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.fit.tileModel.toString()));
 		for (final String w : r.placementWarnings) progress.warning(w);
-		if (o.folds > r.matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.folds + " is more " +
+		if (o.fit.folds > r.matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.fit.folds +
+			" is more " +
 			"than the " + r.matches.size() + " matches found; use fewer folds");
 		try {
 			r.fit = r.placed.fit(r.matches, o.fitOptions());
@@ -248,7 +249,7 @@ public final class EstimatePipeline {
 		r.sweep = new LayerEstimate.Sweep(ids.get(1), dxs, dys, OffsetSweep.run(base, moved, dxs, dys, o.threads));
 		final OffsetSweep.Row best = OffsetSweep.best(r.sweep.rows);
 		progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
-			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.regularizer, best.d, EstimateReport.fmt(best.dx),
+			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.fit.regularizer, best.d, EstimateReport.fmt(best.dx),
 			EstimateReport.fmt(best.dy), best.k, best.xc, best.yc));
 		timer.stop();
 	}

@@ -18,12 +18,12 @@ public final class SweepRange {
 
 	public static SweepRange parse(final String option, final String text) {
 		final String[] f = text.split(":");
-		if (f.length != 3) throw new OverlapLensException(option + " '" + text + "': expected START:STOP:STEP");
+		if (f.length != 3) throw OverlapLensException.badOption(option + " '" + text + "': expected START:STOP:STEP");
 		try {
 			return new SweepRange(Double.parseDouble(f[0]), Double.parseDouble(f[1]), Double.parseDouble(f[2]));
 		}
 		catch (final NumberFormatException e) {
-			throw new OverlapLensException(option + " '" + text + "': expected three numbers START:STOP:STEP");
+			throw OverlapLensException.badOption(option + " '" + text + "': expected three numbers START:STOP:STEP");
 		}
 	}
 

@@ -164,21 +164,21 @@ public final class SynthPipeline {
 	}
 
 	private static void check(final Options o) {
-		if (o.out == null) throw new OverlapLensException("--out is required");
-		if (o.tile < 64 || o.tile > 32768) throw new OverlapLensException("--tile must be 64 to 32768 px");
+		if (o.out == null) throw OverlapLensException.badOption("--out is required");
+		if (o.tile < 64 || o.tile > 32768) throw OverlapLensException.badOption("--tile must be 64 to 32768 px");
 		if (o.columns < 1 || o.rows < 1 || (long) o.columns * o.rows > 10000)
-			throw new OverlapLensException("--layout must be CxR with 1 to 10000 tiles");
-		if (o.bitDepth != 8 && o.bitDepth != 16) throw new OverlapLensException("--bit-depth must be 8 or 16");
+			throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");
+		if (o.bitDepth != 8 && o.bitDepth != 16) throw OverlapLensException.badOption("--bit-depth must be 8 or 16");
 		if (!(o.noise >= 0 && o.noise <= 1))
-			throw new OverlapLensException("--noise must be in [0, 1] (a fraction of the full grey range)");
+			throw OverlapLensException.badOption("--noise must be in [0, 1] (a fraction of the full grey range)");
 		if (!(o.offsetError >= 0) || !Double.isFinite(o.offsetError))
-			throw new OverlapLensException("--offset-error must be a non-negative number of pixels");
-		if (o.k != null && !Double.isFinite(o.k)) throw new OverlapLensException("--k must be a finite number");
+			throw OverlapLensException.badOption("--offset-error must be a non-negative number of pixels");
+		if (o.k != null && !Double.isFinite(o.k)) throw OverlapLensException.badOption("--k must be a finite number");
 		if (o.center != null && (o.center.length != 2 || !Double.isFinite(o.center[0]) || !Double.isFinite(o.center[1])))
-			throw new OverlapLensException("--center must be X,Y in tile pixels");
-		if (o.threads < 1) throw new OverlapLensException("--threads must be at least 1");
-		if (o.supersampling < 1 || o.supersampling > 8) throw new OverlapLensException("--supersample must be 1 to 8");
-		if (Math.abs(o.seed) > (1L << 53)) throw new OverlapLensException("--seed must be below 2^53 in magnitude");
+			throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
+		if (o.threads < 1) throw OverlapLensException.badOption("--threads must be at least 1");
+		if (o.supersampling < 1 || o.supersampling > 8) throw OverlapLensException.badOption("--supersample must be 1 to 8");
+		if (Math.abs(o.seed) > (1L << 53)) throw OverlapLensException.badOption("--seed must be below 2^53 in magnitude");
 	}
 
 	/** "CxR" (e.g. 2x2) as {columns, rows}. */
@@ -190,7 +190,7 @@ public final class SynthPipeline {
 		catch (final NumberFormatException e) {
 			// falls through to the message
 		}
-		throw new OverlapLensException("--layout must be CxR, e.g. 2x2 or 3x2 (got '" + s + "')");
+		throw OverlapLensException.badOption("--layout must be CxR, e.g. 2x2 or 3x2 (got '" + s + "')");
 	}
 
 	/** "X,Y" as {x, y}; {@code option} names it in the message. */

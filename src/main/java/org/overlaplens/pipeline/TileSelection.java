@@ -56,10 +56,10 @@ final class TileSelection {
 			if (i < 0 || i >= all.size()) throw OverlapLensException.inFile(file, "--tiles index " + i +
 				" is out of range: layer z=" + zText(layer.z) + " has " + all.size() + " patches (0.." +
 				(all.size() - 1) + ")");
-			if (!seen.add(i)) throw new OverlapLensException("--tiles lists index " + i + " twice");
+			if (!seen.add(i)) throw OverlapLensException.badOption("--tiles lists index " + i + " twice");
 			chosen.add(all.get(i));
 		}
-		if (chosen.size() < 2) throw new OverlapLensException("--tiles needs at least two tiles that overlap");
+		if (chosen.size() < 2) throw OverlapLensException.badOption("--tiles needs at least two tiles that overlap");
 		final TrakEM2Patch first = chosen.get(0);
 		for (final TrakEM2Patch p : chosen) {
 			if (p.oWidth != first.oWidth || p.oHeight != first.oHeight) throw OverlapLensException.inFile(file,

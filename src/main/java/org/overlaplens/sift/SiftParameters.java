@@ -2,9 +2,12 @@ package org.overlaplens.sift;
 
 /**
  * SIFT settings, named as mpicbg's Fiji users know them, plus Lowe's/OpenCV's thresholds. The defaults
- * work at full resolution: unlike Fiji's maxOctaveSize 1024, nothing is shrunk silently.
+ * work at full resolution: unlike Fiji's maxOctaveSize 1024, nothing is shrunk silently. Serializable so
+ * that the Spark job sends the driver's settings to its executors as they are.
  */
-public final class SiftParameters {
+public final class SiftParameters implements Cloneable, java.io.Serializable {
+
+	private static final long serialVersionUID = 1L;
 
 	/** Blur of each octave's first level, in that octave's pixels (Lowe: 1.6). */
 	public double initialSigma = 1.6;
@@ -31,25 +34,20 @@ public final class SiftParameters {
 	 * shifted renderings and real EM crops it matched 1-3% more distinct points than rotation-invariant
 	 * features from 22-27% fewer features (no duplicates per extra orientation), hence the default.
 	 */
-	public boolean upright = true;
+	public boolean upright = UPRIGHT;
+	/** The default of {@link #upright}, a constant for the command line's negatable --upright. */
+	public static final boolean UPRIGHT = true;
 	/** Pixels read beyond a region of interest so filters near its border see real data. */
 	public int roiMargin = 64;
 
+	/** An independent copy (every field is a value). */
 	public SiftParameters copy() {
-		final SiftParameters p = new SiftParameters();
-		p.initialSigma = initialSigma;
-		p.inputSigma = inputSigma;
-		p.steps = steps;
-		p.minOctaveSize = minOctaveSize;
-		p.maxOctaveSize = maxOctaveSize;
-		p.fdSize = fdSize;
-		p.fdBins = fdBins;
-		p.contrastThreshold = contrastThreshold;
-		p.edgeThreshold = edgeThreshold;
-		p.upsample = upsample;
-		p.upright = upright;
-		p.roiMargin = roiMargin;
-		return p;
+		try {
+			return (SiftParameters) clone();
+		}
+		catch (final CloneNotSupportedException e) {
+			throw new AssertionError(e);
+		}
 	}
 
 	/** Throws IllegalArgumentException naming the first setting out of range. */

@@ -29,7 +29,7 @@ public final class BenchSweep {
 		off.put("T1", new double[] { s.offsets.get("T1")[0] + 5, s.offsets.get("T1")[1] - 3 });
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		System.out.println(m.size() + " matches; truth K 3e-9, centre (1060, 990); T1 offset error (+5, -3)");
-		for (final String reg : new String[] { "none", "r1", "r2", "r4" }) {
+		for (final Regularizer reg : Regularizer.values()) {
 			final FitOptions o = new FitOptions();
 			o.regularizer = reg;
 			final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);

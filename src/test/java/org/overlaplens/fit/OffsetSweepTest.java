@@ -36,7 +36,7 @@ class OffsetSweepTest {
 		final java.util.Map<String, double[]> off = new java.util.LinkedHashMap<>(s.offsets);
 		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
 		final FitOptions o = new FitOptions();
-		o.regularizer = "r2";
+		o.regularizer = Regularizer.R2;
 		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		assertEquals(1, SweepObjective.tileIndex(m, "T0", "T1"));
@@ -61,7 +61,7 @@ class OffsetSweepTest {
 		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 495);
 		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 4);
 		final FitOptions o = new FitOptions();
-		o.regularizer = "r2";
+		o.regularizer = Regularizer.R2;
 		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", o);
 		final double[] dxs = { -4, 0, 4 }, dys = { -2, 2 };
 		final List<OffsetSweep.Row> one = OffsetSweep.run(f, 1, dxs, dys, 1), two = OffsetSweep.run(f, 1, dxs, dys, 3);

@@ -56,7 +56,7 @@ class AnalysisCsvTest {
 		final SyntheticMatches s = new SyntheticMatches(1024, 1024).tile("T0", 0, 0).tile("T1", 920, -2);
 		final List<PointMatch> m = s.matches(RadialDivisionModel.division(1024, 1024, 1e-8, 530, 500), 2000, 0.2, 0, 3);
 		final FitOptions o = new FitOptions();
-		o.regularizer = "r2";
+		o.regularizer = org.overlaplens.fit.Regularizer.R2;
 		final List<OffsetSweep.Row> rows = OffsetSweep.run(SweepObjective.of(m, s.sizes, s.offsets, "T0", o), 1,
 			new double[] { -2, 0, 2.5 }, new double[] { 0 });
 		final Path csv = dir.resolve("sweep.csv");
