@@ -36,7 +36,7 @@ public final class Main implements Runnable {
 		final CommandLine cl = new CommandLine(new Main());
 		cl.setOut(out);
 		cl.setErr(err);
-		// bad usage: one line and where to look, not the whole usage text (cli.md: a one-line message)
+		// bad usage: one line and where to look, not the whole usage text (docs/cli.md: a one-line message)
 		cl.setParameterExceptionHandler((ex, a) -> {
 			final CommandLine c = ex.getCommandLine();
 			err.println((c.getParent() == null ? "overlap-lens" : "overlap-lens " + c.getCommandName()) + ": " + ex

@@ -8,7 +8,7 @@ import org.overlaplens.model.TilePlacement;
  * corrected, placed in the montage by B's placement, taken back into A's corrected frame by A's inverse
  * placement and through the inverse correction into A's raw pixels, and compared with the observed a;
  * and the same from A to B. Measuring in raw pixels is what makes the model unable to win by shrinking
- * everything (the collapse of the report's D, see method.md): a scale of the correction cancels.
+ * everything (the collapse of the report's D, see docs/method.md): a scale of the correction cancels.
  * Each direction enters with weight 1/sqrt(2), so the sum of squares counts each match once, as the
  * pairwise ML residual would (noise in both points), and J^T J is the Fisher information times 2 sigma^2.
  * <p>

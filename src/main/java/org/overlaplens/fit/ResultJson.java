@@ -10,7 +10,7 @@ import org.overlaplens.model.LensModel;
 import org.overlaplens.model.RadialDivisionModel;
 
 /**
- * result.json of ../shared/spec/cli.md from a {@link LensFit}: the required keys exactly as specified
+ * result.json of docs/cli.md from a {@link LensFit}: the required keys exactly as specified
  * (model with type, parameters, center, tile_size, standard_error; offsets; residual_px before / after /
  * heldout_after; matches; nonlinear_transform), plus correlation, condition number, placements,
  * candidates and warnings. No timings (results must be reproducible byte for byte).

@@ -18,7 +18,7 @@ import ij.ImagePlus;
 import ij.process.ImageProcessor;
 
 /**
- * Loads real EM images (e.g. ../shared/data/isbi2012-sstem/*.png) as the specimen's detail layer:
+ * Loads real EM images (e.g. the ISBI 2012 ssTEM training images) as the specimen's detail layer:
  * every PNG/TIFF in a folder, in name order, of the same height as the first, joined side by side.
  */
 public final class TextureImages {

@@ -16,7 +16,7 @@ import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.CsvWriter;
 
 /**
- * matches.csv of ../shared/spec/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per
+ * matches.csv of docs/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per
  * pairwise correspondence, raw pixel coordinates. Also the input of {@code fit}, so reading is strict:
  * any malformed row is refused with its line number.
  */

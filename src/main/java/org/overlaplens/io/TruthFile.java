@@ -7,20 +7,20 @@ import java.nio.file.Path;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 
-/** truth.json of a synthetic montage ({@link Truth#toJson} and {@link Truth#fromJson}), with one-line errors naming the file. */
+/** truth.json of a synthetic montage ({@link MontageTruth#toJson} and {@link MontageTruth#fromJson}), with one-line errors naming the file. */
 public final class TruthFile {
 
 	private TruthFile() {}
 
-	public static void write(final Path file, final Truth truth) {
+	public static void write(final Path file, final MontageTruth truth) {
 		AtomicFiles.writeString(file, Json.write(truth.toJson()));
 	}
 
-	public static Truth read(final Path file) {
+	public static MontageTruth read(final Path file) {
 		final String text;
 		try {
 			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
@@ -38,6 +38,6 @@ public final class TruthFile {
 		if (!(root instanceof Map)) throw OverlapLensException.inFile(file, "truth.json must hold a JSON object");
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> m = (Map<String, Object>) root;
-		return Truth.fromJson(m, file);
+		return MontageTruth.fromJson(m, file);
 	}
 }

@@ -4,7 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 
 /**
  * {@code demo}: a small synthetic montage with known distortion (the report's Table 1 geometry scaled to
@@ -34,7 +34,7 @@ public final class DemoPipeline {
 			"--out", estimate.toString());
 		final EstimateResult r = new EstimatePipeline(o, progress).run();
 
-		final Truth t = m.truth;
+		final MontageTruth t = m.truth;
 		final double[] c = EstimateFigures.centre(r.fit());
 		progress.stage("demo", String.format(Locale.ROOT, "truth K = %.4g, centre (%.1f, %.1f); estimated K = %.4g " +
 			"(%+.2f%%), centre (%.1f, %.1f)", t.k, t.centerX, t.centerY, r.fit().modelValues[0], 100 * (r.fit().modelValues[

@@ -19,6 +19,7 @@ import org.overlaplens.match.OverlapFinder;
 import org.overlaplens.match.Rect;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.TranslationEstimate;
+import org.overlaplens.model.TilePlacement;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
@@ -194,7 +195,7 @@ public final class EstimatePipeline {
 	/** 5. The fit: a problem of the data is one of this project's tiles (named), an option error stays one. */
 	private void fit(final LayerEstimate r) {
 		timer.start("fit");
-		r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.fit.tileModel.toString()));
+		r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.fit.tileModel));
 		for (final String w : r.placementWarnings) progress.warning(w);
 		if (o.fit.folds > r.matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.fit.folds +
 			" is more " +
@@ -263,7 +264,7 @@ public final class EstimatePipeline {
 	 * Tiles whose patch affines differ from the fixed tile's in rotation, scale or shear (e.g. after a rigid
 	 * montage in TrakEM2) cannot be placed by offsets alone: the difference would be read as lens distortion.
 	 */
-	static List<String> linearPartWarnings(final List<TileGeometry> tiles, final String tileModel) {
+	static List<String> linearPartWarnings(final List<TileGeometry> tiles, final TilePlacement tileModel) {
 		final List<String> w = new ArrayList<>();
 		final double[] a0 = tiles.get(0).affine();
 		for (final TileGeometry t : tiles) {
@@ -271,7 +272,7 @@ public final class EstimatePipeline {
 			double d = 0;
 			for (int i = 0; i < 4; i++) d = Math.max(d, Math.abs(a[i] - a0[i]));
 			// 1e-4 is 0.2 px across a 2048 px tile
-			if (d > 1e-4 && tileModel.equals("translation")) w.add(String.format(Locale.ROOT, "patch %s is rotated or " +
+			if (d > 1e-4 && tileModel == TilePlacement.TRANSLATION) w.add(String.format(Locale.ROOT, "patch %s is rotated or " +
 				"scaled relative to the fixed tile %s (affines differ by up to %.2g): with --tile-model translation that " +
 				"difference is read as lens distortion; use --tile-model rigid, similarity or affine, or estimate on the " +
 				"project before montage alignment", t.id, tiles.get(0).id, d));

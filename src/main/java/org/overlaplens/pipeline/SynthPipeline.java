@@ -16,13 +16,13 @@ import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
 import org.overlaplens.synth.TextureLayer;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.io.TruthFile;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 
 /**
  * The work of `synth`: renders a synthetic montage with known distortion and offsets into a folder:
- * one TIFF per tile (tile_rR_cC.tif), truth.json ({@link Truth}) and a TrakEM2 project.xml placing the
+ * one TIFF per tile (tile_rR_cC.tif), truth.json ({@link MontageTruth}) and a TrakEM2 project.xml placing the
  * tiles at the (optionally perturbed) offsets. project.xml is written last, so its presence means the
  * montage is complete.
  */
@@ -64,10 +64,10 @@ public final class SynthPipeline {
 	public static final class Result {
 		public final Path folder, project, truthFile;
 		public final List<Path> tiles;
-		public final Truth truth;
+		public final MontageTruth truth;
 		public final double seconds;
 
-		Result(final Path folder, final Path project, final Path truthFile, final List<Path> tiles, final Truth truth,
+		Result(final Path folder, final Path project, final Path truthFile, final List<Path> tiles, final MontageTruth truth,
 			final double seconds)
 		{
 			this.folder = folder;
@@ -134,7 +134,7 @@ public final class SynthPipeline {
 
 		// offsets written to the XML: the first tile stays exact, the others move by up to +-offsetError
 		final SplittableRandom random = new SplittableRandom(o.seed ^ 0x0FF5E7L);
-		final List<Truth.TileTruth> tiles = new ArrayList<>();
+		final List<MontageTruth.TileTruth> tiles = new ArrayList<>();
 		final List<TrakEM2ProjectCreator.NewPatch> patches = new ArrayList<>();
 		final List<Path> files = new ArrayList<>();
 		for (final MontageGeometry.Tile t : geometry.tiles()) {
@@ -144,7 +144,7 @@ public final class SynthPipeline {
 				ey = o.offsetError * (2 * random.nextDouble() - 1);
 			}
 			final String file = t.name + ".tif";
-			tiles.add(new Truth.TileTruth(patchOid(t.index), t.name, file, t.row, t.column, t.x, t.y, t.x + ex, t.y + ey));
+			tiles.add(new MontageTruth.TileTruth(patchOid(t.index), t.name, file, t.row, t.column, t.x, t.y, t.x + ex, t.y + ey));
 			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, o.tile, o.bitDepth == 8 ? 0 : 1, 0,
 				synth.maxValue(), t.x + ex, t.y + ey));
 			final Path path = dir.resolve(file);
@@ -155,7 +155,7 @@ public final class SynthPipeline {
 				tiff.finish();
 			});
 		}
-		final Truth truth = new Truth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
+		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
 			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles);
 		final Path truthFile = dir.resolve(TRUTH);
 		TruthFile.write(truthFile, truth);

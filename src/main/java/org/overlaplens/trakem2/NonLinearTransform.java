@@ -6,7 +6,7 @@ import org.overlaplens.model.PointMap;
 
 /**
  * The data string of TrakEM2's {@code lenscorrection.NonLinearTransform} (the same maths as
- * {@code mpicbg.trakem2.transform.NonLinearCoordinateTransform}), see ../shared/spec/trakem2.md:
+ * {@code mpicbg.trakem2.transform.NonLinearCoordinateTransform}), see docs/trakem2.md:
  * {@code d L b0x b0y ... b(L-1)x b(L-1)y normMean[0..L-1] normVar[0..L-1] width height}, with the
  * features f_k = (m_k - normMean[k]) / normVar[k] of the monomials m = x, y, x^2, xy, y^2, x^3, ...
  * and a last, constant feature 100.

@@ -10,7 +10,7 @@ import org.overlaplens.util.AtomicFiles;
 /**
  * Writes a new TrakEM2 project: one layer holding one patch per tile, each placed by a pure
  * translation, with the header, DOCTYPE and elements TrakEM2's loader needs (see
- * ../shared/spec/trakem2.md). Used by the synthetic montage generator and by tests.
+ * docs/trakem2.md). Used by the synthetic montage generator and by tests.
  */
 public final class TrakEM2ProjectCreator {
 

@@ -17,7 +17,7 @@ import org.overlaplens.model.PointMap;
 
 /**
  * Writes a corrected copy of a TrakEM2 project by editing its original text: for each corrected patch
- * only width, height, transform (the bounding-box rule of ../shared/spec/trakem2.md), the dropped
+ * only width, height, transform (the bounding-box rule of docs/trakem2.md), the dropped
  * ct_id and the new coordinate-transform child change; the DOCTYPE gains missing ict_* declarations and
  * the project a new unuid and mipmaps folder (so TrakEM2 regenerates its previews). Every other byte -
  * comments, attribute order and layout, unknown elements - stays as it was. Never overwrites the input.

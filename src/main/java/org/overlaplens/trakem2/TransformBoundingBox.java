@@ -6,7 +6,7 @@ import org.overlaplens.model.PointMap;
  * The bounding box TrakEM2 gives a patch with a coordinate transform: the box of the transformed
  * vertices of its TransformMesh (rows of vertices alternating with half-offset rows), with
  * box.x = (int) xMin, box.y = (int) yMin (truncation, not floor) and the size ceil(max - min).
- * See ../shared/spec/trakem2.md.
+ * See docs/trakem2.md.
  */
 public final class TransformBoundingBox {
 

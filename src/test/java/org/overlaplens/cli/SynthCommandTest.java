@@ -10,7 +10,7 @@ import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 
 class SynthCommandTest {
 
@@ -25,7 +25,7 @@ class SynthCommandTest {
 			"--center", "60,70", "--noise", "0.01", "--seed", "7", "--threads", "1");
 		assertEquals(0, rc, err.toString());
 		assertTrue(out.toString().startsWith("synth: wrote 3 tiles of 128x128"), out.toString());
-		final Truth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
+		final MontageTruth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(1e-7, t.k);
 		assertEquals(60, t.centerX);
 		assertEquals(70, t.centerY);

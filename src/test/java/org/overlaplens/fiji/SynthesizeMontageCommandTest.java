@@ -11,7 +11,7 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import org.scijava.Context;
 import org.scijava.command.CommandModule;
@@ -36,11 +36,11 @@ class SynthesizeMontageCommandTest {
 		final CommandModule m = context.service(CommandService.class).run(SynthesizeMontageCommand.class, true, "out",
 			dir.toFile(), "tile", 256, "layout", "2x1", "k", "1e-7", "seed", 7L).get();
 		assertFalse(m.isCanceled(), String.valueOf(m.getCancelReason()));
-		final Truth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
+		final MontageTruth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(1e-7, t.k);
 		assertEquals(2, t.tiles().size());
 		assertEquals(2, TrakEM2ProjectReader.read(dir.resolve("project.xml")).patches().size());
-		for (final Truth.TileTruth tile : t.tiles()) assertTrue(Files.isRegularFile(dir.resolve(tile.file)));
+		for (final MontageTruth.TileTruth tile : t.tiles()) assertTrue(Files.isRegularFile(dir.resolve(tile.file)));
 	}
 
 	@Test

@@ -12,7 +12,7 @@ import org.overlaplens.model.TilePlacement;
  * sigma per coordinate in both points of a match, the pairwise raw-pixel residual has covariance
  * 2 sigma^2 per coordinate, so the Fisher information is J^T J / (2 sigma^2) with J the Jacobian of
  * {@link ReprojectionProblem} (each match counted once) at the truth, on noise-free matches. Placements
- * are unknowns (estimated jointly), as in method.md's table. Only the tests and the benchmark use it, so it
+ * are unknowns (estimated jointly), as in docs/method.md's table. Only the tests and the benchmark use it, so it
  * lives beside them.
  */
 public final class CramerRao {

@@ -13,13 +13,13 @@ import java.util.Arrays;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 
 class TruthFileTest {
 
-	private static Truth sample() {
-		return new Truth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, null, Arrays
-			.asList(new Truth.TileTruth("5", "tile_r0_c0", "tile_r0_c0.tif", 0, 0, 0, 0, 0, 0), new Truth.TileTruth("6",
+	private static MontageTruth sample() {
+		return new MontageTruth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, null, Arrays
+			.asList(new MontageTruth.TileTruth("5", "tile_r0_c0", "tile_r0_c0.tif", 0, 0, 0, 0, 0, 0), new MontageTruth.TileTruth("6",
 				"tile_r0_c1", "tile_r0_c1.tif", 0, 1, 1846.9666666666667, -1.6833333333333333, 1848.1, -3.25)));
 	}
 
@@ -27,7 +27,7 @@ class TruthFileTest {
 	void writingWhatWasReadGivesTheSameBytes(@TempDir final Path dir) throws Exception {
 		final Path file = dir.resolve("truth.json"), again = dir.resolve("again.json");
 		TruthFile.write(file, sample());
-		final Truth back = TruthFile.read(file);
+		final MontageTruth back = TruthFile.read(file);
 		assertEquals(1846.9666666666667, back.tile("6").x);
 		assertEquals("2x2", back.layout());
 		TruthFile.write(again, back);

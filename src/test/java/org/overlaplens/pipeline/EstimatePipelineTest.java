@@ -15,7 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 
@@ -46,7 +46,7 @@ class EstimatePipelineTest {
 	@Test
 	void recoversTheKnownDistortionAndOffsets() throws Exception {
 		final EstimateResult r = new EstimatePipeline(options("default"), Progress.NONE).run();
-		final Truth t = montage.truth;
+		final MontageTruth t = montage.truth;
 		final LensFit fit = r.fit();
 		assertEquals("division", fit.model.type());
 		// At 2048 px with ~3600 matches the standard error of K is ~0.9% (the estimator is at the Cramer-Rao
@@ -67,7 +67,7 @@ class EstimatePipelineTest {
 		assertTrue(fit.after.rms < 0.6 * fit.before.rms, "the correction explains the residual: " + fit.before.rms +
 			" -> " + fit.after.rms);
 
-		// the files of cli.md, the corrected project with a NonLinearTransform in every patch
+		// the files of docs/cli.md, the corrected project with a NonLinearTransform in every patch
 		final Path out = dir.resolve("default");
 		for (final String f : new String[] { "result.json", "matches.csv", "corrected.xml", "report.html",
 			"patch_stats.csv", "band_regression.csv", "run.json", "figure1_patch_stats.png", "residuals_after.png" })
@@ -120,12 +120,12 @@ class EstimatePipelineTest {
 		final org.overlaplens.match.TileGeometry a = new org.overlaplens.match.TileGeometry("a", 100, 100, new double[] {
 			c, sn, -sn, c, 0, 0 }), same = new org.overlaplens.match.TileGeometry("b", 100, 100, new double[] { c, sn, -sn,
 				c, 90, 1 }), other = org.overlaplens.match.TileGeometry.translated("c", 100, 100, 0, 90);
-		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same), "translation").isEmpty(),
+		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same), org.overlaplens.model.TilePlacement.TRANSLATION).isEmpty(),
 			"a layer rotated as a whole is fine");
-		final List<String> w = EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same, other), "translation");
+		final List<String> w = EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, same, other), org.overlaplens.model.TilePlacement.TRANSLATION);
 		assertEquals(1, w.size());
 		assertTrue(w.get(0).contains("patch c is rotated or scaled"), w.get(0));
-		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, other), "rigid").isEmpty());
+		assertTrue(EstimatePipeline.linearPartWarnings(java.util.Arrays.asList(a, other), org.overlaplens.model.TilePlacement.RIGID).isEmpty());
 	}
 
 	@Test

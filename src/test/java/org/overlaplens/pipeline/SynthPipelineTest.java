@@ -19,7 +19,7 @@ import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NodeList;
@@ -45,7 +45,7 @@ class SynthPipelineTest {
 		o.bitDepth = 16;
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		assertTrue(r.summary().contains("4 tiles of 256x256"), r.summary());
-		final Truth truth = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
+		final MontageTruth truth = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(SynthPipeline.defaultK(256), truth.k);
 		assertEquals(2e-11 * 48 * 48, truth.k, 1e-20);
 		assertEquals(0.52 * 256, truth.centerX);
@@ -63,7 +63,7 @@ class SynthPipelineTest {
 		boolean moved = false;
 		for (int i = 0; i < 4; i++) {
 			final Element p = (Element) patches.item(i);
-			final Truth.TileTruth t = truth.tiles().get(i);
+			final MontageTruth.TileTruth t = truth.tiles().get(i);
 			assertEquals(t.id, p.getAttribute("oid"));
 			assertEquals(t.title, p.getAttribute("title"));
 			assertEquals(t.file, p.getAttribute("file_path"));
@@ -83,7 +83,7 @@ class SynthPipelineTest {
 		// each tile file is what the renderer makes, as ImageJ reads it
 		final MontageSynthesizer synth = new MontageSynthesizer(new Specimen(42), RadialDivisionModel.exact(256, 256, truth.k,
 			truth.centerX, truth.centerY), 256, o.noise, 16, 1, 42);
-		final Truth.TileTruth t3 = truth.tiles().get(3);
+		final MontageTruth.TileTruth t3 = truth.tiles().get(3);
 		final short[] expected = synth.renderTile(MontageGeometry.grid(256, 2, 2, 42).tiles().get(3), 1);
 		final ImagePlus imp = IJ.openImage(dir.resolve(t3.file).toString());
 		assertEquals(ImagePlus.GRAY16, imp.getType());

@@ -4,7 +4,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 
 import org.overlaplens.pipeline.SynthPipeline;
-import org.overlaplens.synth.Truth;
+import org.overlaplens.synth.MontageTruth;
 
 /**
  * The montages of the accuracy benchmark and tests, each renderable by this package's renderer and (where
@@ -87,7 +87,7 @@ enum AccuracyCase {
 		s.bitDepth = bits;
 		s.seed = seed;
 		s.threads = 1;
-		final Truth t = SynthPipeline.run(s).truth;
+		final MontageTruth t = SynthPipeline.run(s).truth;
 		return new Montage(dir.resolve(SynthPipeline.PROJECT), t.k, t.centerX, t.centerY, k != 0 ? Math.abs(k) : ref);
 	}
 }

@@ -7,7 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 /**
- * A minimal TrakEM2 project, written here from ../shared/spec/trakem2.md and not by the project's own
+ * A minimal TrakEM2 project, written here from docs/trakem2.md and not by the project's own
  * TrakEM2ProjectCreator, so the reader is tested on a file it did not write: ISO-8859-1, a DOCTYPE whose
  * internal subset declares {@code project} once, one layer set with one layer of patches placed by pure
  * translations. Attributes are in another order and with other number formatting than the project's

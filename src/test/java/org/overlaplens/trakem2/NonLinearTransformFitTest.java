@@ -40,7 +40,7 @@ class NonLinearTransformFitTest {
 
 	@Test
 	void errorShrinksWithDegreeAsTheSpecCheckSays() {
-		// trakem2.md: 2048 x 1536, K = 2e-8: 0.25 px at d = 3, 2.6e-3 px at d = 5, 2.4e-5 at d = 7
+		// docs/trakem2.md: 2048 x 1536, K = 2e-8: 0.25 px at d = 3, 2.6e-3 px at d = 5, 2.4e-5 at d = 7
 		final RadialDivisionModel m = RadialDivisionModel.exact(2048, 1536, 2e-8, 1024, 768);
 		final double e3 = NonLinearTransformFit.fit(m, 2048, 1536, 3).maxErrorPx;
 		final double e5 = NonLinearTransformFit.fit(m, 2048, 1536, 5).maxErrorPx;

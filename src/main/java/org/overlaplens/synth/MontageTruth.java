@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.LensFamily;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.ModelJson;
 
@@ -19,7 +20,7 @@ import org.overlaplens.model.ModelJson;
  * Geometry: world = true offset + x_u(x_d), where x_d is a raw tile pixel (pixel centres at integer
  * coordinates) and x_u the division model, eq. (1)-(2).
  */
-public final class Truth {
+public final class MontageTruth {
 
 	/** One tile: its id (patch oid), title, file (relative to the project folder), grid place, offsets. */
 	public static final class TileTruth {
@@ -50,7 +51,7 @@ public final class Truth {
 	public final String texture;
 	private final List<TileTruth> tiles;
 
-	public Truth(final double k, final double centerX, final double centerY, final int tileWidth, final int tileHeight,
+	public MontageTruth(final double k, final double centerX, final double centerY, final int tileWidth, final int tileHeight,
 		final int columns, final int rows, final int bitDepth, final int supersampling, final double noise,
 		final double offsetError, final long seed, final String texture, final List<TileTruth> tiles)
 	{
@@ -106,7 +107,7 @@ public final class Truth {
 		final Map<String, Object> m = new LinkedHashMap<>();
 		m.put("generator", "overlap-lens synth");
 		final Map<String, Object> model = new LinkedHashMap<>();
-		model.put("type", "division");
+		model.put("type", LensFamily.DIVISION.toString());
 		model.put("K", k);
 		model.put("center", new double[] { centerX, centerY });
 		model.put("tile_size", new int[] { tileWidth, tileHeight });
@@ -142,11 +143,11 @@ public final class Truth {
 	}
 
 	@SuppressWarnings("unchecked")
-	public static Truth fromJson(final Map<String, Object> m, final Object file) {
+	public static MontageTruth fromJson(final Map<String, Object> m, final Object file) {
 		final Object mo = m.get("model");
 		if (!(mo instanceof Map)) throw OverlapLensException.inFile(file, "truth.json needs a \"model\" object");
 		final Map<String, Object> model = (Map<String, Object>) mo;
-		if (!"division".equals(model.get("type")))
+		if (!LensFamily.DIVISION.toString().equals(model.get("type")))
 			throw OverlapLensException.inFile(file, "truth model type must be \"division\"");
 		final double k = ModelJson.number(model, "K", file);
 		final double[] c = ModelJson.numbers(model, "center", 2, file);
@@ -167,7 +168,7 @@ public final class Truth {
 				integer(t, "column", file), p[0], p[1], q[0], q[1]));
 		}
 		final Object tex = m.get("texture");
-		return new Truth(k, c[0], c[1], size[0], size[1], parseInt(layout[0], file), parseInt(layout[1], file),
+		return new MontageTruth(k, c[0], c[1], size[0], size[1], parseInt(layout[0], file), parseInt(layout[1], file),
 			integer(m, "bit_depth", file), integer(m, "supersampling", file), number(m, "noise_sigma", file),
 			number(m, "offset_error_px", file), (long) number(m, "seed", file), tex instanceof String ? (String) tex : null,
 			tiles);

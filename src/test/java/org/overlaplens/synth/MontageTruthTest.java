@@ -17,10 +17,10 @@ import org.overlaplens.model.ModelJson;
 
 class TruthTest {
 
-	static Truth sample(final String texture) {
-		return new Truth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, texture,
-			Arrays.asList(new Truth.TileTruth("5", "tile_r0_c0", "tile_r0_c0.tif", 0, 0, 0, 0, 0, 0),
-				new Truth.TileTruth("6", "tile_r0_c1", "tile_r0_c1.tif", 0, 1, 1846.9666666666667, -1.6833333333333333,
+	static MontageTruth sample(final String texture) {
+		return new MontageTruth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, texture,
+			Arrays.asList(new MontageTruth.TileTruth("5", "tile_r0_c0", "tile_r0_c0.tif", 0, 0, 0, 0, 0, 0),
+				new MontageTruth.TileTruth("6", "tile_r0_c1", "tile_r0_c1.tif", 0, 1, 1846.9666666666667, -1.6833333333333333,
 					1848.1, -3.25)));
 	}
 
@@ -29,8 +29,8 @@ class TruthTest {
 	@SuppressWarnings("unchecked")
 	void roundTripsThroughItsJsonMap() throws Exception {
 		for (final String texture : new String[] { null, "/data/em" }) {
-			final Truth t = sample(texture);
-			final Truth back = Truth.fromJson((Map<String, Object>) Json.parse(Json.write(t.toJson())), "truth.json");
+			final MontageTruth t = sample(texture);
+			final MontageTruth back = MontageTruth.fromJson((Map<String, Object>) Json.parse(Json.write(t.toJson())), "truth.json");
 			assertEquals(t.k, back.k);
 			assertEquals(t.centerX, back.centerX);
 			assertEquals(t.centerY, back.centerY);
@@ -46,7 +46,7 @@ class TruthTest {
 			else assertEquals(texture, back.texture);
 			assertEquals(2, back.tiles().size());
 			for (int i = 0; i < 2; i++) {
-				final Truth.TileTruth a = t.tiles().get(i), b = back.tiles().get(i);
+				final MontageTruth.TileTruth a = t.tiles().get(i), b = back.tiles().get(i);
 				assertEquals(a.id, b.id);
 				assertEquals(a.title, b.title);
 				assertEquals(a.file, b.file);
@@ -77,7 +77,7 @@ class TruthTest {
 
 	@Test
 	void aTruthWithoutItsFieldsIsRefused() {
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> Truth.fromJson(
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> MontageTruth.fromJson(
 			new java.util.LinkedHashMap<>(), "truth.json"));
 		assertTrue(e.getMessage().startsWith("truth.json"), e.getMessage());
 	}
