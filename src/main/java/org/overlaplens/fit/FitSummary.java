@@ -13,7 +13,8 @@ import org.overlaplens.model.RadialDivisionModel;
 /**
  * Turns an estimator's {@link Solution} into a {@link LensFit}, the same way for every {@link Estimator}:
  * refuses a folded or diverged model, residuals before and after on the inliers, the covariance
- * sigma^2 (J^T J)^-1 of the raw-pixel residuals with the standard errors and correlations derived from it,
+ * sigma^2 (J^T J)^-1 of the raw-pixel residuals with the standard errors and correlations derived from it
+ * and the correction's uncertainty over the whole tile ({@link CorrectionUncertainty}),
  * the warnings about what the data cannot pin, and the k-fold held-out residual.
  */
 final class FitSummary {
@@ -75,7 +76,8 @@ final class FitSummary {
 			new ResidualStats(after), held, pr.n, nIn);
 		final List<LensFit.Candidate> c = new ArrayList<>();
 		c.add(new LensFit.Candidate(model.type(), nm, held == null ? Double.NaN : held.rms, res.after.rms, nIn, null));
-		return new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition), tiles, res,
+		return new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition,
+			CorrectionUncertainty.of(model, cov.inverse, s2)), tiles, res,
 			estimator.objective(), s.meanDistance, warnings, c);
 	}
 

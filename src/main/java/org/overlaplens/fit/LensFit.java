@@ -27,6 +27,8 @@ public final class LensFit {
 	public final double[][] modelCorrelation;
 	/** Condition number of the column-normalised Jacobian (all estimated parameters). */
 	public final double conditionNumber;
+	/** Standard error of the correction's displacement over the whole tile, modulo an affine. */
+	public final CorrectionUncertainty correctionUncertainty;
 	/** Residual standard deviation per coordinate of a pairwise residual (px). */
 	public final double residualSigma;
 	public final ResidualStats before, after, heldout;
@@ -64,15 +66,17 @@ public final class LensFit {
 		final double[] values, standardErrors;
 		final double[][] correlation;
 		final double conditionNumber;
+		final CorrectionUncertainty correctionUncertainty;
 
 		ModelEstimate(final LensModel model, final double[] values, final double[] standardErrors,
-			final double[][] correlation, final double conditionNumber)
+			final double[][] correlation, final double conditionNumber, final CorrectionUncertainty correctionUncertainty)
 		{
 			this.model = model;
 			this.values = values;
 			this.standardErrors = standardErrors;
 			this.correlation = correlation;
 			this.conditionNumber = conditionNumber;
+			this.correctionUncertainty = correctionUncertainty;
 		}
 	}
 
@@ -122,6 +126,7 @@ public final class LensFit {
 		this.modelStandardErrors = m.standardErrors;
 		this.modelCorrelation = m.correlation;
 		this.conditionNumber = m.conditionNumber;
+		this.correctionUncertainty = m.correctionUncertainty;
 		this.tileModel = t.tileModel;
 		this.tiles = t.tiles;
 		this.fixedTile = t.fixedTile;
@@ -143,7 +148,7 @@ public final class LensFit {
 	/** This fit with another list of candidates (--model auto). */
 	LensFit withCandidates(final List<Candidate> c) {
 		return new LensFit(new ModelEstimate(model, modelValues, modelStandardErrors, modelCorrelation,
-			conditionNumber), new TileEstimate(tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors),
+			conditionNumber, correctionUncertainty), new TileEstimate(tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors),
 			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c);
 	}
 }

@@ -13,7 +13,7 @@ import org.overlaplens.model.RadialDivisionModel;
  * result.json of docs/cli.md from a {@link LensFit}: the required keys exactly as specified
  * (model with type, parameters, center, tile_size, standard_error; offsets; residual_px before / after /
  * heldout_after; matches; nonlinear_transform), plus correlation, condition number, placements,
- * candidates and warnings. No timings (results must be reproducible byte for byte).
+ * the correction's uncertainty over the tile, candidates and warnings. No timings (results must be reproducible byte for byte).
  */
 public final class ResultJson {
 
@@ -55,6 +55,14 @@ public final class ResultJson {
 		res.put("sigma_per_coordinate", fit.residualSigma);
 		res.put("definition", "per match sqrt((|e_ab|^2 + |e_ba|^2) / 2), e = raw-pixel reprojection error, inliers");
 		root.put("residual_px", res);
+		final CorrectionUncertainty cu = fit.correctionUncertainty;
+		final Map<String, Object> unc = new LinkedHashMap<>();
+		unc.put("rms", cu.rms);
+		unc.put("max", cu.max);
+		unc.put("grid", Arrays.<Object> asList(cu.nx, cu.ny));
+		unc.put("definition", "standard error of the correction's 2-D displacement on the grid over the whole tile, " +
+			"modulo an affine; from the parameter covariance, linearised");
+		root.put("correction_uncertainty_px", unc);
 		if (!Double.isNaN(fit.meanDistance)) root.put("paper_mean_D_px", fit.meanDistance);
 		final Map<String, Object> matches = new LinkedHashMap<>();
 		matches.put("total", fit.total);

@@ -1,0 +1,138 @@
+package org.overlaplens.fit;
+
+import org.overlaplens.model.LensModel;
+
+/**
+ * The standard error of the correction's displacement over the whole tile, modulo an affine: the fit's
+ * parameter covariance C (sigma^2 (J^T J)^-1, model block) propagated linearly through the displacement
+ * field, var(u(x)) = D(x) C D(x)^T with D(x) = d u(x) / d parameters ({@link LensModel#parameterJacobian}).
+ * A lens correction is defined up to an affine (the tile placements absorb it), so each parameter
+ * direction's displacement field has its least-squares affine over the grid projected out first; what is
+ * left is the part of the uncertainty a user sees after any affine alignment. Linearised: honest while the
+ * errors are small against the model's curvature (a standard error of a few px is a warning, not a number).
+ * Directions the data do not constrain at all (dropped by {@link Covariance}'s pseudo-inverse) add nothing
+ * here; the condition-number warning names them.
+ */
+public final class CorrectionUncertainty {
+
+	/** Grid points per side over the tile, pixel centres of the first to the last row and column. */
+	public static final int GRID = 41;
+
+	/** Root mean square and largest standard error of the 2-D displacement over the grid (px). */
+	public final double rms, max;
+	/** Grid points across and down. */
+	public final int nx, ny;
+
+	private CorrectionUncertainty(final double rms, final double max, final int nx, final int ny) {
+		this.rms = rms;
+		this.max = max;
+		this.nx = nx;
+		this.ny = ny;
+	}
+
+	/**
+	 * @param model the fitted correction
+	 * @param inverse (J^T J)^-1 over the fit's parameters, the model's normalised parameters first (at least
+	 *          parameterCount() square; the placements' rows and columns after them are ignored)
+	 * @param sigma2 the residual variance per coordinate that scales it into the covariance (px^2)
+	 */
+	public static CorrectionUncertainty of(final LensModel model, final double[][] inverse, final double sigma2) {
+		final int p = model.parameterCount();
+		final double[] gx = axis(model.width, GRID), gy = axis(model.height, GRID);
+		final int g = gx.length * gy.length;
+		// per parameter, its displacement field over the grid: x components then y components
+		final double[][] fx = new double[p][g], fy = new double[p][g];
+		final double[] dx = new double[p], dy = new double[p];
+		for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
+			model.parameterJacobian(gx[ix], gy[iy], dx, dy);
+			for (int j = 0; j < p; j++) {
+				fx[j][k] = dx[j];
+				fy[j][k] = dy[j];
+			}
+		}
+		final AffineBasis basis = new AffineBasis(gx, gy);
+		for (int j = 0; j < p; j++) {
+			basis.removeAffine(fx[j]);
+			basis.removeAffine(fy[j]);
+		}
+		double sum = 0, max = 0;
+		for (int k = 0; k < g; k++) {
+			double v = 0;
+			for (int a = 0; a < p; a++) for (int b = 0; b < p; b++)
+				v += (fx[a][k] * fx[b][k] + fy[a][k] * fy[b][k]) * inverse[a][b];
+			v = Math.max(0, v * sigma2);
+			sum += v;
+			max = Math.max(max, v);
+		}
+		return new CorrectionUncertainty(Math.sqrt(sum / g), Math.sqrt(max), gx.length, gy.length);
+	}
+
+	/**
+	 * The rms length over the grid of the difference between two corrections' displacements after its own
+	 * least-squares affine is removed: how far apart they are for a user (the measure this uncertainty
+	 * predicts, against the true correction).
+	 */
+	public static double affineFreeRms(final LensModel a, final LensModel b) {
+		final double[] gx = axis(a.width, GRID), gy = axis(a.height, GRID);
+		final int g = gx.length * gy.length;
+		final double[] ex = new double[g], ey = new double[g], oa = new double[2], ob = new double[2];
+		for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
+			a.apply(gx[ix], gy[iy], oa);
+			b.apply(gx[ix], gy[iy], ob);
+			ex[k] = oa[0] - ob[0];
+			ey[k] = oa[1] - ob[1];
+		}
+		final AffineBasis basis = new AffineBasis(gx, gy);
+		basis.removeAffine(ex);
+		basis.removeAffine(ey);
+		double s = 0;
+		for (int k = 0; k < g; k++) s += ex[k] * ex[k] + ey[k] * ey[k];
+		return Math.sqrt(s / g);
+	}
+
+	/** n points from the first pixel centre (0) to the last (size - 1). */
+	static double[] axis(final int size, final int n) {
+		final double[] v = new double[n];
+		for (int i = 0; i < n; i++) v[i] = (double) i * (size - 1) / (n - 1);
+		return v;
+	}
+
+	/** An orthonormal basis of {1, x, y} over the grid (Gram-Schmidt), to project a scalar field on. */
+	private static final class AffineBasis {
+
+		private final double[][] e = new double[3][];
+
+		AffineBasis(final double[] gx, final double[] gy) {
+			final int g = gx.length * gy.length;
+			final double[][] v = new double[3][g];
+			final double cx = 0.5 * (gx[0] + gx[gx.length - 1]), cy = 0.5 * (gy[0] + gy[gy.length - 1]);
+			for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
+				v[0][k] = 1;
+				v[1][k] = gx[ix] - cx; // centred: keeps the Gram-Schmidt well conditioned
+				v[2][k] = gy[iy] - cy;
+			}
+			for (int i = 0; i < 3; i++) {
+				final double[] u = v[i];
+				for (int j = 0; j < i; j++) subtract(u, e[j], dot(u, e[j]));
+				final double n = Math.sqrt(dot(u, u));
+				for (int k = 0; k < g; k++) u[k] /= n;
+				e[i] = u;
+			}
+		}
+
+		/** f minus its least-squares affine over the grid, in place. */
+		void removeAffine(final double[] f) {
+			for (final double[] u : e) subtract(f, u, dot(f, u));
+		}
+
+		private static double dot(final double[] a, final double[] b) {
+			double s = 0;
+			for (int k = 0; k < a.length; k++) s += a[k] * b[k];
+			return s;
+		}
+
+		private static void subtract(final double[] a, final double[] b, final double c) {
+			for (int k = 0; k < a.length; k++) a[k] -= c * b[k];
+		}
+	}
+}
