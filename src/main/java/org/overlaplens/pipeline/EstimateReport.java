@@ -127,6 +127,9 @@ final class EstimateReport {
 		r.table(head, corr);
 		r.paragraph(String.format(Locale.ROOT, "Condition number of the normalised Jacobian: %.3g; residual sigma per " +
 			"coordinate: %.3f px.", fit.conditionNumber, fit.residualSigma));
+		r.paragraph(String.format(Locale.ROOT, "Standard error of the correction over the whole tile, modulo an affine " +
+			"(%d x %d grid, from the covariance): rms %.3f px, max %.3f px.", fit.correctionUncertainty.nx,
+			fit.correctionUncertainty.ny, fit.correctionUncertainty.rms, fit.correctionUncertainty.max));
 
 		r.section("The report's analyses");
 		if (analyses.patches == null) r.paragraph(analyses.note);

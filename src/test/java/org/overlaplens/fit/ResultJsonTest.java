@@ -43,6 +43,10 @@ class ResultJsonTest {
 			for (final String q : new String[] { "rms", "median", "p95", "max" }) assertTrue(st.get(q) instanceof Double);
 		}
 		assertTrue(((Map<String, Object>) res.get("heldout_after")).get("rms") instanceof Double);
+		final Map<String, Object> cu = (Map<String, Object>) root.get("correction_uncertainty_px");
+		assertEquals(f.correctionUncertainty.rms, (Double) cu.get("rms"), 0);
+		assertTrue((Double) cu.get("max") >= (Double) cu.get("rms") && (Double) cu.get("rms") > 0, cu.toString());
+		assertEquals(List.of(41.0, 41.0), cu.get("grid"));
 		final Map<String, Object> mt = (Map<String, Object>) root.get("matches");
 		assertEquals((double) m.size(), mt.get("total"));
 		assertEquals((double) f.inliers, mt.get("inliers"));
