@@ -19,10 +19,19 @@ class CorrectionUncertaintyTest {
 
 	/** The division fit's correction error over the tile modulo affine, against the standard error it reports. */
 	private static double[] errorAndReported(final SyntheticMatches s, final double density, final long seed) {
+		return errorAndReported(s, density, seed, ModelChoice.DIVISION, 5);
+	}
+
+	/** {error modulo affine against the truth, reported rms, reported max} of one fit (px). */
+	private static double[] errorAndReported(final SyntheticMatches s, final double density, final long seed,
+		final ModelChoice family, final int degree)
+	{
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.2e-8, 530, 495);
 		final List<PointMatch> m = s.matches(truth, density, 0.3, 0.03, seed);
 		final Map<String, double[]> xml = s.perturbedOffsets(3, seed + 1000);
 		final FitOptions o = new FitOptions();
+		o.model = family;
+		o.degree = degree;
 		o.folds = 0; // no held-out residual: not what this measures, and 6x the time
 		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, s.ids.get(0), o);
 		return new double[] { CorrectionUncertainty.affineFreeRms(f.model, truth), f.correctionUncertainty.rms,
@@ -62,6 +71,22 @@ class CorrectionUncertaintyTest {
 			many);
 		// four times the matches: half the standard error
 		assertEquals(0.5, many / few, 0.1, few + " -> " + many);
+	}
+
+	@Test
+	void aPolynomialThatTheOverlapsCannotPinReportsItsLargeErrorHonestly() {
+		// issue 15: on the report's 2x2 geometry a degree-5 polynomial fits the overlaps as well as division does,
+		// but its interior is unobserved; the uncertainty over the whole tile says so, and is still honest
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final StringBuilder figures = new StringBuilder();
+		for (int i = 0; i < 3; i++) {
+			final double[] poly = errorAndReported(s, 3000, 100 + 7 * i, ModelChoice.POLYNOMIAL, 5);
+			final double[] div = errorAndReported(s, 3000, 100 + 7 * i);
+			figures.append(String.format(" %.3f/%.3f (division %.3f/%.3f)", poly[0], poly[1], div[0], div[1]));
+			assertTrue(poly[0] <= 3 * poly[1], "error / reported: " + figures);
+			assertTrue(poly[1] > 20 * div[1], "error / reported: " + figures);
+		}
+		System.out.println("CorrectionUncertainty polynomial d=5, 2x2, error / reported rms (px):" + figures);
 	}
 
 	@Test
