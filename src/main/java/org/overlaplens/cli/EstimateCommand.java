@@ -6,6 +6,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
 
+import org.overlaplens.fit.Verdict;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
@@ -89,6 +90,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.commandLine = commandLine();
 		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
+		spec.commandLine().getOut().println(Verdict.of(r.fit()).summary());
 		return 0;
 	}
 

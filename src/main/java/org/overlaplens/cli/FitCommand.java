@@ -6,6 +6,7 @@ import java.util.concurrent.Callable;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.Verdict;
 import org.overlaplens.pipeline.FitPipeline;
 
 import picocli.CommandLine.Command;
@@ -69,6 +70,7 @@ public final class FitCommand implements Callable<Integer> {
 			fit.before.rms, fit.after.rms, fit.heldout == null ? "n/a" : String.format(java.util.Locale.ROOT, "%.3f px",
 				fit.heldout.rms), fit.inliers, fit.total, out.resolve("result.json")));
 		for (final String warn : fit.warnings) spec.commandLine().getErr().println("warning: " + warn);
+		spec.commandLine().getOut().println(Verdict.of(fit).summary());
 		return 0;
 	}
 }

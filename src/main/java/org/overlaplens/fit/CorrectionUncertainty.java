@@ -90,6 +90,32 @@ public final class CorrectionUncertainty {
 		return Math.sqrt(s / g);
 	}
 
+	/**
+	 * The size of a correction for a user: {rms, max} over the grid of the length of its displacement
+	 * u(x) = model(x) - x after its own least-squares affine is removed (px). The quantity whose standard
+	 * error {@link #of} reports, so the two compare directly ({@link Verdict}).
+	 */
+	public static double[] affineFreeSize(final LensModel model) {
+		final double[] gx = axis(model.width, GRID), gy = axis(model.height, GRID);
+		final int g = gx.length * gy.length;
+		final double[] ex = new double[g], ey = new double[g], o = new double[2];
+		for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
+			model.apply(gx[ix], gy[iy], o);
+			ex[k] = o[0] - gx[ix];
+			ey[k] = o[1] - gy[iy];
+		}
+		final AffineBasis basis = new AffineBasis(gx, gy);
+		basis.removeAffine(ex);
+		basis.removeAffine(ey);
+		double s = 0, max = 0;
+		for (int k = 0; k < g; k++) {
+			final double v = ex[k] * ex[k] + ey[k] * ey[k];
+			s += v;
+			max = Math.max(max, v);
+		}
+		return new double[] { Math.sqrt(s / g), Math.sqrt(max) };
+	}
+
 	/** n points from the first pixel centre (0) to the last (size - 1). */
 	static double[] axis(final int size, final int n) {
 		final double[] v = new double[n];

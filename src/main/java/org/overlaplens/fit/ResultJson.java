@@ -13,7 +13,7 @@ import org.overlaplens.model.RadialDivisionModel;
  * result.json of docs/cli.md from a {@link LensFit}: the required keys exactly as specified
  * (model with type, parameters, center, tile_size, standard_error; offsets; residual_px before / after /
  * heldout_after; matches; nonlinear_transform), plus correlation, condition number, placements,
- * the correction's uncertainty over the tile, candidates and warnings. No timings (results must be reproducible byte for byte).
+ * the correction's uncertainty over the tile, candidates, warnings and the {@link Verdict}. No timings (results must be reproducible byte for byte).
  */
 public final class ResultJson {
 
@@ -84,6 +84,7 @@ public final class ResultJson {
 			root.put("candidates", c);
 		}
 		root.put("warnings", new ArrayList<Object>(fit.warnings));
+		root.put("verdict", Verdict.of(fit).toJson());
 		if (nonlinearTransformOrNull != null) root.put("nonlinear_transform", nonlinearTransformOrNull);
 		return root;
 	}

@@ -83,12 +83,15 @@ public final class ApplyPipeline {
 		// the output is never an input, whatever --force says; nor an existing file without it
 		TrakEM2ProjectWriter.refuseInput(project, out);
 		AtomicFiles.refuseInput(resultJson, out, "--model file");
-		final Map<String, Object> model = readModel(resultJson);
+		final Map<String, Object> root = readRoot(resultJson);
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> model = (Map<String, Object>) root.get("model");
 		final PointMap map = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
 		// one fold check for every family (division as the radial family with one term)
 		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
 		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
+		warnUnlessApply(root, resultJson, progress);
 		// render's form of the same correction beside the corrected project: the same guards as the project
 		final Path renderSpec = renderSpecBeside(out);
 		TrakEM2ProjectWriter.refuseInput(project, renderSpec);
@@ -240,6 +243,26 @@ public final class ApplyPipeline {
 	/** result.json's "model" object, with one-line errors for a missing or garbled file. */
 	@SuppressWarnings("unchecked")
 	static Map<String, Object> readModel(final Path resultJson) {
+		return (Map<String, Object>) readRoot(resultJson).get("model");
+	}
+
+	/**
+	 * A warning when the result.json's verdict (issue 15: fit/Verdict) is not "apply"; an older result.json
+	 * without a verdict, none.
+	 */
+	static void warnUnlessApply(final Map<String, Object> root, final Path resultJson, final Progress progress) {
+		if (!(root.get("verdict") instanceof Map)) return;
+		final Map<?, ?> v = (Map<?, ?>) root.get("verdict");
+		final Object decision = v.get("decision");
+		if ("apply".equals(decision)) return;
+		final Object next = v.get("next_step");
+		progress.warning(resultJson + "'s verdict is \"" + decision + "\", not \"apply\": the correction may do " +
+			"more harm than good" + (next == null ? "" : " (next step: " + next + ")"));
+	}
+
+	/** The parsed result.json; it must have a "model" object. */
+	@SuppressWarnings("unchecked")
+	static Map<String, Object> readRoot(final Path resultJson) {
 		final String text;
 		try {
 			text = new String(Files.readAllBytes(resultJson), StandardCharsets.UTF_8);
@@ -256,6 +279,6 @@ public final class ApplyPipeline {
 		}
 		if (!(root instanceof Map) || !(((Map<String, Object>) root).get("model") instanceof Map))
 			throw OverlapLensException.inFile(resultJson, "has no \"model\" object (is it a result.json of estimate or fit?)");
-		return (Map<String, Object>) ((Map<String, Object>) root).get("model");
+		return (Map<String, Object>) root;
 	}
 }

@@ -103,6 +103,18 @@ class CorrectionUncertaintyTest {
 	}
 
 	@Test
+	void theCorrectionsSizeIsItsDistanceFromNoneModuloAffine() {
+		final RadialDivisionModel m = RadialDivisionModel.division(W, W, 1.2e-8, 530, 495);
+		final double[] size = CorrectionUncertainty.affineFreeSize(m);
+		assertEquals(CorrectionUncertainty.affineFreeRms(m, RadialDivisionModel.division(W, W, 0, 530, 495)), size[0],
+			1e-9);
+		assertTrue(size[1] > size[0] && size[0] > 0.5, Arrays.toString(size));
+		// an affine is no correction at all
+		assertEquals(0, CorrectionUncertainty.affineFreeSize(new AffineCorrection(new double[] { 1, 2, .1, .2, .3, .4 }))[1],
+			1e-9);
+	}
+
+	@Test
 	void theLinearisedErrorMatchesSampledCorrections() {
 		// parameters drawn from a covariance: the rms over draws of the true affine-free distance agrees with the
 		// propagated one (which uses the analytic parameter Jacobian, the draws only apply the model)

@@ -50,4 +50,33 @@ class ApplyPipelineTest {
 		assertTrue(apply.get(1).startsWith("apply: corrected 1 of 2 patches"), apply.get(1));
 		assertTrue(apply.get(2).startsWith("apply: render transform spec -> "), apply.get(2));
 	}
+
+	/** The warnings apply gives for a result.json whose verdict (or none) is the given JSON text. */
+	private List<String> verdictWarnings(final String name, final String verdictOrNull) throws Exception {
+		final Path project = dir.resolve(name + ".xml");
+		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
+			512, 0, 0, 255, 0, 0)));
+		final Path result = dir.resolve(name + ".json");
+		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
+			"\"tile_size\": [512, 512]}" + (verdictOrNull == null ? "" : ", \"verdict\": " + verdictOrNull) + "}")
+				.getBytes(StandardCharsets.UTF_8));
+		final Recorded p = new Recorded();
+		ApplyPipeline.run(project, result, dir.resolve(name + "-c.xml"), false, 5, p);
+		final List<String> warnings = new ArrayList<>();
+		for (final String l : p.lines) if (l.startsWith("warning: ")) warnings.add(l);
+		return warnings;
+	}
+
+	@Test
+	void warnsWhenTheVerdictIsNotApply() throws Exception {
+		final List<String> w = verdictWarnings("insufficient", "{\"decision\": \"insufficient_data\", \"reasons\": [], " +
+			"\"next_step\": \"acquire a 3x3 montage\"}");
+		assertEquals(1, w.size(), w.toString());
+		assertTrue(w.get(0).contains("verdict is \"insufficient_data\", not \"apply\"") &&
+			w.get(0).contains("acquire a 3x3 montage"), w.get(0));
+		assertEquals(1, verdictWarnings("none", "{\"decision\": \"no_distortion\", \"reasons\": []}").size());
+		// apply, and an older result.json without a verdict: no warning
+		assertEquals(List.of(), verdictWarnings("apply", "{\"decision\": \"apply\", \"reasons\": []}"));
+		assertEquals(List.of(), verdictWarnings("old", null));
+	}
 }

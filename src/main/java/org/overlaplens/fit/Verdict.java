@@ -1,0 +1,208 @@
+package org.overlaplens.fit;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * Whether to apply a fit's correction (issue 15 item 4): the overlap residuals cannot say it (the tile's
+ * interior is never observed), so this compares the correction's size over the whole tile with its own
+ * uncertainty there, both modulo an affine on the same 41 x 41 grid ({@link CorrectionUncertainty}).
+ * The rules, in order (docs/cli.md, result.json's {@code verdict}):
+ * <ol>
+ * <li>insufficient_data: fewer than {@link #MIN_INLIERS} inliers, or 5 per model parameter; or a condition
+ * number above {@link #CONDITION_LIMIT} (directions the pseudo-inverse drops are missing from the
+ * uncertainty, so it cannot be trusted); or 3 x the uncertainty max at least max(correction max / 2,
+ * {@link #UNCERTAINTY_LIMIT_PX}): the data cannot tell a correction of this size from a wrong one.</li>
+ * <li>no_distortion: the correction max is below {@link #SIZE_FLOOR_PX} or below 3 x its uncertainty max
+ * (not significant, and by 1. any distortion is bounded well below a pixel).</li>
+ * <li>apply otherwise.</li>
+ * </ol>
+ * Misfit (an after-residual sigma per coordinate above {@link #MISFIT_FACTOR} x the SIFT noise floor means
+ * the family is biased: the uncertainty, a variance, does not see bias) and a low inlier fraction are reasons
+ * without changing the decision.
+ */
+public final class Verdict {
+
+	public enum Decision {
+		APPLY("apply"), NO_DISTORTION("no_distortion"), INSUFFICIENT_DATA("insufficient_data");
+
+		public final String label;
+
+		Decision(final String label) {
+			this.label = label;
+		}
+	}
+
+	/** Below this largest displacement over the tile (px) a correction changes no feature a user sees. */
+	static final double SIZE_FLOOR_PX = 0.1;
+	/** 3 x the uncertainty max must stay below this (px) for either a correction or its absence to be claimed. */
+	static final double UNCERTAINTY_LIMIT_PX = 0.2;
+	/** Fewest inliers for any decision but insufficient_data. */
+	static final int MIN_INLIERS = 30;
+	/** The condition number above which FitSummary warns that some parameters are barely constrained. */
+	static final double CONDITION_LIMIT = 1e8;
+	/** SIFT keypoint localisation noise per coordinate on well-focused TEM tiles (px). */
+	static final double SIFT_NOISE_PX = 0.3;
+	/** A residual sigma this many times the SIFT noise is misfit, not noise. */
+	static final double MISFIT_FACTOR = 2;
+	/** An inlier fraction below this is worth a reason (matching, not the lens, may be the problem). */
+	static final double LOW_INLIER_FRACTION = 0.5;
+	/** What pins a lens field in the benchmark of issue 15: 3 x 3 tiles, 20% overlap. */
+	static final int PIN_TILES_PER_SIDE = 3;
+	static final double PIN_OVERLAP = 0.2;
+
+	public final Decision decision;
+	public final List<String> reasons;
+	public final String nextStep;
+	/** Largest and rms displacement of the correction over the tile modulo affine (px). */
+	public final double correctionMax, correctionRms;
+
+	private Verdict(final Decision decision, final List<String> reasons, final String nextStep,
+		final double correctionMax, final double correctionRms)
+	{
+		this.decision = decision;
+		this.reasons = Collections.unmodifiableList(reasons);
+		this.nextStep = nextStep;
+		this.correctionMax = correctionMax;
+		this.correctionRms = correctionRms;
+	}
+
+	public static Verdict of(final LensFit fit) {
+		final double[] size = CorrectionUncertainty.affineFreeSize(fit.model);
+		final double c = size[1], u3 = 3 * fit.correctionUncertainty.max;
+		final List<String> reasons = new ArrayList<>();
+		final int minInliers = Math.max(MIN_INLIERS, 5 * fit.model.parameterCount());
+		final boolean fewInliers = fit.inliers < minInliers;
+		final boolean illConditioned = !(fit.conditionNumber <= CONDITION_LIMIT);
+		final boolean uncertain = !(u3 < Math.max(c / 2, UNCERTAINTY_LIMIT_PX));
+		final String sizes = f("correction %.3f px max over the tile modulo affine, 3 x its uncertainty %.3f px", c, u3);
+		if (fewInliers) reasons.add(f("too few inliers: %d, this model needs %d or more", fit.inliers, minInliers));
+		if (illConditioned) reasons.add(f("condition number %.3g above %.0e: some parameters are barely " +
+			"constrained and missing from the uncertainty", fit.conditionNumber, CONDITION_LIMIT));
+		if (uncertain) reasons.add(sizes + f(": the uncertainty is too large to tell (3 x uncertainty >= max(%.1f " +
+			"px, half the correction))", UNCERTAINTY_LIMIT_PX));
+		final Decision d;
+		if (fewInliers || illConditioned || uncertain) d = Decision.INSUFFICIENT_DATA;
+		else if (c < SIZE_FLOOR_PX || c < u3) {
+			d = Decision.NO_DISTORTION;
+			reasons.add(sizes + (c < SIZE_FLOOR_PX ? f(": below %.1f px", SIZE_FLOOR_PX) : ": not significant"));
+		}
+		else {
+			d = Decision.APPLY;
+			reasons.add(sizes + ": significant");
+		}
+		if (fit.residualSigma > MISFIT_FACTOR * SIFT_NOISE_PX) reasons.add(f("residual sigma %.3f px per " +
+			"coordinate is above %.0f x the SIFT noise (%.1f px): the %s family may be biased (try --model auto or " +
+			"another family)", fit.residualSigma, MISFIT_FACTOR, SIFT_NOISE_PX, fit.model.type()));
+		final double fraction = fit.total == 0 ? 0 : (double) fit.inliers / fit.total;
+		if (fraction < LOW_INLIER_FRACTION) reasons.add(f("only %.0f%% of the matches are inliers (%d of %d)",
+			100 * fraction, fit.inliers, fit.total));
+		return new Verdict(d, reasons, nextStep(d, fit, fewInliers, c), c, size[0]);
+	}
+
+	private static String nextStep(final Decision d, final LensFit fit, final boolean fewInliers, final double c) {
+		if (d == Decision.APPLY) return "apply this result.json to the project (overlaplens apply)";
+		if (d == Decision.NO_DISTORTION) return f("no correction needed: the distortion is below %.2f px over the " +
+			"tile; leave the project as it is", Math.max(c, SIZE_FLOOR_PX));
+		final Geometry g = Geometry.of(fit);
+		final boolean geometryPins = g.cols >= PIN_TILES_PER_SIDE && g.rows >= PIN_TILES_PER_SIDE &&
+			g.overlapX >= PIN_OVERLAP && g.overlapY >= PIN_OVERLAP;
+		final String had = "these data: " + g;
+		// a family with fewer parameters than the model's pins more from the same overlaps
+		final String simpler = fit.model.parameterCount() > 3 ? "fit a simpler model (--model division, or a lower " +
+			"--degree)" : null;
+		if (geometryPins) return (fewInliers || simpler == null ? "more matches per overlap (more texture or contrast)" :
+			simpler + " or more matches per overlap") + "; " + had;
+		return f("acquire a %dx%d montage (or larger) with >= %.0f%% overlap in x and y", PIN_TILES_PER_SIDE,
+			PIN_TILES_PER_SIDE, 100 * PIN_OVERLAP) + (fewInliers ? " and more matches" : "") +
+			(simpler == null ? "" : ", or " + simpler) + "; " + had;
+	}
+
+	/** result.json's {@code verdict}. */
+	public Map<String, Object> toJson() {
+		final Map<String, Object> m = new LinkedHashMap<>();
+		m.put("decision", decision.label);
+		m.put("reasons", new ArrayList<Object>(reasons));
+		m.put("next_step", nextStep);
+		m.put("correction_max_px", correctionMax);
+		m.put("correction_rms_px", correctionRms);
+		return m;
+	}
+
+	/** One or two lines for the console, the decision first. */
+	public String summary() {
+		return "verdict: " + decision.label + " (" + String.join("; ", reasons) + ")" +
+			(decision == Decision.APPLY ? "" : "\n  next step: " + nextStep);
+	}
+
+	private static String f(final String format, final Object... args) {
+		return String.format(Locale.ROOT, format, args);
+	}
+
+	/** The montage's layout from the fitted offsets: tile columns and rows, overlap fraction along each. */
+	static final class Geometry {
+		final int cols, rows;
+		final double overlapX, overlapY;
+
+		private Geometry(final int cols, final int rows, final double overlapX, final double overlapY) {
+			this.cols = cols;
+			this.rows = rows;
+			this.overlapX = overlapX;
+			this.overlapY = overlapY;
+		}
+
+		static Geometry of(final LensFit fit) {
+			final int n = fit.tiles.size();
+			final double[] x = new double[n], y = new double[n];
+			for (int i = 0; i < n; i++) {
+				final double[] o = fit.offsets.get(fit.tiles.get(i));
+				x[i] = o[0];
+				y[i] = o[1];
+			}
+			final double[] cx = clusters(x, 0.5 * fit.model.width), cy = clusters(y, 0.5 * fit.model.height);
+			return new Geometry(cx.length, cy.length, overlap(cx, fit.model.width), overlap(cy, fit.model.height));
+		}
+
+		/** Sorted positions grouped where they lie within tol of the previous one: the group means. */
+		private static double[] clusters(final double[] v, final double tol) {
+			final double[] s = v.clone();
+			Arrays.sort(s);
+			final List<Double> out = new ArrayList<>();
+			double sum = s[0];
+			int k = 1;
+			for (int i = 1; i <= s.length; i++) {
+				if (i < s.length && s[i] - s[i - 1] <= tol) {
+					sum += s[i];
+					k++;
+					continue;
+				}
+				out.add(sum / k);
+				if (i < s.length) {
+					sum = s[i];
+					k = 1;
+				}
+			}
+			final double[] r = new double[out.size()];
+			for (int i = 0; i < r.length; i++) r[i] = out.get(i);
+			return r;
+		}
+
+		/** The smallest overlap fraction between neighbouring columns (rows); 0 for a single one. */
+		private static double overlap(final double[] c, final int size) {
+			if (c.length < 2) return 0;
+			double min = 1;
+			for (int i = 1; i < c.length; i++) min = Math.min(min, Math.max(0, (size - (c[i] - c[i - 1])) / size));
+			return min;
+		}
+
+		@Override
+		public String toString() {
+			return f("%d x %d tiles, overlap %.0f%% in x and %.0f%% in y", cols, rows, 100 * overlapX, 100 * overlapY);
+		}
+	}
+}
