@@ -270,10 +270,19 @@ class EstimateCommandTest {
 	}
 
 	@Test
-	void aFailedRunRemovesAnEarlierResult() throws IOException {
+	void aFailedRunRemovesAnEarlierResult() throws Exception {
 		final Path out = dir.resolve("o");
-		assertEquals(0, run("estimate", project.toString(), "--out", out.toString(), "--threads", "1").rc);
+		final Outcome ok = run("estimate", project.toString(), "--out", out.toString(), "--threads", "1");
+		assertEquals(0, ok.rc);
 		assertTrue(Files.exists(out.resolve("result.json")));
+		// issue 15: the verdict is printed last, its decision first, as result.json has it
+		final String[] lines = ok.out.trim().split("\n");
+		final String last = lines[lines.length - 1].startsWith("  next step: ") ? lines[lines.length - 2] :
+			lines[lines.length - 1];
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> verdict = (Map<String, Object>) ((Map<String, Object>) Json.parse(
+			new String(Files.readAllBytes(out.resolve("result.json")), StandardCharsets.UTF_8))).get("verdict");
+		assertTrue(last.startsWith("verdict: " + verdict.get("decision") + " ("), ok.out);
 		final Outcome r = run("estimate", project.toString(), "--out", out.toString(), "--layer", "3");
 		assertEquals(1, r.rc);
 		assertFalse(Files.exists(out.resolve("result.json")));

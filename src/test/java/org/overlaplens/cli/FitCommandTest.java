@@ -42,6 +42,9 @@ class FitCommandTest {
 			"--sweep-dx", "-10:10:5", "--sweep-dy", "-5:5:5");
 		assertEquals("0", r[0], r[2]);
 		assertTrue(r[1].contains("division model"), r[1]);
+		// issue 15: the verdict last, decision first (a 2.7 px division field on the report's geometry: apply)
+		assertTrue(r[1].trim().substring(r[1].trim().lastIndexOf('\n') + 1).startsWith("verdict: apply (correction "),
+			r[1]);
 		final Map<String, Object> root = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
 			"result.json")), java.nio.charset.StandardCharsets.UTF_8));
 		final Map<String, Object> model = (Map<String, Object>) root.get("model");
