@@ -8,6 +8,7 @@ import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.PolynomialModel;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.util.Json;
 
@@ -89,6 +90,23 @@ class VerdictTest {
 		assertTrue(v.reasons.get(0).startsWith("too few inliers: " + f.inliers), v.reasons.toString());
 		// division is already the simplest family: no advice to fit a simpler one
 		assertTrue(v.nextStep.contains("more matches") && !v.nextStep.contains("simpler"), v.nextStep);
+	}
+
+	@Test
+	void aFamilyThatCannotRepresentTheFieldIsNamedAsBiased() {
+		// a non-radial field (x gains a term in X^2, y one in X Y) that division cannot follow: its residual stays
+		// far above the SIFT noise, which the uncertainty (a variance) does not see; the reason names it
+		final SyntheticMatches s = SyntheticMatches.grid(W, 3, 3, 0.2);
+		final double[] p = new double[2 * PolynomialModel.termCount(2)];
+		p[0] = 0.01;
+		p[3 + 1] = 0.01;
+		final List<PointMatch> m = s.matches(new PolynomialModel(W, W, 2, p), 3000, 0.3, 0.03, 17);
+		final FitOptions o = new FitOptions();
+		o.folds = 0;
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(3, 1017), s.ids.get(0), o);
+		final Verdict v = verdict(f, "division on a non-radial field");
+		assertTrue(f.residualSigma > Verdict.MISFIT_FACTOR * Verdict.SIFT_NOISE_PX, "sigma " + f.residualSigma);
+		assertTrue(v.reasons.stream().anyMatch(r -> r.contains("the division family may be biased")), v.reasons.toString());
 	}
 
 	@SuppressWarnings("unchecked")
