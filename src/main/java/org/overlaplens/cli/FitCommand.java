@@ -18,7 +18,7 @@ import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "fit", mixinStandardHelpOptions = true,
 	description = { "Fits a distortion model to correspondences measured by other tools (matches.csv).",
-		"Outputs in DIR: result.json, render_transform.json (the correction as a render transform spec), sweep.csv " +
+		"Outputs in DIR: result.json (with the verdict, also printed last), render_transform.json (the correction as a render transform spec), sweep.csv " +
 			"and sweep.png (when swept)." })
 public final class FitCommand implements Callable<Integer> {
 
