@@ -63,6 +63,17 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--texture", paramLabel = "DIR", description = "Folder of real EM images (PNG/TIFF) used as a detail layer.")
 	Path texture;
 
+	@Option(names = "--distortion", paramLabel = "FILE.json[#N]",
+		description = "Render through the N-th (from 0; default 0) real lens calibration in FILE.json (render transform specs " +
+			"holding NonLinearCoordinateTransform data) instead of the division model: scaled and centred onto the tile, " +
+			"its best-fit affine removed; truth.json's \"distortion\" describes it. Excludes --k and --center.")
+	String distortion;
+
+	@Option(names = "--overlap", paramLabel = "F",
+		description = "Overlap of grid neighbours as a fraction of the tile (0..0.9): a regular grid, 2x2 too " +
+			"(default: 2x2 the report's Table 1, other grids about 0.1).")
+	Double overlap;
+
 	@Option(names = "--force", description = "Overwrite an existing project in the output folder.")
 	boolean force;
 
@@ -84,6 +95,8 @@ public final class SynthCommand implements Callable<Integer> {
 		o.supersampling = supersample;
 		o.texture = texture;
 		o.force = force;
+		o.distortion = distortion;
+		o.overlap = overlap;
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		spec.commandLine().getOut().println("synth: " + r.summary());
 		return 0;

@@ -46,6 +46,12 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Parameter(label = "Seed")
 	private long seed = DEFAULTS.seed;
 
+	@Parameter(label = "Real lens calibration FILE.json[#index] (empty = the division model above)", required = false)
+	private String distortion = "";
+
+	@Parameter(label = "Overlap (fraction of the tile; empty = the default layouts)", required = false)
+	private String overlap = "";
+
 	@Parameter(label = "Overwrite an existing project")
 	private boolean force = false;
 
@@ -71,6 +77,15 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 		o.bitDepth = Integer.parseInt(bitDepth);
 		o.seed = seed;
 		o.force = force;
+		if (distortion != null && !distortion.trim().isEmpty()) o.distortion = distortion.trim();
+		if (overlap != null && !overlap.trim().isEmpty()) {
+			try {
+				o.overlap = Double.valueOf(overlap.trim());
+			}
+			catch (final NumberFormatException e) {
+				throw org.overlaplens.OverlapLensException.badOption("overlap '" + overlap + "' is not a number");
+			}
+		}
 		progress().stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		log().info("Overlap Lens: " + r.summary());

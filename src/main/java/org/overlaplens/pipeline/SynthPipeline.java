@@ -3,21 +3,28 @@ package org.overlaplens.pipeline;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.SplittableRandom;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.image.TextureImages;
 import org.overlaplens.image.TiffStripWriter;
+import org.overlaplens.io.LensCalibrationFile;
+import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.synth.CalibrationField;
+import org.overlaplens.synth.FieldError;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
 import org.overlaplens.synth.TextureLayer;
 import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.io.TruthFile;
+import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 
 /**
@@ -58,6 +65,13 @@ public final class SynthPipeline {
 		public Path texture;
 		/** Overwrite an existing project.xml in the output folder. */
 		public boolean force;
+		/**
+		 * FILE.json[#index]: render the tiles through this real calibration's field ({@link CalibrationField})
+		 * instead of the division model; null: the division model.
+		 */
+		public String distortion;
+		/** Overlap of grid neighbours as a fraction of the tile (regular grid, 2x2 too); null: the default layouts. */
+		public Double overlap;
 	}
 
 	/** What was written. */
@@ -80,6 +94,12 @@ public final class SynthPipeline {
 
 		/** The console line. */
 		public String summary() {
+			if (truth.distortion() != null)
+				return String.format(Locale.ROOT, "wrote %d tile%s of %dx%d px (%d-bit, layout %s, calibration %s #%s, " +
+					"%.3g px rms / %.3g px max modulo affine), %s and %s to %s in %.1f s", tiles.size(), tiles.size() == 1 ? "" : "s",
+					truth.tileWidth, truth.tileHeight, truth.bitDepth, truth.layout(), truth.distortion().get("id"),
+					truth.distortion().get("index"), truth.distortion().get("field_rms_px"), truth.distortion().get("field_max_px"),
+					PROJECT, TRUTH, folder, seconds);
 			return String.format(Locale.ROOT, "wrote %d tile%s of %dx%d px (%d-bit, layout %s, K=%.4g, centre=(%.1f, %.1f)), " +
 				"%s and %s to %s in %.1f s", tiles.size(), tiles.size() == 1 ? "" : "s", truth.tileWidth, truth.tileHeight, truth.bitDepth,
 				truth.layout(), truth.k, truth.centerX, truth.centerY, PROJECT, TRUTH, folder, seconds);
@@ -108,7 +128,9 @@ public final class SynthPipeline {
 			throw OverlapLensException.inFile(project, "exists already; choose another --out folder or pass --force");
 		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "is not a folder");
 
-		final double k = o.k != null ? o.k : defaultK(o.tile);
+		final LensCalibrationFile.Calibration calibration = o.distortion == null ? null :
+			LensCalibrationFile.select(o.distortion);
+		final double k = calibration != null ? 0 : o.k != null ? o.k : defaultK(o.tile);
 		final double cx = o.center != null ? o.center[0] : CENTER_X * o.tile;
 		final double cy = o.center != null ? o.center[1] : CENTER_Y * o.tile;
 		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, o.tile, k, cx, cy);
@@ -117,7 +139,9 @@ public final class SynthPipeline {
 				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
 
 		// without --force no file of the folder is replaced, tiles and truth.json no more than project.xml
-		final MontageGeometry names = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed);
+		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, o.tile);
+		final MontageGeometry names = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed,
+			o.overlap == null ? Double.NaN : o.overlap);
 		if (!o.force) {
 			final List<Path> outputs = new ArrayList<>();
 			outputs.add(dir.resolve(TRUTH));
@@ -129,7 +153,7 @@ public final class SynthPipeline {
 		final TextureLayer texture = o.texture == null ? null : TextureImages.load(o.texture, TEXTURE_SCALE);
 		final Specimen specimen = new Specimen(o.seed, texture, TEXTURE_STRENGTH);
 		final MontageGeometry geometry = names;
-		final MontageSynthesizer synth = new MontageSynthesizer(specimen, model, o.tile, o.noise, o.bitDepth,
+		final MontageSynthesizer synth = new MontageSynthesizer(specimen, field, o.tile, o.noise, o.bitDepth,
 			o.supersampling, o.seed);
 
 		// offsets written to the XML: the first tile stays exact, the others move by up to +-offsetError
@@ -156,11 +180,57 @@ public final class SynthPipeline {
 			});
 		}
 		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
-			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles);
+			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles,
+			calibration == null ? null : describe(o.distortion, calibration, (CalibrationField) field));
 		final Path truthFile = dir.resolve(TRUTH);
 		TruthFile.write(truthFile, truth);
 		TrakEM2ProjectCreator.write(project, "synthetic montage " + geometry.layout() + " seed " + o.seed, patches);
 		return new Result(dir, project, truthFile, files, truth, (System.nanoTime() - start) * 1e-9);
+	}
+
+	/** A calibration's field on width x height tiles (scaled, cropped, its affine removed: {@link CalibrationField}). */
+	public static CalibrationField field(final NonLinearTransform calibration, final int width, final int height) {
+		return new CalibrationField(calibration, calibration.width(), calibration.height(), width, height);
+	}
+
+	/**
+	 * The true distortion of a montage synth wrote (distorted -> undistorted tile pixels): the calibration
+	 * field of truth.json's "distortion" (rebuilt from its data string), or the division model.
+	 */
+	public static PointMap trueField(final MontageTruth truth, final Object file) {
+		final Map<String, Object> d = truth.distortion();
+		if (d == null) return truth.model();
+		if (!(d.get("data_string") instanceof String))
+			throw OverlapLensException.inFile(file, "distortion.data_string must be a string");
+		try {
+			return field(NonLinearTransform.parse((String) d.get("data_string")), truth.tileWidth, truth.tileHeight);
+		}
+		catch (final IllegalArgumentException e) {
+			throw OverlapLensException.inFile(file, "distortion.data_string: " + e.getMessage());
+		}
+	}
+
+	/** truth.json's "distortion": where the field came from and how it was fitted to the tile. */
+	private static Map<String, Object> describe(final String option, final LensCalibrationFile.Calibration c,
+		final CalibrationField f)
+	{
+		final int hash = option.lastIndexOf('#');
+		final Map<String, Object> m = new LinkedHashMap<>();
+		m.put("source", hash < 0 ? option : option.substring(0, hash));
+		m.put("index", c.index);
+		m.put("id", c.id);
+		m.put("class", c.className);
+		m.put("data_string", c.dataString);
+		m.put("frame_size", new int[] { f.frameWidth, f.frameHeight });
+		m.put("scale", f.scale);
+		m.put("frame_offset", new double[] { f.offsetX, f.offsetY });
+		final double[][] a = f.removedAffine();
+		m.put("affine_removed", new double[] { a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2] });
+		final FieldError size = f.uncorrected();
+		m.put("field_rms_px", size.rms);
+		m.put("field_max_px", size.max);
+		m.put("field_grid", size.grid);
+		return m;
 	}
 
 	private static void check(final Options o) {
@@ -178,6 +248,12 @@ public final class SynthPipeline {
 			throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
 		if (o.threads < 1) throw OverlapLensException.badOption("--threads must be at least 1");
 		if (o.supersampling < 1 || o.supersampling > 8) throw OverlapLensException.badOption("--supersample must be 1 to 8");
+		if (o.distortion != null && o.k != null)
+			throw OverlapLensException.badOption("--distortion and --k exclude each other (the calibration is the distortion)");
+		if (o.distortion != null && o.center != null)
+			throw OverlapLensException.badOption("--distortion and --center exclude each other (the calibration is the distortion)");
+		if (o.overlap != null && !(o.overlap >= 0 && o.overlap <= 0.9))
+			throw OverlapLensException.badOption("--overlap must be 0 to 0.9 (a fraction of the tile)");
 		if (Math.abs(o.seed) > (1L << 53)) throw OverlapLensException.badOption("--seed must be below 2^53 in magnitude");
 	}
 

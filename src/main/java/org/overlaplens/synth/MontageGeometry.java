@@ -56,11 +56,25 @@ public final class MontageGeometry {
 	 * with about 10% overlap and irregularities drawn from {@code seed}.
 	 */
 	public static MontageGeometry grid(final int tileSize, final int columns, final int rows, final long seed) {
+		return grid(tileSize, columns, rows, seed, Double.NaN);
+	}
+
+	/**
+	 * The same with the given overlap (fraction of a tile, 0..0.9) between grid neighbours: every layout,
+	 * 2x2 too, is then a regular grid stepping (1 - overlap) tiles with the seeded irregularities. NaN: the
+	 * default above.
+	 */
+	public static MontageGeometry grid(final int tileSize, final int columns, final int rows, final long seed,
+		final double overlap)
+	{
+		if (!Double.isNaN(overlap) && !(overlap >= 0 && overlap <= 0.9))
+			throw new IllegalArgumentException("overlap must be 0 to 0.9 of a tile");
+		final double step = Double.isNaN(overlap) ? STEP : 1 - overlap;
 		if (tileSize < 16) throw new IllegalArgumentException("tile size must be at least 16 px");
 		if (columns < 1 || rows < 1 || (long) columns * rows > 10000)
 			throw new IllegalArgumentException("layout must have 1 to 10000 tiles");
 		final List<Tile> tiles = new ArrayList<>();
-		if (columns == 2 && rows == 2) {
+		if (columns == 2 && rows == 2 && Double.isNaN(overlap)) {
 			final double s = tileSize / REPORT_TILE;
 			for (int i = 0; i < 4; i++)
 				tiles.add(new Tile(i, i / 2, i % 2, REPORT_OFFSETS[i][0] * s, REPORT_OFFSETS[i][1] * s));
@@ -71,7 +85,7 @@ public final class MontageGeometry {
 				// the first tile stays at the origin, like T0
 				final double jx = i == 0 ? 0 : JITTER * (2 * random.nextDouble() - 1);
 				final double jy = i == 0 ? 0 : JITTER * (2 * random.nextDouble() - 1);
-				tiles.add(new Tile(i, r, c, round1((c * STEP + jx) * tileSize), round1((r * STEP + jy) * tileSize)));
+				tiles.add(new Tile(i, r, c, round1((c * step + jx) * tileSize), round1((r * step + jy) * tileSize)));
 			}
 		}
 		return new MontageGeometry(tileSize, columns, rows, tiles);

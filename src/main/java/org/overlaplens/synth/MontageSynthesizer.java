@@ -3,6 +3,7 @@ package org.overlaplens.synth;
 import java.io.IOException;
 import java.util.SplittableRandom;
 
+import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.util.Parallel;
 
@@ -29,7 +30,7 @@ public final class MontageSynthesizer {
 	}
 
 	private final Specimen specimen;
-	private final RadialDivisionModel model;
+	private final PointMap model;
 	private final int tileSize, bitDepth, supersampling;
 	private final double noise;
 	private final long seed;
@@ -42,6 +43,16 @@ public final class MontageSynthesizer {
 	 * @param seed seeds the noise
 	 */
 	public MontageSynthesizer(final Specimen specimen, final RadialDivisionModel model, final int tileSize,
+		final double noise, final int bitDepth, final int supersampling, final long seed)
+	{
+		this(specimen, (PointMap) model, tileSize, noise, bitDepth, supersampling, seed);
+	}
+
+	/**
+	 * The same with any distortion field (distorted -> undistorted tile pixels), e.g. a real calibration's
+	 * {@link CalibrationField}.
+	 */
+	public MontageSynthesizer(final Specimen specimen, final PointMap model, final int tileSize,
 		final double noise, final int bitDepth, final int supersampling, final long seed)
 	{
 		if (bitDepth != 8 && bitDepth != 16) throw new IllegalArgumentException("bit depth must be 8 or 16");

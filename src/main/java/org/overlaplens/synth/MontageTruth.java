@@ -50,11 +50,28 @@ public final class MontageTruth {
 	/** Folder of the texture images, or null when none was used. */
 	public final String texture;
 	private final List<TileTruth> tiles;
+	/**
+	 * With a real calibration's field instead of the division model (synth --distortion): what
+	 * truth.json's "distortion" holds (source, index, id, data string, frame, scale, removed affine, the
+	 * field's size); null otherwise. The division "model" then has K = 0 (no division distortion on top).
+	 */
+	private final Map<String, Object> distortion;
 
 	public MontageTruth(final double k, final double centerX, final double centerY, final int tileWidth, final int tileHeight,
 		final int columns, final int rows, final int bitDepth, final int supersampling, final double noise,
 		final double offsetError, final long seed, final String texture, final List<TileTruth> tiles)
 	{
+		this(k, centerX, centerY, tileWidth, tileHeight, columns, rows, bitDepth, supersampling, noise, offsetError, seed,
+			texture, tiles, null);
+	}
+
+	/** The same with the description of a calibration field ({@link #distortion()}), or null. */
+	public MontageTruth(final double k, final double centerX, final double centerY, final int tileWidth, final int tileHeight,
+		final int columns, final int rows, final int bitDepth, final int supersampling, final double noise,
+		final double offsetError, final long seed, final String texture, final List<TileTruth> tiles,
+		final Map<String, Object> distortion)
+	{
+		this.distortion = distortion == null ? null : Collections.unmodifiableMap(new LinkedHashMap<>(distortion));
 		this.k = k;
 		this.centerX = centerX;
 		this.centerY = centerY;
@@ -78,6 +95,11 @@ public final class MontageTruth {
 	/** The true distortion (distorted -> undistorted tile pixels). */
 	public RadialDivisionModel model() {
 		return RadialDivisionModel.exact(tileWidth, tileHeight, k, centerX, centerY);
+	}
+
+	/** truth.json's "distortion" object (a calibration field), or null when the division model is the truth. */
+	public Map<String, Object> distortion() {
+		return distortion;
 	}
 
 	public String layout() {
@@ -112,8 +134,15 @@ public final class MontageTruth {
 		model.put("center", new double[] { centerX, centerY });
 		model.put("tile_size", new int[] { tileWidth, tileHeight });
 		m.put("model", model);
-		m.put("geometry", "world = offset + x_u(x_d), x_u = center + (x_d - center) / (1 + K r^2), " +
-			"pixel centres at integer coordinates");
+		if (distortion == null)
+			m.put("geometry", "world = offset + x_u(x_d), x_u = center + (x_d - center) / (1 + K r^2), " +
+				"pixel centres at integer coordinates");
+		else {
+			m.put("geometry", "world = offset + x_u(x_d), x_u = x_d + C_t(x_d) - A(x_d), C_t(x_d) = (C(s x_d + o) - o) / s " +
+				"the calibration C of \"distortion\" in tile pixels, A its least-squares affine on a 41x41 grid; " +
+				"pixel centres at integer coordinates");
+			m.put("distortion", distortion);
+		}
 		m.put("tile_size", new int[] { tileWidth, tileHeight });
 		m.put("layout", layout());
 		m.put("bit_depth", bitDepth);
@@ -167,11 +196,12 @@ public final class MontageTruth {
 			tiles.add(new TileTruth(id, string(t, "title", file), string(t, "file", file), integer(t, "row", file),
 				integer(t, "column", file), p[0], p[1], q[0], q[1]));
 		}
-		final Object tex = m.get("texture");
+		final Object tex = m.get("texture"), dist = m.get("distortion");
+		if (dist != null && !(dist instanceof Map)) throw OverlapLensException.inFile(file, "\"distortion\" must be an object");
 		return new MontageTruth(k, c[0], c[1], size[0], size[1], parseInt(layout[0], file), parseInt(layout[1], file),
 			integer(m, "bit_depth", file), integer(m, "supersampling", file), number(m, "noise_sigma", file),
 			number(m, "offset_error_px", file), (long) number(m, "seed", file), tex instanceof String ? (String) tex : null,
-			tiles);
+			tiles, (Map<String, Object>) dist);
 	}
 
 	private static String string(final Map<String, Object> m, final String key, final Object file) {
