@@ -7,6 +7,8 @@ import org.overlaplens.model.PointMap;
  * correction is defined up to one: it trades exactly against the tile placements). On an n x n grid of
  * points spanning the tile's pixel centres, the differences d = correction(x) - truth(x) get their
  * least-squares affine fit d ~ A x + t removed; what is left is reported as rms and largest length, px.
+ * (Modulo an affine added to the correction; for the near-identity affines of real tile placements the
+ * same, to first order, as an affine applied after it.)
  * Also the affine fit itself, which {@link CalibrationField} uses to take the affine out of a field.
  */
 public final class FieldError {

@@ -160,4 +160,67 @@ class SynthPipelineTest {
 		assertThrows(OverlapLensException.class, () -> SynthPipeline.run(noise));
 		assertTrue(!Files.exists(dir.resolve("project.xml")));
 	}
+
+	/** A calibration file holding one degree-2 field of a 512 x 512 frame: x_u = x + 2e-4 (x^2, y^2) frame px. */
+	static Path calibrationFile(final Path dir) throws Exception {
+		final double[][] beta = { { 1, 0 }, { 0, 1 }, { 2e-4, 0 }, { 0, 0 }, { 0, 2e-4 }, { 0, 0 } };
+		final String data = new org.overlaplens.trakem2.NonLinearTransform(2, beta, new double[6],
+			new double[] { 1, 1, 1, 1, 1, 0 }, 512, 512).format();
+		final Path f = dir.resolve("calibrations.json");
+		Files.write(f, ("{\"id\": \"bulge\", \"className\": \"mpicbg.trakem2.transform.NonLinearCoordinateTransform\", " +
+			"\"dataString\": \"" + data + "\"}").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+		return f;
+	}
+
+	@Test
+	void rendersThroughARealCalibrationsFieldAndDescribesItInTheTruth(@TempDir final Path dir) throws Exception {
+		final Path cal = calibrationFile(dir);
+		final SynthPipeline.Options o = options(dir.resolve("field"));
+		o.distortion = cal + "#0";
+		o.columns = 3;
+		o.rows = 1;
+		o.overlap = 0.5;
+		final SynthPipeline.Result r = SynthPipeline.run(o);
+		assertTrue(r.summary().contains("calibration bulge #0"), r.summary());
+		final MontageTruth t = org.overlaplens.io.TruthFile.read(r.truthFile);
+		assertEquals(0, t.k);
+		assertEquals(128, t.tiles().get(1).x, 0.008 * 256 + 0.05); // 50% overlap: steps of half a tile, jittered
+		final java.util.Map<String, Object> d = t.distortion();
+		assertEquals(cal.toString(), d.get("source"));
+		assertEquals(0, ((Number) d.get("index")).intValue());
+		assertEquals("bulge", d.get("id"));
+		assertEquals(2.0, ((Number) d.get("scale")).doubleValue());
+		// the field rebuilt from truth.json is the one rendered, and its size is what truth.json says
+		final org.overlaplens.synth.CalibrationField field = SynthPipeline.field(org.overlaplens.io.LensCalibrationFile
+			.select(cal.toString()).transform, 256, 256);
+		final org.overlaplens.model.PointMap back = SynthPipeline.trueField(t, r.truthFile);
+		final double[] a = new double[2], b = new double[2];
+		for (final double[] p : org.overlaplens.synth.FieldError.grid(256, 256, 9)) {
+			field.apply(p[0], p[1], a);
+			back.apply(p[0], p[1], b);
+			assertArrayEquals(a, b, 0);
+		}
+		final double rms = ((Number) d.get("field_rms_px")).doubleValue();
+		assertEquals(field.uncorrected().rms, rms, 1e-12);
+		assertTrue(rms > 0.5 && rms < 5, "2e-4 x^2 over 512 frame px, binned 2x2, leaves about 1 px: " + rms);
+
+		// the same montage without the field differs in its pixels; with --k it is refused
+		final SynthPipeline.Options plain = options(dir.resolve("plain"));
+		plain.columns = 3;
+		plain.rows = 1;
+		plain.overlap = 0.5;
+		plain.k = 0.0;
+		SynthPipeline.run(plain);
+		assertFalse(java.util.Arrays.equals(Files.readAllBytes(r.tiles.get(0)), Files.readAllBytes(dir.resolve("plain")
+			.resolve("tile_r0_c0.tif"))));
+		final SynthPipeline.Options both = options(dir.resolve("both"));
+		both.distortion = cal.toString();
+		both.k = 1e-9;
+		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(both)).getMessage().startsWith(
+			"--distortion and --k"));
+		final SynthPipeline.Options far = options(dir.resolve("far"));
+		far.overlap = 0.95;
+		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(far)).getMessage().startsWith(
+			"--overlap"));
+	}
 }

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Whole-tile benchmark (issue 15 item 1): synth renders montages through real TEMCA lens calibrations
+# (../shared/data/render-lens-calibrations, each field's best-fit affine removed) in the report's 2x2 (10%
+# overlap), 3x3 with 20% and 3x3 with 50% overlap; estimate --model auto fits each; the written correction
+# is judged against the true field over the whole tile (41x41 grid, modulo the least-squares affine).
+# Prints one line per montage and, per geometry, the median and max over calibrations of the field error
+# with and without the correction, and how often the correction was worse. Skips when ../shared is absent.
+#   scripts/bench-fields.sh [calibrations=5|all] [tile=1280] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
+# calibrations counts distinct fields (15 in ../shared). Defaults take about 10 min on 2 cores.
+# Set CP to a ready classpath to skip Maven's dependency plugin.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mvn -B -o -q test-compile
+if [ -z "${CP:-}" ]; then
+	CP="target/classes:target/test-classes:$(mvn -B -o -q dependency:build-classpath -Dmdep.outputFile=/dev/stdout -Dmdep.includeScope=test)"
+fi
+exec java -Xmx3g -Djava.awt.headless=true -cp "$CP" org.overlaplens.testmontage.BenchFields "$@"

@@ -1,0 +1,241 @@
+package org.overlaplens.testmontage;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.stream.Stream;
+
+import org.overlaplens.io.LensCalibrationFile;
+import org.overlaplens.io.TruthFile;
+import org.overlaplens.model.PointMap;
+import org.overlaplens.pipeline.SynthPipeline;
+import org.overlaplens.synth.FieldError;
+import org.overlaplens.synth.MontageTruth;
+import org.overlaplens.trakem2.NonLinearTransform;
+import org.overlaplens.util.Json;
+
+/**
+ * Benchmark (not a unit test), run by scripts/bench-fields.sh (issue 15 item 1): montages rendered by synth
+ * through real lens calibrations' fields (synth --distortion, their best-fit affine removed), in three
+ * geometries, estimated by the real {@code estimate --model auto}; the written correction (result.json's
+ * nonlinear_transform, what corrected.xml gets) is judged against the true field over the whole tile
+ * ({@link FieldError}: 41 x 41 grid, modulo the least-squares affine), next to no correction at all.
+ * <p>
+ * Args: [calibrations=5|all] [tile=1280] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file=CALIBRATIONS]
+ * where calibrations counts distinct fields (the 42 calibrations of ../shared hold 15 distinct data strings).
+ */
+public final class BenchFields {
+
+	static final Path CALIBRATIONS = Paths.get("..", "shared", "data", "render-lens-calibrations", "calibrations.json");
+
+	/** The geometries of issue 15: the report's 2x2 (Table 1, about 10% overlap), 3x3 with 20% and 50%. */
+	enum Geometry {
+		REPORT_2X2("2x2-10", 2, 2, null), GRID_3X3_20("3x3-20", 3, 3, 0.2), GRID_3X3_50("3x3-50", 3, 3, 0.5);
+
+		final String label;
+		final int columns, rows;
+		final Double overlap;
+
+		Geometry(final String label, final int columns, final int rows, final Double overlap) {
+			this.label = label;
+			this.columns = columns;
+			this.rows = rows;
+			this.overlap = overlap;
+		}
+
+		static Geometry of(final String label) {
+			for (final Geometry g : values()) if (g.label.equals(label)) return g;
+			throw new IllegalArgumentException("geometry must be one of 2x2-10, 3x3-20, 3x3-50, not " + label);
+		}
+	}
+
+	/** One montage: the uncorrected and the corrected field error, or why estimate failed. */
+	static final class Outcome {
+		final int index;
+		final String id;
+		final FieldError none, corrected;
+		final String model, failure;
+
+		Outcome(final int index, final String id, final FieldError none, final FieldError corrected, final String model,
+			final String failure)
+		{
+			this.index = index;
+			this.id = id;
+			this.none = none;
+			this.corrected = corrected;
+			this.model = model;
+			this.failure = failure;
+		}
+
+		boolean worse() {
+			return corrected != null && corrected.rms > none.rms;
+		}
+	}
+
+	private BenchFields() {}
+
+	public static void main(final String[] args) throws Exception {
+		final Path file = args.length > 4 ? Paths.get(args[4]) : CALIBRATIONS;
+		if (!Files.isRegularFile(file)) {
+			System.out.println("# skipped: " + file + " is absent (the real lens calibrations of ../shared)");
+			return;
+		}
+		final List<LensCalibrationFile.Calibration> all = distinct(LensCalibrationFile.read(file));
+		final int count = args.length > 0 && !args[0].equals("all") ? Math.min(Integer.parseInt(args[0]), all.size()) : args
+			.length > 0 ? all.size() : Math.min(5, all.size());
+		final int tile = args.length > 1 ? Integer.parseInt(args[1]) : 1280;
+		final List<Geometry> geometries = new ArrayList<>();
+		if (args.length > 2 && !args[2].equals("all")) for (final String g : args[2].split(",")) geometries.add(Geometry.of(g.trim()));
+		else geometries.addAll(Arrays.asList(Geometry.values()));
+		final int jobs = args.length > 3 ? Integer.parseInt(args[3]) : Runtime.getRuntime().availableProcessors();
+		final List<LensCalibrationFile.Calibration> used = all.subList(0, count);
+		System.out.printf(Locale.ROOT, "# %s: %d distinct fields, using %d; %d px square tiles (synth makes square tiles: " +
+			"the 2560x2160 frame scaled by %.4g, its width cropped); estimate --model auto --threads 1, %d at a time%n", file,
+			all.size(), count, tile, Math.min(2560.0 / tile, 2160.0 / tile), jobs);
+		final Path work = Files.createTempDirectory("bench-fields");
+		final ExecutorService pool = Executors.newFixedThreadPool(jobs);
+		try {
+			System.out.println("geometry,calibration,id,none_rms_px,none_max_px,auto_rms_px,auto_max_px,auto_model,failure");
+			final List<List<Future<Outcome>>> futures = new ArrayList<>();
+			for (final Geometry g : geometries) {
+				final List<Future<Outcome>> runs = new ArrayList<>();
+				for (final LensCalibrationFile.Calibration c : used)
+					runs.add(pool.submit(() -> run(file, c, g, tile, 1, work.resolve(g.label + "-" + c.index))));
+				futures.add(runs);
+			}
+			final List<String> table = new ArrayList<>();
+			for (int i = 0; i < geometries.size(); i++) {
+				final List<Outcome> outcomes = new ArrayList<>();
+				for (final Future<Outcome> f : futures.get(i)) {
+					final Outcome o = f.get();
+					outcomes.add(o);
+					System.out.println(line(geometries.get(i), o));
+					System.out.flush();
+				}
+				table.add(summary(geometries.get(i), outcomes));
+			}
+			System.out.println();
+			System.out.println("| geometry | n | no correction: median / max rms px | auto: median / max rms px | auto: median / max " +
+				"of max px | auto worse than none | failed |");
+			System.out.println("|---|---|---|---|---|---|---|");
+			for (final String row : table) System.out.println(row);
+		}
+		finally {
+			pool.shutdownNow();
+			delete(work);
+		}
+	}
+
+	/** The first calibration of each distinct data string, in file order. */
+	static List<LensCalibrationFile.Calibration> distinct(final List<LensCalibrationFile.Calibration> all) {
+		final Set<String> seen = new HashSet<>();
+		final List<LensCalibrationFile.Calibration> out = new ArrayList<>();
+		for (final LensCalibrationFile.Calibration c : all) if (seen.add(c.dataString)) out.add(c);
+		return out;
+	}
+
+	/** synth --distortion FILE#index, then estimate --model auto, both in dir (deleted afterwards). */
+	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int tile,
+		final long seed, final Path dir) throws IOException
+	{
+		try {
+			final SynthPipeline.Options s = new SynthPipeline.Options();
+			s.out = dir.resolve("montage");
+			s.tile = tile;
+			s.columns = g.columns;
+			s.rows = g.rows;
+			s.overlap = g.overlap;
+			s.distortion = file + "#" + c.index;
+			s.offsetError = 4;
+			s.seed = seed;
+			s.threads = 1;
+			final SynthPipeline.Result r = SynthPipeline.run(s);
+			final MontageTruth truth = TruthFile.read(r.truthFile);
+			final PointMap field = SynthPipeline.trueField(truth, r.truthFile);
+			final FieldError none = FieldError.of(identity(), field, tile, tile);
+			final Path out = dir.resolve("estimate");
+			final Accuracy.Run run = Accuracy.estimate(r.project, out, 1, "--model", "auto");
+			if (run.rc != 0) return new Outcome(c.index, c.id, none, null, null, run.err.trim().replace('\n', ' '));
+			final Map<?, ?> result = readJson(out.resolve("result.json"));
+			final Map<?, ?> nlt = (Map<?, ?>) result.get("nonlinear_transform");
+			final NonLinearTransform written = NonLinearTransform.parse((String) nlt.get("data"));
+			final String model = String.valueOf(((Map<?, ?>) result.get("model")).get("type"));
+			return new Outcome(c.index, c.id, none, FieldError.of(written, field, tile, tile), model, null);
+		}
+		finally {
+			delete(dir);
+		}
+	}
+
+	static PointMap identity() {
+		return (x, y, out) -> {
+			out[0] = x;
+			out[1] = y;
+		};
+	}
+
+	private static Map<?, ?> readJson(final Path file) throws IOException {
+		try {
+			return (Map<?, ?>) Json.parse(new String(Files.readAllBytes(file), StandardCharsets.UTF_8));
+		}
+		catch (final Json.ParseException e) {
+			throw new IOException(file + ": " + e.getMessage(), e);
+		}
+	}
+
+	private static String line(final Geometry g, final Outcome o) {
+		return String.format(Locale.ROOT, "%s,%d,%s,%.3f,%.3f,%s,%s,%s,%s", g.label, o.index, o.id, o.none.rms, o.none.max,
+			o.corrected == null ? "" : String.format(Locale.ROOT, "%.3f", o.corrected.rms),
+			o.corrected == null ? "" : String.format(Locale.ROOT, "%.3f", o.corrected.max), o.model == null ? "" : o.model,
+			o.failure == null ? "" : "\"" + o.failure.replace('"', '\'') + "\"");
+	}
+
+	/** The table row of one geometry: medians and maxima over calibrations, and how often auto made it worse. */
+	static String summary(final Geometry g, final List<Outcome> outcomes) {
+		final List<Double> none = new ArrayList<>(), rms = new ArrayList<>(), max = new ArrayList<>();
+		int worse = 0, failed = 0;
+		for (final Outcome o : outcomes) {
+			none.add(o.none.rms);
+			if (o.corrected == null) {
+				failed++;
+				continue;
+			}
+			rms.add(o.corrected.rms);
+			max.add(o.corrected.max);
+			if (o.worse()) worse++;
+		}
+		return String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %d of %d | %d |", g.label, outcomes.size(), pair(none), pair(
+			rms), pair(max), worse, outcomes.size() - failed, failed);
+	}
+
+	private static String pair(final List<Double> v) {
+		if (v.isEmpty()) return "-";
+		return String.format(Locale.ROOT, "%.3f / %.3f", median(v), v.stream().mapToDouble(Double::doubleValue).max()
+			.getAsDouble());
+	}
+
+	static double median(final List<Double> v) {
+		final double[] s = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+		return s.length % 2 == 1 ? s[s.length / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+	}
+
+	static void delete(final Path dir) throws IOException {
+		if (!Files.exists(dir)) return;
+		try (Stream<Path> s = Files.walk(dir)) {
+			for (final Path p : (Iterable<Path>) s.sorted(Comparator.reverseOrder())::iterator) Files.deleteIfExists(p);
+		}
+	}
+}
