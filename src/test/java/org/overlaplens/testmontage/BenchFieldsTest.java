@@ -1,0 +1,72 @@
+package org.overlaplens.testmontage;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.io.LensCalibrationFile;
+import org.overlaplens.pipeline.SynthPipeline;
+import org.overlaplens.synth.CalibrationField;
+import org.overlaplens.synth.FieldError;
+import org.overlaplens.trakem2.NonLinearTransformFit;
+
+/** The whole-tile benchmark on two real calibrations, one geometry, small tiles (issue 15 item 1). */
+class BenchFieldsTest {
+
+	static final int TILE = 256;
+
+	@Test
+	void measuresTheFieldErrorOfTwoCalibrationsOnOneGeometry(@TempDir final Path dir) throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(BenchFields.CALIBRATIONS), BenchFields.CALIBRATIONS +
+			" is absent (the real lens calibrations of ../shared); skipped");
+		final List<LensCalibrationFile.Calibration> fields = BenchFields.distinct(LensCalibrationFile.read(
+			BenchFields.CALIBRATIONS));
+		assertEquals(15, fields.size(), "42 calibrations, 15 distinct data strings");
+		final List<BenchFields.Outcome> outcomes = new ArrayList<>();
+		for (final LensCalibrationFile.Calibration c : fields.subList(0, 2)) {
+			final CalibrationField field = SynthPipeline.field(c.transform, TILE, TILE);
+			// no correction: the error is the field's non-affine rms, which is also the plain rms of |x_u - x|
+			// over the grid, as nothing affine is left in the field
+			double s = 0;
+			final double[][] grid = FieldError.grid(TILE, TILE, FieldError.GRID);
+			final double[] out = new double[2];
+			for (final double[] p : grid) {
+				field.apply(p[0], p[1], out);
+				s += (out[0] - p[0]) * (out[0] - p[0]) + (out[1] - p[1]) * (out[1] - p[1]);
+			}
+			final FieldError none = FieldError.of(BenchFields.identity(), field, TILE, TILE);
+			assertEquals(Math.sqrt(s / grid.length), none.rms, 1e-9 * none.rms);
+			assertTrue(none.rms > 0.1, c.id + ": real calibrations bend a 256 px tile by tenths of a px: " + none.rms);
+			// a correction that is the truth, written as TrakEM2 writes it, is ~0 off; the same plus an affine too
+			final NonLinearTransformFit.Result truth = NonLinearTransformFit.fit(field, TILE, TILE, 5);
+			assertTrue(FieldError.of(truth.transform, field, TILE, TILE).rms < 1e-3);
+			assertTrue(FieldError.of((x, y, o) -> {
+				truth.transform.apply(x, y, o);
+				o[0] += 3 + 0.001 * x;
+				o[1] -= 0.002 * y;
+			}, field, TILE, TILE).rms < 1e-3);
+
+			final BenchFields.Outcome o = BenchFields.run(BenchFields.CALIBRATIONS, c, BenchFields.Geometry.GRID_3X3_50, TILE,
+				1, dir.resolve("run-" + c.index));
+			assertNull(o.failure, o.failure);
+			assertEquals(none.rms, o.none.rms, 1e-12, "the benchmark's uncorrected error is the field's");
+			assertNotNull(o.corrected);
+			assertTrue(Double.isFinite(o.corrected.rms) && o.corrected.max >= o.corrected.rms, c.id + ": " + o.corrected.rms);
+			assertEquals(c.id, o.id);
+			outcomes.add(o);
+		}
+		final String row = BenchFields.summary(BenchFields.Geometry.GRID_3X3_50, outcomes);
+		assertTrue(row.startsWith("| 3x3-50 | 2 | "), row);
+		assertTrue(row.endsWith(" of 2 | 0 |"), row);
+		assertTrue(Files.notExists(dir.resolve("run-0")), "each run cleans up after itself");
+	}
+}
