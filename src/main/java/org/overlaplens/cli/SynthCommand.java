@@ -26,8 +26,11 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
 	Path out;
 
-	@Option(names = "--tile", paramLabel = "PX", description = "Tile width = height (default: ${DEFAULT-VALUE}).")
+	@Option(names = "--tile", paramLabel = "PX", description = "Tile width, and height unless --tile-height (default: ${DEFAULT-VALUE}).")
 	int tile = DEFAULTS.tile;
+
+	@Option(names = "--tile-height", paramLabel = "PX", description = "Tile height, for non-square tiles (default: --tile).")
+	Integer tileHeight;
 
 	@Option(names = "--layout", paramLabel = "CxR",
 		description = "Columns x rows; 2x2 is the report's Table 1 scaled to the tile (default: ${DEFAULT-VALUE}).")
@@ -82,6 +85,7 @@ public final class SynthCommand implements Callable<Integer> {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
 		o.out = out;
 		o.tile = tile;
+		o.tileHeight = tileHeight;
 		final int[] cr = SynthPipeline.parseLayout(layout);
 		o.columns = cr[0];
 		o.rows = cr[1];

@@ -25,6 +25,9 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Parameter(label = "Tile size (px)", min = "64")
 	private int tile = DEFAULTS.tile;
 
+	@Parameter(label = "Tile height (px; 0 = square tiles)", min = "0")
+	private int tileHeight = 0;
+
 	@Parameter(label = "Layout (columns x rows)")
 	private String layout = DEFAULTS.columns + "x" + DEFAULTS.rows;
 
@@ -60,6 +63,7 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
 		o.out = out.toPath();
 		o.tile = tile;
+		if (tileHeight > 0) o.tileHeight = tileHeight;
 		final int[] cr = SynthPipeline.parseLayout(layout);
 		o.columns = cr[0];
 		o.rows = cr[1];

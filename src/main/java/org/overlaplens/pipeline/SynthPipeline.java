@@ -48,6 +48,8 @@ public final class SynthPipeline {
 	public static final class Options {
 		public Path out;
 		public int tile = 2048;
+		/** Tile height; null: square tiles (--tile). */
+		public Integer tileHeight;
 		public int columns = 2, rows = 2;
 		/** null: {@link #defaultK}. */
 		public Double k;
@@ -130,17 +132,18 @@ public final class SynthPipeline {
 
 		final LensCalibrationFile.Calibration calibration = o.distortion == null ? null :
 			LensCalibrationFile.select(o.distortion);
+		final int h = o.tileHeight != null ? o.tileHeight : o.tile;
 		final double k = calibration != null ? 0 : o.k != null ? o.k : defaultK(o.tile);
 		final double cx = o.center != null ? o.center[0] : CENTER_X * o.tile;
-		final double cy = o.center != null ? o.center[1] : CENTER_Y * o.tile;
-		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, o.tile, k, cx, cy);
-		if (!model.isMonotoneOver(o.tile - 1, o.tile - 1))
+		final double cy = o.center != null ? o.center[1] : CENTER_Y * h;
+		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, h, k, cx, cy);
+		if (!model.isMonotoneOver(o.tile - 1, h - 1))
 			throw new OverlapLensException(String.format(Locale.ROOT,
 				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
 
 		// without --force no file of the folder is replaced, tiles and truth.json no more than project.xml
-		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, o.tile);
-		final MontageGeometry names = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed,
+		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, h);
+		final MontageGeometry names = MontageGeometry.grid(o.tile, h, o.columns, o.rows, o.seed,
 			o.overlap == null ? Double.NaN : o.overlap);
 		if (!o.force) {
 			final List<Path> outputs = new ArrayList<>();
@@ -153,7 +156,7 @@ public final class SynthPipeline {
 		final TextureLayer texture = o.texture == null ? null : TextureImages.load(o.texture, TEXTURE_SCALE);
 		final Specimen specimen = new Specimen(o.seed, texture, TEXTURE_STRENGTH);
 		final MontageGeometry geometry = names;
-		final MontageSynthesizer synth = new MontageSynthesizer(specimen, field, o.tile, o.noise, o.bitDepth,
+		final MontageSynthesizer synth = new MontageSynthesizer(specimen, field, o.tile, h, o.noise, o.bitDepth,
 			o.supersampling, o.seed);
 
 		// offsets written to the XML: the first tile stays exact, the others move by up to +-offsetError
@@ -169,17 +172,17 @@ public final class SynthPipeline {
 			}
 			final String file = t.name + ".tif";
 			tiles.add(new MontageTruth.TileTruth(patchOid(t.index), t.name, file, t.row, t.column, t.x, t.y, t.x + ex, t.y + ey));
-			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, o.tile, o.bitDepth == 8 ? 0 : 1, 0,
+			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, h, o.bitDepth == 8 ? 0 : 1, 0,
 				synth.maxValue(), t.x + ex, t.y + ey));
 			final Path path = dir.resolve(file);
 			files.add(path);
 			AtomicFiles.write(path, out -> {
-				final TiffStripWriter tiff = new TiffStripWriter(out, o.tile, o.tile, o.bitDepth, MontageSynthesizer.STRIP_ROWS);
+				final TiffStripWriter tiff = new TiffStripWriter(out, o.tile, h, o.bitDepth, MontageSynthesizer.STRIP_ROWS);
 				synth.renderTile(t, o.threads, tiff::strip);
 				tiff.finish();
 			});
 		}
-		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
+		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, h, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
 			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles,
 			calibration == null ? null : describe(o.distortion, calibration, (CalibrationField) field));
 		final Path truthFile = dir.resolve(TRUTH);
@@ -236,6 +239,8 @@ public final class SynthPipeline {
 	private static void check(final Options o) {
 		if (o.out == null) throw OverlapLensException.badOption("--out is required");
 		if (o.tile < 64 || o.tile > 32768) throw OverlapLensException.badOption("--tile must be 64 to 32768 px");
+		if (o.tileHeight != null && (o.tileHeight < 64 || o.tileHeight > 32768))
+			throw OverlapLensException.badOption("--tile-height must be 64 to 32768 px");
 		if (o.columns < 1 || o.rows < 1 || (long) o.columns * o.rows > 10000)
 			throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");
 		if (o.bitDepth != 8 && o.bitDepth != 16) throw OverlapLensException.badOption("--bit-depth must be 8 or 16");

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 
 /**
- * Where the tiles of a synthetic montage lie: square tiles of {@code tileSize} px on a grid of
+ * Where the tiles of a synthetic montage lie: tiles of {@code tileSize} x {@code tileHeight} px on a grid of
  * {@code columns} x {@code rows}, each with its true offset in world (montage) pixels.
  * <p>
  * The 2x2 layout is the report's Table 1 (T0..T3 at (0,0), (11081.8,-10.1), (90.4,11012.2),
@@ -41,11 +41,13 @@ public final class MontageGeometry {
 		}
 	}
 
-	public final int tileSize, columns, rows;
+	/** Tile width (tileSize) and height, px. */
+	public final int tileSize, tileHeight, columns, rows;
 	private final List<Tile> tiles;
 
-	private MontageGeometry(final int tileSize, final int columns, final int rows, final List<Tile> tiles) {
+	private MontageGeometry(final int tileSize, final int tileHeight, final int columns, final int rows, final List<Tile> tiles) {
 		this.tileSize = tileSize;
+		this.tileHeight = tileHeight;
 		this.columns = columns;
 		this.rows = rows;
 		this.tiles = Collections.unmodifiableList(tiles);
@@ -67,17 +69,25 @@ public final class MontageGeometry {
 	public static MontageGeometry grid(final int tileSize, final int columns, final int rows, final long seed,
 		final double overlap)
 	{
+		return grid(tileSize, tileSize, columns, rows, seed, overlap);
+	}
+
+	/** The same with tiles of width x height px: x offsets scale with the width, y offsets with the height. */
+	public static MontageGeometry grid(final int tileSize, final int tileHeight, final int columns, final int rows,
+		final long seed, final double overlap)
+	{
 		if (!Double.isNaN(overlap) && !(overlap >= 0 && overlap <= 0.9))
 			throw new IllegalArgumentException("overlap must be 0 to 0.9 of a tile");
 		final double step = Double.isNaN(overlap) ? STEP : 1 - overlap;
+		if (tileHeight < 16) throw new IllegalArgumentException("tile size must be at least 16 px");
 		if (tileSize < 16) throw new IllegalArgumentException("tile size must be at least 16 px");
 		if (columns < 1 || rows < 1 || (long) columns * rows > 10000)
 			throw new IllegalArgumentException("layout must have 1 to 10000 tiles");
 		final List<Tile> tiles = new ArrayList<>();
 		if (columns == 2 && rows == 2 && Double.isNaN(overlap)) {
-			final double s = tileSize / REPORT_TILE;
+			final double s = tileSize / REPORT_TILE, sy = tileHeight / REPORT_TILE;
 			for (int i = 0; i < 4; i++)
-				tiles.add(new Tile(i, i / 2, i % 2, REPORT_OFFSETS[i][0] * s, REPORT_OFFSETS[i][1] * s));
+				tiles.add(new Tile(i, i / 2, i % 2, REPORT_OFFSETS[i][0] * s, REPORT_OFFSETS[i][1] * sy));
 		}
 		else {
 			final SplittableRandom random = new SplittableRandom(LatticeNoise.mix(seed ^ 0x6E0L));
@@ -85,10 +95,10 @@ public final class MontageGeometry {
 				// the first tile stays at the origin, like T0
 				final double jx = i == 0 ? 0 : JITTER * (2 * random.nextDouble() - 1);
 				final double jy = i == 0 ? 0 : JITTER * (2 * random.nextDouble() - 1);
-				tiles.add(new Tile(i, r, c, round1((c * step + jx) * tileSize), round1((r * step + jy) * tileSize)));
+				tiles.add(new Tile(i, r, c, round1((c * step + jx) * tileSize), round1((r * step + jy) * tileHeight)));
 			}
 		}
-		return new MontageGeometry(tileSize, columns, rows, tiles);
+		return new MontageGeometry(tileSize, tileHeight, columns, rows, tiles);
 	}
 
 	/** Tiles in row-major order (index 0 = row 0, column 0). */

@@ -31,7 +31,7 @@ public final class MontageSynthesizer {
 
 	private final Specimen specimen;
 	private final PointMap model;
-	private final int tileSize, bitDepth, supersampling;
+	private final int tileSize, tileHeight, bitDepth, supersampling;
 	private final double noise;
 	private final long seed;
 
@@ -55,12 +55,20 @@ public final class MontageSynthesizer {
 	public MontageSynthesizer(final Specimen specimen, final PointMap model, final int tileSize,
 		final double noise, final int bitDepth, final int supersampling, final long seed)
 	{
+		this(specimen, model, tileSize, tileSize, noise, bitDepth, supersampling, seed);
+	}
+
+	/** The same with tiles of tileSize (width) x tileHeight px. */
+	public MontageSynthesizer(final Specimen specimen, final PointMap model, final int tileSize, final int tileHeight,
+		final double noise, final int bitDepth, final int supersampling, final long seed)
+	{
 		if (bitDepth != 8 && bitDepth != 16) throw new IllegalArgumentException("bit depth must be 8 or 16");
 		if (!(noise >= 0 && noise <= 1)) throw new IllegalArgumentException("noise must be in [0, 1]");
 		if (supersampling < 1 || supersampling > 8) throw new IllegalArgumentException("supersampling must be 1 to 8");
 		this.specimen = specimen;
 		this.model = model;
 		this.tileSize = tileSize;
+		this.tileHeight = tileHeight;
 		this.noise = noise;
 		this.bitDepth = bitDepth;
 		this.supersampling = supersampling;
@@ -73,20 +81,20 @@ public final class MontageSynthesizer {
 
 	/** Renders one tile with {@code threads} threads, handing its strips to {@code sink} in order. */
 	public void renderTile(final MontageGeometry.Tile tile, final int threads, final StripSink sink) throws IOException {
-		final int strips = (tileSize + STRIP_ROWS - 1) / STRIP_ROWS;
+		final int strips = (tileHeight + STRIP_ROWS - 1) / STRIP_ROWS;
 		// one Worker per thread (one in all with a single thread, which renders in the caller)
 		final ThreadLocal<Worker> workers = ThreadLocal.withInitial(Worker::new);
 		try (Parallel parallel = new Parallel(threads)) {
 			parallel.inOrder(strips, s -> {
 				final int y0 = s * STRIP_ROWS;
-				return workers.get().render(tile, y0, Math.min(STRIP_ROWS, tileSize - y0));
-			}, (s, pixels) -> sink.strip(s * STRIP_ROWS, Math.min(STRIP_ROWS, tileSize - s * STRIP_ROWS), pixels));
+				return workers.get().render(tile, y0, Math.min(STRIP_ROWS, tileHeight - y0));
+			}, (s, pixels) -> sink.strip(s * STRIP_ROWS, Math.min(STRIP_ROWS, tileHeight - s * STRIP_ROWS), pixels));
 		}
 	}
 
 	/** Renders a whole tile into memory (row-major, unsigned values); for small tiles and tests. */
 	public short[] renderTile(final MontageGeometry.Tile tile, final int threads) {
-		final short[] out = new short[tileSize * tileSize];
+		final short[] out = new short[tileSize * tileHeight];
 		try {
 			renderTile(tile, threads, (y0, rows, pixels) -> System.arraycopy(pixels, 0, out, y0 * tileSize, pixels.length));
 		}

@@ -223,4 +223,26 @@ class SynthPipelineTest {
 		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(far)).getMessage().startsWith(
 			"--overlap"));
 	}
+
+	@Test
+	void makesNonSquareTilesWithTheGridScaledPerAxis(@TempDir final Path dir) throws Exception {
+		final SynthPipeline.Options o = options(dir);
+		o.tileHeight = 192;
+		final SynthPipeline.Result r = SynthPipeline.run(o);
+		final MontageTruth t = org.overlaplens.io.TruthFile.read(r.truthFile);
+		assertEquals(256, t.tileWidth);
+		assertEquals(192, t.tileHeight);
+		assertEquals(0.48 * 192, t.centerY);
+		// the report's Table 1: x offsets scaled by the width, y offsets by the height
+		assertEquals(MontageGeometry.REPORT_OFFSETS[2][1] * 192 / MontageGeometry.REPORT_TILE, t.tiles().get(2).y, 1e-9);
+		assertEquals(MontageGeometry.REPORT_OFFSETS[1][0] * 256 / MontageGeometry.REPORT_TILE, t.tiles().get(1).x, 1e-9);
+		final ImagePlus imp = IJ.openImage(r.tiles.get(3).toString());
+		assertEquals(256, imp.getWidth());
+		assertEquals(192, imp.getHeight());
+		assertEquals(192, org.overlaplens.trakem2.TrakEM2ProjectReader.read(r.project).patches().get(0).height, 0);
+		final SynthPipeline.Options bad = options(dir.resolve("bad"));
+		bad.tileHeight = 10;
+		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(bad)).getMessage().startsWith(
+			"--tile-height"));
+	}
 }

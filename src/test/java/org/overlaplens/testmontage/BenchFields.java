@@ -34,7 +34,7 @@ import org.overlaplens.util.Json;
  * nonlinear_transform, what corrected.xml gets) is judged against the true field over the whole tile
  * ({@link FieldError}: 41 x 41 grid, modulo the least-squares affine), next to no correction at all.
  * <p>
- * Args: [calibrations=5|all] [tile=1280] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file=CALIBRATIONS]
+ * Args: [calibrations=5|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file=CALIBRATIONS]
  * where calibrations counts distinct fields (the 42 calibrations of ../shared hold 15 distinct data strings).
  */
 public final class BenchFields {
@@ -96,15 +96,16 @@ public final class BenchFields {
 		final List<LensCalibrationFile.Calibration> all = distinct(LensCalibrationFile.read(file));
 		final int count = args.length > 0 && !args[0].equals("all") ? Math.min(Integer.parseInt(args[0]), all.size()) : args
 			.length > 0 ? all.size() : Math.min(5, all.size());
-		final int tile = args.length > 1 ? Integer.parseInt(args[1]) : 1280;
+		final String[] size = (args.length > 1 ? args[1] : "1280x1080").split("x");
+		final int width = Integer.parseInt(size[0]), height = size.length > 1 ? Integer.parseInt(size[1]) : width;
 		final List<Geometry> geometries = new ArrayList<>();
 		if (args.length > 2 && !args[2].equals("all")) for (final String g : args[2].split(",")) geometries.add(Geometry.of(g.trim()));
 		else geometries.addAll(Arrays.asList(Geometry.values()));
 		final int jobs = args.length > 3 ? Integer.parseInt(args[3]) : Runtime.getRuntime().availableProcessors();
 		final List<LensCalibrationFile.Calibration> used = all.subList(0, count);
-		System.out.printf(Locale.ROOT, "# %s: %d distinct fields, using %d; %d px square tiles (synth makes square tiles: " +
-			"the 2560x2160 frame scaled by %.4g, its width cropped); estimate --model auto --threads 1, %d at a time%n", file,
-			all.size(), count, tile, Math.min(2560.0 / tile, 2160.0 / tile), jobs);
+		System.out.printf(Locale.ROOT, "# %s: %d distinct fields, using %d; %dx%d px tiles (the 2560x2160 frame scaled by " +
+			"1/%.4g, centred); synth --offset-error 4 --seed 1; estimate --model auto --threads 1, %d at a time%n", file,
+			all.size(), count, width, height, Math.min(2560.0 / width, 2160.0 / height), jobs);
 		final Path work = Files.createTempDirectory("bench-fields");
 		final ExecutorService pool = Executors.newFixedThreadPool(jobs);
 		try {
@@ -113,7 +114,7 @@ public final class BenchFields {
 			for (final Geometry g : geometries) {
 				final List<Future<Outcome>> runs = new ArrayList<>();
 				for (final LensCalibrationFile.Calibration c : used)
-					runs.add(pool.submit(() -> run(file, c, g, tile, 1, work.resolve(g.label + "-" + c.index))));
+					runs.add(pool.submit(() -> run(file, c, g, width, height, 1, work.resolve(g.label + "-" + c.index))));
 				futures.add(runs);
 			}
 			final List<String> table = new ArrayList<>();
@@ -148,13 +149,14 @@ public final class BenchFields {
 	}
 
 	/** synth --distortion FILE#index, then estimate --model auto, both in dir (deleted afterwards). */
-	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int tile,
-		final long seed, final Path dir) throws IOException
+	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
+		final int height, final long seed, final Path dir) throws IOException
 	{
 		try {
 			final SynthPipeline.Options s = new SynthPipeline.Options();
 			s.out = dir.resolve("montage");
-			s.tile = tile;
+			s.tile = width;
+			s.tileHeight = height;
 			s.columns = g.columns;
 			s.rows = g.rows;
 			s.overlap = g.overlap;
@@ -165,7 +167,7 @@ public final class BenchFields {
 			final SynthPipeline.Result r = SynthPipeline.run(s);
 			final MontageTruth truth = TruthFile.read(r.truthFile);
 			final PointMap field = SynthPipeline.trueField(truth, r.truthFile);
-			final FieldError none = FieldError.of(identity(), field, tile, tile);
+			final FieldError none = FieldError.of(identity(), field, width, height);
 			final Path out = dir.resolve("estimate");
 			final Accuracy.Run run = Accuracy.estimate(r.project, out, 1, "--model", "auto");
 			if (run.rc != 0) return new Outcome(c.index, c.id, none, null, null, run.err.trim().replace('\n', ' '));
@@ -173,7 +175,7 @@ public final class BenchFields {
 			final Map<?, ?> nlt = (Map<?, ?>) result.get("nonlinear_transform");
 			final NonLinearTransform written = NonLinearTransform.parse((String) nlt.get("data"));
 			final String model = String.valueOf(((Map<?, ?>) result.get("model")).get("type"));
-			return new Outcome(c.index, c.id, none, FieldError.of(written, field, tile, tile), model, null);
+			return new Outcome(c.index, c.id, none, FieldError.of(written, field, width, height), model, null);
 		}
 		finally {
 			delete(dir);

@@ -56,7 +56,7 @@ class BenchFieldsTest {
 			}, field, TILE, TILE).rms < 1e-3);
 
 			final BenchFields.Outcome o = BenchFields.run(BenchFields.CALIBRATIONS, c, BenchFields.Geometry.GRID_3X3_50, TILE,
-				1, dir.resolve("run-" + c.index));
+				TILE, 1, dir.resolve("run-" + c.index));
 			assertNull(o.failure, o.failure);
 			assertEquals(none.rms, o.none.rms, 1e-12, "the benchmark's uncorrected error is the field's");
 			assertNotNull(o.corrected);
