@@ -5,8 +5,8 @@
 # is judged against the true field over the whole tile (41x41 grid, modulo the least-squares affine).
 # Prints one line per montage and, per geometry, the median and max over calibrations of the field error
 # with and without the correction, and how often the correction was worse. Skips when ../shared is absent.
-#   scripts/bench-fields.sh [calibrations=5|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
-# calibrations counts distinct fields (15 in ../shared). Defaults take about 10 min on 2 cores.
+#   scripts/bench-fields.sh [calibrations=3|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
+# calibrations counts distinct fields (15 in ../shared). Defaults (3 fields x 3 geometries) take about 10 min on 2 cores.
 # Set CP to a ready classpath to skip Maven's dependency plugin.
 set -euo pipefail
 cd "$(dirname "$0")/.."

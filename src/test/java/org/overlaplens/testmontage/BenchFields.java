@@ -34,7 +34,7 @@ import org.overlaplens.util.Json;
  * nonlinear_transform, what corrected.xml gets) is judged against the true field over the whole tile
  * ({@link FieldError}: 41 x 41 grid, modulo the least-squares affine), next to no correction at all.
  * <p>
- * Args: [calibrations=5|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file=CALIBRATIONS]
+ * Args: [calibrations=3|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file=CALIBRATIONS]
  * where calibrations counts distinct fields (the 42 calibrations of ../shared hold 15 distinct data strings).
  */
 public final class BenchFields {
@@ -95,7 +95,7 @@ public final class BenchFields {
 		}
 		final List<LensCalibrationFile.Calibration> all = distinct(LensCalibrationFile.read(file));
 		final int count = args.length > 0 && !args[0].equals("all") ? Math.min(Integer.parseInt(args[0]), all.size()) : args
-			.length > 0 ? all.size() : Math.min(5, all.size());
+			.length > 0 ? all.size() : Math.min(3, all.size());
 		final String[] size = (args.length > 1 ? args[1] : "1280x1080").split("x");
 		final int width = Integer.parseInt(size[0]), height = size.length > 1 ? Integer.parseInt(size[1]) : width;
 		final List<Geometry> geometries = new ArrayList<>();
