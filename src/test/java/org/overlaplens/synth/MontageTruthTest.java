@@ -81,4 +81,27 @@ class TruthTest {
 			new java.util.LinkedHashMap<>(), "truth.json"));
 		assertTrue(e.getMessage().startsWith("truth.json"), e.getMessage());
 	}
+
+	/** A calibration field's description (synth --distortion) survives the round trip; without one there is none. */
+	@Test
+	@SuppressWarnings("unchecked")
+	void keepsTheDistortionObjectOfACalibrationField() throws Exception {
+		final MontageTruth plain = sample(null);
+		assertNull(plain.distortion());
+		assertNull(plain.toJson().get("distortion"));
+		final Map<String, Object> d = new java.util.LinkedHashMap<>();
+		d.put("source", "calibrations.json");
+		d.put("index", 3);
+		d.put("data_string", "1 3 1.0 0.0 0.0 1.0 0.0 0.0 0.0 0.0 0.0 1.0 1.0 0.0 100 80 ");
+		final MontageTruth t = new MontageTruth(0, 1024, 1024, 2048, 2048, 2, 2, 8, 1, 0.02, 0, 1, null, plain.tiles(), d);
+		final Map<String, Object> json = t.toJson();
+		assertTrue(((String) json.get("geometry")).contains("C_t"), (String) json.get("geometry"));
+		final MontageTruth back = MontageTruth.fromJson((Map<String, Object>) Json.parse(Json.write(json)), "truth.json");
+		assertEquals("calibrations.json", back.distortion().get("source"));
+		assertEquals(3, ((Number) back.distortion().get("index")).intValue());
+		assertEquals(d.get("data_string"), back.distortion().get("data_string"));
+		json.put("distortion", "no");
+		assertTrue(assertThrows(OverlapLensException.class, () -> MontageTruth.fromJson((Map<String, Object>) Json.parse(
+			Json.write(json)), "truth.json")).getMessage().contains("\"distortion\" must be an object"));
+	}
 }
