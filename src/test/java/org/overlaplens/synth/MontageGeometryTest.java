@@ -55,4 +55,23 @@ class MontageGeometryTest {
 		assertThrows(IllegalArgumentException.class, () -> MontageGeometry.grid(1000, 0, 2, 1));
 		assertThrows(IllegalArgumentException.class, () -> MontageGeometry.grid(8, 2, 2, 1));
 	}
+
+	@Test
+	void anOverlapMakesEveryLayoutARegularGridScaledPerAxis() {
+		final MontageGeometry g = MontageGeometry.grid(1280, 1080, 3, 3, 7, 0.2);
+		assertEquals(1280, g.tileSize);
+		assertEquals(1080, g.tileHeight);
+		for (final MontageGeometry.Tile t : g.tiles()) {
+			assertEquals(t.column * 0.8 * 1280, t.x, MontageGeometry.JITTER * 1280 + 0.05);
+			assertEquals(t.row * 0.8 * 1080, t.y, MontageGeometry.JITTER * 1080 + 0.05);
+		}
+		// 2x2 with an overlap is a grid too, not Table 1; without one it stays Table 1, y scaled by the height
+		final MontageGeometry half = MontageGeometry.grid(1000, 1000, 2, 2, 7, 0.5);
+		assertEquals(500, half.tiles().get(1).x, MontageGeometry.JITTER * 1000 + 0.05);
+		final MontageGeometry table = MontageGeometry.grid(12288, 6144, 2, 2, 7, Double.NaN);
+		assertEquals(11081.8, table.tiles().get(1).x, 1e-9);
+		assertEquals(11012.2 / 2, table.tiles().get(2).y, 1e-9);
+		assertThrows(IllegalArgumentException.class, () -> MontageGeometry.grid(1000, 1000, 2, 2,
+			7, 0.95));
+	}
 }
