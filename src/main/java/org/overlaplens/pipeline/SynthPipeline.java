@@ -145,10 +145,26 @@ public final class SynthPipeline {
 		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, h);
 		final MontageGeometry names = MontageGeometry.grid(o.tile, h, o.columns, o.rows, o.seed,
 			o.overlap == null ? Double.NaN : o.overlap);
+		final List<Path> outputs = new ArrayList<>();
+		outputs.add(dir.resolve(TRUTH));
+		for (final MontageGeometry.Tile t : names.tiles()) outputs.add(dir.resolve(t.name + ".tif"));
+		if (calibration != null) {
+			// the calibration is an input: never overwritten, not even with --force
+			final int hash = o.distortion.lastIndexOf('#');
+			final Path input = Path.of(hash < 0 ? o.distortion : o.distortion.substring(0, hash));
+			final List<Path> all = new ArrayList<>(outputs);
+			all.add(project);
+			for (final Path f : all) {
+				try {
+					if (Files.exists(f) && Files.isSameFile(f, input))
+						throw OverlapLensException.badOption("--distortion " + input + " is an output of synth in --out; move it away");
+				}
+				catch (final java.io.IOException e) {
+					throw OverlapLensException.inFile(f, "cannot compare with --distortion: " + AtomicFiles.describe(e));
+				}
+			}
+		}
 		if (!o.force) {
-			final List<Path> outputs = new ArrayList<>();
-			outputs.add(dir.resolve(TRUTH));
-			for (final MontageGeometry.Tile t : names.tiles()) outputs.add(dir.resolve(t.name + ".tif"));
 			for (final Path f : outputs) if (Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS))
 				throw OverlapLensException.inFile(f, "exists already; choose another --out folder or pass --force");
 		}

@@ -218,6 +218,13 @@ class SynthPipelineTest {
 		both.k = 1e-9;
 		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(both)).getMessage().startsWith(
 			"--distortion and --k"));
+		final SynthPipeline.Options self = options(dir);
+		Files.copy(cal, dir.resolve("truth.json"));
+		self.distortion = dir.resolve("truth.json").toString();
+		self.force = true;
+		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(self)).getMessage().contains(
+			"is an output of synth"));
+		assertTrue(Files.readString(dir.resolve("truth.json")).contains("bulge"), "the input is untouched");
 		final SynthPipeline.Options far = options(dir.resolve("far"));
 		far.overlap = 0.95;
 		assertTrue(assertThrows(OverlapLensException.class, () -> SynthPipeline.run(far)).getMessage().startsWith(
