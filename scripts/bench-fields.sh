@@ -6,7 +6,8 @@
 # Prints one line per montage and, per geometry, the median and max over calibrations of the field error
 # with and without the correction, and how often the correction was worse. Skips when ../shared is absent.
 #   scripts/bench-fields.sh [calibrations=3|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
-# calibrations counts distinct fields (15 in ../shared). Defaults (3 fields x 3 geometries) take about 10 min on 2 cores.
+# calibrations counts distinct fields (15 in ../shared). Defaults (3 fields x 3 geometries, 1280x1080) take about 6 min on 2 cores;
+# all 15 about 30 min.
 # Set CP to a ready classpath to skip Maven's dependency plugin.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -34,7 +34,7 @@ class SynthesizeMontageCommandTest {
 	@Test
 	void writesAMontageWithTruthThroughTheCommandService(@TempDir final Path dir) throws Exception {
 		final CommandModule m = context.service(CommandService.class).run(SynthesizeMontageCommand.class, true, "out",
-			dir.toFile(), "tile", 256, "layout", "2x1", "k", "1e-7", "seed", 7L).get();
+			dir.toFile(), "tile", 256, "layout", "2x1", "k", "1e-7", "seed", 7L, "distortion", "", "overlap", "", "tileHeight", 0).get();
 		assertFalse(m.isCanceled(), String.valueOf(m.getCancelReason()));
 		final MontageTruth t = org.overlaplens.io.TruthFile.read(dir.resolve("truth.json"));
 		assertEquals(1e-7, t.k);
@@ -50,5 +50,25 @@ class SynthesizeMontageCommandTest {
 		assertTrue(m.isCanceled());
 		assertTrue(m.getCancelReason().contains("layout"), m.getCancelReason());
 		assertFalse(Files.exists(dir.resolve("project.xml")));
+	}
+
+	/** (SciJava persists parameters between runs: each test passes the ones the other sets.) */
+	@Test
+	void takesTheCalibrationFieldTileHeightAndOverlapOfTheCommandLine(@TempDir final Path dir) throws Exception {
+		final double[][] beta = { { 1, 0 }, { 0, 1 }, { 2e-4, 0 }, { 0, 0 }, { 0, 2e-4 }, { 0, 0 } };
+		final String data = new org.overlaplens.trakem2.NonLinearTransform(2, beta, new double[6],
+			new double[] { 1, 1, 1, 1, 1, 0 }, 512, 384).format();
+		final Path cal = dir.resolve("cal.json");
+		Files.write(cal, ("[{\"className\": \"lenscorrection.NonLinearTransform\", \"dataString\": \"" + data + "\"}]")
+			.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+		final Path out = dir.resolve("out");
+		final CommandModule m = context.service(CommandService.class).run(SynthesizeMontageCommand.class, true, "out",
+			out.toFile(), "tile", 256, "tileHeight", 192, "layout", "2x1", "overlap", "0.5", "distortion", cal + "#0", "k", "", "center", "").get();
+		assertFalse(m.isCanceled(), String.valueOf(m.getCancelReason()));
+		final MontageTruth t = org.overlaplens.io.TruthFile.read(out.resolve("truth.json"));
+		assertEquals(192, t.tileHeight);
+		assertEquals(128, t.tiles().get(1).x, 0.008 * 256 + 0.05);
+		assertEquals(0, ((Number) t.distortion().get("index")).intValue());
+		assertEquals(2.0, ((Number) t.distortion().get("scale")).doubleValue());
 	}
 }

@@ -174,7 +174,11 @@ public final class BenchFields {
 			final Map<?, ?> result = readJson(out.resolve("result.json"));
 			final Map<?, ?> nlt = (Map<?, ?>) result.get("nonlinear_transform");
 			final NonLinearTransform written = NonLinearTransform.parse((String) nlt.get("data"));
-			final String model = String.valueOf(((Map<?, ?>) result.get("model")).get("type"));
+			final Map<?, ?> m = (Map<?, ?>) result.get("model");
+			final Object degree = m.get("degree");
+			final Object after = ((Map<?, ?>) ((Map<?, ?>) result.get("residual_px")).get("after")).get("rms");
+			final String model = m.get("type") + (degree instanceof Number ? " d=" + ((Number) degree).intValue() : "") +
+				String.format(Locale.ROOT, " (overlap residual %.3f px)", ((Number) after).doubleValue());
 			return new Outcome(c.index, c.id, none, FieldError.of(written, field, width, height), model, null);
 		}
 		finally {
