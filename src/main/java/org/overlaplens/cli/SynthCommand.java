@@ -26,8 +26,11 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
 	Path out;
 
-	@Option(names = "--tile", paramLabel = "PX", description = "Tile width = height (default: ${DEFAULT-VALUE}).")
+	@Option(names = "--tile", paramLabel = "PX", description = "Tile width, and height unless --tile-height (default: ${DEFAULT-VALUE}).")
 	int tile = DEFAULTS.tile;
+
+	@Option(names = "--tile-height", paramLabel = "PX", description = "Tile height, for non-square tiles (default: --tile).")
+	Integer tileHeight;
 
 	@Option(names = "--layout", paramLabel = "CxR",
 		description = "Columns x rows; 2x2 is the report's Table 1 scaled to the tile (default: ${DEFAULT-VALUE}).")
@@ -63,6 +66,17 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--texture", paramLabel = "DIR", description = "Folder of real EM images (PNG/TIFF) used as a detail layer.")
 	Path texture;
 
+	@Option(names = "--distortion", paramLabel = "FILE.json[#N]",
+		description = "Render through the N-th (from 0; default 0) real lens calibration in FILE.json (render transform specs " +
+			"holding NonLinearCoordinateTransform data) instead of the division model: scaled and centred onto the tile, " +
+			"its best-fit affine removed; truth.json's \"distortion\" describes it. Excludes --k and --center.")
+	String distortion;
+
+	@Option(names = "--overlap", paramLabel = "F",
+		description = "Overlap of grid neighbours as a fraction of the tile (0..0.9): a regular grid, 2x2 too " +
+			"(default: 2x2 the report's Table 1, other grids about 0.1).")
+	Double overlap;
+
 	@Option(names = "--force", description = "Overwrite an existing project in the output folder.")
 	boolean force;
 
@@ -71,6 +85,7 @@ public final class SynthCommand implements Callable<Integer> {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
 		o.out = out;
 		o.tile = tile;
+		o.tileHeight = tileHeight;
 		final int[] cr = SynthPipeline.parseLayout(layout);
 		o.columns = cr[0];
 		o.rows = cr[1];
@@ -84,6 +99,8 @@ public final class SynthCommand implements Callable<Integer> {
 		o.supersampling = supersample;
 		o.texture = texture;
 		o.force = force;
+		o.distortion = distortion;
+		o.overlap = overlap;
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		spec.commandLine().getOut().println("synth: " + r.summary());
 		return 0;

@@ -25,6 +25,9 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Parameter(label = "Tile size (px)", min = "64")
 	private int tile = DEFAULTS.tile;
 
+	@Parameter(label = "Tile height (px; 0 = square tiles)", min = "0")
+	private int tileHeight = 0;
+
 	@Parameter(label = "Layout (columns x rows)")
 	private String layout = DEFAULTS.columns + "x" + DEFAULTS.rows;
 
@@ -46,6 +49,12 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Parameter(label = "Seed")
 	private long seed = DEFAULTS.seed;
 
+	@Parameter(label = "Real lens calibration FILE.json[#index] (empty = the division model above)", required = false)
+	private String distortion = "";
+
+	@Parameter(label = "Overlap (fraction of the tile; empty = the default layouts)", required = false)
+	private String overlap = "";
+
 	@Parameter(label = "Overwrite an existing project")
 	private boolean force = false;
 
@@ -54,6 +63,7 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
 		o.out = out.toPath();
 		o.tile = tile;
+		if (tileHeight > 0) o.tileHeight = tileHeight;
 		final int[] cr = SynthPipeline.parseLayout(layout);
 		o.columns = cr[0];
 		o.rows = cr[1];
@@ -71,6 +81,15 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 		o.bitDepth = Integer.parseInt(bitDepth);
 		o.seed = seed;
 		o.force = force;
+		if (distortion != null && !distortion.trim().isEmpty()) o.distortion = distortion.trim();
+		if (overlap != null && !overlap.trim().isEmpty()) {
+			try {
+				o.overlap = Double.valueOf(overlap.trim());
+			}
+			catch (final NumberFormatException e) {
+				throw org.overlaplens.OverlapLensException.badOption("overlap '" + overlap + "' is not a number");
+			}
+		}
 		progress().stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
 		final SynthPipeline.Result r = SynthPipeline.run(o);
 		log().info("Overlap Lens: " + r.summary());

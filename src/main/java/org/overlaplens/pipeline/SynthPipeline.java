@@ -3,21 +3,28 @@ package org.overlaplens.pipeline;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.SplittableRandom;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.image.TextureImages;
 import org.overlaplens.image.TiffStripWriter;
+import org.overlaplens.io.LensCalibrationFile;
+import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.synth.CalibrationField;
+import org.overlaplens.synth.FieldError;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;
 import org.overlaplens.synth.TextureLayer;
 import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.io.TruthFile;
+import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 
 /**
@@ -41,6 +48,8 @@ public final class SynthPipeline {
 	public static final class Options {
 		public Path out;
 		public int tile = 2048;
+		/** Tile height; null: square tiles (--tile). */
+		public Integer tileHeight;
 		public int columns = 2, rows = 2;
 		/** null: {@link #defaultK}. */
 		public Double k;
@@ -58,6 +67,13 @@ public final class SynthPipeline {
 		public Path texture;
 		/** Overwrite an existing project.xml in the output folder. */
 		public boolean force;
+		/**
+		 * FILE.json[#index]: render the tiles through this real calibration's field ({@link CalibrationField})
+		 * instead of the division model; null: the division model.
+		 */
+		public String distortion;
+		/** Overlap of grid neighbours as a fraction of the tile (regular grid, 2x2 too); null: the default layouts. */
+		public Double overlap;
 	}
 
 	/** What was written. */
@@ -80,6 +96,12 @@ public final class SynthPipeline {
 
 		/** The console line. */
 		public String summary() {
+			if (truth.distortion() != null)
+				return String.format(Locale.ROOT, "wrote %d tile%s of %dx%d px (%d-bit, layout %s, calibration %s #%s, " +
+					"%.3g px rms / %.3g px max modulo affine), %s and %s to %s in %.1f s", tiles.size(), tiles.size() == 1 ? "" : "s",
+					truth.tileWidth, truth.tileHeight, truth.bitDepth, truth.layout(), truth.distortion().get("id"),
+					truth.distortion().get("index"), truth.distortion().get("field_rms_px"), truth.distortion().get("field_max_px"),
+					PROJECT, TRUTH, folder, seconds);
 			return String.format(Locale.ROOT, "wrote %d tile%s of %dx%d px (%d-bit, layout %s, K=%.4g, centre=(%.1f, %.1f)), " +
 				"%s and %s to %s in %.1f s", tiles.size(), tiles.size() == 1 ? "" : "s", truth.tileWidth, truth.tileHeight, truth.bitDepth,
 				truth.layout(), truth.k, truth.centerX, truth.centerY, PROJECT, TRUTH, folder, seconds);
@@ -108,20 +130,41 @@ public final class SynthPipeline {
 			throw OverlapLensException.inFile(project, "exists already; choose another --out folder or pass --force");
 		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "is not a folder");
 
-		final double k = o.k != null ? o.k : defaultK(o.tile);
+		final LensCalibrationFile.Calibration calibration = o.distortion == null ? null :
+			LensCalibrationFile.select(o.distortion);
+		final int h = o.tileHeight != null ? o.tileHeight : o.tile;
+		final double k = calibration != null ? 0 : o.k != null ? o.k : defaultK(o.tile);
 		final double cx = o.center != null ? o.center[0] : CENTER_X * o.tile;
-		final double cy = o.center != null ? o.center[1] : CENTER_Y * o.tile;
-		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, o.tile, k, cx, cy);
-		if (!model.isMonotoneOver(o.tile - 1, o.tile - 1))
+		final double cy = o.center != null ? o.center[1] : CENTER_Y * h;
+		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, h, k, cx, cy);
+		if (!model.isMonotoneOver(o.tile - 1, h - 1))
 			throw new OverlapLensException(String.format(Locale.ROOT,
 				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
 
 		// without --force no file of the folder is replaced, tiles and truth.json no more than project.xml
-		final MontageGeometry names = MontageGeometry.grid(o.tile, o.columns, o.rows, o.seed);
+		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, h);
+		final MontageGeometry names = MontageGeometry.grid(o.tile, h, o.columns, o.rows, o.seed,
+			o.overlap == null ? Double.NaN : o.overlap);
+		final List<Path> outputs = new ArrayList<>();
+		outputs.add(dir.resolve(TRUTH));
+		for (final MontageGeometry.Tile t : names.tiles()) outputs.add(dir.resolve(t.name + ".tif"));
+		if (calibration != null) {
+			// the calibration is an input: never overwritten, not even with --force
+			final int hash = o.distortion.lastIndexOf('#');
+			final Path input = Path.of(hash < 0 ? o.distortion : o.distortion.substring(0, hash));
+			final List<Path> all = new ArrayList<>(outputs);
+			all.add(project);
+			for (final Path f : all) {
+				try {
+					if (Files.exists(f) && Files.isSameFile(f, input))
+						throw OverlapLensException.badOption("--distortion " + input + " is an output of synth in --out; move it away");
+				}
+				catch (final java.io.IOException e) {
+					throw OverlapLensException.inFile(f, "cannot compare with --distortion: " + AtomicFiles.describe(e));
+				}
+			}
+		}
 		if (!o.force) {
-			final List<Path> outputs = new ArrayList<>();
-			outputs.add(dir.resolve(TRUTH));
-			for (final MontageGeometry.Tile t : names.tiles()) outputs.add(dir.resolve(t.name + ".tif"));
 			for (final Path f : outputs) if (Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS))
 				throw OverlapLensException.inFile(f, "exists already; choose another --out folder or pass --force");
 		}
@@ -129,7 +172,7 @@ public final class SynthPipeline {
 		final TextureLayer texture = o.texture == null ? null : TextureImages.load(o.texture, TEXTURE_SCALE);
 		final Specimen specimen = new Specimen(o.seed, texture, TEXTURE_STRENGTH);
 		final MontageGeometry geometry = names;
-		final MontageSynthesizer synth = new MontageSynthesizer(specimen, model, o.tile, o.noise, o.bitDepth,
+		final MontageSynthesizer synth = new MontageSynthesizer(specimen, field, o.tile, h, o.noise, o.bitDepth,
 			o.supersampling, o.seed);
 
 		// offsets written to the XML: the first tile stays exact, the others move by up to +-offsetError
@@ -145,27 +188,75 @@ public final class SynthPipeline {
 			}
 			final String file = t.name + ".tif";
 			tiles.add(new MontageTruth.TileTruth(patchOid(t.index), t.name, file, t.row, t.column, t.x, t.y, t.x + ex, t.y + ey));
-			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, o.tile, o.bitDepth == 8 ? 0 : 1, 0,
+			patches.add(new TrakEM2ProjectCreator.NewPatch(t.name, file, o.tile, h, o.bitDepth == 8 ? 0 : 1, 0,
 				synth.maxValue(), t.x + ex, t.y + ey));
 			final Path path = dir.resolve(file);
 			files.add(path);
 			AtomicFiles.write(path, out -> {
-				final TiffStripWriter tiff = new TiffStripWriter(out, o.tile, o.tile, o.bitDepth, MontageSynthesizer.STRIP_ROWS);
+				final TiffStripWriter tiff = new TiffStripWriter(out, o.tile, h, o.bitDepth, MontageSynthesizer.STRIP_ROWS);
 				synth.renderTile(t, o.threads, tiff::strip);
 				tiff.finish();
 			});
 		}
-		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, o.tile, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
-			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles);
+		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, h, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
+			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles,
+			calibration == null ? null : describe(o.distortion, calibration, (CalibrationField) field));
 		final Path truthFile = dir.resolve(TRUTH);
 		TruthFile.write(truthFile, truth);
 		TrakEM2ProjectCreator.write(project, "synthetic montage " + geometry.layout() + " seed " + o.seed, patches);
 		return new Result(dir, project, truthFile, files, truth, (System.nanoTime() - start) * 1e-9);
 	}
 
+	/** A calibration's field on width x height tiles (scaled, cropped, its affine removed: {@link CalibrationField}). */
+	public static CalibrationField field(final NonLinearTransform calibration, final int width, final int height) {
+		return new CalibrationField(calibration, calibration.width(), calibration.height(), width, height);
+	}
+
+	/**
+	 * The true distortion of a montage synth wrote (distorted -> undistorted tile pixels): the calibration
+	 * field of truth.json's "distortion" (rebuilt from its data string), or the division model.
+	 */
+	public static PointMap trueField(final MontageTruth truth, final Object file) {
+		final Map<String, Object> d = truth.distortion();
+		if (d == null) return truth.model();
+		if (!(d.get("data_string") instanceof String))
+			throw OverlapLensException.inFile(file, "distortion.data_string must be a string");
+		try {
+			return field(NonLinearTransform.parse((String) d.get("data_string")), truth.tileWidth, truth.tileHeight);
+		}
+		catch (final IllegalArgumentException e) {
+			throw OverlapLensException.inFile(file, "distortion.data_string: " + e.getMessage());
+		}
+	}
+
+	/** truth.json's "distortion": where the field came from and how it was fitted to the tile. */
+	private static Map<String, Object> describe(final String option, final LensCalibrationFile.Calibration c,
+		final CalibrationField f)
+	{
+		final int hash = option.lastIndexOf('#');
+		final Map<String, Object> m = new LinkedHashMap<>();
+		m.put("source", hash < 0 ? option : option.substring(0, hash));
+		m.put("index", c.index);
+		m.put("id", c.id);
+		m.put("class", c.className);
+		m.put("data_string", c.dataString);
+		m.put("frame_size", new int[] { f.frameWidth, f.frameHeight });
+		m.put("scale", f.scale);
+		m.put("frame_offset", new double[] { f.offsetX, f.offsetY });
+		final double[][] a = f.removedAffine();
+		m.put("affine_removed", new double[] { a[0][0], a[0][1], a[0][2], a[1][0], a[1][1], a[1][2] });
+		final FieldError size = f.uncorrected();
+		m.put("field_rms_px", size.rms);
+		m.put("field_max_px", size.max);
+		m.put("field_grid", size.grid);
+		return m;
+	}
+
 	private static void check(final Options o) {
 		if (o.out == null) throw OverlapLensException.badOption("--out is required");
 		if (o.tile < 64 || o.tile > 32768) throw OverlapLensException.badOption("--tile must be 64 to 32768 px");
+		if (o.tileHeight != null && (o.tileHeight < 64 || o.tileHeight > 32768))
+			throw OverlapLensException.badOption("--tile-height must be 64 to 32768 px");
 		if (o.columns < 1 || o.rows < 1 || (long) o.columns * o.rows > 10000)
 			throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");
 		if (o.bitDepth != 8 && o.bitDepth != 16) throw OverlapLensException.badOption("--bit-depth must be 8 or 16");
@@ -178,6 +269,12 @@ public final class SynthPipeline {
 			throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
 		if (o.threads < 1) throw OverlapLensException.badOption("--threads must be at least 1");
 		if (o.supersampling < 1 || o.supersampling > 8) throw OverlapLensException.badOption("--supersample must be 1 to 8");
+		if (o.distortion != null && o.k != null)
+			throw OverlapLensException.badOption("--distortion and --k exclude each other (the calibration is the distortion)");
+		if (o.distortion != null && o.center != null)
+			throw OverlapLensException.badOption("--distortion and --center exclude each other (the calibration is the distortion)");
+		if (o.overlap != null && !(o.overlap >= 0 && o.overlap <= 0.9))
+			throw OverlapLensException.badOption("--overlap must be 0 to 0.9 (a fraction of the tile)");
 		if (Math.abs(o.seed) > (1L << 53)) throw OverlapLensException.badOption("--seed must be below 2^53 in magnitude");
 	}
 
