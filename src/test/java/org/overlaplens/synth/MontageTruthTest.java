@@ -15,7 +15,7 @@ import org.overlaplens.util.Json;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.ModelJson;
 
-class TruthTest {
+class MontageTruthTest {
 
 	static MontageTruth sample(final String texture) {
 		return new MontageTruth(2.0e-11 * 36, 1065.0, 983.04, 2048, 2048, 2, 2, 16, 2, 0.025, 3.5, 123456789L, texture,
