@@ -102,13 +102,16 @@ public final class Verdict {
 		final double fraction = fit.total == 0 ? 0 : (double) fit.inliers / fit.total;
 		if (fraction < LOW_INLIER_FRACTION) reasons.add(f("only %.0f%% of the matches are inliers (%d of %d)",
 			100 * fraction, fit.inliers, fit.total));
-		return new Verdict(d, reasons, nextStep(d, fit, fewInliers, c), c, size[0]);
+		return new Verdict(d, reasons, nextStep(d, fit, fewInliers, c, u3), c, size[0]);
 	}
 
-	private static String nextStep(final Decision d, final LensFit fit, final boolean fewInliers, final double c) {
+	private static String nextStep(final Decision d, final LensFit fit, final boolean fewInliers, final double c,
+		final double u3)
+	{
 		if (d == Decision.APPLY) return "apply this result.json to the project (overlaplens apply)";
-		if (d == Decision.NO_DISTORTION) return f("no correction needed: the distortion is below %.2f px over the " +
-			"tile; leave the project as it is", Math.max(c, SIZE_FLOOR_PX));
+		// the measured size, not a bound on the true one: that is the size plus a few standard errors
+		if (d == Decision.NO_DISTORTION) return f("no correction needed: the measured distortion is %.3f px at most " +
+			"over the tile modulo affine, 3 x its uncertainty %.3f px; leave the project as it is", c, u3);
 		final Geometry g = Geometry.of(fit);
 		final boolean geometryPins = g.cols >= PIN_TILES_PER_SIDE && g.rows >= PIN_TILES_PER_SIDE &&
 			g.overlapX >= PIN_OVERLAP && g.overlapY >= PIN_OVERLAP;
