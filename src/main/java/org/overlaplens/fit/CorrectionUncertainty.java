@@ -1,5 +1,6 @@
 package org.overlaplens.fit;
 
+import org.overlaplens.model.FieldError;
 import org.overlaplens.model.LensModel;
 
 /**
@@ -73,21 +74,7 @@ public final class CorrectionUncertainty {
 	 * predicts, against the true correction).
 	 */
 	public static double affineFreeRms(final LensModel a, final LensModel b) {
-		final double[] gx = axis(a.width, GRID), gy = axis(a.height, GRID);
-		final int g = gx.length * gy.length;
-		final double[] ex = new double[g], ey = new double[g], oa = new double[2], ob = new double[2];
-		for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
-			a.apply(gx[ix], gy[iy], oa);
-			b.apply(gx[ix], gy[iy], ob);
-			ex[k] = oa[0] - ob[0];
-			ey[k] = oa[1] - ob[1];
-		}
-		final AffineBasis basis = new AffineBasis(gx, gy);
-		basis.removeAffine(ex);
-		basis.removeAffine(ey);
-		double s = 0;
-		for (int k = 0; k < g; k++) s += ex[k] * ex[k] + ey[k] * ey[k];
-		return Math.sqrt(s / g);
+		return FieldError.of(a, b, a.width, a.height, GRID).rms;
 	}
 
 	/**
@@ -96,24 +83,11 @@ public final class CorrectionUncertainty {
 	 * error {@link #of} reports, so the two compare directly ({@link Verdict}).
 	 */
 	public static double[] affineFreeSize(final LensModel model) {
-		final double[] gx = axis(model.width, GRID), gy = axis(model.height, GRID);
-		final int g = gx.length * gy.length;
-		final double[] ex = new double[g], ey = new double[g], o = new double[2];
-		for (int iy = 0, k = 0; iy < gy.length; iy++) for (int ix = 0; ix < gx.length; ix++, k++) {
-			model.apply(gx[ix], gy[iy], o);
-			ex[k] = o[0] - gx[ix];
-			ey[k] = o[1] - gy[iy];
-		}
-		final AffineBasis basis = new AffineBasis(gx, gy);
-		basis.removeAffine(ex);
-		basis.removeAffine(ey);
-		double s = 0, max = 0;
-		for (int k = 0; k < g; k++) {
-			final double v = ex[k] * ex[k] + ey[k] * ey[k];
-			s += v;
-			max = Math.max(max, v);
-		}
-		return new double[] { Math.sqrt(s / g), Math.sqrt(max) };
+		final FieldError e = FieldError.of(model, (x, y, out) -> {
+			out[0] = x;
+			out[1] = y;
+		}, model.width, model.height, GRID);
+		return new double[] { e.rms, e.max };
 	}
 
 	/** n points from the first pixel centre (0) to the last (size - 1). */

@@ -17,7 +17,7 @@ import org.overlaplens.io.LensCalibrationFile;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.synth.CalibrationField;
-import org.overlaplens.synth.FieldError;
+import org.overlaplens.model.FieldError;
 import org.overlaplens.synth.MontageGeometry;
 import org.overlaplens.synth.MontageSynthesizer;
 import org.overlaplens.synth.Specimen;

@@ -1,5 +1,7 @@
 package org.overlaplens.synth;
 
+import org.overlaplens.model.FieldError;
+
 import org.overlaplens.model.PointMap;
 
 /**

@@ -195,7 +195,7 @@ class SynthPipelineTest {
 			.select(cal.toString()).transform, 256, 256);
 		final org.overlaplens.model.PointMap back = SynthPipeline.trueField(t, r.truthFile);
 		final double[] a = new double[2], b = new double[2];
-		for (final double[] p : org.overlaplens.synth.FieldError.grid(256, 256, 9)) {
+		for (final double[] p : org.overlaplens.model.FieldError.grid(256, 256, 9)) {
 			field.apply(p[0], p[1], a);
 			back.apply(p[0], p[1], b);
 			assertArrayEquals(a, b, 0);

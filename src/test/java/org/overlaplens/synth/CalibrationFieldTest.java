@@ -1,5 +1,7 @@
 package org.overlaplens.synth;
 
+import org.overlaplens.model.FieldError;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

@@ -22,7 +22,7 @@ import org.overlaplens.io.LensCalibrationFile;
 import org.overlaplens.io.TruthFile;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.pipeline.SynthPipeline;
-import org.overlaplens.synth.FieldError;
+import org.overlaplens.model.FieldError;
 import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.util.Json;

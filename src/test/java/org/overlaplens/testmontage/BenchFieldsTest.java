@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.io.LensCalibrationFile;
 import org.overlaplens.pipeline.SynthPipeline;
 import org.overlaplens.synth.CalibrationField;
-import org.overlaplens.synth.FieldError;
+import org.overlaplens.model.FieldError;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 
 /** The whole-tile benchmark on two real calibrations, one geometry, small tiles (issue 15 item 1). */

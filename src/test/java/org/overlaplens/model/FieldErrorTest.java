@@ -1,4 +1,4 @@
-package org.overlaplens.synth;
+package org.overlaplens.model;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

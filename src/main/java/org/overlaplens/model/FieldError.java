@@ -1,6 +1,4 @@
-package org.overlaplens.synth;
-
-import org.overlaplens.model.PointMap;
+package org.overlaplens.model;
 
 /**
  * How far a lens correction is from the true field over the whole tile, modulo an affine map (a lens
