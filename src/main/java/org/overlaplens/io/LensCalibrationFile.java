@@ -1,8 +1,5 @@
 package org.overlaplens.io;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -11,7 +8,6 @@ import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.trakem2.NonLinearTransform;
-import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 
 /**
@@ -45,20 +41,7 @@ public final class LensCalibrationFile {
 
 	/** Every calibration in the file, in document order; refuses a file with none. */
 	public static List<Calibration> read(final Path file) {
-		final String text;
-		try {
-			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
-		}
-		final Object root;
-		try {
-			root = Json.parse(text.startsWith("\uFEFF") ? text.substring(1) : text);
-		}
-		catch (final Json.ParseException e) {
-			throw OverlapLensException.inFile(file, "is not valid JSON: " + e.getMessage());
-		}
+		final Object root = Json.read(file);
 		final List<Calibration> out = new ArrayList<>();
 		collect(root, null, file, out);
 		if (out.isEmpty())

@@ -1,8 +1,5 @@
 package org.overlaplens.io;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
 
@@ -21,20 +18,7 @@ public final class TruthFile {
 	}
 
 	public static MontageTruth read(final Path file) {
-		final String text;
-		try {
-			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
-		}
-		final Object root;
-		try {
-			root = Json.parse(text);
-		}
-		catch (final Json.ParseException e) {
-			throw OverlapLensException.inFile(file, "not valid JSON: " + e.getMessage());
-		}
+		final Object root = Json.read(file);
 		if (!(root instanceof Map)) throw OverlapLensException.inFile(file, "truth.json must hold a JSON object");
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> m = (Map<String, Object>) root;

@@ -1,8 +1,5 @@
 package org.overlaplens.pipeline;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -263,20 +260,7 @@ public final class ApplyPipeline {
 	/** The parsed result.json; it must have a "model" object. */
 	@SuppressWarnings("unchecked")
 	static Map<String, Object> readRoot(final Path resultJson) {
-		final String text;
-		try {
-			text = new String(Files.readAllBytes(resultJson), StandardCharsets.UTF_8);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(resultJson, "cannot read: " + AtomicFiles.describe(e));
-		}
-		final Object root;
-		try {
-			root = Json.parse(text);
-		}
-		catch (final Json.ParseException e) {
-			throw OverlapLensException.inFile(resultJson, "is not valid JSON: " + e.getMessage());
-		}
+		final Object root = Json.read(resultJson);
 		if (!(root instanceof Map) || !(((Map<String, Object>) root).get("model") instanceof Map))
 			throw OverlapLensException.inFile(resultJson, "has no \"model\" object (is it a result.json of estimate or fit?)");
 		return (Map<String, Object>) root;

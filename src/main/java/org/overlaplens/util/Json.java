@@ -2,6 +2,9 @@ package org.overlaplens.util;
 
 import java.io.IOException;
 import java.io.StringReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
@@ -9,6 +12,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+
+import org.overlaplens.OverlapLensException;
 
 import com.google.gson.stream.JsonReader;
 import com.google.gson.stream.JsonToken;
@@ -25,6 +30,26 @@ import com.google.gson.stream.JsonToken;
 public final class Json {
 
 	private Json() {}
+
+	/**
+	 * The JSON value of a UTF-8 file, with one-line errors naming the
+	 * file: "cannot read: ..." or "is not valid JSON: line L, column C: ...".
+	 */
+	public static Object read(final Path file) {
+		final String text;
+		try {
+			text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(file, "cannot read: " + AtomicFiles.describe(e));
+		}
+		try {
+			return parse(text);
+		}
+		catch (final ParseException e) {
+			throw OverlapLensException.inFile(file, "is not valid JSON: " + e.getMessage());
+		}
+	}
 
 	/** Thrown for malformed text; the message says where. Callers add the file name. */
 	public static final class ParseException extends Exception {

@@ -71,4 +71,19 @@ class JsonTest {
 	void aByteOrderMarkIsSkipped() throws Exception {
 		assertEquals(Arrays.asList(1.0), Json.parse("\uFEFF[1]"));
 	}
+
+	@Test
+	void aFileIsReadWithOneLineErrorsNamingIt(@org.junit.jupiter.api.io.TempDir final java.nio.file.Path dir)
+		throws Exception
+	{
+		final java.nio.file.Path good = dir.resolve("good.json"), bad = dir.resolve("bad.json");
+		java.nio.file.Files.write(good, "{\"a\": [1, 2]}".getBytes("UTF-8"));
+		java.nio.file.Files.write(bad, "{\"a\": ".getBytes("UTF-8"));
+		assertEquals(Arrays.asList(1.0, 2.0), ((Map<?, ?>) Json.read(good)).get("a"));
+		final String m = assertThrows(org.overlaplens.OverlapLensException.class, () -> Json.read(bad)).getMessage();
+		assertTrue(m.startsWith(bad + ": is not valid JSON: line 1") && !m.contains("\n"), m);
+		final String missing = assertThrows(org.overlaplens.OverlapLensException.class, () -> Json.read(dir.resolve(
+			"none.json"))).getMessage();
+		assertTrue(missing.contains("none.json: cannot read"), missing);
+	}
 }
