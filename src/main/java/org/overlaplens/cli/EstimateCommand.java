@@ -80,6 +80,15 @@ public final class EstimateCommand implements Callable<Integer> {
 	@Option(names = "--sweep-dy", paramLabel = "A:B:S", description = "... and in y, e.g. -10:10:5.")
 	String sweepDy;
 
+	@Option(names = "--upsample", description = "Double each overlap first (OpenCV's SIFT does by default): more, " +
+		"finer features on small or low-contrast tiles (up to about 2048 px); about 4x the SIFT time and memory.")
+	boolean upsample = DEFAULTS.sift.upsample;
+
+	@Option(names = "--contrast-threshold", paramLabel = "C", description = "SIFT's contrast threshold on [0,1] " +
+		"intensities, OpenCV's convention; lower finds more features in flat, low-contrast images (default: " +
+		"${DEFAULT-VALUE}).")
+	double contrastThreshold = DEFAULTS.sift.contrastThreshold;
+
 	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores). Results do not " +
 		"depend on it.")
 	Integer threads;
@@ -106,6 +115,8 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.analysisWindow = analysisWindow;
 		o.offsetTolerance = offsetTolerance;
 		fitArguments.into(o.fit);
+		o.sift.upsample = upsample;
+		o.sift.contrastThreshold = contrastThreshold;
 		if (sweepDx != null) o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
 		if (sweepDy != null) o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
 		if (threads != null) o.threads = threads;

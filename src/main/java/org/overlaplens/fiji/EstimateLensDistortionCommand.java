@@ -70,6 +70,12 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	@Parameter(label = "Seed")
 	private long seed = DEFAULTS.fit.seed;
 
+	@Parameter(label = "Upsample (more features on small, low-contrast tiles; slower)")
+	private boolean upsample = DEFAULTS.sift.upsample;
+
+	@Parameter(label = "SIFT contrast threshold", min = "0", max = "1")
+	private double contrastThreshold = DEFAULTS.sift.contrastThreshold;
+
 	@Parameter(label = "Offset sweep dx START:STOP:STEP (empty = none)", required = false)
 	private String sweepDx = "";
 
@@ -110,6 +116,8 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.fit.degree = degree;
 		o.fit.folds = folds;
 		o.fit.seed = seed;
+		o.sift.upsample = upsample;
+		o.sift.contrastThreshold = contrastThreshold;
 		final boolean dx = sweepDx != null && !sweepDx.trim().isEmpty(), dy = sweepDy != null && !sweepDy.trim().isEmpty();
 		if (dx != dy) throw new org.overlaplens.OverlapLensException("sweepDx and sweepDy go together");
 		if (dx) {
@@ -121,7 +129,8 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 			"] outputdir=[" + outputDir + "] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] norm=" + norm +
 			" window=" + window + " analysiswindow=" + analysisWindow + " offsettolerance=" + offsetTolerance +
 			" model=" + model + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + lambda +
-			" tilemodel=" + tileModel + " degree=" + degree + " folds=" + folds + " seed=" + seed + " sweepdx=[" +
+			" tilemodel=" + tileModel + " degree=" + degree + " folds=" + folds + " seed=" + seed + (upsample ? " upsample" : "") +
+			" contrastthreshold=" + contrastThreshold + " sweepdx=[" +
 			nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) + "] threads=" + threads + "\");");
 		o.validate();
 		return o;

@@ -80,6 +80,8 @@ public final class EstimateOptions implements Cloneable {
 		if ((sweepDx == null) != (sweepDy == null)) throw OverlapLensException.badOption("--sweep-dx and --sweep-dy go together");
 		if (sweepDx != null) checkSweep(sweepDx, sweepDy);
 		if (sift == null) throw new OverlapLensException("estimate needs SIFT parameters");
+		if (!(sift.contrastThreshold >= 0 && sift.contrastThreshold < 1))
+			throw OverlapLensException.badOption("--contrast-threshold must be in [0, 1), not " + sift.contrastThreshold);
 		sift.validate();
 	}
 
@@ -151,6 +153,8 @@ public final class EstimateOptions implements Cloneable {
 		m.put("seed", fit.seed);
 		m.put("sweep_dx", sweepDx == null ? null : sweepDx.toString());
 		m.put("sweep_dy", sweepDy == null ? null : sweepDy.toString());
+		m.put("upsample", sift.upsample);
+		m.put("contrast_threshold", sift.contrastThreshold);
 		return m;
 	}
 }

@@ -11,6 +11,7 @@ import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import java.util.TreeMap;
@@ -366,7 +367,8 @@ class EstimateCommandTest {
 	void unboundedOptionsAreRefusedUpFrontNamingTheOption() {
 		final String[][] cases = { { "--offset-tolerance", "30000" }, { "--folds", "1000000" },
 			{ "--sweep-dx", "0:1:1e-300", "--sweep-dy", "0:0:1" }, { "--sweep-dx", "-5000:5000:1", "--sweep-dy",
-				"-1000:1000:1" }, { "--lambda", "Infinity" }, { "--window", "1e300" } };
+				"-1000:1000:1" }, { "--lambda", "Infinity" }, { "--window", "1e300" },
+			{ "--contrast-threshold", "-0.1" }, { "--contrast-threshold", "NaN" } };
 		for (final String[] c : cases) {
 			final Path out = dir.resolve("bounded");
 			final String[] args = { "estimate", project.toString(), "--out", out.toString(), "--threads", "1" };
@@ -397,5 +399,32 @@ class EstimateCommandTest {
 		final Outcome none = run("estimate", p.toString(), "--out", dir.resolve("z2").toString(), "--layer", "0.31");
 		assertTrue(none.err.contains("no layer with z=0.31 (layers: z=0.30000000000000004)"), none.err);
 		Files.delete(p);
+	}
+
+	// issue 15: more features on small, low-contrast tiles
+
+	@SuppressWarnings("unchecked")
+	private static List<Object> tilesOf(final Path out) throws IOException {
+		final Map<String, Object> json = (Map<String, Object>) Json.read(out.resolve("result.json"));
+		return (List<Object>) ((Map<String, Object>) json.get("input")).get("tiles");
+	}
+
+	@Test
+	void upsampleAndALowerContrastThresholdFindMoreFeaturesAndAreRecorded() throws IOException {
+		final Path plain = dir.resolve("plain"), up = dir.resolve("up"), low = dir.resolve("low");
+		assertEquals(0, run("estimate", project.toString(), "--out", plain.toString(), "--threads", "2").rc);
+		assertEquals(0, run("estimate", project.toString(), "--out", up.toString(), "--threads", "2", "--upsample")
+			.rc);
+		assertEquals(0, run("estimate", project.toString(), "--out", low.toString(), "--threads", "2",
+			"--contrast-threshold", "0.01").rc);
+		final List<Object> p = tilesOf(plain), u = tilesOf(up), l = tilesOf(low);
+		for (int i = 0; i < p.size(); i++) {
+			final double n = ((Number) ((Map<?, ?>) p.get(i)).get("features")).doubleValue();
+			assertTrue(((Number) ((Map<?, ?>) u.get(i)).get("features")).doubleValue() > 1.5 * n, "upsample, tile " + i);
+			assertTrue(((Number) ((Map<?, ?>) l.get(i)).get("features")).doubleValue() > n, "contrast, tile " + i);
+		}
+		final String options = new String(Files.readAllBytes(up.resolve("result.json")), StandardCharsets.UTF_8);
+		assertTrue(options.contains("\"upsample\": true") && options.contains("\"contrast_threshold\": 0.04"),
+			options);
 	}
 }

@@ -88,12 +88,13 @@ class EstimateOptionsTest {
 		assertSameFields(o.fit, f);
 	}
 
-	/** The map in result.json: the keys and words of before the options model (the golden test checks the bytes). */
+	/** The map in result.json: the keys and words of before the options model, plus the SIFT options of issue 15 (the golden test checks the bytes). */
 	@Test
 	void defaultMapSpellsTheOptionsAsTheCommandLine() {
 		assertEquals("{tiles=all, layer=first with two or more patches, norm=200.0, window=10.0, analysis_window=59.0, " +
 			"offset_tolerance=50.0, model=division, objective=reprojection, regularizer=none, lambda=1.0, " +
-			"tile_model=translation, degree=5, folds=5, seed=1, sweep_dx=null, sweep_dy=null}", new EstimateOptions()
+			"tile_model=translation, degree=5, folds=5, seed=1, sweep_dx=null, sweep_dy=null, upsample=false, " +
+			"contrast_threshold=0.04}", new EstimateOptions()
 				.toMap().toString());
 		final EstimateOptions o = new EstimateOptions();
 		o.fit.model = ModelChoice.AUTO;
