@@ -15,7 +15,7 @@ import org.overlaplens.util.Json;
  * every leaf {"className": NonLinearCoordinateTransform or lenscorrection.NonLinearTransform,
  * "dataString": ...} anywhere in the file, in document order - a single leaf spec, a list spec, render's
  * resolved transforms or a {"calibrations": [{"content": {...}}]} collection as in
- * ../shared/data/render-lens-calibrations. Each is labelled by the "id" of the nearest object around it
+ * collections of production TEMCA lens calibrations. Each is labelled by the "id" of the nearest object around it
  * that has one. Other transforms of a list (render's trailing AffineModel2D) are left out: they are affine.
  */
 public final class LensCalibrationFile {
