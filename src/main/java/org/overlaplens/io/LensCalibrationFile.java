@@ -14,8 +14,8 @@ import org.overlaplens.util.Json;
  * The lens calibrations in a JSON file of render transform specs (synth --distortion FILE.json[#index]):
  * every leaf {"className": NonLinearCoordinateTransform or lenscorrection.NonLinearTransform,
  * "dataString": ...} anywhere in the file, in document order - a single leaf spec, a list spec, render's
- * resolved transforms or a {"calibrations": [{"content": {...}}]} collection as in
- * collections of production TEMCA lens calibrations. Each is labelled by the "id" of the nearest object around it
+ * resolved transforms or a {"calibrations": [{"content": {...}}]} collection (the form production TEMCA lens
+ * calibrations are kept in). Each is labelled by the "id" of the nearest object around it
  * that has one. Other transforms of a list (render's trailing AffineModel2D) are left out: they are affine.
  */
 public final class LensCalibrationFile {
