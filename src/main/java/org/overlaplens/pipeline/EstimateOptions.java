@@ -89,10 +89,10 @@ public final class EstimateOptions implements Cloneable {
 	public void validateAgainst(final int tileWidth, final int tileHeight) {
 		final double half = 0.5 * Math.min(tileWidth, tileHeight);
 		if (offsetTolerance > half) throw new OverlapLensException(String.format(Locale.ROOT,
-			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimatePipeline.fmt(
-				offsetTolerance), tileWidth, tileHeight, EstimatePipeline.fmt(Math.floor(half))));
+			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimateReport.fmt(
+				offsetTolerance), tileWidth, tileHeight, EstimateReport.fmt(Math.floor(half))));
 		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(Locale.ROOT,
-			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimatePipeline.fmt(Math.max(
+			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimateReport.fmt(Math.max(
 				window, analysisWindow)), tileWidth, tileHeight));
 	}
 
@@ -105,9 +105,9 @@ public final class EstimateOptions implements Cloneable {
 	}
 
 	private static void positive(final String name, final double v, final double max) {
-		if (!(v > 0) || !Double.isFinite(v)) throw new OverlapLensException(name + " must be a positive number");
-		if (v > max) throw new OverlapLensException(name + " " + EstimatePipeline.fmt(v) + " is too large (at most " +
-			EstimatePipeline.fmt(max) + ")");
+		if (!(v > 0) || !Double.isFinite(v)) throw OverlapLensException.badOption(name + " must be a positive number");
+		if (v > max) throw OverlapLensException.badOption(name + " " + EstimateReport.fmt(v) + " is too large (at most " +
+			EstimateReport.fmt(max) + ")");
 	}
 
 	/** The fit's share of the options, with estimate's thread count. */

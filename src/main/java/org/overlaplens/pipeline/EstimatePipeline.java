@@ -289,9 +289,4 @@ public final class EstimatePipeline {
 
 	/** Files of DIR that a run replaces or deletes (a failed one too). */
 	static final List<String> OUTPUTS = Arrays.asList(EstimateOutputs.NAMES);
-
-	/** As {@link EstimateReport#fmt} (the options' messages use it). */
-	static String fmt(final double v) {
-		return EstimateReport.fmt(v);
-	}
 }
