@@ -8,6 +8,7 @@
 #   scripts/bench-fields.sh [calibrations=3|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
 # calibrations counts distinct fields (15 in ../shared). Defaults (3 fields x 3 geometries, 1280x1080) take about 6 min on 2 cores;
 # all 15 about 30 min.
+# RENDERER=testmontage renders with the tests' independent MontageRenderer instead of synth (same fields).
 # Set CP to a ready classpath to skip Maven's dependency plugin.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,4 +16,4 @@ mvn -B -o -q test-compile
 if [ -z "${CP:-}" ]; then
 	CP="target/classes:target/test-classes:$(mvn -B -o -q dependency:build-classpath -Dmdep.outputFile=/dev/stdout -Dmdep.includeScope=test)"
 fi
-exec java -Xmx3g -Djava.awt.headless=true -cp "$CP" org.overlaplens.testmontage.BenchFields "$@"
+exec java -Xmx3g -Djava.awt.headless=true -Dbench.renderer="${RENDERER:-synth}" -cp "$CP" org.overlaplens.testmontage.BenchFields "$@"

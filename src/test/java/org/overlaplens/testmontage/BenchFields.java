@@ -85,6 +85,12 @@ public final class BenchFields {
 		}
 	}
 
+	/**
+	 * {@code -Dbench.renderer=testmontage}: render with {@link MontageRenderer} (independent of synth) instead
+	 * of {@code synth --distortion}; the field and the judging are the same.
+	 */
+	static final boolean SECOND_RENDERER = "testmontage".equals(System.getProperty("bench.renderer"));
+
 	private BenchFields() {}
 
 	public static void main(final String[] args) throws Exception {
@@ -104,7 +110,8 @@ public final class BenchFields {
 		final int jobs = args.length > 3 ? Integer.parseInt(args[3]) : Runtime.getRuntime().availableProcessors();
 		final List<LensCalibrationFile.Calibration> used = all.subList(0, count);
 		System.out.printf(Locale.ROOT, "# %s: %d distinct fields, using %d; %dx%d px tiles (the 2560x2160 frame scaled by " +
-			"1/%.4g, centred); synth --offset-error 4 --seed 1; estimate --model auto --threads 1, %d at a time%n", file,
+			"1/%.4g, centred); " + (SECOND_RENDERER ? "the tests' MontageRenderer, offset error 4, seed 1;" :
+				"synth --offset-error 4 --seed 1;") + " estimate --model auto --threads 1, %d at a time%n", file,
 			all.size(), count, width, height, Math.min(2560.0 / width, 2160.0 / height), jobs);
 		final Path work = Files.createTempDirectory("bench-fields");
 		final ExecutorService pool = Executors.newFixedThreadPool(jobs);
@@ -148,28 +155,57 @@ public final class BenchFields {
 		return out;
 	}
 
-	/** synth --distortion FILE#index, then estimate --model auto, both in dir (deleted afterwards). */
+	/**
+	 * synth --distortion FILE#index (or {@link MontageRenderer}, see {@link #SECOND_RENDERER}), then estimate
+	 * --model auto, both in dir (deleted afterwards).
+	 */
 	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
 		final int height, final long seed, final Path dir) throws IOException
 	{
+		return run(file, c, g, width, height, seed, dir, SECOND_RENDERER);
+	}
+
+	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
+		final int height, final long seed, final Path dir, final boolean secondRenderer) throws IOException
+	{
 		try {
-			final SynthPipeline.Options s = new SynthPipeline.Options();
-			s.out = dir.resolve("montage");
-			s.tile = width;
-			s.tileHeight = height;
-			s.columns = g.columns;
-			s.rows = g.rows;
-			s.overlap = g.overlap;
-			s.distortion = file + "#" + c.index;
-			s.offsetError = 4;
-			s.seed = seed;
-			s.threads = 1;
-			final SynthPipeline.Result r = SynthPipeline.run(s);
-			final MontageTruth truth = TruthFile.read(r.truthFile);
-			final PointMap field = SynthPipeline.trueField(truth, r.truthFile);
+			final Path project;
+			final PointMap field;
+			if (secondRenderer) {
+				// the tests' independent renderer (its own specimen, interpolation, noise, TIFF and project writer)
+				// through the same field; 2x2-10 as a plain 10% grid
+				final MontageRenderer.Options m = new MontageRenderer.Options();
+				m.tileWidth = width;
+				m.tileHeight = height;
+				m.columns = g.columns;
+				m.rows = g.rows;
+				m.overlap = g.overlap != null ? g.overlap : 0.1;
+				m.field = SynthPipeline.field(c.transform, width, height);
+				m.offsetError = 4;
+				m.seed = seed;
+				project = MontageRenderer.render(m, dir.resolve("montage")).project;
+				field = m.field;
+			}
+			else {
+				final SynthPipeline.Options s = new SynthPipeline.Options();
+				s.out = dir.resolve("montage");
+				s.tile = width;
+				s.tileHeight = height;
+				s.columns = g.columns;
+				s.rows = g.rows;
+				s.overlap = g.overlap;
+				s.distortion = file + "#" + c.index;
+				s.offsetError = 4;
+				s.seed = seed;
+				s.threads = 1;
+				final SynthPipeline.Result r = SynthPipeline.run(s);
+				final MontageTruth truth = TruthFile.read(r.truthFile);
+				field = SynthPipeline.trueField(truth, r.truthFile);
+				project = r.project;
+			}
 			final FieldError none = FieldError.of(identity(), field, width, height);
 			final Path out = dir.resolve("estimate");
-			final Accuracy.Run run = Accuracy.estimate(r.project, out, 1, "--model", "auto");
+			final Accuracy.Run run = Accuracy.estimate(project, out, 1, "--model", "auto");
 			if (run.rc != 0) return new Outcome(c.index, c.id, none, null, null, run.err.trim().replace('\n', ' '));
 			final Map<?, ?> result = readJson(out.resolve("result.json"));
 			final Map<?, ?> nlt = (Map<?, ?>) result.get("nonlinear_transform");

@@ -69,4 +69,24 @@ class BenchFieldsTest {
 		assertTrue(row.endsWith(" of 2 | 0 |"), row);
 		assertTrue(Files.notExists(dir.resolve("run-0")), "each run cleans up after itself");
 	}
+
+	/**
+	 * The same benchmark through the tests' independent renderer (its own specimen, interpolation, noise and
+	 * writers; only the field is shared): a 3x3 with 50% overlap pins a real field, so the written correction
+	 * must beat no correction over the whole tile.
+	 */
+	@Test
+	void theSecondRendererGivesMontagesTheEstimateCorrects(@TempDir final Path dir) throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(BenchFields.CALIBRATIONS), BenchFields.CALIBRATIONS +
+			" is absent (the real lens calibrations of ../shared); skipped");
+		final LensCalibrationFile.Calibration c = BenchFields.distinct(LensCalibrationFile.read(BenchFields.CALIBRATIONS))
+			.get(1);
+		final BenchFields.Outcome o = BenchFields.run(BenchFields.CALIBRATIONS, c, BenchFields.Geometry.GRID_3X3_50, 384,
+			384, 1, dir.resolve("run"), true);
+		assertNull(o.failure, o.failure);
+		final FieldError none = FieldError.of(BenchFields.identity(), SynthPipeline.field(c.transform, 384, 384), 384, 384);
+		assertEquals(none.rms, o.none.rms, 1e-12, "the renderer drew the calibration's field");
+		assertTrue(o.corrected.rms < 0.5 * o.none.rms, c.id + ": corrected " + o.corrected.rms + " px rms vs none " +
+			o.none.rms + " (" + o.model + ")");
+	}
 }

@@ -16,6 +16,8 @@ import ij.process.ByteProcessor;
 import ij.process.ImageProcessor;
 import ij.process.ShortProcessor;
 
+import org.overlaplens.model.PointMap;
+
 /**
  * A second montage renderer, independent of the synth package (issue 13: every montage the tests knew came
  * from synth, and the first one from elsewhere crashed SIFT). Its own specimen ({@link MosaicSpecimen}:
@@ -37,6 +39,11 @@ final class MontageRenderer {
 		double overlap = 0.1, jitter = 6;
 		/** K in px^-2; NaN: {@link #reportK}. Centre in tile pixels; NaN: (0.53, 0.46) x tile. */
 		double k = Double.NaN, centerX = Double.NaN, centerY = Double.NaN;
+		/**
+		 * Any other lens (issue 15: real calibrations' fields): x_u of tile pixel x_d, replacing the division
+		 * model (k and the centre are then unused, and {@link RenderedMontage}'s k is NaN).
+		 */
+		PointMap field;
 		/** Gaussian noise sd as a fraction of the grey range, and the per-tile gain/bias change. */
 		double noise = 0.02, exposure = 0.03;
 		/** Length of the error of each written offset (px; the first tile is written exactly). */
@@ -71,17 +78,23 @@ final class MontageRenderer {
 		final double k = Double.isNaN(o.k) ? reportK(w, h) : o.k;
 		final double cx = Double.isNaN(o.centerX) ? 0.53 * w : o.centerX, cy = Double.isNaN(o.centerY) ? 0.46 * h
 			: o.centerY;
+		final PointMap lens = o.field != null ? o.field : (x, y, out) -> {
+			final double[] u = undistort(k, cx, cy, x, y);
+			out[0] = u[0];
+			out[1] = u[1];
+		};
 		final MontagePlan plan = new MontagePlan(w, h, o.columns, o.rows, o.overlap, o.jitter, o.offsetError, o.seed);
 		final EmTextures textures = o.textures != null ? o.textures : EmTextures.best();
 
 		// the specimen raster covers every tile's footprint plus the largest displacement of the model
 		double shift = 0;
+		final double[] u = new double[2];
 		for (int i = 0; i <= 64; i++) {
 			final double t = i / 64.0;
 			for (final double[] p : new double[][] { { t * (w - 1), 0 }, { t * (w - 1), h - 1 }, { 0, t * (h - 1) },
 				{ w - 1, t * (h - 1) } })
 			{
-				final double[] u = undistort(k, cx, cy, p[0], p[1]);
+				lens.apply(p[0], p[1], u);
 				shift = Math.max(shift, Math.hypot(u[0] - p[0], u[1] - p[1]));
 			}
 		}
@@ -109,7 +122,7 @@ final class MontageRenderer {
 		final double lo = o.bitDepth == 8 ? 0 : LOW16, hi = o.bitDepth == 8 ? 255 : HIGH16;
 		for (int i = 0; i < plan.size(); i++) {
 			final int dup = o.duplicateOf != null && i < o.duplicateOf.length ? o.duplicateOf[i] : -1;
-			final short[] px = dup >= 0 && dup < i ? images.get(dup) : renderTile(specimen, k, cx, cy, w, h,
+			final short[] px = dup >= 0 && dup < i ? images.get(dup) : renderTile(specimen, lens, w, h,
 				plan.offsets[i], o, i, lo, hi, max);
 			images.add(px);
 			String file = String.format("img_%03d.tif", i);
@@ -123,7 +136,7 @@ final class MontageRenderer {
 		}
 		final Path project = dir.resolve("project.xml");
 		ProjectXml.write(project, "test montage seed " + o.seed, patches);
-		return new RenderedMontage(dir, project, k, cx, cy, w, h, oids, plan.offsets, plan.xmlOffsets);
+		return new RenderedMontage(dir, project, o.field != null ? Double.NaN : k, cx, cy, w, h, oids, plan.offsets, plan.xmlOffsets);
 	}
 
 	/** Eq. (1)-(2): the undistorted position of distorted tile pixel (x, y). */
@@ -132,8 +145,7 @@ final class MontageRenderer {
 		return new double[] { cx + dx * s, cy + dy * s };
 	}
 
-	private static short[] renderTile(final MosaicSpecimen specimen, final double k, final double cx, final double cy,
-		final int w, final int h, final double[] offset, final Options o, final int index, final double lo,
+	private static short[] renderTile(final MosaicSpecimen specimen, final PointMap lens, final int w, final int h, final double[] offset, final Options o, final int index, final double lo,
 		final double hi, final double max)
 	{
 		final Random random = new Random(o.seed * 1000003L + index * 7919L + 17);
@@ -141,11 +153,11 @@ final class MontageRenderer {
 			.nextDouble() - 1);
 		final List<MosaicSpecimen.Defect> defects = o.tileDefects.getOrDefault(index, Collections.emptyList());
 		final short[] out = new short[w * h];
+		final double[] u = new double[2];
 		for (int y = 0; y < h; y++) {
-			final double dy = y - cy;
 			for (int x = 0; x < w; x++) {
-				final double dx = x - cx, s = 1 / (1 + k * (dx * dx + dy * dy));
-				double v = specimen.value(offset[0] + cx + dx * s, offset[1] + cy + dy * s);
+				lens.apply(x, y, u);
+				double v = specimen.value(offset[0] + u[0], offset[1] + u[1]);
 				for (final MosaicSpecimen.Defect d : defects) if (d.contains(x, y)) v = d.value(x, y);
 				v = gain * v + bias + o.noise * random.nextGaussian();
 				final long q = Math.round(lo + v * (hi - lo));

@@ -74,6 +74,46 @@ class MontageRendererTest {
 		assertTrue(worstFlipped > 40 / 255.0, "the sign of K matters: " + worstFlipped * 255);
 	}
 
+	/**
+	 * Any field (issue 15's real calibrations): with {@code field} set, tile pixel x_d shows the specimen at
+	 * offset + field(x_d), not at the division model's position. The field here is not radial (a quadratic
+	 * shear of up to ~10 px), so a renderer that ignored it would be far off.
+	 */
+	@Test
+	void tilePixelShowsTheSpecimenThroughAnArbitraryField() throws Exception {
+		final MontageRenderer.Options o = new MontageRenderer.Options();
+		o.tileWidth = 256;
+		o.tileHeight = 192;
+		o.columns = 2;
+		o.rows = 1;
+		o.noise = 0;
+		o.exposure = 0;
+		o.textures = EmTextures.procedural(128, 1, 1);
+		o.field = (x, y, out) -> {
+			out[0] = x + 1.5e-4 * y * y;
+			out[1] = y - 1.0e-4 * x * x + 2;
+		};
+		final double period = 40;
+		o.worldDefects.add(new MosaicSpecimen.Defect(MosaicSpecimen.DefectKind.PERIODIC, -1e4, -1e4, 2e4, 2e4, period));
+		final RenderedMontage m = MontageRenderer.render(o, dir);
+		assertTrue(Double.isNaN(m.k), "no division model behind a free field");
+		final MosaicSpecimen.Defect grating = o.worldDefects.get(0);
+		double worst = 0, worstIdentity = 0;
+		final double[] u = new double[2];
+		for (int i = 0; i < 2; i++) {
+			final double[] off = m.offsets.get(m.oids.get(i));
+			final ImageProcessor ip = IJ.openImage(dir.resolve(String.format("img_%03d.tif", i)).toString()).getProcessor();
+			for (int y = 0; y < 192; y += 11) for (int x = 0; x < 256; x += 13) {
+				o.field.apply(x, y, u);
+				final double got = ip.get(x, y) / 255.0;
+				worst = Math.max(worst, Math.abs(got - grating.value(off[0] + u[0], off[1] + u[1])));
+				worstIdentity = Math.max(worstIdentity, Math.abs(got - grating.value(off[0] + x, off[1] + y)));
+			}
+		}
+		assertTrue(worst < 2.5 / 255, "largest difference from the specimen " + worst * 255 + " grey levels");
+		assertTrue(worstIdentity > 40 / 255.0, "the field matters: " + worstIdentity * 255);
+	}
+
 	@Test
 	void writesSixteenBitTilesAndAProjectWithExactAndPerturbedOffsets() throws Exception {
 		final MontageRenderer.Options o = new MontageRenderer.Options();
