@@ -152,6 +152,23 @@
 	</dependencies>
 
 	<build>
+		<resources>
+			<!-- util.Software: version and git commit filtered into one resource, every other resource copied as is -->
+			<resource>
+				<directory>src/main/resources</directory>
+				<filtering>true</filtering>
+				<includes>
+					<include>org/overlaplens/util/software.properties</include>
+				</includes>
+			</resource>
+			<resource>
+				<directory>src/main/resources</directory>
+				<filtering>false</filtering>
+				<excludes>
+					<exclude>org/overlaplens/util/software.properties</exclude>
+				</excludes>
+			</resource>
+		</resources>
 		<plugins>
 			<plugin>
 				<artifactId>maven-surefire-plugin</artifactId>

@@ -4,7 +4,6 @@ import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.concurrent.Callable;
 
-import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.DemoPipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
@@ -30,14 +29,13 @@ public final class DemoCommand implements Callable<Integer> {
 		"(default: ${DEFAULT-VALUE}).")
 	Path out = Paths.get("overlap-lens-demo");
 
-	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores).")
+	@Option(names = "--threads", paramLabel = "N", description = "Threads; 0 or absent: all cores.")
 	Integer threads;
 
 	@Override
 	public Integer call() {
-		if (threads != null && threads < 1) throw OverlapLensException.badOption("--threads must be 1 or more");
-		final EstimateResult r = DemoPipeline.run(out, threads == null ? Runtime.getRuntime().availableProcessors()
-			: threads, Progress.console(spec.commandLine().getOut()));
+		final EstimateResult r = DemoPipeline.run(out, CommonOptions.threads(threads), Progress.console(spec
+			.commandLine().getOut()));
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
 		return 0;
 	}

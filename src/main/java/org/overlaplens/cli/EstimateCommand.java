@@ -89,7 +89,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		"${DEFAULT-VALUE}).")
 	double contrastThreshold = DEFAULTS.sift.contrastThreshold;
 
-	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores). Results do not " +
+	@Option(names = "--threads", paramLabel = "N", description = "Threads; 0 or absent: all cores. Results do not " +
 		"depend on it.")
 	Integer threads;
 
@@ -119,7 +119,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.sift.contrastThreshold = contrastThreshold;
 		if (sweepDx != null) o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
 		if (sweepDy != null) o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
-		if (threads != null) o.threads = threads;
+		o.threads = CommonOptions.threads(threads);
 		o.validate();
 		return o;
 	}

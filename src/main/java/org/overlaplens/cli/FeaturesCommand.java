@@ -43,7 +43,7 @@ public final class FeaturesCommand implements Callable<Integer> {
 	@Option(names = "--slice", defaultValue = "1", description = "Stack slice, 1-based (default ${DEFAULT-VALUE}).")
 	int slice;
 
-	@Option(names = "--threads", paramLabel = "N", description = "Worker threads (default: all cores).")
+	@Option(names = "--threads", paramLabel = "N", description = "Worker threads; 0 or absent: all cores.")
 	Integer threads;
 
 	@Option(names = "--upright", negatable = true, defaultValue = "" + SiftParameters.UPRIGHT, fallbackValue = "true",
@@ -64,8 +64,7 @@ public final class FeaturesCommand implements Callable<Integer> {
 		p.upright = upright;
 		p.upsample = upsample;
 		p.contrastThreshold = contrastThreshold;
-		final int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-		if (n < 1) throw OverlapLensException.badOption("--threads must be at least 1, got " + n);
+		final int n = CommonOptions.threads(threads);
 		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out, force);
 		spec.commandLine().getOut().println(count + " features -> " + out);
 		return 0;

@@ -1,11 +1,16 @@
 package org.overlaplens.cli;
 
 import java.io.PrintWriter;
+import java.util.List;
+import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.Software;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
 
 /**
  * The command line (README, "Command line"). Each subcommand only parses options and calls one
@@ -16,14 +21,21 @@ import picocli.CommandLine.Command;
 		"correction into TrakEM2 projects, render transform specs or corrected tile images.",
 	subcommands = { SynthCommand.class, FeaturesCommand.class, EstimateCommand.class, FitCommand.class,
 		ApplyCommand.class, UndistortCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
-public final class Main implements Runnable {
+public final class Main implements Callable<Integer> {
 
 	/** Exit status for bad input or a failed run (picocli uses 2 for bad usage). */
 	public static final int EXIT_FAILURE = 1;
+	/** Exit status for bad usage: an unknown option, a missing argument, no command at all. */
+	public static final int EXIT_USAGE = 2;
 
+	@Spec
+	CommandSpec spec;
+
+	/** No command: that is bad usage too (a script that lost its arguments must not look successful). */
 	@Override
-	public void run() {
-		CommandLine.usage(this, System.out);
+	public Integer call() {
+		spec.commandLine().usage(spec.commandLine().getErr());
+		return EXIT_USAGE;
 	}
 
 	public static void main(final String[] args) {
@@ -40,7 +52,7 @@ public final class Main implements Runnable {
 		cl.setParameterExceptionHandler((ex, a) -> {
 			final CommandLine c = ex.getCommandLine();
 			err.println((c.getParent() == null ? "overlap-lens" : "overlap-lens " + c.getCommandName()) + ": " + ex
-				.getMessage().replace('\n', ' ') +
+				.getMessage().replace('\n', ' ') + suggestions(ex) +
 				" (see: overlap-lens " + (c.getParent() == null ? "" : c.getCommandName() + " ") + "--help)");
 			err.flush();
 			return c.getCommandSpec().exitCodeOnInvalidInput();
@@ -67,6 +79,17 @@ public final class Main implements Runnable {
 		return rc;
 	}
 
+	/**
+	 * picocli's "did you mean" for a mistyped option or command (the candidates its
+	 * UnmatchedArgumentException.printSuggestions would print), kept on the one line: "; did you mean --threads?".
+	 */
+	static String suggestions(final CommandLine.ParameterException ex) {
+		if (!(ex instanceof CommandLine.UnmatchedArgumentException)) return "";
+		final List<String> s = ((CommandLine.UnmatchedArgumentException) ex).getSuggestions();
+		if (s == null || s.isEmpty()) return "";
+		return "; did you mean " + String.join(" or ", s.subList(0, Math.min(3, s.size()))) + "?";
+	}
+
 	static String message(final Throwable ex) {
 		return message(ex, false);
 	}
@@ -82,8 +105,8 @@ public final class Main implements Runnable {
 	static final class Version implements CommandLine.IVersionProvider {
 		@Override
 		public String[] getVersion() {
-			final String v = Main.class.getPackage().getImplementationVersion();
-			return new String[] { "overlap-lens " + (v == null ? "(development build)" : v) };
+			// the same name, version and commit as result.json's "software"
+			return new String[] { Software.running().describe() };
 		}
 	}
 }

@@ -56,7 +56,7 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--seed", paramLabel = "N", description = "Seed of specimen, noise and offsets (default: ${DEFAULT-VALUE}).")
 	long seed = DEFAULTS.seed;
 
-	@Option(names = "--threads", paramLabel = "N", description = "Rendering threads (default: all cores).")
+	@Option(names = "--threads", paramLabel = "N", description = "Rendering threads; 0 or absent: all cores.")
 	Integer threads;
 
 	@Option(names = "--supersample", paramLabel = "N",
@@ -95,7 +95,7 @@ public final class SynthCommand implements Callable<Integer> {
 		o.offsetError = offsetError;
 		o.bitDepth = bitDepth;
 		o.seed = seed;
-		if (threads != null) o.threads = threads;
+		o.threads = CommonOptions.threads(threads);
 		o.supersampling = supersample;
 		o.texture = texture;
 		o.force = force;

@@ -45,7 +45,7 @@ public final class UndistortCommand implements Callable<Integer> {
 		description = "Resampling of the raw tile (default: ${DEFAULT-VALUE}).")
 	String interpolation;
 
-	@Option(names = "--threads", paramLabel = "N", description = "Threads (default: all cores); the output is the same for any.")
+	@Option(names = "--threads", paramLabel = "N", description = "Threads; 0 or absent: all cores. The output is the same for any.")
 	Integer threads;
 
 	@Option(names = "--force", description = "Replace corrected tiles or the project/specs that exist already in DIR (never an input).")
@@ -61,8 +61,7 @@ public final class UndistortCommand implements Callable<Integer> {
 				interpolation + "'");
 		}
 		final PrintWriter log = spec.commandLine().getOut();
-		UndistortPipeline.run(input, model, out, ip, threads == null ? Runtime.getRuntime().availableProcessors() :
-			Math.max(1, threads), force, Progress.lines(log));
+		UndistortPipeline.run(input, model, out, ip, CommonOptions.threads(threads), force, Progress.lines(log));
 		return 0;
 	}
 }

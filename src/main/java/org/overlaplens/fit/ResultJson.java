@@ -8,6 +8,7 @@ import java.util.Map;
 
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.Software;
 
 /**
  * result.json of docs/cli.md from a {@link LensFit}: the required keys exactly as specified
@@ -86,7 +87,13 @@ public final class ResultJson {
 		root.put("warnings", new ArrayList<Object>(fit.warnings));
 		root.put("verdict", Verdict.of(fit).toJson());
 		if (nonlinearTransformOrNull != null) root.put("nonlinear_transform", nonlinearTransformOrNull);
+		addSoftware(root);
 		return root;
+	}
+
+	/** "software": {name, version, commit} of the build that wrote the file (util.Software). */
+	static void addSoftware(final Map<String, Object> root) {
+		root.put("software", Software.running().toJson());
 	}
 
 	/** division: {"K", "center": [x, y]}; division2: {"K1", "K2", "center"}; others: one entry per name. */

@@ -59,6 +59,9 @@ public final class EstimatePipeline {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		o.validate();
 		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
+		// a mistyped project path makes no output folder (nor an error.txt in one)
+		if (!java.nio.file.Files.exists(o.project)) throw OverlapLensException.inFile(o.project,
+			"cannot read: no such file or folder");
 		// a project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything
 		OutputFolder.refuseBeingAnOutput(o.project, o.outDir, "estimate", OUTPUTS);
 		// replaces only what an earlier run wrote and nobody changed since; refuses before writing anything

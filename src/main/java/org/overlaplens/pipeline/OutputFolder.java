@@ -84,13 +84,7 @@ public final class OutputFolder {
 	 */
 	public void prepare() {
 		if (prepared) return;
-		try {
-			Files.createDirectories(dir);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(dir, "cannot create the output folder: " + AtomicFiles.describe(e));
-		}
-		if (!Files.isWritable(dir)) throw OverlapLensException.inFile(dir, "the output folder is not writable");
+		AtomicFiles.createFolders(dir, "the output folder");
 		AtomicFiles.removeStaleTemporaries(dir);
 		prepared = true;
 	}

@@ -202,12 +202,6 @@ public final class UndistortPipeline {
 	}
 
 	private static void prepareFolder(final Path out) {
-		try {
-			Files.createDirectories(out);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(out, "cannot create the output folder: " + AtomicFiles.describe(e));
-		}
-		if (!Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is not a folder");
+		AtomicFiles.createFolders(out, "the output folder");
 	}
 }

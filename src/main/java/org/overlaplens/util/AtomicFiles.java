@@ -30,8 +30,8 @@ public final class AtomicFiles {
 		final Path abs = target.toAbsolutePath();
 		final Path dir = abs.getParent();
 		Path tmp = null;
+		if (!Files.isDirectory(dir)) createFolders(dir, "the folder of " + target.getFileName());
 		try {
-			Files.createDirectories(dir);
 			tmp = temporary(abs);
 			// outputs are ordinary files others may read, whatever the umask gave the temporary
 			if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) Files.setPosixFilePermissions(tmp,
@@ -181,6 +181,30 @@ public final class AtomicFiles {
 	}
 
 	/** An IOException as a short phrase ("no such file", "permission denied", ...). */
+	/**
+	 * Creates an output folder and its parents, or refuses with one line naming the folder and the real reason:
+	 * the nearest existing ancestor is a file ("... exists and is not a folder"), or may not be written
+	 * ("permission denied"); afterwards the folder itself must be writable.
+	 *
+	 * @param what what the folder is, for the message ("the output folder")
+	 */
+	public static void createFolders(final Path dir, final String what) {
+		final Path abs = dir.toAbsolutePath().normalize();
+		Path existing = abs;
+		while (existing != null && !Files.exists(existing)) existing = existing.getParent();
+		if (existing != null && !Files.isDirectory(existing)) throw OverlapLensException.inFile(dir, "cannot create " +
+			what + ": " + (existing.equals(abs) ? "it" : existing.toString()) + " exists and is not a folder");
+		if (existing != null && !existing.equals(abs) && !Files.isWritable(existing)) throw OverlapLensException.inFile(
+			dir, "cannot create " + what + ": permission denied (" + existing + " is not writable)");
+		try {
+			Files.createDirectories(abs);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(dir, "cannot create " + what + ": " + describe(e));
+		}
+		if (!Files.isWritable(abs)) throw OverlapLensException.inFile(dir, what + " is not writable: permission denied");
+	}
+
 	public static String describe(final IOException e) {
 		if (e instanceof java.nio.file.NoSuchFileException) return "no such file or folder";
 		if (e instanceof java.nio.file.AccessDeniedException) return "permission denied";

@@ -270,6 +270,21 @@ class EstimateCommandTest {
 		for (final String k : before.keySet()) assertArrayEquals(before.get(k), after.get(k), k);
 	}
 
+	/** issue 17: a mistyped project makes no output folder; a folder that cannot be made says why. */
+	@Test
+	void aMistypedProjectMakesNoFolderAndOutErrorsSayWhy() throws IOException {
+		final Path out = dir.resolve("new").resolve("out");
+		Outcome r = run("estimate", montage.resolve("projetc.xml").toString(), "--out", out.toString());
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains("projetc.xml: cannot read: no such file"), r.err);
+		assertFalse(Files.exists(dir.resolve("new")), "no output folder for a run that could not start");
+		final Path file = dir.resolve("a-file");
+		Files.write(file, new byte[] { 1 });
+		r = run("estimate", project.toString(), "--out", file.resolve("sub").toString(), "--threads", "1");
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains(file + " exists and is not a folder"), r.err);
+	}
+
 	@Test
 	void aFailedRunRemovesAnEarlierResult() throws Exception {
 		final Path out = dir.resolve("o");

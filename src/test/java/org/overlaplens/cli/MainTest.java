@@ -218,6 +218,42 @@ class MainTest {
 		assertTrue(help.out.contains("--sweep-dx"), "every command prints --help");
 	}
 
+	/** issue 17: no command at all is bad usage (exit 2) with the usage, not a silent success. */
+	@Test
+	void noArgumentsPrintsTheUsageAndExits2() {
+		final EstimateCommandTest.Outcome r = EstimateCommandTest.run();
+		assertEquals(2, r.rc, r.out + r.err);
+		assertTrue(r.err.startsWith("Usage: overlap-lens"), r.err);
+		assertTrue(r.err.contains("estimate") && r.err.contains("apply"), "lists the commands: " + r.err);
+	}
+
+	/** issue 17: a mistyped option or command gets picocli's suggestions, on the one line. */
+	@Test
+	void typosGetDidYouMean() {
+		EstimateCommandTest.Outcome r = EstimateCommandTest.run("estimate", "p.xml", "--out", "o", "--thread", "2");
+		assertEquals(2, r.rc);
+		assertEquals(1, r.err.trim().split("\n").length, r.err);
+		assertTrue(r.err.contains("'--thread'") && r.err.contains("did you mean --threads?"), r.err);
+		r = EstimateCommandTest.run("estimat", "p.xml");
+		assertEquals(2, r.rc);
+		assertTrue(r.err.contains("did you mean estimate"), r.err);
+		// nothing close: no suggestion
+		r = EstimateCommandTest.run("estimate", "p.xml", "--out", "o", "--zzzzzz");
+		assertEquals(2, r.rc);
+		assertFalse(r.err.contains("did you mean"), r.err);
+	}
+
+	/** issue 16: --version names the build as result.json's "software" does, also outside a jar. */
+	@Test
+	void versionIsTheSoftwareOfResultJson() {
+		final EstimateCommandTest.Outcome r = EstimateCommandTest.run("--version");
+		assertEquals(0, r.rc);
+		final org.overlaplens.util.Software s = org.overlaplens.util.Software.running();
+		assertEquals(s.describe(), r.out.trim());
+		assertFalse(r.out.contains("development build") || r.out.contains("unknown (commit"), r.out);
+		assertTrue(r.out.contains(s.version) && r.out.contains(s.commit), r.out);
+	}
+
 	@Test
 	void internalErrorsAdviseDebugOnlyWithoutIt() {
 		final RuntimeException bug = new NegativeArraySizeException("-5");

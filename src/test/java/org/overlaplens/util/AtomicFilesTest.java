@@ -4,6 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeFalse;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -80,5 +82,39 @@ class AtomicFilesTest {
 		assertTrue(e.getMessage().contains("exists already") && e.getMessage().contains("--force"));
 		AtomicFiles.refuseExisting(f, true);
 		assertThrows(OverlapLensException.class, () -> AtomicFiles.refuseExisting(dir, true));
+	}
+	/** issue 17: an output folder that cannot be made says why (a file in the way, no permission). */
+	@Test
+	void createFoldersSaysTheRealReason() throws Exception {
+		final Path file = dir.resolve("a-file");
+		Files.write(file, new byte[] { 1 });
+		String e = assertThrows(OverlapLensException.class, () -> AtomicFiles.createFolders(file.resolve("x").resolve(
+			"y"), "the output folder")).getMessage();
+		assertTrue(e.contains(file + " exists and is not a folder"), e);
+		e = assertThrows(OverlapLensException.class, () -> AtomicFiles.createFolders(file, "the output folder"))
+			.getMessage();
+		assertTrue(e.startsWith(file + ": cannot create the output folder: it exists and is not a folder"), e);
+		AtomicFiles.createFolders(dir.resolve("new").resolve("deeper"), "the output folder");
+		assertTrue(Files.isDirectory(dir.resolve("new").resolve("deeper")));
+		// and the folder of a file written into a path through a file says so too
+		e = assertThrows(OverlapLensException.class, () -> AtomicFiles.writeString(file.resolve("out.txt"), "x"))
+			.getMessage();
+		assertTrue(e.contains("exists and is not a folder"), e);
+	}
+
+	@Test
+	void createFoldersSaysPermissionDenied() throws Exception {
+		final Path locked = Files.createDirectory(dir.resolve("locked"));
+		assumeTrue(locked.toFile().setWritable(false, false), "cannot make a folder read-only here");
+		try {
+			// root may write anywhere: then there is nothing to refuse
+			assumeFalse(Files.isWritable(locked), "running as a user who may write into read-only folders (root)");
+			final String e = assertThrows(OverlapLensException.class, () -> AtomicFiles.createFolders(locked.resolve(
+				"out"), "the output folder")).getMessage();
+			assertTrue(e.contains("permission denied") && e.contains(locked.toString()), e);
+		}
+		finally {
+			locked.toFile().setWritable(true, false);
+		}
 	}
 }
