@@ -66,8 +66,11 @@ public final class LensEstimator {
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);
 		try (Parallel parallel = new Parallel(options.threads)) {
-			if (options.model == ModelChoice.AUTO) return auto(data, options, parallel);
-			return fitFamily(data, options, options.model.family(), null, options.folds, parallel);
+			final LensFit fit = options.model == ModelChoice.AUTO ? auto(data, options, parallel) : fitFamily(data,
+				options, options.model.family(), null, options.folds, parallel);
+			// per match, for matches.csv: looked up by the caller's match objects (repeats included)
+			fit.matchResiduals = fit.matchResiduals.of(distinct);
+			return fit;
 		}
 	}
 
@@ -128,7 +131,10 @@ public final class LensEstimator {
 			o.tileModel);
 		d.requireEnough(pr.parameterCount(), family.toString(), o.tileModel.label());
 		final Estimator e = estimator(d, pr, o, start, family, parallel);
-		return FitSummary.of(d, pr, e, e.fit(), folds, o.seed);
+		final Solution s = e.fit();
+		final LensFit fit = FitSummary.of(d, pr, e, s, folds, o.seed);
+		fit.matchResiduals = MatchResiduals.at(pr, s);
+		return fit;
 	}
 
 	/** The estimator options.objective names. */

@@ -38,6 +38,13 @@ public final class LensFit {
 	public final List<String> warnings;
 	/** --model auto: every family tried; else just this one. */
 	public final List<Candidate> candidates;
+	/** Each match's residual and inlier flag after the fit (set by LensEstimator once the fit is chosen). */
+	MatchResiduals matchResiduals;
+
+	/** Each match's residual after the fit and whether it was an inlier (matches.csv). */
+	public MatchResiduals matchResiduals() {
+		return matchResiduals;
+	}
 
 	/** One family's figures under --model auto. */
 	public static final class Candidate {
@@ -147,8 +154,10 @@ public final class LensFit {
 
 	/** This fit with another list of candidates (--model auto). */
 	LensFit withCandidates(final List<Candidate> c) {
-		return new LensFit(new ModelEstimate(model, modelValues, modelStandardErrors, modelCorrelation,
+		final LensFit f = new LensFit(new ModelEstimate(model, modelValues, modelStandardErrors, modelCorrelation,
 			conditionNumber, correctionUncertainty), new TileEstimate(tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors),
 			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c);
+		f.matchResiduals = matchResiduals;
+		return f;
 	}
 }

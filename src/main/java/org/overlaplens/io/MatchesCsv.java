@@ -9,27 +9,43 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.MatchResiduals;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.CsvWriter;
 
 /**
- * matches.csv of docs/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per
- * pairwise correspondence, raw pixel coordinates. Also the input of {@code fit}, so reading is strict:
- * any malformed row is refused with its line number.
+ * matches.csv of docs/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per pairwise
+ * correspondence, raw pixel coordinates; estimate appends {@code residual_px,inlier} (after the fit: the
+ * match's raw-pixel residual, and {@code true}/{@code false} for whether the fit kept it). Also the input of
+ * {@code fit}, so reading is strict: the six columns first, further columns (ours or anyone's) allowed and
+ * ignored, every row as many fields as the header; any malformed row is refused with its line number.
  */
 public final class MatchesCsv {
 
 	public static final String HEADER = "tile_a,x_a,y_a,tile_b,x_b,y_b";
+	/** The columns estimate appends after the fit. */
+	public static final String FIT_COLUMNS = "residual_px,inlier";
 
 	private MatchesCsv() {}
 
+	/** The six columns only (correspondences without a fit, e.g. for {@code fit}). */
 	public static void write(final Path file, final List<PointMatch> matches) {
 		CsvWriter.write(file, HEADER, csv -> {
 			for (final PointMatch m : matches)
 				csv.add(m.tileA).add(m.xa).add(m.ya).add(m.tileB).add(m.xb).add(m.yb).endRow();
+		});
+	}
+
+	/** With each match's residual in px after the fit (NaN if the fit did not see it) and its inlier flag. */
+	public static void write(final Path file, final List<PointMatch> matches, final MatchResiduals fit) {
+		CsvWriter.write(file, HEADER + "," + FIT_COLUMNS, csv -> {
+			for (final PointMatch m : matches)
+				csv.add(m.tileA).add(m.xa).add(m.ya).add(m.tileB).add(m.xb).add(m.yb).add(fit.residualPx(m)).add(fit
+					.inlier(m)).endRow();
 		});
 	}
 
@@ -50,16 +66,15 @@ public final class MatchesCsv {
 			String line = r.readLine();
 			if (line == null) throw OverlapLensException.inFile(file, "empty file, expected the header " + HEADER);
 			if (line.startsWith("\ufeff")) line = line.substring(1);
-			if (!line.trim().replace(" ", "").equalsIgnoreCase(HEADER))
-				throw OverlapLensException.atLine(file, 1, "expected the header " + HEADER + ", found '" +
-					abbreviate(line) + "'");
+			final int columns = columns(line, file);
 			int n = 1;
 			while ((line = r.readLine()) != null) {
 				n++;
 				if (line.trim().isEmpty()) continue;
 				final String[] f = line.split(",", -1);
-				if (f.length != 6)
-					throw OverlapLensException.atLine(file, n, "expected 6 comma-separated fields, found " + f.length);
+				if (f.length != columns)
+					throw OverlapLensException.atLine(file, n, "expected " + columns + " comma-separated fields, found " +
+						f.length);
 				final String a = f[0].trim(), b = f[3].trim();
 				if (a.isEmpty() || b.isEmpty()) throw OverlapLensException.atLine(file, n, "empty tile id");
 				out.add(new PointMatch(a, number(f[1], file, n), number(f[2], file, n), b, number(f[4], file, n),
@@ -70,6 +85,21 @@ public final class MatchesCsv {
 			throw new IllegalStateException(e); // reading a String cannot fail
 		}
 		return out;
+	}
+
+	/**
+	 * The header's column count: {@link #HEADER} first (estimate's own files and any tool's), then any further
+	 * columns (estimate's {@link #FIT_COLUMNS}, or another tool's), which reading ignores.
+	 */
+	private static int columns(final String header, final Object file) {
+		final String h = header.trim().replace(" ", "");
+		final String[] names = h.split(",", -1);
+		final boolean ok = names.length >= 6 && String.join(",", Arrays.copyOf(names, 6)).equalsIgnoreCase(HEADER);
+		if (!ok) throw OverlapLensException.atLine(file, 1, "expected the header " + HEADER + " (further columns " +
+			"may follow), found '" + abbreviate(header) + "'");
+		for (int i = 6; i < names.length; i++) if (names[i].isEmpty()) throw OverlapLensException.atLine(file, 1,
+			"column " + (i + 1) + " of the header has no name");
+		return names.length;
 	}
 
 	private static double number(final String s, final Object file, final int line) {

@@ -51,7 +51,7 @@ final class EstimateOutputs {
 		result.put("input", inputSummary(project, sel, layer, checksums));
 		result.put("options", o.toMap());
 
-		MatchesCsv.write(folder.path("matches.csv"), layer.matches);
+		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
 		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
 			layer.analysis, layer.sweep, o);
 		figures.writeAll(out);

@@ -52,7 +52,7 @@ public final class PooledFit {
 			fit.model, tile[0], tile[1], o.fit.degree)));
 		result.putAll(extra);
 		result.put("options", o.toMap());
-		MatchesCsv.write(outDir.resolve("matches.csv"), matches);
+		MatchesCsv.write(outDir.resolve("matches.csv"), matches, fit.matchResiduals());
 		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(result));
 		return fit;
 	}
