@@ -12,10 +12,12 @@ import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
 import org.overlaplens.pipeline.SweepRange;
+import org.overlaplens.pipeline.TileSelection;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -41,14 +43,19 @@ public final class EstimateCommand implements Callable<Integer> {
 		"tile specs (.json: an array of tile specs or render's resolved tiles; one layer per z; file: image URLs).")
 	Path project;
 
-	@Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder. A rerun replaces " +
-		"only files an earlier estimate wrote there and nobody changed since (DIR/.overlaplens-outputs.json); " +
-		"any other file of an output name makes it refuse.")
+	@Option(names = "--out", paramLabel = "DIR", description = "Output folder (required unless --list-tiles). A " +
+		"rerun replaces only files an earlier estimate wrote there and nobody changed since " +
+		"(DIR/.overlaplens-outputs.json); any other file of an output name makes it refuse.")
 	Path out;
 
-	@Option(names = "--tiles", split = ",", paramLabel = "I", description = "Patch indices in document order " +
-		"within the layer (0 = first t2_patch); the first is the fixed tile. Default: all patches of the layer.")
-	int[] tiles;
+	@Option(names = "--tiles", split = ",", paramLabel = "T", description = "The patches to use, each a patch index " +
+		"in document order within the layer (0 = first t2_patch), oid:N (the patch's oid) or its image file name; " +
+		"the first is the fixed tile. --list-tiles shows them. Default: all patches of the layer.")
+	List<String> tiles;
+
+	@Option(names = "--list-tiles", description = "Print the layer's patches (index, oid, file, position, size) and " +
+		"the 2x2 block the method's analyses would use, then exit without estimating.")
+	boolean listTiles;
 
 	@Option(names = "--layer", paramLabel = "Z", description = "The layer's z (the nearest within 1e-6 relative). " +
 		"Default: the first layer with two or more patches.")
@@ -95,6 +102,10 @@ public final class EstimateCommand implements Callable<Integer> {
 
 	@Override
 	public Integer call() {
+		if (listTiles) {
+			for (final String line : TileSelection.listing(project, layer)) spec.commandLine().getOut().println(line);
+			return 0;
+		}
 		final EstimateOptions o = options();
 		o.commandLine = commandLine();
 		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
@@ -107,8 +118,11 @@ public final class EstimateCommand implements Callable<Integer> {
 	public EstimateOptions options() {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = project;
+		if (out == null) throw new ParameterException(spec.commandLine(), "Missing required option: '--out=DIR'");
 		o.outDir = out;
-		o.tiles = tiles;
+		if (tiles != null && allIndices(tiles)) o.tiles = tiles.stream().mapToInt(t -> Integer.parseInt(t.trim()))
+			.toArray();
+		else if (tiles != null) o.tileNames = new ArrayList<>(tiles);
 		o.layer = layer;
 		o.norm = norm;
 		o.window = window;
@@ -122,6 +136,12 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.threads = CommonOptions.threads(threads);
 		o.validate();
 		return o;
+	}
+
+	/** --tiles of plain indices, as before oids and file names were allowed (the options' int[] tiles). */
+	private static boolean allIndices(final List<String> tiles) {
+		for (final String t : tiles) if (!t.trim().matches("-?[0-9]{1,9}")) return false;
+		return true;
 	}
 
 	private List<String> commandLine() {

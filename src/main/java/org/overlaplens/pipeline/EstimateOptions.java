@@ -26,6 +26,11 @@ public final class EstimateOptions implements Cloneable {
 	public Path outDir;
 	/** Patch indices in document order within the layer; the first is the fixed tile. Null = all. */
 	public int[] tiles;
+	/**
+	 * {@code --tiles} as written when it names patches by oid ({@code oid:N}) or image file name (indices may be
+	 * among them); resolved against the layer by TileSelection. Null: {@link #tiles}.
+	 */
+	public List<String> tileNames;
 	/** The layer's z; null = the first layer with at least two patches. */
 	public Double layer;
 	/** Descriptor L2 distance threshold t, OpenCV units (the report's t = 200). */
@@ -128,6 +133,7 @@ public final class EstimateOptions implements Cloneable {
 		}
 		// the rest are values or immutable (Path, Double, SweepRange)
 		c.tiles = tiles == null ? null : tiles.clone();
+		c.tileNames = tileNames == null ? null : new ArrayList<>(tileNames);
 		c.fit = fit == null ? null : fit.copy();
 		c.sift = sift == null ? null : sift.copy();
 		c.commandLine = commandLine == null ? null : new ArrayList<>(commandLine);
@@ -137,7 +143,7 @@ public final class EstimateOptions implements Cloneable {
 	/** The options as recorded in result.json and the report (no paths that vary between machines). */
 	public Map<String, Object> toMap() {
 		final Map<String, Object> m = new LinkedHashMap<>();
-		m.put("tiles", tiles == null ? "all" : java.util.Arrays.toString(tiles));
+		m.put("tiles", tileNames != null ? String.join(",", tileNames) : tiles == null ? "all" : java.util.Arrays.toString(tiles));
 		m.put("layer", layer == null ? "first with two or more patches" : layer);
 		m.put("norm", norm);
 		m.put("window", window);

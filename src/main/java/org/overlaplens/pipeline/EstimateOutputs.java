@@ -49,6 +49,7 @@ final class EstimateOutputs {
 		addWarnings(result, layer.placementWarnings);
 		addWarnings(result, layer.layerWarnings);
 		result.put("input", inputSummary(project, sel, layer, checksums));
+		result.put("analysis", analysisSummary(sel, layer));
 		result.put("options", o.toMap());
 
 		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
@@ -85,6 +86,27 @@ final class EstimateOutputs {
 		final List<Object> all = w instanceof List ? new ArrayList<>((List<Object>) w) : new ArrayList<>();
 		all.addAll(extra);
 		result.put("warnings", all);
+	}
+
+	/**
+	 * result.json's "analysis": which four tiles Figure 1 and Table 2 (patch_stats.csv, band_regression.csv)
+	 * were computed on, by oid and project index, and the region's size; or only the note saying why none.
+	 */
+	private static Map<String, Object> analysisSummary(final TileSelection sel, final LayerEstimate layer) {
+		final FourWayOverlapAnalysis a = layer.analysis;
+		final Map<String, Object> m = new LinkedHashMap<>();
+		if (a.block != null) {
+			final List<Object> oids = new ArrayList<>(), indices = new ArrayList<>();
+			for (final int i : a.block) {
+				oids.add(layer.patches.get(i).oid);
+				indices.add(sel.indices[i]);
+			}
+			m.put("tiles", oids);
+			m.put("indices", indices);
+			m.put("region_px", new double[] { a.region.rect(0).width(), a.region.rect(0).height() });
+		}
+		m.put("note", a.note);
+		return m;
 	}
 
 	/** result.json's "input": the project and images with their SHA-256, per tile and per pair what was found. */

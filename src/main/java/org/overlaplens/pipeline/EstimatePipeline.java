@@ -84,7 +84,7 @@ public final class EstimatePipeline {
 	private EstimateResult estimate(final OutputFolder folder) {
 		timer.start("read");
 		final TrakEM2Project project = MontageInput.read(o.project).project; // TrakEM2 XML or render specs
-		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.project);
+		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
 		sel.refuseSharedImages(o.project);
@@ -183,15 +183,16 @@ public final class EstimatePipeline {
 	}
 
 	/**
-	 * 4. The report's analyses on the 4-way overlap of the first four tiles, with w = 59: only their features
-	 * are needed here.
+	 * 4. The report's analyses on one 4-way overlap (the block nearest the montage centre), with w = 59: only
+	 * its four tiles' features are needed here.
 	 */
 	private void analyse(final LayerEstimate r, final MatchingBackend.Layer features) {
 		timer.start("analyses");
-		final List<List<Feature>> f = features.features(r.patches.size() < 4 ? new int[0] : new int[] { 0, 1, 2, 3 });
+		final int[] block = FourWayOverlapAnalysis.centralBlock(r.placed.geometry());
+		final List<List<Feature>> f = features.features(block == null ? new int[0] : block);
 		final List<FeatureIndex> indices = new ArrayList<>();
 		for (final List<Feature> t : f) indices.add(t == null ? null : new FeatureIndex(t));
-		r.analysis = FourWayOverlapAnalysis.run(r.placed.geometry(), f, indices, r.overlaps, o, progress);
+		r.analysis = FourWayOverlapAnalysis.run(block, r.placed.geometry(), f, indices, r.overlaps, o, progress);
 		timer.stop();
 	}
 

@@ -9,13 +9,18 @@ import java.util.Map;
 import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.match.TileGeometry;
 import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.util.NumberText;
 
-/** The layer and the patches an estimate works on ({@code --layer}, {@code --tiles}); the first is fixed. */
-final class TileSelection {
+/**
+ * The layer and the patches an estimate works on ({@code --layer}, {@code --tiles}); the first is fixed.
+ * {@code --tiles} names patches by index in the layer's document order, by {@code oid:N}, or by image file
+ * name or title; {@link #listing} prints them all ({@code estimate --list-tiles}).
+ */
+public final class TileSelection {
 
 	final TrakEM2Layer layer;
 	final List<TrakEM2Patch> patches;
@@ -29,23 +34,24 @@ final class TileSelection {
 	}
 
 	static TileSelection choose(final TrakEM2Project project, final Double z, final int[] tiles, final Path file) {
-		if (project.layers().isEmpty()) throw OverlapLensException.inFile(file, "the project has no layers");
-		TrakEM2Layer layer = null;
-		if (z != null) layer = layerAt(project.layers(), z, file);
-		else {
-			for (final TrakEM2Layer l : project.layers())
-				if (l.patches().size() >= 2) {
-					layer = l;
-					break;
-				}
-			if (layer == null) throw OverlapLensException.inFile(file, project.patches().isEmpty()
-				? "the project has no patches" : "no layer has two or more patches, so there are no overlaps to measure");
-		}
+		return choose(project, z, tiles, null, file);
+	}
+
+	/**
+	 * @param tiles patch indices (null: all, unless {@code names})
+	 * @param names {@code --tiles} as written, when it names patches other than by index: each an index, an
+	 *          {@code oid:N} or an image file name or title (null: {@code tiles})
+	 */
+	static TileSelection choose(final TrakEM2Project project, final Double z, final int[] tiles,
+		final List<String> names, final Path file)
+	{
+		final TrakEM2Layer layer = layerOf(project, z, file);
 		final List<TrakEM2Patch> all = layer.patches();
 		if (all.isEmpty()) throw OverlapLensException.inFile(file, "layer z=" + zText(layer.z) +
 			" has no patches");
 		final int[] idx;
-		if (tiles == null) {
+		if (names != null) idx = resolve(names, layer, file);
+		else if (tiles == null) {
 			idx = new int[all.size()];
 			for (int i = 0; i < idx.length; i++) idx[i] = i;
 		}
@@ -55,8 +61,9 @@ final class TileSelection {
 		for (final int i : idx) {
 			if (i < 0 || i >= all.size()) throw OverlapLensException.inFile(file, "--tiles index " + i +
 				" is out of range: layer z=" + zText(layer.z) + " has " + all.size() + " patches (0.." +
-				(all.size() - 1) + ")");
-			if (!seen.add(i)) throw OverlapLensException.badOption("--tiles lists index " + i + " twice");
+				(all.size() - 1) + ")" + oidHint(all, i));
+			if (!seen.add(i)) throw OverlapLensException.badOption("--tiles lists index " + i + (names == null ? ""
+				: " (patch " + all.get(i).oid + ")") + " twice");
 			chosen.add(all.get(i));
 		}
 		if (chosen.size() < 2) throw OverlapLensException.badOption("--tiles needs at least two tiles that overlap");
@@ -69,6 +76,114 @@ final class TileSelection {
 				") already has a coordinate transform; estimate the lens distortion on the uncorrected project");
 		}
 		return new TileSelection(layer, chosen, idx);
+	}
+
+	/** The layer estimate works on: the one at z, else the first with two or more patches. */
+	static TrakEM2Layer layerOf(final TrakEM2Project project, final Double z, final Path file) {
+		if (project.layers().isEmpty()) throw OverlapLensException.inFile(file, "the project has no layers");
+		if (z != null) return layerAt(project.layers(), z, file);
+		for (final TrakEM2Layer l : project.layers())
+			if (l.patches().size() >= 2) return l;
+		throw OverlapLensException.inFile(file, project.patches().isEmpty()
+			? "the project has no patches" : "no layer has two or more patches, so there are no overlaps to measure");
+	}
+
+	/** Prefix of a {@code --tiles} entry that names a patch by its oid. */
+	static final String OID = "oid:";
+
+	/**
+	 * Each {@code --tiles} entry as a patch index of the layer: a plain number is an index (as always), {@code oid:N}
+	 * the patch with that oid, anything else the one patch whose image file name (or full path as the project
+	 * writes it, or title) it is.
+	 */
+	static int[] resolve(final List<String> names, final TrakEM2Layer layer, final Path file) {
+		final List<TrakEM2Patch> all = layer.patches();
+		final int[] idx = new int[names.size()];
+		for (int k = 0; k < idx.length; k++) {
+			final String n = names.get(k).trim();
+			if (n.matches("-?[0-9]+")) {
+				try {
+					idx[k] = Integer.parseInt(n);
+				}
+				catch (final NumberFormatException e) {
+					idx[k] = Integer.MAX_VALUE; // refused as out of range
+				}
+				continue;
+			}
+			final List<Integer> hits = new ArrayList<>();
+			final boolean byOid = n.startsWith(OID);
+			final String want = byOid ? n.substring(OID.length()).trim() : n;
+			for (int i = 0; i < all.size(); i++) {
+				final TrakEM2Patch p = all.get(i);
+				if (byOid ? p.oid.equals(want) : want.equals(p.imagePath.getFileName().toString()) || want.equals(p
+					.imagePath.toString()) || want.equals(p.title)) hits.add(i);
+			}
+			if (hits.isEmpty()) throw OverlapLensException.inFile(file, "--tiles '" + n + "' names no patch of layer z=" +
+				zText(layer.z) + (byOid ? " (no such oid)" : " (by image file name or title)") + "; estimate " +
+				"--list-tiles lists them");
+			if (hits.size() > 1) {
+				final List<String> oids = new ArrayList<>();
+				for (final int i : hits) oids.add(all.get(i).oid);
+				throw OverlapLensException.inFile(file, "--tiles '" + n + "' names " + hits.size() + " patches of layer z=" +
+					zText(layer.z) + " (oids " + String.join(", ", oids) + "); name one by oid:N or index");
+			}
+			idx[k] = hits.get(0);
+		}
+		return idx;
+	}
+
+	/** For an index out of range that is some patch's oid: how to say that. */
+	private static String oidHint(final List<TrakEM2Patch> all, final int i) {
+		for (final TrakEM2Patch p : all)
+			if (p.oid.equals(Integer.toString(i))) return "; patch oid " + i + " is " + OID + i;
+		return "";
+	}
+
+	/**
+	 * {@code estimate --list-tiles}: the layer estimate would work on (see {@link #layerOf}) and each of its
+	 * patches with the index, oid, image file, world position of its pixel (0, 0), size and title, then the
+	 * 2x2 block whose 4-way overlap Figure 1 and Table 2 would use. Reads the project only.
+	 */
+	public static List<String> listing(final Path projectFile, final Double z) {
+		final TrakEM2Project project = MontageInput.read(projectFile).project;
+		final TrakEM2Layer layer = layerOf(project, z, projectFile);
+		final List<TrakEM2Patch> all = layer.patches();
+		final List<String> others = new ArrayList<>();
+		for (final TrakEM2Layer l : project.layers()) if (l != layer) others.add(zText(l.z));
+		final List<String> out = new ArrayList<>();
+		out.add(projectFile.getFileName() + ": layer z=" + zText(layer.z) + ", " + all.size() + " patches" + (others
+			.isEmpty() ? "" : " (other layers: z=" + String.join(", ", others.size() > 12 ? others.subList(0, 12)
+				: others) + (others.size() > 12 ? ", ..." : "") + "; choose with --layer)"));
+		final List<String[]> rows = new ArrayList<>();
+		rows.add(new String[] { "index", "oid", "file", "x", "y", "width", "height", "title" });
+		final List<TileGeometry> geometry = new ArrayList<>();
+		for (int i = 0; i < all.size(); i++) {
+			final TrakEM2Patch p = all.get(i);
+			final TileGeometry g = new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine());
+			geometry.add(g);
+			rows.add(new String[] { Integer.toString(i), p.oid, p.imagePath.getFileName() + (p.sliceIndex > 0 ? " slice " +
+				p.sliceIndex : ""), NumberText.integerOrShortest(g.offsetX()), NumberText.integerOrShortest(g.offsetY()),
+				Integer.toString(p.oWidth), Integer.toString(p.oHeight), p.title });
+		}
+		final int[] widths = new int[rows.get(0).length];
+		for (final String[] r : rows) for (int c = 0; c < r.length; c++) widths[c] = Math.max(widths[c], r[c].length());
+		for (final String[] r : rows) {
+			final StringBuilder sb = new StringBuilder();
+			for (int c = 0; c < r.length; c++) {
+				if (c > 0) sb.append("  ");
+				sb.append(c == r.length - 1 ? r[c] : String.format(java.util.Locale.ROOT, "%-" + widths[c] + "s", r[c]));
+			}
+			out.add(sb.toString());
+		}
+		final int[] block = all.size() < 4 ? null : FourWayOverlapAnalysis.centralBlock(geometry);
+		if (block == null) out.add("no four patches share a 4-way overlap: Figure 1 and Table 2 need a 2x2 block");
+		else {
+			final List<String> oids = new ArrayList<>();
+			for (final int i : block) oids.add(all.get(i).oid);
+			out.add("Figure 1 and Table 2 would use indices " + block[0] + "," + block[1] + "," + block[2] + "," + block[3] +
+				" (oids " + String.join(", ", oids) + "): the 4-way overlap nearest the montage centre");
+		}
+		return out;
 	}
 
 	/**

@@ -285,6 +285,42 @@ class EstimateCommandTest {
 		assertTrue(r.err.contains(file + " exists and is not a folder"), r.err);
 	}
 
+	/** issue 16: --list-tiles prints the layer's patches and estimates nothing (no --out needed, none made). */
+	@Test
+	void listTilesPrintsThePatchesAndEstimatesNothing() throws IOException {
+		final Map<String, byte[]> before = snapshot(montage);
+		final Outcome r = run("estimate", project.toString(), "--list-tiles");
+		assertEquals(0, r.rc, r.err);
+		final String[] lines = r.out.trim().split("\n");
+		assertTrue(lines[0].startsWith(project.getFileName() + ": layer z=0, 4 patches"), r.out);
+		assertTrue(lines[1].matches("index\\s+oid\\s+file\\s+x\\s+y\\s+width\\s+height\\s+title"), lines[1]);
+		assertTrue(lines[2].matches("0\\s+\\S+\\s+tile_r0_c0.tif\\s+0\\s+0\\s+512\\s+512\\s+tile_r0_c0"), lines[2]);
+		assertTrue(lines[6].startsWith("Figure 1 and Table 2 would use indices 0,1,2,3"), lines[6]);
+		assertEquals(before.keySet(), snapshot(montage).keySet(), "no file written");
+		// without --list-tiles, --out is still required (bad usage)
+		final Outcome u = run("estimate", project.toString());
+		assertEquals(2, u.rc);
+		assertTrue(u.err.contains("--out"), u.err);
+	}
+
+	/** --tiles by oid and file name picks the same tiles as by index: the same result. */
+	@Test
+	void tilesByOidAndFileNameAreTheTilesByIndex() throws IOException {
+		final String[] lines = run("estimate", project.toString(), "--list-tiles").out.trim().split("\n");
+		final String oid1 = lines[3].trim().split("\\s+")[1];
+		final Path a = dir.resolve("a"), b = dir.resolve("b");
+		assertEquals(0, run("estimate", project.toString(), "--out", a.toString(), "--tiles", "0,1", "--threads", "1").rc);
+		final Outcome r = run("estimate", project.toString(), "--out", b.toString(), "--tiles", "tile_r0_c0.tif,oid:" +
+			oid1, "--threads", "1");
+		assertEquals(0, r.rc, r.err);
+		try {
+			assertEquals(model(a), model(b));
+		}
+		catch (final Exception e) {
+			throw new AssertionError(e);
+		}
+	}
+
 	@Test
 	void aFailedRunRemovesAnEarlierResult() throws Exception {
 		final Path out = dir.resolve("o");
