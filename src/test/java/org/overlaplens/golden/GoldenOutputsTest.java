@@ -12,6 +12,8 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -70,8 +72,8 @@ class GoldenOutputsTest {
 		run(a);
 		final boolean update = Boolean.getBoolean("golden.update");
 		for (final String f : FILES) {
-			final String got = new String(Files.readAllBytes(out.resolve(f)), StandardCharsets.UTF_8).replace(dir
-				.toAbsolutePath().toString(), "$DIR").replace(dir.toString(), "$DIR");
+			final String got = software(new String(Files.readAllBytes(out.resolve(f)), StandardCharsets.UTF_8).replace(dir
+				.toAbsolutePath().toString(), "$DIR").replace(dir.toString(), "$DIR"));
 			final Path golden = GOLDEN.resolve(name).resolve(f);
 			if (update) {
 				Files.createDirectories(golden.getParent());
@@ -82,6 +84,15 @@ class GoldenOutputsTest {
 			assertEquals(want, got, name + "/" + f + " differs from " + golden + " (a deliberate change: rerun with " +
 				"-Dgolden.update=true and review the diff)");
 		}
+	}
+
+	/** result.json's "software" changes with every commit: its version and commit read $VERSION, $COMMIT. */
+	static String software(final String text) {
+		final Matcher m = Pattern.compile("\"software\": \\{[^}]*\\}").matcher(text);
+		if (!m.find()) return text;
+		final String block = m.group().replaceAll("(\"version\": )\"[^\"]*\"", "$1\"\\$VERSION\"").replaceAll(
+			"(\"commit\": )\"[^\"]*\"", "$1\"\\$COMMIT\"");
+		return text.substring(0, m.start()) + block + text.substring(m.end());
 	}
 
 	private static void run(final List<String> args) {
