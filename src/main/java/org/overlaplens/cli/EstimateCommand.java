@@ -25,7 +25,7 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "estimate", mixinStandardHelpOptions = true, sortOptions = false,
 	description = { "Estimates the lens distortion from the overlaps of a TrakEM2 project (or of render tile specs) and " +
 		"writes the corrected project and a report.",
-		"Outputs in DIR: result.json (with the verdict: apply, no_distortion or insufficient_data, also printed last), matches.csv, corrected.xml, render_transform.json (the correction as a render " +
+		"Outputs in DIR: result.json (with the verdict: apply, no_distortion or insufficient_data, also printed last), matches.csv (with each match's residual_px after the fit and inlier true/false), corrected.xml, render_transform.json (the correction as a render " +
 			"transform spec), report.html, patch_stats.csv, band_regression.csv, sweep.csv (when swept), figures (PNG), " +
 			"run.json (timings)." })
 public final class EstimateCommand implements Callable<Integer> {

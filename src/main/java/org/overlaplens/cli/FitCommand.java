@@ -28,7 +28,8 @@ public final class FitCommand implements Callable<Integer> {
 	@Spec
 	CommandSpec spec;
 
-	@Parameters(index = "0", paramLabel = "MATCHES.csv", description = "Header tile_a,x_a,y_a,tile_b,x_b,y_b; raw pixels.")
+	@Parameters(index = "0", paramLabel = "MATCHES.csv", description = "Header tile_a,x_a,y_a,tile_b,x_b,y_b (further columns, e.g. estimate's residual_px,inlier, are " +
+		"ignored); raw pixels.")
 	Path matches;
 
 	@Option(names = "--tile-size", required = true, paramLabel = "W,H", description = "Tile size in pixels.")

@@ -46,7 +46,7 @@ public final class SparkEstimate {
 	 */
 	public static Pooled runAllLayers(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
 		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
-		if (o.tiles != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
+		if (o.tiles != null || o.tileNames != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
 		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
 		// as estimate: never replace the project, and no pooled result of an earlier run survives a failed one
 		for (final String name : new String[] { "result.json", "matches.csv", "error.txt" })
