@@ -62,9 +62,19 @@ class FitCommandTest {
 		assertTrue(Files.size(out.resolve("sweep.png")) > 1000);
 		assertEquals(16, Files.readAllLines(out.resolve("sweep.csv")).size());
 		assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(csv)), "input modified");
-		// the same run gives the same file, byte for byte
+		// issue 16: the build that wrote it
+		assertEquals(org.overlaplens.util.Software.running().toJson(), root.get("software"));
+		// the same run gives the same file, byte for byte - also from estimate's matches.csv, whose residual_px and
+		// inlier columns fit ignores
+		final StringBuilder withFitColumns = new StringBuilder();
+		final List<String> lines = Files.readAllLines(csv);
+		withFitColumns.append(lines.get(0)).append(",residual_px,inlier\n");
+		for (final String l : lines.subList(1, lines.size())) withFitColumns.append(l).append(",0.25,true\n");
+		final Path csv2 = dir.resolve("estimate-matches.csv");
+		Files.write(csv2, withFitColumns.toString().getBytes(java.nio.charset.StandardCharsets.UTF_8));
 		final Path out2 = dir.resolve("out2");
-		assertEquals("0", run("fit", csv.toString(), "--tile-size", w + "," + w, "--out", out2.toString())[0]);
+		assertEquals("0", run("fit", csv2.toString(), "--tile-size", w + "," + w, "--out", out2.toString(),
+			"--sweep-dx", "-10:10:5", "--sweep-dy", "-5:5:5")[0]);
 		assertEquals(new String(Files.readAllBytes(out.resolve("result.json"))),
 			new String(Files.readAllBytes(out2.resolve("result.json"))));
 	}
