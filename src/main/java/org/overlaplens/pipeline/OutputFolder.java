@@ -61,7 +61,7 @@ public final class OutputFolder {
 	 * @param names every file name the command may write into the folder
 	 */
 	public static OutputFolder open(final Path dir, final String command, final Collection<String> names) {
-		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "is not a folder");
+		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "exists and is not a folder");
 		final Map<String, String> previous = new LinkedHashMap<>();
 		final Set<String> previousFolders = new LinkedHashSet<>();
 		readManifest(dir.resolve(MANIFEST), previous, previousFolders);

@@ -128,7 +128,8 @@ public final class SynthPipeline {
 		final Path project = dir.resolve(PROJECT);
 		if (Files.exists(project) && !o.force)
 			throw OverlapLensException.inFile(project, "exists already; choose another --out folder or pass --force");
-		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "is not a folder");
+		if (Files.exists(dir) && !Files.isDirectory(dir)) throw OverlapLensException.inFile(dir, "exists and is not a folder");
+		AtomicFiles.refuseUncreatableFolder(dir, "the output folder"); // before rendering, not after
 
 		final LensCalibrationFile.Calibration calibration = o.distortion == null ? null :
 			LensCalibrationFile.select(o.distortion);

@@ -120,9 +120,11 @@ public final class AtomicFiles {
 	 * never replaced silently.
 	 */
 	public static void refuseExisting(final Path out, final boolean force) {
+		// a folder first: --force would not help
+		if (Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is a folder; give a file name");
 		if (!force && Files.exists(out, java.nio.file.LinkOption.NOFOLLOW_LINKS))
 			throw OverlapLensException.inFile(out, "exists already; choose a new file or pass --force to replace it");
-		if (Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is a folder; give a file name");
+		refuseUncreatableFolder(out.toAbsolutePath().normalize().getParent(), "the folder of " + out.getFileName());
 	}
 
 	/** Moves a finished temporary into place (atomically where the file system can). */
@@ -190,12 +192,7 @@ public final class AtomicFiles {
 	 */
 	public static void createFolders(final Path dir, final String what) {
 		final Path abs = dir.toAbsolutePath().normalize();
-		Path existing = abs;
-		while (existing != null && !Files.exists(existing)) existing = existing.getParent();
-		if (existing != null && !Files.isDirectory(existing)) throw OverlapLensException.inFile(dir, "cannot create " +
-			what + ": " + (existing.equals(abs) ? "it" : existing.toString()) + " exists and is not a folder");
-		if (existing != null && !existing.equals(abs) && !Files.isWritable(existing)) throw OverlapLensException.inFile(
-			dir, "cannot create " + what + ": permission denied (" + existing + " is not writable)");
+		refuseUncreatableFolder(dir, what);
 		try {
 			Files.createDirectories(abs);
 		}
@@ -203,6 +200,21 @@ public final class AtomicFiles {
 			throw OverlapLensException.inFile(dir, "cannot create " + what + ": " + describe(e));
 		}
 		if (!Files.isWritable(abs)) throw OverlapLensException.inFile(dir, what + " is not writable: permission denied");
+	}
+
+	/**
+	 * Refuses, without creating anything, a folder that {@link #createFolders} could not make: its nearest
+	 * existing ancestor is a file, or may not be written. A folder that exists passes.
+	 */
+	public static void refuseUncreatableFolder(final Path dir, final String what) {
+		if (dir == null) return;
+		final Path abs = dir.toAbsolutePath().normalize();
+		Path existing = abs;
+		while (existing != null && !Files.exists(existing)) existing = existing.getParent();
+		if (existing != null && !Files.isDirectory(existing)) throw OverlapLensException.inFile(dir, "cannot create " +
+			what + ": " + (existing.equals(abs) ? "it" : existing.toString()) + " exists and is not a folder");
+		if (existing != null && !existing.equals(abs) && !Files.isWritable(existing)) throw OverlapLensException.inFile(
+			dir, "cannot create " + what + ": permission denied (" + existing + " is not writable)");
 	}
 
 	public static String describe(final IOException e) {

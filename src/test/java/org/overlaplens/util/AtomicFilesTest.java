@@ -96,6 +96,15 @@ class AtomicFilesTest {
 		assertTrue(e.startsWith(file + ": cannot create the output folder: it exists and is not a folder"), e);
 		AtomicFiles.createFolders(dir.resolve("new").resolve("deeper"), "the output folder");
 		assertTrue(Files.isDirectory(dir.resolve("new").resolve("deeper")));
+		// a file output: a folder in its place, or a file in the way of its folder, before any work
+		e = assertThrows(OverlapLensException.class, () -> AtomicFiles.refuseExisting(dir, false)).getMessage();
+		assertTrue(e.endsWith("is a folder; give a file name"), e);
+		e = assertThrows(OverlapLensException.class, () -> AtomicFiles.refuseExisting(file.resolve("o.xml"), false))
+			.getMessage();
+		assertTrue(e.startsWith(file + ": cannot create the folder of o.xml: it exists and is not a folder"), e);
+		assertFalse(Files.exists(dir.resolve("x")));
+		AtomicFiles.refuseUncreatableFolder(dir.resolve("x").resolve("y"), "the output folder");
+		assertFalse(Files.exists(dir.resolve("x")), "checking creates nothing");
 		// and the folder of a file written into a path through a file says so too
 		e = assertThrows(OverlapLensException.class, () -> AtomicFiles.writeString(file.resolve("out.txt"), "x"))
 			.getMessage();
