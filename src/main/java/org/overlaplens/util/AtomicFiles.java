@@ -30,8 +30,8 @@ public final class AtomicFiles {
 		final Path abs = target.toAbsolutePath();
 		final Path dir = abs.getParent();
 		Path tmp = null;
+		if (!Files.isDirectory(dir)) createFolders(dir, "the folder of " + target.getFileName());
 		try {
-			Files.createDirectories(dir);
 			tmp = temporary(abs);
 			// outputs are ordinary files others may read, whatever the umask gave the temporary
 			if (Files.getFileStore(tmp).supportsFileAttributeView("posix")) Files.setPosixFilePermissions(tmp,
@@ -120,9 +120,11 @@ public final class AtomicFiles {
 	 * never replaced silently.
 	 */
 	public static void refuseExisting(final Path out, final boolean force) {
+		// a folder first: --force would not help
+		if (Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is a folder; give a file name");
 		if (!force && Files.exists(out, java.nio.file.LinkOption.NOFOLLOW_LINKS))
 			throw OverlapLensException.inFile(out, "exists already; choose a new file or pass --force to replace it");
-		if (Files.isDirectory(out)) throw OverlapLensException.inFile(out, "is a folder; give a file name");
+		refuseUncreatableFolder(out.toAbsolutePath().normalize().getParent(), "the folder of " + out.getFileName());
 	}
 
 	/** Moves a finished temporary into place (atomically where the file system can). */
@@ -181,6 +183,40 @@ public final class AtomicFiles {
 	}
 
 	/** An IOException as a short phrase ("no such file", "permission denied", ...). */
+	/**
+	 * Creates an output folder and its parents, or refuses with one line naming the folder and the real reason:
+	 * the nearest existing ancestor is a file ("... exists and is not a folder"), or may not be written
+	 * ("permission denied"); afterwards the folder itself must be writable.
+	 *
+	 * @param what what the folder is, for the message ("the output folder")
+	 */
+	public static void createFolders(final Path dir, final String what) {
+		final Path abs = dir.toAbsolutePath().normalize();
+		refuseUncreatableFolder(dir, what);
+		try {
+			Files.createDirectories(abs);
+		}
+		catch (final IOException e) {
+			throw OverlapLensException.inFile(dir, "cannot create " + what + ": " + describe(e));
+		}
+		if (!Files.isWritable(abs)) throw OverlapLensException.inFile(dir, what + " is not writable: permission denied");
+	}
+
+	/**
+	 * Refuses, without creating anything, a folder that {@link #createFolders} could not make: its nearest
+	 * existing ancestor is a file, or may not be written. A folder that exists passes.
+	 */
+	public static void refuseUncreatableFolder(final Path dir, final String what) {
+		if (dir == null) return;
+		final Path abs = dir.toAbsolutePath().normalize();
+		Path existing = abs;
+		while (existing != null && !Files.exists(existing)) existing = existing.getParent();
+		if (existing != null && !Files.isDirectory(existing)) throw OverlapLensException.inFile(dir, "cannot create " +
+			what + ": " + (existing.equals(abs) ? "it" : existing.toString()) + " exists and is not a folder");
+		if (existing != null && !existing.equals(abs) && !Files.isWritable(existing)) throw OverlapLensException.inFile(
+			dir, "cannot create " + what + ": permission denied (" + existing + " is not writable)");
+	}
+
 	public static String describe(final IOException e) {
 		if (e instanceof java.nio.file.NoSuchFileException) return "no such file or folder";
 		if (e instanceof java.nio.file.AccessDeniedException) return "permission denied";
