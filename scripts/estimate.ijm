@@ -1,15 +1,28 @@
 // Overlap Lens: estimate the lens distortion of a TrakEM2 project from a Fiji macro.
-// Run it from Fiji's script editor (language: IJ1 Macro) or headless:
+// Run it from Fiji's script editor (language: IJ1 Macro), or headless:
 //   ImageJ-linux64 --headless -macro estimate.ijm "/data/project.xml,/data/lens-out"
+// Every parameter is given (the command line's defaults), so the result never depends on values last
+// typed into the dialog; change them here. A failed run leaves no result.json in the output folder
+// (error.txt says why): this macro checks for a result.json written by this run and stops with the reason.
 args = split(getArgument(), ",");
 if (args.length < 2) {
 	project = File.openDialog("TrakEM2 project (.xml)");
-	outputDir = getDirectory("Output folder");
+	out = getDirectory("Output folder");
 } else {
 	project = args[0];
-	outputDir = args[1];
+	out = args[1];
 }
-run("Estimate Lens Distortion...", "project=[" + project + "] outputdir=[" + outputDir + "]" +
-	" tiles=[] layer=[] norm=200 window=10 model=division objective=reprojection regularizer=none" +
-	" lambda=1 tilemodel=translation sweepdx=[] sweepdy=[] threads=0");
-print("Overlap Lens: see " + outputDir + File.separator + "report.html");
+if (!endsWith(out, File.separator)) out = out + File.separator;
+started = getTime();
+run("Estimate Lens Distortion...", "project=[" + project + "] out=[" + out + "]" +
+	" tiles=[] layer=[] model=division threads=0 offsettolerance=50 tilemodel=translation" +
+	" contrastthreshold=0.04 norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
+	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1");
+// File.lastModified is in ms, getTime too; a second of slack for file systems with coarse times
+if (!File.exists(out + "result.json") || File.lastModified(out + "result.json") < started - 1000) {
+	why = "see the Log window";
+	if (File.exists(out + "error.txt") && File.lastModified(out + "error.txt") >= started - 1000)
+		why = File.openAsString(out + "error.txt");
+	exit("Overlap Lens: estimate failed: " + why);
+}
+print("Overlap Lens: see " + out + "report.html");

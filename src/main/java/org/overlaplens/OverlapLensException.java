@@ -18,7 +18,9 @@ public class OverlapLensException extends RuntimeException {
 		/** An input (a file, the matches, the tiles) cannot give a result: the default. */
 		BAD_INPUT,
 		/** An iterative fit did not converge (the data may be too weak to pin the model). */
-		NOT_CONVERGED
+		NOT_CONVERGED,
+		/** The user stopped the run (Fiji's cancel); nothing was written. */
+		CANCELLED
 	}
 
 	private final Kind kind;

@@ -101,7 +101,9 @@ public final class SynthCommand implements Callable<Integer> {
 		o.force = force;
 		o.distortion = distortion;
 		o.overlap = overlap;
-		final SynthPipeline.Result r = SynthPipeline.run(o);
+		// a line per tile written on stderr (at the report's scale a tile takes tens of seconds); stdout keeps the summary
+		final SynthPipeline.Result r = SynthPipeline.run(o, org.overlaplens.pipeline.Progress.lines(spec.commandLine()
+			.getErr()));
 		spec.commandLine().getOut().println("synth: " + r.summary());
 		return 0;
 	}

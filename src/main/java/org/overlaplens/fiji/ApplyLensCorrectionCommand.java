@@ -2,6 +2,7 @@ package org.overlaplens.fiji;
 
 import java.io.File;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.pipeline.ApplyPipeline;
 import org.scijava.command.Command;
@@ -11,31 +12,63 @@ import org.scijava.widget.FileWidget;
 
 /**
  * Plugins > Transform > Overlap Lens > Apply Lens Correction to TrakEM2 Project... - the {@code apply}
- * command: writes the correction of a result.json into every patch of the camera's tile size, as a new
- * project file (the input is never modified).
+ * command with its guards: writes the correction of a result.json into every patch of the camera's tile size,
+ * as a new project file {@code out} that must not exist yet (the input is never modified, nothing is
+ * overwritten); a patch that already has a lens correction makes it refuse unless {@code replace} or
+ * {@code append}. Project, result and output are never remembered between runs.
  */
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Apply Lens Correction to TrakEM2 Project...")
 public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 
-	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE)
+	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE, persist = false, description =
+		"The project to correct (never modified).")
 	private File project;
 
-	@Parameter(label = "Overlap Lens result.json", style = FileWidget.OPEN_STYLE)
+	@Parameter(label = "Overlap Lens result.json", style = FileWidget.OPEN_STYLE, persist = false, description =
+		"The result.json of Estimate Lens Distortion (or the command line's estimate or fit).")
 	private File model;
 
-	@Parameter(label = "Corrected project (.xml)", style = FileWidget.SAVE_STYLE)
-	private File output;
+	@Parameter(label = "Corrected project (.xml, new file)", style = FileWidget.SAVE_STYLE, persist = false,
+		description = "The corrected copy of the project; must not exist yet (with CORRECTED.render_transform.json " +
+			"beside it).")
+	private File out;
 
-	@Parameter(label = "Also correct patches of another size")
+	@Parameter(label = "Replace an existing lens correction", description = "Patches that already have a lens " +
+		"correction: swap it for the new one (otherwise apply refuses, naming the patch).")
+	private boolean replace = false;
+
+	@Parameter(label = "Append to an existing lens correction", description = "Patches that already have a lens " +
+		"correction: add the new one after it (otherwise apply refuses, naming the patch).")
+	private boolean append = false;
+
+	@Parameter(label = "Also correct patches of another size", description = "Correct patches whose size differs " +
+		"from the model's tile size too (the polynomial extrapolates there).")
 	private boolean forceSize = false;
 
-	@Parameter(label = "Degree of the NonLinearTransform", min = "1", max = "12")
+	@Parameter(label = "Degree of the NonLinearTransform", min = "1", max = "12", description = "Polynomial degree " +
+		"of the correction written to TrakEM2.")
 	private int degree = new FitOptions().degree;
 
 	@Override
+	protected String title() {
+		return "Apply Lens Correction";
+	}
+
+	@Override
 	protected void execute() {
-		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), output.toPath(), forceSize,
-			degree, progress());
-		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + output);
+		if (project == null || model == null || out == null)
+			throw OverlapLensException.badOption("apply needs project, model and out");
+		// the command line's --force has no counterpart here: say so instead of pointing at it
+		for (final java.nio.file.Path f : new java.nio.file.Path[] { out.toPath(), ApplyPipeline.renderSpecBeside(out
+			.toPath()) })
+			if (java.nio.file.Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS)) throw OverlapLensException.inFile(
+				f, "exists already; choose a new file for out (this command never overwrites)");
+		final ApplyPipeline.Options o = new ApplyPipeline.Options();
+		o.replace = replace;
+		o.append = append;
+		o.force = false; // never overwrite from Fiji: choose a new file
+		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), out.toPath(), forceSize,
+			degree, o, progress());
+		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + out);
 	}
 }

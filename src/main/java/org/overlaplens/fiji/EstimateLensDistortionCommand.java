@@ -1,11 +1,15 @@
 package org.overlaplens.fiji;
 
 import java.io.File;
+import java.util.Collections;
+import java.util.Locale;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.SweepRange;
+import org.scijava.ItemVisibility;
 import org.scijava.command.Command;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
@@ -13,7 +17,11 @@ import org.scijava.widget.FileWidget;
 
 /**
  * Plugins > Transform > Overlap Lens > Estimate Lens Distortion... - the {@code estimate} command of the
- * command line, with the same option names, so macros and headless runs read like the CLI.
+ * command line. Every option is a parameter named as the field of {@link EstimateOptions} (the CLI's
+ * {@code --offset-tolerance} is {@code offsetTolerance}), with the CLI's default and checks; the output folder
+ * is {@code out}, as in every Overlap Lens command. The fields of one project (project, out, tiles, layer) are
+ * never remembered between runs, so a macro or headless run without them means what the command line means;
+ * the method's knobs are.
  */
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Estimate Lens Distortion...")
 public class EstimateLensDistortionCommand extends OverlapLensCommand {
@@ -21,69 +29,115 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	/** Where every default comes from: the command line's, so a macro without an option means what the CLI does. */
 	private static final EstimateOptions DEFAULTS = new EstimateOptions();
 
-	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE)
+	// --- everyday: what to measure, where to write it
+
+	@Parameter(label = "TrakEM2 project (.xml) or render tile specs (.json)", style = FileWidget.OPEN_STYLE,
+		persist = false, description = "The montage to measure (never modified).")
 	private File project;
 
-	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE)
-	private File outputDir;
+	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, description =
+		"Where result.json, corrected.xml, report.html and the figures go. A rerun replaces only files an earlier " +
+			"estimate wrote there and nobody changed since.")
+	private File out;
 
-	@Parameter(label = "Tiles (indices, first = fixed; empty = all)", required = false)
+	@Parameter(label = "Tiles (indices, first = fixed; empty = all)", required = false, persist = false,
+		description = "Patch indices in document order within the layer, e.g. 0,1,2,3; the first is held fixed. " +
+			"Empty: every patch of the layer.")
 	private String tiles = "";
 
-	@Parameter(label = "Layer z (empty = first with two patches)", required = false)
+	@Parameter(label = "Layer z (empty = first with two patches)", required = false, persist = false,
+		description = "The layer's z (the nearest within 1e-6 relative). Empty: the first layer with two or more " +
+			"patches.")
 	private String layer = "";
 
-	@Parameter(label = "Descriptor distance threshold t (OpenCV units)", min = "1")
-	private double norm = DEFAULTS.norm;
-
-	@Parameter(label = "Matching window w (px)", min = "1")
-	private double window = DEFAULTS.window;
-
-	@Parameter(label = "Matching window of the report's analyses (px)", min = "1")
-	private double analysisWindow = DEFAULTS.analysisWindow;
-
-	@Parameter(label = "Largest error of the project's offsets (px)", min = "1")
-	private double offsetTolerance = DEFAULTS.offsetTolerance;
-
 	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
-	@Parameter(label = "Model", choices = { "division", "division2", "brown", "polynomial", "auto" })
+	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "auto" },
+		description = "division: the method's one-parameter radial model; auto: the family with the lowest held-out " +
+			"residual.")
 	private String model = DEFAULTS.fit.model.toString();
 
-	@Parameter(label = "Objective", choices = { "reprojection", "paper" })
-	private String objective = DEFAULTS.fit.objective.toString();
+	@Parameter(label = "Threads (0 = all cores)", min = "0", max = "" + EstimateOptions.MAX_THREADS,
+		description = "Threads for SIFT, matching and the fit; the result does not depend on it.")
+	private int threads = 0;
 
-	@Parameter(label = "Regularizer (paper objective)", choices = { "none", "r1", "r2", "r4" })
-	private String regularizer = DEFAULTS.fit.regularizer.toString();
+	// --- when the tiles do not match well
 
-	@Parameter(label = "Regularizer weight lambda")
-	private double lambda = DEFAULTS.fit.lambda;
+	@Parameter(visibility = ItemVisibility.MESSAGE, persist = false, required = false)
+	private final String matchingHeading = "<html><b>Matching</b> (when tiles do not match well)";
 
-	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine" })
+	@Parameter(label = "Largest error of the project's offsets (px)", min = "1", max = "" +
+		(int) EstimateOptions.MAX_OFFSET_TOLERANCE, description = "How far the project's tile positions may be off; " +
+			"at most 2000 px and half the tile. Raise it when a tile finds no reliable matches.")
+	private double offsetTolerance = DEFAULTS.offsetTolerance;
+
+	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine" }, description =
+		"How each tile may be placed: translation for tiles as the microscope took them; rigid, similarity or " +
+			"affine after a montage alignment rotated or scaled them.")
 	private String tileModel = DEFAULTS.fit.tileModel.toString();
 
-	@Parameter(label = "Degree of the NonLinearTransform (and polynomial model)", min = "1", max = "9")
-	private int degree = DEFAULTS.fit.degree;
-
-	@Parameter(label = "Folds of the held-out validation", min = "2", max = "100")
-	private int folds = DEFAULTS.fit.folds;
-
-	@Parameter(label = "Seed")
-	private long seed = DEFAULTS.fit.seed;
-
-	@Parameter(label = "Upsample (more features on small, low-contrast tiles; slower)")
+	@Parameter(label = "Upsample (small, low-contrast tiles; slower)", description = "Double each overlap before " +
+		"SIFT (as OpenCV does by default): about 4x the features on tiles up to about 2048 px, about 4x the SIFT time.")
 	private boolean upsample = DEFAULTS.sift.upsample;
 
-	@Parameter(label = "SIFT contrast threshold", min = "0", max = "1")
+	@Parameter(label = "SIFT contrast threshold", min = "0", max = "0.999", stepSize = "0.005", description =
+		"SIFT's contrast threshold on [0,1] intensities (OpenCV's convention); lower finds more features in flat " +
+			"images.")
 	private double contrastThreshold = DEFAULTS.sift.contrastThreshold;
 
-	@Parameter(label = "Offset sweep dx START:STOP:STEP (empty = none)", required = false)
+	@Parameter(label = "Descriptor distance threshold t (OpenCV units)", min = "1", max = "10000", description =
+		"A feature matches only when its descriptor is closer than this (the method's t = 200).")
+	private double norm = DEFAULTS.norm;
+
+	@Parameter(label = "Matching window w (px)", min = "1", max = "10000", description = "A feature of the other " +
+		"tile matches only within this many px of the predicted position (the method's w = 10); at most half the tile.")
+	private double window = DEFAULTS.window;
+
+	@Parameter(label = "Degree of the NonLinearTransform", min = "" + EstimateOptions.MIN_DEGREE, max = "" +
+		EstimateOptions.MAX_DEGREE, description = "Polynomial degree of the correction written to TrakEM2 (and of " +
+			"the polynomial model).")
+	private int degree = DEFAULTS.fit.degree;
+
+	// --- reproducing the method's experiments
+
+	@Parameter(visibility = ItemVisibility.MESSAGE, persist = false, required = false)
+	private final String methodHeading = "<html><b>Method reproduction</b> (the method report's experiments)";
+
+	@Parameter(label = "Objective", choices = { "reprojection", "paper" }, description = "reprojection: raw-pixel " +
+		"residuals with the offsets estimated jointly (recommended); paper: the method's mean distance D (eq. 3), " +
+		"offsets fixed.")
+	private String objective = DEFAULTS.fit.objective.toString();
+
+	@Parameter(label = "Regularizer (paper objective)", choices = { "none", "r1", "r2", "r4" }, description =
+		"The method's regularisers of the centre (eq. 4-6), for the paper objective and the sweep.")
+	private String regularizer = DEFAULTS.fit.regularizer.toString();
+
+	@Parameter(label = "Regularizer weight lambda", min = "0", description = "Weight of the regulariser (finite, " +
+		">= 0).")
+	private double lambda = DEFAULTS.fit.lambda;
+
+	@Parameter(label = "Matching window of the method's analyses (px)", min = "1", max = "10000", description =
+		"Window w of Figure 1 and Table 2 on the 4-way overlap (the method's w = 59).")
+	private double analysisWindow = DEFAULTS.analysisWindow;
+
+	@Parameter(label = "Offset sweep dx START:STOP:STEP (empty = none)", required = false, description = "The " +
+		"method's sweep of the second tile's offset in x, e.g. -50:50:5 (with sweepDy; at most 10000 cells).")
 	private String sweepDx = "";
 
-	@Parameter(label = "Offset sweep dy START:STOP:STEP (empty = none)", required = false)
+	@Parameter(label = "Offset sweep dy START:STOP:STEP (empty = none)", required = false, description = "... and " +
+		"in y, e.g. -10:10:5.")
 	private String sweepDy = "";
 
-	@Parameter(label = "Threads (0 = all cores)", min = "0")
-	private int threads = 0;
+	@Parameter(label = "Folds of the held-out validation", min = "2", max = "" + EstimateOptions.MAX_FOLDS,
+		description = "k of the k-fold held-out residual (each fold is a fit).")
+	private int folds = DEFAULTS.fit.folds;
+
+	@Parameter(label = "Seed", description = "Seed of every random choice (the same seed gives the same result).")
+	private long seed = DEFAULTS.fit.seed;
+
+	@Override
+	protected String title() {
+		return "Estimate Lens Distortion";
+	}
 
 	@Override
 	protected void execute() {
@@ -93,18 +147,18 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		log().info("Overlap Lens: report written to " + result.report());
 	}
 
-	/** The parameters as estimate's options, checked as on the command line (names as there, --model ...). */
+	/** The parameters as estimate's options, checked as on the command line (errors name the parameters here). */
 	EstimateOptions options() {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = project == null ? null : project.toPath();
-		o.outDir = outputDir == null ? null : outputDir.toPath();
+		o.outDir = out == null ? null : out.toPath();
 		o.tiles = parseTiles(tiles);
-		if (layer != null && !layer.trim().isEmpty()) {
+		if (!nz(layer).isEmpty()) {
 			try {
 				o.layer = Double.valueOf(layer.trim());
 			}
 			catch (final NumberFormatException e) {
-				throw new org.overlaplens.OverlapLensException("layer '" + layer + "' is not a z value");
+				throw OverlapLensException.badOption("layer '" + layer + "' is not a z value");
 			}
 		}
 		o.norm = norm;
@@ -118,22 +172,36 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.fit.seed = seed;
 		o.sift.upsample = upsample;
 		o.sift.contrastThreshold = contrastThreshold;
-		final boolean dx = sweepDx != null && !sweepDx.trim().isEmpty(), dy = sweepDy != null && !sweepDy.trim().isEmpty();
-		if (dx != dy) throw new org.overlaplens.OverlapLensException("sweepDx and sweepDy go together");
+		final boolean dx = !nz(sweepDx).isEmpty(), dy = !nz(sweepDy).isEmpty();
+		if (dx != dy) throw OverlapLensException.badOption("sweepDx and sweepDy go together");
 		if (dx) {
 			o.sweepDx = SweepRange.parse("sweepDx", sweepDx.trim());
 			o.sweepDy = SweepRange.parse("sweepDy", sweepDy.trim());
 		}
 		if (threads > 0) o.threads = threads;
-		o.commandLine = java.util.Arrays.asList("run(\"Estimate Lens Distortion...\", \"project=[" + project +
-			"] outputdir=[" + outputDir + "] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] norm=" + norm +
-			" window=" + window + " analysiswindow=" + analysisWindow + " offsettolerance=" + offsetTolerance +
-			" model=" + model + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + lambda +
-			" tilemodel=" + tileModel + " degree=" + degree + " folds=" + folds + " seed=" + seed + (upsample ? " upsample" : "") +
-			" contrastthreshold=" + contrastThreshold + " sweepdx=[" +
-			nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) + "] threads=" + threads + "\");");
+		else if (threads < 0) throw OverlapLensException.badOption("threads must be 0 (all cores) or more, not " + threads);
+		o.commandLine = Collections.singletonList(macroLine());
 		o.validate();
 		return o;
+	}
+
+	/** The macro line that repeats this run, with absolute paths (pastes into the macro editor as it is). */
+	String macroLine() {
+		return "run(\"Estimate Lens Distortion...\", \"project=[" + absolute(project) + "] out=[" + absolute(out) +
+			"] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] model=" + model + " threads=" + threads +
+			" offsettolerance=" + num(offsetTolerance) + " tilemodel=" + tileModel + (upsample ? " upsample" : "") +
+			" contrastthreshold=" + num(contrastThreshold) + " norm=" + num(norm) + " window=" + num(window) +
+			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + num(lambda) +
+			" analysiswindow=" + num(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
+			"] folds=" + folds + " seed=" + seed + "\");";
+	}
+
+	private static String absolute(final File f) {
+		return f == null ? "" : f.getAbsolutePath();
+	}
+
+	private static String num(final double v) {
+		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%s", v);
 	}
 
 	private static String nz(final String s) {
@@ -141,7 +209,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	}
 
 	static int[] parseTiles(final String text) {
-		if (text == null || text.trim().isEmpty()) return null;
+		if (nz(text).isEmpty()) return null;
 		final String[] f = text.trim().split("\\s*,\\s*");
 		final int[] t = new int[f.length];
 		for (int i = 0; i < f.length; i++) {
@@ -149,7 +217,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 				t[i] = Integer.parseInt(f[i]);
 			}
 			catch (final NumberFormatException e) {
-				throw new org.overlaplens.OverlapLensException("tiles '" + text + "': expected indices like 0,1,2,3");
+				throw OverlapLensException.badOption("tiles '" + text + "': expected indices like 0,1,2,3");
 			}
 		}
 		return t;

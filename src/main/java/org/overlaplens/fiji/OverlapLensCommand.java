@@ -2,8 +2,11 @@ package org.overlaplens.fiji;
 
 import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
+import java.lang.reflect.Field;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.Progress;
@@ -11,12 +14,20 @@ import org.scijava.app.StatusService;
 import org.scijava.command.ContextCommand;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
+import org.scijava.service.Service;
+import org.scijava.task.Task;
+import org.scijava.task.TaskService;
 import org.scijava.ui.UIService;
 
 /**
- * What the Overlap Lens Fiji commands share: progress to Fiji's status bar and log, user errors as a
- * cancel reason (one line, as on the command line) instead of an exception dialog, and - when not
- * headless - figures as image windows and tables as results tables.
+ * What the Overlap Lens Fiji commands share: progress to Fiji's status bar, progress bar and log, a task that
+ * Fiji's task list can cancel (as can Esc in ImageJ's window), user errors as a cancel reason (one line,
+ * naming the parameter as this command calls it) instead of an exception dialog, and - when not headless -
+ * figures as image windows and tables as results tables.
+ * <p>
+ * A cancel ({@link #cancel}, from the task list, Esc or a caller holding the module) is seen by the pipeline
+ * through {@link Progress#cancelled()} between stages and inside the SIFT and fit loops; the run then ends
+ * as a failed one (no result.json, no corrected.xml) and the command is left cancelled.
  */
 public abstract class OverlapLensCommand extends ContextCommand {
 
@@ -29,30 +40,105 @@ public abstract class OverlapLensCommand extends ContextCommand {
 	@Parameter(required = false)
 	private UIService ui;
 
+	@Parameter(required = false)
+	private TaskService tasks;
+
+	private Task task;
+	/** Set by {@link #cancel}; read by the pipeline's worker threads, hence volatile. */
+	private volatile boolean stopRequested;
+
 	protected abstract void execute();
+
+	/** The name of the command's task in Fiji's task list. */
+	protected abstract String title();
 
 	@Override
 	public final void run() {
+		task = tasks == null ? null : tasks.createTask("Overlap Lens: " + title());
+		if (task != null) {
+			task.setCancelCallBack(() -> cancel("cancelled by the user"));
+			task.start();
+		}
+		if (!headless()) ij.IJ.resetEscape();
 		try {
 			execute();
 		}
 		catch (final OverlapLensException e) {
-			log.error("Overlap Lens: " + e.getMessage());
-			status.showStatus("Overlap Lens: " + e.getMessage());
-			cancel(e.getMessage());
+			final String message = OptionNames.asParameters(e.getMessage(), parameterNames());
+			log.error("Overlap Lens: " + message);
+			status.showStatus("Overlap Lens: " + message);
+			cancel(message);
 		}
+		finally {
+			if (task != null) task.finish();
+		}
+	}
+
+	@Override
+	public void cancel(final String reason) {
+		stopRequested = true;
+		super.cancel(reason);
 	}
 
 	protected LogService log() {
 		return log;
 	}
 
+	/** Stage lines to the status bar and log; steps also move the progress bar and the task's count. */
 	protected Progress progress() {
-		return (stage, message) -> {
-			status.showStatus("Overlap Lens [" + stage + "] " + message);
-			if ("warning".equals(stage)) log.warn("Overlap Lens: " + message);
-			else log.info("Overlap Lens [" + stage + "] " + message);
+		final long start = System.nanoTime();
+		return new Progress() {
+
+			@Override
+			public void stage(final String stage, final String message) {
+				if ("warning".equals(stage)) {
+					warning(message);
+					return;
+				}
+				show("Overlap Lens [" + stage + "] " + message);
+			}
+
+			@Override
+			public void step(final String stage, final int done, final int total, final String message) {
+				final String line = "Overlap Lens [" + stage + " " + Progress.count(done, total, start) + "] " + message;
+				status.showStatus(done, total, line);
+				log.info(line);
+				if (task != null) {
+					task.setProgressMaximum(total);
+					task.setProgressValue(done);
+					task.setStatusMessage(line);
+				}
+			}
+
+			@Override
+			public void warning(final String message) {
+				final String m = OptionNames.asParameters(message, parameterNames());
+				status.showStatus("Overlap Lens: " + m);
+				log.warn("Overlap Lens: " + m);
+			}
+
+			@Override
+			public boolean cancelled() {
+				return stopRequested || !headless() && ij.IJ.escapePressed();
+			}
+
+			private void show(final String line) {
+				final String m = OptionNames.asParameters(line, parameterNames());
+				status.showStatus(m);
+				log.info(m);
+				if (task != null) task.setStatusMessage(m);
+			}
 		};
+	}
+
+	/** The names of this command's parameters (its @Parameter fields other than services). */
+	Set<String> parameterNames() {
+		final Set<String> names = new LinkedHashSet<>();
+		for (Class<?> c = getClass(); c != null && c != Object.class; c = c.getSuperclass())
+			for (final Field f : c.getDeclaredFields())
+				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType())) names.add(f
+					.getName());
+		return names;
 	}
 
 	protected boolean headless() {

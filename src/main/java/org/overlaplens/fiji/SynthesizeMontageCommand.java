@@ -19,7 +19,8 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	/** The command line's defaults. */
 	private static final SynthPipeline.Options DEFAULTS = new SynthPipeline.Options();
 
-	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE)
+	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, description =
+		"Where the tiles, project.xml and truth.json go.")
 	private File out;
 
 	@Parameter(label = "Tile size (px)", min = "64")
@@ -49,7 +50,9 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Parameter(label = "Seed")
 	private long seed = DEFAULTS.seed;
 
-	@Parameter(label = "Real lens calibration FILE.json[#index] (empty = the division model above)", required = false)
+	@Parameter(label = "Real lens calibration FILE.json[#index] (empty = the division model above)", required = false,
+		persist = false, description = "Render through the N-th lens calibration of a render transform spec file " +
+			"instead of the division model.")
 	private String distortion = "";
 
 	@Parameter(label = "Overlap (fraction of the tile; empty = the default layouts)", required = false)
@@ -59,8 +62,14 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	private boolean force = false;
 
 	@Override
+	protected String title() {
+		return "Make Synthetic Montage";
+	}
+
+	@Override
 	protected void execute() {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
+		if (out == null) throw org.overlaplens.OverlapLensException.badOption("out: choose an output folder");
 		o.out = out.toPath();
 		o.tile = tile;
 		if (tileHeight > 0) o.tileHeight = tileHeight;
@@ -90,8 +99,9 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 				throw org.overlaplens.OverlapLensException.badOption("overlap '" + overlap + "' is not a number");
 			}
 		}
-		progress().stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
-		final SynthPipeline.Result r = SynthPipeline.run(o);
+		final org.overlaplens.pipeline.Progress progress = progress();
+		progress.stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
+		final SynthPipeline.Result r = SynthPipeline.run(o, progress);
 		log().info("Overlap Lens: " + r.summary());
 	}
 }

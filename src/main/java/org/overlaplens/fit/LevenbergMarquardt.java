@@ -1,6 +1,7 @@
 package org.overlaplens.fit;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.Cancellation;
 
 /**
  * Levenberg-Marquardt for {@link ReprojectionProblem} on its {@link NormalEquations}: each iteration is one pass
@@ -28,6 +29,7 @@ final class LevenbergMarquardt {
 		double cost = eq.at(theta, a, g);
 		double mu = 1e-3, nu = 2;
 		for (int iter = 0; iter < MAX_ITERATIONS; iter++) {
+			Cancellation.check(); // a user's stop between iterations (Fiji's cancel)
 			double maxDiag = 0;
 			for (int j = 0; j < p; j++) maxDiag = Math.max(maxDiag, a[j][j]);
 			if (!(cost > 0) || maxDiag == 0) return theta;

@@ -10,6 +10,7 @@ import org.apache.commons.math3.optim.nonlinear.scalar.GoalType;
 import org.apache.commons.math3.optim.nonlinear.scalar.ObjectiveFunction;
 import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.NelderMeadSimplex;
 import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.SimplexOptimizer;
+import org.overlaplens.util.Cancellation;
 import org.overlaplens.util.Parallel;
 
 /**
@@ -83,6 +84,7 @@ public final class MeanDistanceMinimizer {
 		final int[] count = { 1 };
 		final ObjectiveFunction fn = new ObjectiveFunction(p -> {
 			count[0]++;
+			Cancellation.check(); // a user's stop between evaluations (Fiji's cancel)
 			final double v = f.value(p[0], p[1], p[2]);
 			if (v < bestV[0]) {
 				bestV[0] = v;

@@ -3,6 +3,7 @@ package org.overlaplens.fit;
 import java.util.ArrayList;
 import java.util.List;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.Cancellation;
 import org.overlaplens.util.Parallel;
 
 /**
@@ -75,6 +76,7 @@ public final class OffsetSweep {
 		try (Parallel parallel = threads > 1 ? new Parallel(Math.min(threads, 2)) : null) {
 			double[] warm = { 0, 0, 0 };
 			for (final double dy : dys) for (final double dx : dxs) {
+				Cancellation.check(); // a user's stop between cells (Fiji's cancel)
 				final double[] ox = base.ox.clone(), oy = base.oy.clone();
 				ox[moved] += dx;
 				oy[moved] += dy;

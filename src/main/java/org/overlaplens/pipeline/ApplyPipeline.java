@@ -231,7 +231,7 @@ public final class ApplyPipeline {
 	 * render's form of the correction beside CORRECTED.xml, named after it ({@code CORRECTED.render_transform.json}),
 	 * so two corrected projects in one folder each keep their own.
 	 */
-	static Path renderSpecBeside(final Path out) {
+	public static Path renderSpecBeside(final Path out) {
 		final Path o = out.toAbsolutePath().normalize();
 		final String name = o.getFileName().toString().replaceFirst("(?i)(\\.xml)?(\\.gz)?$", "");
 		return o.resolveSibling(name + ".render_transform.json");

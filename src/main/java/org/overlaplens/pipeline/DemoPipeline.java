@@ -23,7 +23,7 @@ public final class DemoPipeline {
 		// DIR/montage is the demo's own: a rerun (or one after a killed run) renders it again
 		s.force = Files.isDirectory(montage);
 		progress.stage("synth", "rendering a 2x2 montage of 2048 px tiles with known distortion into " + montage);
-		final SynthPipeline.Result m = SynthPipeline.run(s);
+		final SynthPipeline.Result m = SynthPipeline.run(s, progress);
 		progress.stage("synth", m.summary());
 
 		final EstimateOptions o = new EstimateOptions();

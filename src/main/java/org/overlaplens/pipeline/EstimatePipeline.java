@@ -65,7 +65,8 @@ public final class EstimatePipeline {
 		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", OUTPUTS);
 		folder.prepare();
 		try {
-			final EstimateResult r = estimate(folder);
+			// a stop request (Fiji's cancel) ends the run between stages or inside the SIFT and fit loops
+			final EstimateResult r = org.overlaplens.util.Cancellation.during(progress::cancelled, () -> estimate(folder));
 			folder.record();
 			return r;
 		}
@@ -127,7 +128,7 @@ public final class EstimatePipeline {
 			r.featureCounts = features.featureCounts();
 			if (!local) timer.stop();
 			// the local backend reports each tile as it is done; a distributed one has them all at once
-			if (!local) for (int i = 0; i < n; i++) progress.stage("features", featureLine(patches.get(i),
+			if (!local) for (int i = 0; i < n; i++) progress.step("features", i + 1, n, featureLine(patches.get(i),
 				r.featureCounts[i]));
 			final int[] pa = new int[overlaps.size()], pb = new int[overlaps.size()];
 			for (int k = 0; k < overlaps.size(); k++) {

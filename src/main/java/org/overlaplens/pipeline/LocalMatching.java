@@ -44,7 +44,7 @@ final class LocalMatching implements MatchingBackend {
 			features.add(f);
 			indices.add(new FeatureIndex(f));
 			timer.stop();
-			progress.stage("features", EstimatePipeline.featureLine(p, f.size()));
+			progress.step("features", i + 1, patches.size(), EstimatePipeline.featureLine(p, f.size()));
 		}
 		return new InProcess(features, indices);
 	}

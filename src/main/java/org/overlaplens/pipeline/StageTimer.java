@@ -15,7 +15,9 @@ final class StageTimer {
 	private long since, cpuSince;
 	private final long start = System.nanoTime(), cpuStart = processCpuNanos();
 
+	/** A stage begins: the last moment to honour a stop request before it (util.Cancellation). */
 	void start(final String stage) {
+		org.overlaplens.util.Cancellation.check();
 		if (current != null) stop();
 		current = stage;
 		since = System.nanoTime();

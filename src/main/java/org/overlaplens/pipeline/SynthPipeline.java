@@ -122,6 +122,11 @@ public final class SynthPipeline {
 	}
 
 	public static Result run(final Options o) {
+		return run(o, Progress.NONE);
+	}
+
+	/** As {@link #run(Options)}, with a progress step as each tile is written (stage "synth"). */
+	public static Result run(final Options o, final Progress progress) {
 		final long start = System.nanoTime();
 		check(o);
 		final Path dir = o.out;
@@ -197,6 +202,7 @@ public final class SynthPipeline {
 				synth.renderTile(t, o.threads, tiff::strip);
 				tiff.finish();
 			});
+			progress.step("synth", files.size(), geometry.tiles().size(), "tile " + file + " written");
 		}
 		final MontageTruth truth = new MontageTruth(k, cx, cy, o.tile, h, o.columns, o.rows, o.bitDepth, o.supersampling, o.noise,
 			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles,

@@ -57,14 +57,16 @@ public final class Parallel implements AutoCloseable {
 		final List<T> out = new ArrayList<>();
 		if (n <= 0) return out;
 		if (pool == null || chunks == 1) {
-			for (int c = 0; c < chunks; c++)
+			for (int c = 0; c < chunks; c++) {
+				Cancellation.check();
 				out.add(task.run(start(c, chunks, n), start(c + 1, chunks, n)));
+			}
 			return out;
 		}
 		final List<Future<T>> futures = new ArrayList<>(chunks);
 		for (int c = 0; c < chunks; c++) {
 			final int from = start(c, chunks, n), to = start(c + 1, chunks, n);
-			futures.add(pool.submit(() -> task.run(from, to)));
+			futures.add(pool.submit(Cancellation.carried(() -> task.run(from, to))));
 		}
 		for (final Future<T> f : futures)
 			out.add(join(f));
@@ -92,8 +94,10 @@ public final class Parallel implements AutoCloseable {
 		throws E
 	{
 		if (pool == null) {
-			for (int i = 0; i < n; i++)
+			for (int i = 0; i < n; i++) {
+				Cancellation.check();
 				sink.accept(i, task.apply(i));
+			}
 			return;
 		}
 		final ArrayDeque<Future<T>> pending = new ArrayDeque<>();
@@ -102,7 +106,7 @@ public final class Parallel implements AutoCloseable {
 			for (int i = 0; i < n; i++) {
 				while (next < n && pending.size() < 2 * threads) {
 					final int k = next++;
-					pending.add(pool.submit(() -> task.apply(k)));
+					pending.add(pool.submit(Cancellation.carried(() -> task.apply(k))));
 				}
 				sink.accept(i, join(pending.poll()));
 			}
@@ -138,7 +142,7 @@ public final class Parallel implements AutoCloseable {
 	 * hashing the inputs while SIFT runs; its result or error comes from the future.
 	 */
 	public <T> Future<T> background(final Callable<T> task) {
-		if (pool != null) return pool.submit(task);
+		if (pool != null) return pool.submit(Cancellation.carried(task));
 		final FutureTask<T> now = new FutureTask<>(task);
 		now.run();
 		return now;

@@ -88,4 +88,24 @@ class LevenbergMarquardtTest {
 		assertFalse(LevenbergMarquardt.solveCholesky(new double[][] { { 1, 2 }, { 0, 1 } }, new double[2],
 			new double[2]));
 	}
+
+	/** A user's stop (Fiji's cancel) ends the minimisation between iterations, as a CANCELLED error. */
+	@Test
+	void stopsBetweenIterationsWhenCancelled() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 2e-8, 530, 500);
+		final IndexedMatches d = IndexedMatches.of(s.matches(truth, 400, 0.3, 0, 3), s.sizes, s.perturbedOffsets(3, 2),
+			"T0");
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
+		final double[] weight = new double[pr.n];
+		java.util.Arrays.fill(weight, 1);
+		final NormalEquations eq = new NormalEquations(pr, weight, null);
+		final double[] theta0 = pr.pack(truth.identity(), d.initialPlacements(TilePlacement.TRANSLATION));
+		final int[] iterations = { 0 };
+		final org.overlaplens.OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(
+			org.overlaplens.OverlapLensException.class, () -> org.overlaplens.util.Cancellation.during(
+				() -> ++iterations[0] > 2, () -> LevenbergMarquardt.minimize(eq, theta0)));
+		assertEquals(org.overlaplens.OverlapLensException.Kind.CANCELLED, e.kind());
+		assertEquals(3, iterations[0], "stopped at the third iteration's check");
+	}
 }
