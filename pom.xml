@@ -184,6 +184,22 @@
 							</archive>
 						</configuration>
 					</execution>
+					<execution>
+						<!-- target/fiji/: jars/Overlap_Lens-<version>.jar and scripts/Plugins/Overlap_Lens/*, to copy into Fiji.app -->
+						<id>fiji-layout</id>
+						<phase>package</phase>
+						<goals>
+							<goal>single</goal>
+						</goals>
+						<configuration>
+							<finalName>fiji</finalName>
+							<appendAssemblyId>false</appendAssemblyId>
+							<attach>false</attach>
+							<descriptors>
+								<descriptor>src/assembly/fiji.xml</descriptor>
+							</descriptors>
+						</configuration>
+					</execution>
 				</executions>
 			</plugin>
 		</plugins>
