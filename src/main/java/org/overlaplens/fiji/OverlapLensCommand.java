@@ -131,13 +131,13 @@ public abstract class OverlapLensCommand extends ContextCommand {
 		};
 	}
 
-	/** The names of this command's parameters (its @Parameter fields other than services). */
+	/** The names of this command's parameters (its @Parameter fields other than services and the context). */
 	Set<String> parameterNames() {
 		final Set<String> names = new LinkedHashSet<>();
 		for (Class<?> c = getClass(); c != null && c != Object.class; c = c.getSuperclass())
 			for (final Field f : c.getDeclaredFields())
-				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType())) names.add(f
-					.getName());
+				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType()) && f
+					.getType() != org.scijava.Context.class) names.add(f.getName());
 		return names;
 	}
 

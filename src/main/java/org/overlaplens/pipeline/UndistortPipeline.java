@@ -135,11 +135,12 @@ public final class UndistortPipeline {
 		// one inverse map for all tiles (one camera, one tile size)
 		final InverseGrid grid = new InverseGrid(lens::inverse, tile[0], tile[1], GRID_STEP);
 		try (Parallel parallel = new Parallel(threads)) {
+			int done = 0;
 			for (final Map.Entry<String, Path> e : images.entrySet()) {
 				final TrakEM2Patch p = source.project.patch(e.getKey());
 				undistort(p, grid, interpolation, e.getValue(), parallel);
-				progress.stage(STAGE, String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath.getFileName(), e
-					.getValue()));
+				progress.step(STAGE, ++done, images.size(), String.format(Locale.ROOT, "%s: %s -> %s", p, p.imagePath
+					.getFileName(), e.getValue()));
 			}
 		}
 
