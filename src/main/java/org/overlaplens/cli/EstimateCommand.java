@@ -120,9 +120,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.project = project;
 		if (out == null) throw new ParameterException(spec.commandLine(), "Missing required option: '--out=DIR'");
 		o.outDir = out;
-		if (tiles != null && allIndices(tiles)) o.tiles = tiles.stream().mapToInt(t -> Integer.parseInt(t.trim()))
-			.toArray();
-		else if (tiles != null) o.tileNames = new ArrayList<>(tiles);
+		o.selectTiles(tiles);
 		o.layer = layer;
 		o.norm = norm;
 		o.window = window;
@@ -136,12 +134,6 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.threads = CommonOptions.threads(threads);
 		o.validate();
 		return o;
-	}
-
-	/** --tiles of plain indices, as before oids and file names were allowed (the options' int[] tiles). */
-	private static boolean allIndices(final List<String> tiles) {
-		for (final String t : tiles) if (!t.trim().matches("-?[0-9]{1,9}")) return false;
-		return true;
 	}
 
 	private List<String> commandLine() {

@@ -40,9 +40,10 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 			"estimate wrote there and nobody changed since.")
 	private File out;
 
-	@Parameter(label = "Tiles (indices, first = fixed; empty = all)", required = false, persist = false,
-		description = "Patch indices in document order within the layer, e.g. 0,1,2,3; the first is held fixed. " +
-			"Empty: every patch of the layer.")
+	@Parameter(label = "Tiles (first = fixed; empty = all)", required = false, persist = false,
+		description = "The patches to use, comma-separated, each a patch index in document order within the layer, " +
+			"oid:N for the patch with that oid, or its image file name, e.g. 0,1,2,3 or oid:17,tile_r1_c2.tif; the " +
+			"first is held fixed. Empty: every patch of the layer.")
 	private String tiles = "";
 
 	@Parameter(label = "Layer z (empty = first with two patches)", required = false, persist = false,
@@ -152,7 +153,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = project == null ? null : project.toPath();
 		o.outDir = out == null ? null : out.toPath();
-		o.tiles = parseTiles(tiles);
+		o.selectTiles(nz(tiles).isEmpty() ? null : java.util.Arrays.asList(tiles.trim().split("\\s*,\\s*")));
 		if (!nz(layer).isEmpty()) {
 			try {
 				o.layer = Double.valueOf(layer.trim());
@@ -206,20 +207,5 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	private static String nz(final String s) {
 		return s == null ? "" : s.trim();
-	}
-
-	static int[] parseTiles(final String text) {
-		if (nz(text).isEmpty()) return null;
-		final String[] f = text.trim().split("\\s*,\\s*");
-		final int[] t = new int[f.length];
-		for (int i = 0; i < f.length; i++) {
-			try {
-				t[i] = Integer.parseInt(f[i]);
-			}
-			catch (final NumberFormatException e) {
-				throw OverlapLensException.badOption("tiles '" + text + "': expected indices like 0,1,2,3");
-			}
-		}
-		return t;
 	}
 }

@@ -31,6 +31,20 @@ public final class EstimateOptions implements Cloneable {
 	 * among them); resolved against the layer by TileSelection. Null: {@link #tiles}.
 	 */
 	public List<String> tileNames;
+
+	/**
+	 * {@code --tiles} (or Fiji's {@code tiles}) as the user wrote it: plain indices go to {@link #tiles},
+	 * anything naming a patch (oid:N, a file name, a title) to {@link #tileNames}. Null or empty: all tiles.
+	 */
+	public void selectTiles(final List<String> specs) {
+		tiles = null;
+		tileNames = null;
+		if (specs == null || specs.isEmpty()) return;
+		boolean indices = true;
+		for (final String t : specs) indices &= t.trim().matches("-?[0-9]{1,9}");
+		if (indices) tiles = specs.stream().mapToInt(t -> Integer.parseInt(t.trim())).toArray();
+		else tileNames = new ArrayList<>(specs);
+	}
 	/** The layer's z; null = the first layer with at least two patches. */
 	public Double layer;
 	/** Descriptor L2 distance threshold t, OpenCV units (the report's t = 200). */

@@ -51,7 +51,7 @@ import picocli.CommandLine.Model.OptionSpec;
 class EstimateLensDistortionCommandTest {
 
 	/** Command-line options that are no estimate option (the output folder is {@code out} in Fiji too). */
-	private static final Set<String> CLI_ONLY = new HashSet<>(Arrays.asList("--debug", "--help", "--version"));
+	private static final Set<String> CLI_ONLY = new HashSet<>(Arrays.asList("--debug", "--help", "--version", "--list-tiles"));
 
 	private Context context;
 
@@ -127,6 +127,26 @@ class EstimateLensDistortionCommandTest {
 		assertEquals(Choices.labels(Objective.values()), info.getInput("objective").getChoices());
 		assertEquals(Choices.labels(Regularizer.values()), info.getInput("regularizer").getChoices());
 		assertEquals(Choices.labels(TilePlacement.values()), info.getInput("tileModel").getChoices());
+	}
+
+	/** tiles takes what --tiles takes: indices, oid:N and file names, read the same way. */
+	@Test
+	void tilesAreReadAsOnTheCommandLine(@TempDir final Path dir) throws Exception {
+		final Path project = dir.resolve("p.xml"), out = dir.resolve("out");
+		for (final String tiles : new String[] { "3, 1,0", "oid:17,tile_r1_c2.tif,2" }) {
+			final Module module = context.service(ModuleService.class).createModule(info());
+			module.setInput("project", project.toFile());
+			module.setInput("out", out.toFile());
+			module.setInput("tiles", tiles);
+			final EstimateOptions fiji = ((EstimateLensDistortionCommand) ((CommandModule) module).getCommand())
+				.options();
+			final CommandLine cl = new CommandLine(new EstimateCommand());
+			cl.parseArgs(project.toString(), "--out", out.toString(), "--tiles", tiles.replace(" ", ""));
+			final EstimateOptions cli = ((EstimateCommand) cl.getCommand()).options();
+			assertEquals(cli.toMap(), fiji.toMap(), tiles);
+			assertEquals(java.util.Arrays.toString(cli.tiles), java.util.Arrays.toString(fiji.tiles), tiles);
+			assertEquals(cli.tileNames, fiji.tileNames, tiles);
+		}
 	}
 
 	/** A macro or dialog that leaves an option out means what the command line means without it. */
