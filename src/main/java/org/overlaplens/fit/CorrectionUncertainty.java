@@ -23,12 +23,22 @@ public final class CorrectionUncertainty {
 	public final double rms, max;
 	/** Grid points across and down. */
 	public final int nx, ny;
+	/** The standard error at each grid point (px), row-major (iy * nx + ix), for the report's map. */
+	private final double[] perPoint;
 
-	private CorrectionUncertainty(final double rms, final double max, final int nx, final int ny) {
+	private CorrectionUncertainty(final double rms, final double max, final int nx, final int ny,
+		final double[] perPoint)
+	{
 		this.rms = rms;
 		this.max = max;
 		this.nx = nx;
 		this.ny = ny;
+		this.perPoint = perPoint;
+	}
+
+	/** The standard error at each grid point (px), row-major (iy * nx + ix); a copy. */
+	public double[] perPoint() {
+		return perPoint.clone();
 	}
 
 	/**
@@ -57,6 +67,7 @@ public final class CorrectionUncertainty {
 			basis.removeAffine(fy[j]);
 		}
 		double sum = 0, max = 0;
+		final double[] each = new double[g];
 		for (int k = 0; k < g; k++) {
 			double v = 0;
 			for (int a = 0; a < p; a++) for (int b = 0; b < p; b++)
@@ -64,8 +75,9 @@ public final class CorrectionUncertainty {
 			v = Math.max(0, v * sigma2);
 			sum += v;
 			max = Math.max(max, v);
+			each[k] = Math.sqrt(v);
 		}
-		return new CorrectionUncertainty(Math.sqrt(sum / g), Math.sqrt(max), gx.length, gy.length);
+		return new CorrectionUncertainty(Math.sqrt(sum / g), Math.sqrt(max), gx.length, gy.length, each);
 	}
 
 	/**

@@ -118,9 +118,14 @@ final class FitSummary {
 		if (sx > 0.02 * model.width || sy > 0.02 * model.height || maxCorr > 0.99 || !Double.isFinite(sx) ||
 			!Double.isFinite(sy))
 		{
-			warnings.add(String.format("the data cannot pin the optical centre (standard error %.1f, %.1f px; " +
-				"correlation with K %.3f): acquire a 4-way overlap (2x2 tiles sharing a corner) or a wider overlap, " +
-				"in both directions", sx, sy, maxCorr));
+			// the cause, not a guess at the geometry: with K indistinguishable from 0 there is no centre to find
+			final double k = model.reportValues()[0];
+			warnings.add(!(Math.abs(k) >= 3 * se[0]) ? String.format(java.util.Locale.ROOT, "the data cannot pin the " +
+				"optical centre (standard error %.1f, %.1f px): K = %.3g +- %.2g px^-2 is not significantly different " +
+				"from 0, and a distortion of no measurable size has no centre to locate", sx, sy, k, se[0]) : String
+					.format(java.util.Locale.ROOT, "the data cannot pin the optical centre (standard error %.1f, %.1f px; " +
+						"correlation with K %.3f): the overlaps constrain it too little; wider overlaps in both directions " +
+						"pin it", sx, sy, maxCorr));
 		}
 	}
 }

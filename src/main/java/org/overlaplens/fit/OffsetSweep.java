@@ -2,7 +2,10 @@ package org.overlaplens.fit;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
+
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.NumberText;
 import org.overlaplens.util.Parallel;
 
 /**
@@ -87,6 +90,49 @@ public final class OffsetSweep {
 			}
 		}
 		return rows;
+	}
+
+	/** Below this displacement at the tile's half diagonal (px) a cell's K is taken as 0. */
+	static final double FLAT_PX = 0.01;
+
+	/**
+	 * Whether a cell's minimum ran off instead of finding a lens: its centre more than a tile outside the
+	 * tile (then the division model is a shift plus a linear field that can absorb the moved tile's offset and
+	 * lower D below what the true lens gives), or K so small that it displaces no pixel of the tile by
+	 * {@link #FLAT_PX} (|K| R^3 at the half diagonal R).
+	 */
+	public static boolean ranOff(final Row r, final double width, final double height) {
+		return outside(r, width, height) || flat(r, width, height);
+	}
+
+	private static boolean outside(final Row r, final double width, final double height) {
+		return !(r.xc >= -width && r.xc <= 2 * width && r.yc >= -height && r.yc <= 2 * height);
+	}
+
+	private static boolean flat(final Row r, final double width, final double height) {
+		final double half = 0.5 * Math.hypot(width, height);
+		return !(Math.abs(r.k) * half * half * half >= FLAT_PX);
+	}
+
+	/** The lowest objective among the cells that did not {@link #ranOff}; null when every cell did. */
+	public static Row bestSettled(final List<Row> rows, final double width, final double height) {
+		Row b = null;
+		for (final Row r : rows) if (!ranOff(r, width, height) && (b == null || r.objective < b.objective)) b = r;
+		return b;
+	}
+
+	/** A warning when the lowest objective is a cell that ran off (null otherwise), naming the cell. */
+	public static String ranOffWarning(final List<Row> rows, final double width, final double height) {
+		final Row low = best(rows);
+		if (low == null || !ranOff(low, width, height)) return null;
+		final Row s = bestSettled(rows, width, height);
+		final String why = outside(low, width, height) ? "its centre is more than a tile outside the tile" :
+			"its K displaces no pixel of the tile by " + FLAT_PX + " px";
+		return String.format(Locale.ROOT, "offset sweep: the lowest objective (D %.4f px at dx=%s dy=%s, K = %.3g " +
+			"px^-2, centre %.0f, %.0f) ran off: %s, so it is no lens; %s", low.d, NumberText.integerOrShortest(low.dx),
+			NumberText.integerOrShortest(low.dy), low.k, low.xc, low.yc, why, s == null ? "every cell ran off" : String
+				.format(Locale.ROOT, "the best cell that did not is dx=%s dy=%s (D %.4f px, K = %.3g px^-2)", NumberText
+					.integerOrShortest(s.dx), NumberText.integerOrShortest(s.dy), s.d, s.k));
 	}
 
 	/** The cell with the lowest objective. */

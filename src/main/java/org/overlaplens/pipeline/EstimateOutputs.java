@@ -25,7 +25,8 @@ final class EstimateOutputs {
 	static final String[] NAMES = { "corrected.xml", "result.json", "error.txt",
 		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
-		"correction_field.png", "sweep.png", "render_transform.json" };
+		"correction_field.png", "sweep.png", "render_transform.json", "correction_magnitude.png",
+		"correction_uncertainty.png" };
 
 	/** What a failed run must not leave behind. */
 	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json" };

@@ -252,6 +252,11 @@ public final class EstimatePipeline {
 		progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
 			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.fit.regularizer, best.d, EstimateReport.fmt(best.dx),
 			EstimateReport.fmt(best.dy), best.k, best.xc, best.yc));
+		final String ranOff = OffsetSweep.ranOffWarning(r.sweep.rows, r.fit.model.width, r.fit.model.height);
+		if (ranOff != null) {
+			progress.warning(ranOff);
+			r.layerWarnings.add(ranOff);
+		}
 		timer.stop();
 	}
 

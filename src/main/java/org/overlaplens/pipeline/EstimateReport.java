@@ -8,18 +8,23 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.analysis.BandRegression;
+import org.overlaplens.fit.CorrectionUncertainty;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.fit.ResidualStats;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.FieldError;
+import org.overlaplens.model.LensModel;
 import org.overlaplens.report.HtmlReport;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.util.NumberText;
 
 /**
- * report.html of an estimate run and the tables it shares with Fiji's results tables: inputs with checksums,
- * every option, the model with its uncertainty, residuals, the report's Figure 1 and Table 2, the sweep,
- * warnings, and the command that reproduces the run.
+ * report.html of an estimate run and the tables it shares with Fiji's results tables: the verdict first, then
+ * the model with its uncertainty and units, where the correction moves the tile, the tiles (title, oid, index,
+ * file, position) with their residuals before and after, the method's Figure 1 and Table 2 with a reading, the
+ * figures, the sweep, inputs with checksums, every option, and the command that reproduces the run.
  */
 final class EstimateReport {
 
@@ -34,7 +39,7 @@ final class EstimateReport {
 		model.add(Arrays.asList("parameter", "value", "standard error"));
 		final String[] names = fit.model.reportNames();
 		for (int i = 0; i < names.length; i++)
-			model.add(Arrays.asList(names[i], g(fit.modelValues[i]), fit.modelStandardErrors == null ? "" : g(
+			model.add(Arrays.asList(names[i] + unit(names[i]).replaceFirst("^ (.+)$", " ($1)"), g(fit.modelValues[i]), fit.modelStandardErrors == null ? "" : g(
 				fit.modelStandardErrors[i])));
 		t.put("Model (" + fit.model.type() + ")", model);
 
@@ -77,41 +82,84 @@ final class EstimateReport {
 			}
 		}
 		if (sweep != null) {
-			final OffsetSweep.Row best = OffsetSweep.best(sweep.rows);
+			// a cell that ran off (a far centre or K of no size) is never shown as the best without saying so
+			final int w = fit.model.width, h = fit.model.height;
+			final OffsetSweep.Row low = OffsetSweep.best(sweep.rows), best = OffsetSweep.bestSettled(sweep.rows, w, h);
 			final List<List<String>> s = new ArrayList<>();
-			s.add(Arrays.asList("best cell", "dx", "dy", "K", "xc", "yc", "D", "converged"));
-			s.add(Arrays.asList("lowest objective", fmt(best.dx), fmt(best.dy), g(best.k),
-				f3(best.xc), f3(best.yc), String.format(Locale.ROOT, "%.4f", best.d), Boolean.toString(best.converged)));
+			s.add(Arrays.asList("best cell", "dx", "dy", "K (px^-2)", "xc (px)", "yc (px)", "D (px)", "converged"));
+			if (best != null) s.add(sweepRow(best == low ? "lowest objective" : "lowest objective that did not run off",
+				best));
+			if (low != best) s.add(sweepRow("lowest objective: ran off (not a lens)", low));
 			t.put("Offset sweep", s);
 		}
 		return t;
 	}
+
+	/** The method report this tool implements, named once on the page; "the method's ..." after that. */
+	static final String METHOD = "Robust Automation for Connectomics";
 
 	static String html(final EstimateOptions o, final TrakEM2Project project, final List<TrakEM2Patch> patches,
 		final Map<String, Object> result, final LensFit fit, final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep,
 		final EstimateFigures figures, final Map<String, List<List<String>>> tables, final ApplyPipeline.Summary applied)
 	{
 		final HtmlReport r = new HtmlReport("Overlap Lens: lens distortion of " + project.file.getFileName());
+		final Map<?, ?> v = result.get("verdict") instanceof Map ? (Map<?, ?>) result.get("verdict") : null;
+		final String decision = v == null ? "unknown" : String.valueOf(v.get("decision"));
+		verdict(r, v, decision);
+
 		r.section("Result");
 		r.paragraph(String.format(Locale.ROOT, "Model %s fitted by the %s objective with %s tile placement: %s. " +
-			"Residual rms %.3f px before, %.3f px after (%.3f px on held-out matches); %d of %d matches kept as inliers.",
-			fit.model.type(), fit.objective, fit.tileModel.label(), describe(fit), fit.before.rms,
-			fit.after.rms, fit.heldout == null ? Double.NaN : fit.heldout.rms, fit.inliers, fit.total));
+			"Residual rms %.3f px before, %.3f px after (%.3f px on held-out matches); %d of %d matches kept as inliers. " +
+			"This implements the method report \"%s\" (docs/method.md in the OverlapLens repository); the files and " +
+			"result.json's fields are described in docs/cli.md.", fit.model.type(), fit.objective, fit.tileModel.label(),
+			describe(fit), fit.before.rms, fit.after.rms, fit.heldout == null ? Double.NaN : fit.heldout.rms, fit.inliers,
+			fit.total, METHOD));
 		r.paragraph(String.format(Locale.ROOT, "Written to TrakEM2 as lenscorrection.NonLinearTransform of degree %d " +
 			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.fit.degree, applied.fit.maxErrorPx,
 			applied.corrected.size(), applied.skipped.isEmpty() ? "" : "; " + applied.skipped.size() +
 				" patches of another size left as they were"));
-		r.paragraph("corrected.xml keeps the project's tile positions (the fitted ones are in result.json, offsets): " +
-			"open it in TrakEM2 and run the montage alignment, which now starts from tiles that fit.");
+		r.paragraph(afterwards(decision));
+		r.subsection("Where the correction moves the tile");
+		r.table(Arrays.asList("point", "x (px)", "y (px)", "moved dx (px)", "moved dy (px)", "moved (px)",
+			"modulo affine (px)"), corrections(fit.model));
+		r.paragraph("\"moved\" is what TrakEM2 applies to a raw pixel; most of it is an affine (a scale) that the tile " +
+			"placements absorb. \"modulo affine\" is what is left after the least-squares affine over the tile: the size " +
+			"the verdict compares with its uncertainty.");
 		r.subsection("Warnings");
 		final List<String> warnings = new ArrayList<>();
 		if (result.get("warnings") instanceof List) for (final Object w : (List<?>) result.get("warnings"))
 			warnings.add(String.valueOf(w));
 		r.warnings(warnings);
+
+		r.section("Tiles");
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> in = (Map<String, Object>) result.get("input");
+		@SuppressWarnings("unchecked")
+		final List<Map<String, Object>> ts = (List<Map<String, Object>>) in.get("tiles");
+		r.paragraph("Tiles are named by their TrakEM2 title and oid. index: the patch's position in the project " +
+			"(document order), what --tiles takes; position: the patch's translation in the project (px).");
+		final List<List<String>> tiles = new ArrayList<>();
+		for (int i = 0; i < patches.size(); i++) {
+			final TrakEM2Patch p = patches.get(i);
+			final double[] a = p.affine();
+			tiles.add(Arrays.asList(String.valueOf(ts.get(i).get("index")), p.oid, p.title, p.imagePath.getFileName()
+				.toString(), String.format(Locale.ROOT, "(%.1f, %.1f)", a[4], a[5]), p.oWidth + " x " + p.oHeight, String
+					.valueOf(ts.get(i).get("features"))));
+		}
+		r.table(Arrays.asList("index", "oid", "title", "file", "position (px)", "size (px)", "features"), tiles);
+		residualTables(r, patches, figures);
+
 		for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {
 			if (t.getKey().startsWith("Table 2")) continue;
 			r.subsection(t.getKey());
-			r.table(t.getValue().get(0), t.getValue().subList(1, t.getValue().size()));
+			final List<List<String>> rows = new ArrayList<>();
+			final boolean byTile = t.getValue().get(0).get(0).equals("tile");
+			for (final List<String> row : t.getValue().subList(1, t.getValue().size())) {
+				final List<String> named = new ArrayList<>(row);
+				if (byTile) for (final TrakEM2Patch p : patches) if (p.oid.equals(row.get(0))) named.set(0, name(p));
+				rows.add(named);
+			}
+			r.table(t.getValue().get(0), rows);
 		}
 		r.subsection("Correlation of the model parameters");
 		final List<String> head = new ArrayList<>();
@@ -131,51 +179,54 @@ final class EstimateReport {
 			"(%d x %d grid, from the covariance): rms %.3f px, max %.3f px.", fit.correctionUncertainty.nx,
 			fit.correctionUncertainty.ny, fit.correctionUncertainty.rms, fit.correctionUncertainty.max));
 
-		r.section("The report's analyses");
-		if (analyses.patches == null) r.paragraph(analyses.note);
+		r.section("The method's analyses (Figure 1, Table 2)");
+		if (analyses.patches == null) r.paragraph("Not run: " + analyses.note);
 		else {
 			r.paragraph(String.format(Locale.ROOT, "4-way overlap of tiles %s, %.0f x %.0f px, matched with w = %s px " +
 				"and t = %s. dx, dy = fixed tile's point minus the other's, after the offsets (patch_stats.csv, " +
-				"band_regression.csv).", String.join(", ", analyses.region.tiles().stream().map(x -> x.id).toArray(
-					String[]::new)), analyses.region.rect(0).width(), analyses.region.rect(0).height(), fmt(
-						o.analysisWindow), fmt(o.norm)));
+				"band_regression.csv).", regionTiles(analyses, patches), analyses.region.rect(0).width(), analyses.region.rect(0).height(),
+				fmt(o.analysisWindow), fmt(o.norm)));
 			figure(r, figures, "figure1_patch_stats.png");
 			for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {
 				if (!t.getKey().startsWith("Table 2")) continue;
-				r.subsection(t.getKey());
-				r.table(t.getValue().get(0), t.getValue().subList(1, t.getValue().size()));
+				r.subsection(t.getKey().replace("Table 2", "The method's Table 2"));
+				final List<List<String>> rows = new ArrayList<>();
+				for (final List<String> row : t.getValue().subList(1, t.getValue().size())) {
+					final List<String> named = new ArrayList<>(row);
+					named.set(0, pairName(row.get(0), patches));
+					rows.add(named);
+				}
+				r.table(t.getValue().get(0), rows);
 			}
+			r.paragraph(table2(analyses.bands, decision));
 		}
 
 		r.section("Residuals and the correction");
 		for (final String f : new String[] { "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
-			"correction_field.png" })
+			"correction_magnitude.png", "correction_uncertainty.png", "correction_field.png" })
 			figure(r, figures, f);
 		if (sweep != null) {
-			r.section("The report's offset sweep");
+			r.section("The method's offset sweep (Figures 2-5)");
+			final String ranOff = OffsetSweep.ranOffWarning(sweep.rows, fit.model.width, fit.model.height);
+			if (ranOff != null) r.warnings(java.util.Collections.singletonList(ranOff));
 			figure(r, figures, "sweep.png");
 		}
 
 		r.section("Inputs");
-		@SuppressWarnings("unchecked")
-		final Map<String, Object> in = (Map<String, Object>) result.get("input");
 		final List<List<String>> files = new ArrayList<>();
-		files.add(Arrays.asList(project.file.toString(), String.valueOf(in.get("project_sha256"))));
-		@SuppressWarnings("unchecked")
-		final List<Map<String, Object>> ts = (List<Map<String, Object>>) in.get("tiles");
+		files.add(Arrays.asList(project.file.toAbsolutePath().toString(), String.valueOf(in.get("project_sha256"))));
 		for (int i = 0; i < patches.size(); i++)
-			files.add(Arrays.asList(patches.get(i).imagePath.toString() + " (patch " + patches.get(i).oid + ", index " + ts
-				.get(i).get("index") + ", " + ts.get(i).get("features") + " features)", String.valueOf(ts.get(i).get(
-					"image_sha256"))));
+			files.add(Arrays.asList(patches.get(i).imagePath.toAbsolutePath().toString() + " (" + name(patches.get(i)) +
+				")", String.valueOf(ts.get(i).get("image_sha256"))));
 		r.table(Arrays.asList("file", "sha256"), files);
 		@SuppressWarnings("unchecked")
 		final List<Map<String, Object>> ps = (List<Map<String, Object>>) in.get("pairs");
 		final List<List<String>> pairs = new ArrayList<>();
 		for (final Map<String, Object> p : ps) {
 			final double[] e = (double[]) p.get("translation_estimate");
-			pairs.add(Arrays.asList(String.valueOf(p.get("pair")), String.valueOf(p.get("kind")), String.format(Locale.ROOT,
-				"(%+.2f, %+.2f)", e[0], e[1]), String.valueOf(p.get("translation_support")), String.valueOf(p.get(
-					"matches"))));
+			pairs.add(Arrays.asList(pairName(String.valueOf(p.get("pair")), patches), String.valueOf(p.get("kind")), String
+				.format(Locale.ROOT, "(%+.2f, %+.2f)", e[0], e[1]), String.valueOf(p.get("translation_support")), String
+					.valueOf(p.get("matches"))));
 		}
 		r.table(Arrays.asList("pair", "overlap", "translation pre-estimate (px)", "votes", "matches (w)"), pairs);
 
@@ -185,8 +236,207 @@ final class EstimateReport {
 			opts.add(Arrays.asList(e.getKey(), String.valueOf(e.getValue())));
 		r.table(Arrays.asList("option", "value"), opts);
 		r.section("Reproduce");
-		r.code(String.join(" ", quoteAll(o.commandLine)));
+		final Reproduce again = Reproduce.of(o.commandLine);
+		r.paragraph(again.how);
+		r.code(again.line);
+		r.footer(footer(result));
 		return r.toHtml();
+	}
+
+	/** The verdict box: result.json's verdict, with a headline that says what it means for the project. */
+	private static void verdict(final HtmlReport r, final Map<?, ?> v, final String decision) {
+		if (v == null) {
+			r.verdict("unknown", "this result.json has no verdict", java.util.Collections.<String> emptyList(), null);
+			return;
+		}
+		final List<String> reasons = new ArrayList<>();
+		if (v.get("reasons") instanceof List) for (final Object x : (List<?>) v.get("reasons")) reasons.add(String
+			.valueOf(x));
+		final double max = v.get("correction_max_px") instanceof Number ? ((Number) v.get("correction_max_px"))
+			.doubleValue() : Double.NaN;
+		final String headline;
+		switch (decision) {
+			case "apply":
+				headline = String.format(Locale.ROOT, "the correction (%.3f px at most over the tile, modulo an affine) " +
+					"is significant: use it.", max);
+				break;
+			case "no_distortion":
+				headline = String.format(Locale.ROOT, "no distortion worth correcting (%.3f px at most over the tile, " +
+					"modulo an affine): leave the project as it is.", max);
+				break;
+			case "insufficient_data":
+				headline = "these overlaps cannot tell this correction from a wrong one: do not apply it.";
+				break;
+			default:
+				headline = "unknown decision";
+		}
+		r.verdict(decision, headline, reasons, v.get("next_step") == null ? null : String.valueOf(v.get("next_step")));
+	}
+
+	/** What to do with corrected.xml, following the verdict (never "tiles that fit" unless it says apply). */
+	static String afterwards(final String decision) {
+		switch (decision) {
+			case "apply":
+				return "corrected.xml keeps the project's tile positions (the fitted ones are in result.json, offsets): " +
+					"open it in TrakEM2 and run the montage alignment, which now starts from tiles that fit.";
+			case "no_distortion":
+				return "corrected.xml was written all the same, but its correction is below what a user can see: keep " +
+					"working with the original project.";
+			case "insufficient_data":
+				return "corrected.xml was written all the same, but do not use it: its correction is not supported by " +
+					"these data (see the verdict's next step).";
+			default:
+				return "This result.json has no verdict: judge the correction by its uncertainty below before using " +
+					"corrected.xml.";
+		}
+	}
+
+	/** The correction at the corners, the edge midpoints and the middle: raw displacement and modulo affine. */
+	static List<List<String>> corrections(final LensModel model) {
+		final int w = model.width, h = model.height, g = CorrectionUncertainty.GRID;
+		final double[][] pts = FieldError.grid(w, h, g), d = new double[pts.length][2];
+		final double[] c = new double[2];
+		for (int k = 0; k < pts.length; k++) {
+			model.apply(pts[k][0], pts[k][1], c);
+			d[k][0] = c[0] - pts[k][0];
+			d[k][1] = c[1] - pts[k][1];
+		}
+		final double[][] affine = FieldError.affineFit(pts, d);
+		final String[] names = { "top left", "top middle", "top right", "left middle", "middle", "right middle",
+			"bottom left", "bottom middle", "bottom right" };
+		final List<List<String>> rows = new ArrayList<>();
+		for (int j = 0, k = 0; j < 3; j++) for (int i = 0; i < 3; i++, k++) {
+			final double[] p = { (w - 1) * i / 2.0, (h - 1) * j / 2.0 };
+			model.apply(p[0], p[1], c);
+			final double dx = c[0] - p[0], dy = c[1] - p[1];
+			final double rx = dx - FieldError.evaluate(affine[0], p), ry = dy - FieldError.evaluate(affine[1], p);
+			rows.add(Arrays.asList(names[k], fmt(p[0]), fmt(p[1]), f3(dx), f3(dy), f3(Math.hypot(dx, dy)), f3(Math.hypot(
+				rx, ry))));
+		}
+		return rows;
+	}
+
+	/**
+	 * Per tile and per pair: the matches' montage disagreement before and after (median, p95), the rows whose
+	 * after-median is more than twice the whole layer's highlighted, so a bad tile stands out.
+	 */
+	private static void residualTables(final HtmlReport r, final List<TrakEM2Patch> patches,
+		final EstimateFigures figures)
+	{
+		final List<PointMatch> m = figures.matches;
+		if (m == null || m.isEmpty()) return;
+		final Map<String, String> names = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : patches) names.put(p.oid, name(p));
+		final Map<String, List<Integer>> byTile = new LinkedHashMap<>(), byPair = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : patches) byTile.put(p.oid, new ArrayList<>());
+		for (int i = 0; i < m.size(); i++) {
+			final PointMatch q = m.get(i);
+			byTile.computeIfAbsent(q.tileA, k -> new ArrayList<>()).add(i);
+			byTile.computeIfAbsent(q.tileB, k -> new ArrayList<>()).add(i);
+			byPair.computeIfAbsent(q.tileA + "\t" + q.tileB, k -> new ArrayList<>()).add(i);
+		}
+		final double all = new ResidualStats(figures.after).median;
+		r.subsection("Residuals per tile and per pair");
+		r.paragraph(String.format(Locale.ROOT, "Each match's disagreement in the montage (px), all matches (outliers " +
+			"included), before the correction (offsets only) and after it. Highlighted: an after-median above twice the " +
+			"layer's (%.3f px), a tile or pair to look at.", all));
+		final java.util.Set<Integer> highTiles = new java.util.HashSet<>(), highPairs = new java.util.HashSet<>();
+		final List<List<String>> t = new ArrayList<>();
+		for (final Map.Entry<String, List<Integer>> e : byTile.entrySet()) {
+			if (residualRow(t, names.getOrDefault(e.getKey(), e.getKey()), e.getValue(), figures, all))
+				highTiles.add(t.size() - 1);
+		}
+		final List<String> head = Arrays.asList("", "matches", "before median", "before p95", "after median",
+			"after p95");
+		final List<String> tileHead = new ArrayList<>(head);
+		tileHead.set(0, "tile");
+		r.table(tileHead, t, highTiles);
+		final List<List<String>> p = new ArrayList<>();
+		for (final Map.Entry<String, List<Integer>> e : byPair.entrySet()) {
+			final String[] ab = e.getKey().split("\t");
+			if (residualRow(p, names.getOrDefault(ab[0], ab[0]) + " - " + names.getOrDefault(ab[1], ab[1]), e.getValue(),
+				figures, all)) highPairs.add(p.size() - 1);
+		}
+		final List<String> pairHead = new ArrayList<>(head);
+		pairHead.set(0, "pair");
+		r.table(pairHead, p, highPairs);
+	}
+
+	/** Adds the row; true when its after-median stands out (twice the layer's). */
+	private static boolean residualRow(final List<List<String>> rows, final String name, final List<Integer> idx,
+		final EstimateFigures figures, final double all)
+	{
+		final double[] b = new double[idx.size()], a = new double[idx.size()];
+		for (int i = 0; i < b.length; i++) {
+			b[i] = figures.before[idx.get(i)];
+			a[i] = figures.after[idx.get(i)];
+		}
+		final ResidualStats sb = new ResidualStats(b), sa = new ResidualStats(a);
+		rows.add(Arrays.asList(name, Integer.toString(b.length), f3(sb.median), f3(sb.p95), f3(sa.median), f3(sa.p95)));
+		return b.length > 0 && sa.median > 2 * all;
+	}
+
+	/** The method's Table 2 in a sentence: do the pairs disagree in proportion to position? */
+	static String table2(final List<BandRegression.Band> bands, final String decision) {
+		int n = 0, significant = 0;
+		final List<Double> slopes = new ArrayList<>();
+		for (final BandRegression.Band b : bands) {
+			// a line through 2 to 4 points fits them (r2 near 1) without saying anything
+			if (!Double.isFinite(b.slope) || b.n < 5) continue;
+			n++;
+			slopes.add(Math.abs(b.slope));
+			if (Double.isFinite(b.slopeStdError) && Math.abs(b.slope) > 3 * b.slopeStdError) significant++;
+		}
+		if (n == 0) return "How to read Table 2: each row fits the pair's difference against position in one band. " +
+			"No band here has the 5 matches a slope needs (the 4-way overlap is too small): it says nothing.";
+		java.util.Collections.sort(slopes);
+		final double median = slopes.get(slopes.size() / 2);
+		final String reading = String.format(Locale.ROOT, "How to read Table 2: each row fits the pair's difference " +
+			"(dx across horizontal bands, dy across vertical ones) against position. Without distortion the difference " +
+			"is a constant (slope 0); a radial distortion makes it grow across the overlap, the slope being the two " +
+			"tiles' difference in local magnification. Here %d of the %d bands with 5 or more matches have a slope beyond 3 " +
+			"standard errors; their median |slope| is %.2g px per px (%.2f px over 100 px).", significant, n, median, 100 *
+				median);
+		final boolean trend = significant * 2 >= n;
+		if (decision.equals("apply")) return reading + (trend ? " That is the distortion the fit measured." :
+			" Most bands show no trend on their own: the fit over all overlaps sees more than these small bands.");
+		return reading + (trend ? " The bands trend although the verdict is " + decision + ": compare with the " +
+			"uncertainty map before concluding." : " No trend beyond noise, as the verdict says.");
+	}
+
+	private static String regionTiles(final FourWayOverlapAnalysis a, final List<TrakEM2Patch> patches) {
+		final List<String> n = new ArrayList<>();
+		for (int k = 0; k < a.region.tiles().size(); k++) n.add(name(patches.get(a.region.index(k))));
+		return String.join(", ", n);
+	}
+
+	/** "title (oid)": the one way tiles are named on the page. */
+	static String name(final TrakEM2Patch p) {
+		return p.title + " (" + p.oid + ")";
+	}
+
+	/** A pair label such as "T0T1" or "T0,T1" (indices into the chosen tiles) with the tiles named. */
+	static String pairName(final String label, final List<TrakEM2Patch> patches) {
+		final java.util.regex.Matcher m = java.util.regex.Pattern.compile("T(\\d+)").matcher(label);
+		final List<String> names = new ArrayList<>();
+		while (m.find()) {
+			final int i = Integer.parseInt(m.group(1));
+			if (i >= patches.size()) return label;
+			names.add(name(patches.get(i)));
+		}
+		return names.isEmpty() ? label : String.join(" - ", names);
+	}
+
+	/** The software that wrote the page, from result.json's software {name, version, commit} where present. */
+	static String footer(final Map<String, Object> result) {
+		// result.json "software" comes from util.Software (helper "cli"); until it lands the package's manifest
+		if (result.get("software") instanceof Map) {
+			final Map<?, ?> s = (Map<?, ?>) result.get("software");
+			return "Written by " + s.get("name") + " " + s.get("version") + (s.get("commit") == null ? "" : " (commit " + s
+				.get("commit") + ")") + ".";
+		}
+		final String v = EstimateReport.class.getPackage().getImplementationVersion();
+		return "Written by OverlapLens " + (v == null ? "(development build)" : v) + ".";
 	}
 
 	/** The model's parameters with their standard errors, e.g. "K = 2.001e-11 +- 4e-15, xc = ...". */
@@ -198,8 +448,25 @@ final class EstimateReport {
 			sb.append(names[i]).append(" = ").append(String.format(Locale.ROOT, "%.4g", fit.modelValues[i]));
 			if (fit.modelStandardErrors != null && i < fit.modelStandardErrors.length)
 				sb.append(String.format(Locale.ROOT, " +- %.2g", fit.modelStandardErrors[i]));
+			sb.append(unit(names[i]));
 		}
 		return sb.toString();
+	}
+
+	/** The unit of a reported parameter, with a leading space ("" where it has none or is unknown). */
+	static String unit(final String name) {
+		switch (name) {
+			case "K":
+			case "K1":
+				return " px^-2";
+			case "K2":
+				return " px^-4";
+			case "xc":
+			case "yc":
+				return " px";
+			default:
+				return "";
+		}
 	}
 
 	/** An option's or a cell's value as typed: whole numbers without a decimal point, else 4 digits. */
@@ -212,10 +479,9 @@ final class EstimateReport {
 			file + ")");
 	}
 
-	private static List<String> quoteAll(final List<String> args) {
-		final List<String> out = new ArrayList<>();
-		for (final String a : args) out.add(a.matches("[A-Za-z0-9_./:=,+-]+") ? a : "'" + a.replace("'", "'\\''") + "'");
-		return out;
+	private static List<String> sweepRow(final String what, final OffsetSweep.Row c) {
+		return Arrays.asList(what, fmt(c.dx), fmt(c.dy), g(c.k), f3(c.xc), f3(c.yc), String.format(Locale.ROOT, "%.4f",
+			c.d), Boolean.toString(c.converged));
 	}
 
 	private static List<String> stats(final String name, final ResidualStats s) {

@@ -81,7 +81,7 @@ public final class FitPipeline {
 			if (rows != null) {
 				AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
 				Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
-					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys));
+					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height));
 			}
 			RenderTransformJson.write(folder.path("render_transform.json"), nlt);
 			folder.writeString("result.json", result);

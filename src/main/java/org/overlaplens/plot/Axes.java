@@ -159,9 +159,13 @@ public final class Axes {
 		return out;
 	}
 
-	/** A tick label with as many decimals as the tick step needs. */
-	static String format(final double v, final double[] ticks) {
-		final double step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : Math.max(Math.abs(v), 1);
+	/**
+	 * A tick label with as many decimals as the tick step needs; a single value (a key's length) keeps its
+	 * leading digit: 0.05 is "0.05", not "0" (the step is then the value's power of ten).
+	 */
+	public static String format(final double v, final double[] ticks) {
+		final double step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : v != 0 && Double.isFinite(v) ? Math.pow(
+			10, Math.floor(Math.log10(Math.abs(v)))) : 1;
 		// at most 17 decimals (all a double has): a step of 0 or below 1e-300 must not ask for 2^31 digits
 		final int dec = (int) Math.max(0, Math.min(17, Math.ceil(-Math.log10(step) - 1e-9)));
 		if (Math.abs(v) >= 1e5 || (v != 0 && Math.abs(v) < 1e-4)) return NumberText.scientific(v, 1);

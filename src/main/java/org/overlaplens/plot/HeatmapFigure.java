@@ -27,6 +27,16 @@ public final class HeatmapFigure {
 	public static BufferedImage draw(final String title, final String[] names, final double[][][] values,
 		final double[] xs, final double[] ys, final int[] mark)
 	{
+		return draw(title, names, values, xs, ys, mark, null);
+	}
+
+	/**
+	 * As {@link #draw(String, String[], double[][][], double[], double[], int[])}; cells with greyed[iy][ix]
+	 * (or null) are drawn grey and crossed, left out of the colour ranges, and named in a note under the title.
+	 */
+	public static BufferedImage draw(final String title, final String[] names, final double[][][] values,
+		final double[] xs, final double[] ys, final int[] mark, final boolean[][] greyed)
+	{
 		System.setProperty("java.awt.headless", "true");
 		final int nx = xs.length, ny = ys.length;
 		final int pw = PAD + nx * CELL + 10 + BAR + 70, ph = PAD + ny * CELL + 40;
@@ -40,10 +50,13 @@ public final class HeatmapFigure {
 		g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
 		g.drawString(title, 10, 20);
 		g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11));
+		if (greyed != null) g.drawString("grey, crossed: cells that ran off (left out of the colour scales)", 10, 34);
 		for (int p = 0; p < names.length; p++) {
 			final int x0 = (p % cols) * pw + PAD, y0 = 30 + (p / cols) * ph + 24;
 			double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
-			for (final double[] r : values[p]) for (final double v : r) if (Double.isFinite(v)) {
+			for (int iy = 0; iy < ny; iy++) for (int ix = 0; ix < nx; ix++) {
+				final double v = values[p][iy][ix];
+				if (!Double.isFinite(v) || (greyed != null && greyed[iy][ix])) continue;
 				lo = Math.min(lo, v);
 				hi = Math.max(hi, v);
 			}
@@ -52,9 +65,16 @@ public final class HeatmapFigure {
 			g.drawString(names[p], x0, y0 - 8);
 			for (int iy = 0; iy < ny; iy++) for (int ix = 0; ix < nx; ix++) {
 				final double v = values[p][iy][ix];
-				g.setColor(Double.isFinite(v) ? colour(fraction(v, lo, hi)) : Color.GRAY);
-				// dy grows upwards, as in the report's heatmaps
-				g.fillRect(x0 + ix * CELL, y0 + (ny - 1 - iy) * CELL, CELL, CELL);
+				final boolean grey = greyed != null && greyed[iy][ix];
+				g.setColor(grey ? new Color(215, 215, 215) : Double.isFinite(v) ? colour(fraction(v, lo, hi)) : Color.GRAY);
+				// dy grows upwards, as in the method's heatmaps
+				final int cx = x0 + ix * CELL, cy = y0 + (ny - 1 - iy) * CELL;
+				g.fillRect(cx, cy, CELL, CELL);
+				if (grey) {
+					g.setColor(new Color(150, 150, 150));
+					g.drawLine(cx + 3, cy + 3, cx + CELL - 4, cy + CELL - 4);
+					g.drawLine(cx + CELL - 4, cy + 3, cx + 3, cy + CELL - 4);
+				}
 			}
 			if (mark != null) {
 				g.setColor(Color.RED);

@@ -10,12 +10,14 @@ import java.nio.file.Path;
 import java.util.Locale;
 
 import org.overlaplens.util.Bins;
+import org.overlaplens.util.NumberText;
 
 /**
  * Residual vectors over a tile (image coordinates, y down): an arrow from each position in the direction
- * of its residual, magnified so that the longest one spans about a tenth of the tile, with a scale arrow.
- * Many vectors are averaged on a grid first ({@link #render(int, int)} with cells &gt; 0) so the field
- * stays readable.
+ * of its residual, magnified so that the longest one spans about a tenth of the tile, coloured by its length
+ * (colour bar on the right), with a key arrow. Many vectors are averaged on a grid first ({@link
+ * #render(int, int)} with cells &gt; 0) so the field stays readable. Plots to be compared (before and after a
+ * correction) share one magnification and colour scale through {@link #scale(double)}.
  */
 public final class QuiverPlot {
 
@@ -23,6 +25,7 @@ public final class QuiverPlot {
 	private final double tileWidth, tileHeight;
 	private final double[] x, y, u, v;
 	private int cells = 24;
+	private double reference = Double.NaN;
 
 	/** Positions (x, y) in tile pixels and residuals (u, v) in px; arrays are not copied. */
 	public QuiverPlot(final String title, final double tileWidth, final double tileHeight, final double[] x,
@@ -45,7 +48,27 @@ public final class QuiverPlot {
 		return this;
 	}
 
-	public BufferedImage render(final int width, final int height) {
+	/**
+	 * The arrow length (px) that spans a tenth of the tile and tops the colour bar, instead of this plot's own
+	 * longest: give two plots the same value to draw them on one magnification.
+	 */
+	public QuiverPlot scale(final double longestPx) {
+		reference = longestPx;
+		return this;
+	}
+
+	/** The longest arrow this plot draws (after the grid averaging), px: what {@link #scale} takes. */
+	public double longest() {
+		final double[][] a = arrows();
+		double longest = 0;
+		for (int i = 0; i < a[2].length; i++)
+			if (Double.isFinite(a[2][i]) && Double.isFinite(a[3][i])) longest = Math.max(longest, Math.hypot(a[2][i],
+				a[3][i]));
+		return longest;
+	}
+
+	/** {x, y, u, v} of the arrows drawn: the vectors, or their means per grid cell. */
+	private double[][] arrows() {
 		double[] px = x, py = y, pu = u, pv = v;
 		if (cells > 0) {
 			final int nb = cells * cells;
@@ -80,13 +103,18 @@ public final class QuiverPlot {
 					j++;
 				}
 		}
-		double longest = 0;
-		for (int i = 0; i < pu.length; i++)
-			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) longest = Math.max(longest, Math.hypot(pu[i], pv[i]));
+		return new double[][] { px, py, pu, pv };
+	}
+
+	public BufferedImage render(final int width, final int height) {
+		final double[][] a = arrows();
+		final double[] px = a[0], py = a[1], pu = a[2], pv = a[3];
+		final double own = longest();
+		final double longest = reference > 0 && Double.isFinite(reference) ? reference : own;
 		final BufferedImage img = Png.canvas(width, height);
 		final Graphics2D g = Png.graphics(img);
-		// keep the tile's aspect ratio inside the plot area
-		final int availW = width - 110, availH = height - 110;
+		// keep the tile's aspect ratio inside the plot area; the colour bar on the right
+		final int availW = width - 190, availH = height - 110;
 		final double s = Math.min(availW / tileWidth, availH / tileHeight);
 		final int pw = (int) Math.round(tileWidth * s), ph = (int) Math.round(tileHeight * s);
 		final Axes ax = new Axes(80, 40, pw, ph).range(0, tileWidth, 0, tileHeight).yDown();
@@ -95,24 +123,51 @@ public final class QuiverPlot {
 		final double unit = longest > 0 ? nice(longest / 2) : 1;
 		final double mag = longest > 0 ? 0.1 * Math.max(tileWidth, tileHeight) / longest : 1;
 		ax.clip(g);
-		g.setColor(new Color(31, 119, 180));
 		g.setStroke(new BasicStroke(1.4f));
 		for (int i = 0; i < px.length; i++)
-			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) arrow(g, ax.px(px[i]), ax.py(py[i]), ax.px(px[i] + mag *
-				pu[i]), ax.py(py[i] + mag * pv[i]));
+			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) {
+				g.setColor(colour(longest > 0 ? Math.hypot(pu[i], pv[i]) / longest : 0));
+				arrow(g, ax.px(px[i]), ax.py(py[i]), ax.px(px[i] + mag * pu[i]), ax.py(py[i] + mag * pv[i]));
+			}
 		g.setClip(null);
+		colourBar(g, ax.left + pw + 20, ax.top, ph, longest > 0 ? longest : 1);
 		final double ax0 = ax.left + 10, ay0 = ax.top + ph + 58;
 		g.setColor(Color.BLACK);
 		arrow(g, ax0, ay0, ax0 + mag * unit * s, ay0);
 		g.setFont(Axes.LABEL);
-		g.drawString(String.format(Locale.ROOT, "%s px (arrows magnified %.0fx)", Axes.format(unit, new double[] {
-			unit }), mag), (float) (ax0 + mag * unit * s + 10), (float) ay0 + 5);
+		g.drawString(String.format(Locale.ROOT, "%s px (arrows magnified %sx); longest %s px", Axes.format(unit,
+			new double[] { unit }), FieldMapFigure.magnification(mag), NumberText.significant(own, 2)), (float) (ax0 +
+				mag * unit * s + 10), (float) ay0 + 5);
 		g.dispose();
 		return img;
 	}
 
 	public void write(final Path file, final int width, final int height) {
 		Png.write(file, render(width, height));
+	}
+
+	/** The arrows' colour for a length fraction f of the longest: the heatmaps' ramp short of its pale yellow. */
+	static Color colour(final double f) {
+		return HeatmapFigure.colour(0.85 * f);
+	}
+
+	/** Arrow length 0 .. top (px), in the arrows' colours. */
+	private static void colourBar(final Graphics2D g, final int x, final int y, final int h, final double top) {
+		for (int k = 0; k < h; k++) {
+			g.setColor(colour(1 - (double) k / Math.max(1, h - 1)));
+			g.fillRect(x, y + k, 16, 1);
+		}
+		g.setColor(Color.BLACK);
+		g.drawRect(x, y, 16, h);
+		g.setFont(Axes.TICK);
+		final double[] t = Axes.ticks(0, top, 5);
+		for (final double v : t) {
+			final int yy = (int) Math.round(y + h - v / top * h);
+			g.drawLine(x + 16, yy, x + 20, yy);
+			g.drawString(Axes.format(v, t), x + 23, yy + 4);
+		}
+		g.setFont(Axes.LABEL);
+		g.drawString("length (px)", x - 10, y - 8);
 	}
 
 	private static void arrow(final Graphics2D g, final double x0, final double y0, final double x1, final double y1) {

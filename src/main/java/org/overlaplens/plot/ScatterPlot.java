@@ -1,17 +1,24 @@
 package org.overlaplens.plot;
 
+import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.Ellipse2D;
+import java.awt.geom.Path2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.overlaplens.fit.ResidualStats;
+import org.overlaplens.util.Bins;
+
 /**
  * A scatter plot of one or more point series with a legend, e.g. residual against radius from the
- * distortion centre (before and after the correction). Large series are drawn with small translucent dots.
+ * distortion centre (before and after the correction). Large series are drawn with small translucent dots;
+ * with {@link #quantiles(int)} each series also gets its median (solid) and 95th percentile (dashed) per
+ * x bin, so a trend shows through the cloud.
  */
 public final class ScatterPlot {
 
@@ -22,6 +29,7 @@ public final class ScatterPlot {
 	private final List<double[]> xs = new ArrayList<>(), ys = new ArrayList<>();
 	private final List<String> names = new ArrayList<>();
 	private double[] range;
+	private int bins;
 
 	public ScatterPlot(final String title, final String xLabel, final String yLabel) {
 		this.title = title;
@@ -41,6 +49,12 @@ public final class ScatterPlot {
 	/** Fixed data range instead of the series' extent. */
 	public ScatterPlot range(final double xmin, final double xmax, final double ymin, final double ymax) {
 		range = new double[] { xmin, xmax, ymin, ymax };
+		return this;
+	}
+
+	/** Median and p95 lines per series over this many equal x bins (0: none; bins with under 5 points skipped). */
+	public ScatterPlot quantiles(final int bins) {
+		this.bins = Math.max(0, bins);
 		return this;
 	}
 
@@ -87,7 +101,14 @@ public final class ScatterPlot {
 				if (Double.isFinite(x[i]) && Double.isFinite(y[i])) g.fill(new Ellipse2D.Double(ax.px(x[i]) - r, ax.py(
 					y[i]) - r, 2 * r, 2 * r));
 		}
+		if (bins > 0) for (int s = 0; s < xs.size(); s++) quantileLines(g, ax, xs.get(s), ys.get(s), PALETTE[s %
+			PALETTE.length].darker());
 		g.setClip(null);
+		if (bins > 0) {
+			g.setFont(Axes.TICK);
+			g.setColor(Color.DARK_GRAY);
+			g.drawString("lines per radius bin: median (solid), 95th percentile (dashed)", ax.left + 8, ax.top + 16);
+		}
 		if (names.size() > 1 || (names.size() == 1 && names.get(0) != null)) {
 			g.setFont(Axes.LABEL);
 			int y = ax.top + 20;
@@ -102,6 +123,57 @@ public final class ScatterPlot {
 		}
 		g.dispose();
 		return img;
+	}
+
+	/** Per bin of x over the axes' range: {bin centre, median, p95} of y, NaN where under 5 points. */
+	static double[][] binnedQuantiles(final double[] x, final double[] y, final double lo, final double hi,
+		final int bins)
+	{
+		final List<List<Double>> in = new ArrayList<>();
+		for (int b = 0; b < bins; b++) in.add(new ArrayList<>());
+		for (int i = 0; i < x.length; i++) {
+			if (!(Double.isFinite(x[i]) && Double.isFinite(y[i]))) continue;
+			final int b = Bins.index(x[i] - lo, hi - lo, bins);
+			if (b >= 0) in.get(b).add(y[i]);
+		}
+		final double[][] out = new double[bins][];
+		for (int b = 0; b < bins; b++) {
+			final double c = lo + (b + 0.5) * (hi - lo) / bins;
+			final List<Double> v = in.get(b);
+			if (v.size() < 5) {
+				out[b] = new double[] { c, Double.NaN, Double.NaN };
+				continue;
+			}
+			final double[] a = new double[v.size()];
+			for (int i = 0; i < a.length; i++) a[i] = v.get(i);
+			final ResidualStats st = new ResidualStats(a);
+			out[b] = new double[] { c, st.median, st.p95 };
+		}
+		return out;
+	}
+
+	private void quantileLines(final Graphics2D g, final Axes ax, final double[] x, final double[] y, final Color c) {
+		final double[] ex = Axes.extent(x);
+		if (!(ex[1] > ex[0])) return;
+		final double[][] q = binnedQuantiles(x, y, ex[0], Math.nextUp(ex[1]), bins);
+		g.setColor(c);
+		for (int k = 1; k <= 2; k++) {
+			g.setStroke(k == 1 ? new BasicStroke(2.2f) : new BasicStroke(2.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND,
+				1f, new float[] { 7f, 5f }, 0f));
+			final Path2D.Double p = new Path2D.Double();
+			boolean open = false;
+			for (final double[] b : q) {
+				if (!Double.isFinite(b[k])) {
+					open = false;
+					continue;
+				}
+				if (open) p.lineTo(ax.px(b[0]), ax.py(b[k]));
+				else p.moveTo(ax.px(b[0]), ax.py(b[k]));
+				open = true;
+			}
+			g.draw(p);
+		}
+		g.setStroke(new BasicStroke(1f));
 	}
 
 	public void write(final Path file, final int width, final int height) {

@@ -15,7 +15,10 @@ public final class HtmlReport {
 
 	private final String title;
 	private final StringBuilder body = new StringBuilder();
+	/** The verdict, shown under the title before the contents. */
+	private final StringBuilder top = new StringBuilder();
 	private final List<String> toc = new ArrayList<>();
+	private String footer;
 
 	public HtmlReport(final String title) {
 		this.title = title;
@@ -38,6 +41,33 @@ public final class HtmlReport {
 		return this;
 	}
 
+	/**
+	 * The verdict box, first on the page (under the title, before the contents): decision (a CSS class too: apply, no_distortion, insufficient_data),
+	 * a headline, the reasons, and the next step; id "verdict" so a browser test can find it.
+	 */
+	public HtmlReport verdict(final String decision, final String headline, final List<String> reasons,
+		final String nextStep)
+	{
+		final String cls = decision.replaceAll("[^a-z_]", "");
+		top.append("<div id=\"verdict\" class=\"verdict ").append(cls).append("\">\n<p class=\"decision\">Verdict: <b>")
+			.append(escape(decision)).append("</b> - ").append(escape(headline)).append("</p>\n");
+		if (!reasons.isEmpty()) {
+			top.append("<ul>\n");
+			for (final String r : reasons) top.append("<li>").append(escape(r)).append("</li>\n");
+			top.append("</ul>\n");
+		}
+		if (nextStep != null && !nextStep.isEmpty()) top.append("<p><b>Next step:</b> ").append(escape(nextStep)).append(
+			"</p>\n");
+		top.append("</div>\n");
+		return this;
+	}
+
+	/** A line at the foot of the page (the software that wrote it). */
+	public HtmlReport footer(final String text) {
+		footer = text;
+		return this;
+	}
+
 	public HtmlReport code(final String text) {
 		body.append("<pre>").append(escape(text)).append("</pre>\n");
 		return this;
@@ -56,11 +86,19 @@ public final class HtmlReport {
 
 	/** A table; header cells are column names, each row as many cells (numbers formatted by the caller). */
 	public HtmlReport table(final List<String> header, final List<List<String>> rows) {
+		return table(header, rows, java.util.Collections.<Integer> emptySet());
+	}
+
+	/** As {@link #table(List, List)}, the rows with these indices highlighted (a tile that stands out). */
+	public HtmlReport table(final List<String> header, final List<List<String>> rows,
+		final java.util.Set<Integer> highlighted)
+	{
 		body.append("<table>\n<tr>");
 		for (final String h : header) body.append("<th>").append(escape(h)).append("</th>");
 		body.append("</tr>\n");
-		for (final List<String> r : rows) {
-			body.append("<tr>");
+		for (int i = 0; i < rows.size(); i++) {
+			final List<String> r = rows.get(i);
+			body.append(highlighted.contains(i) ? "<tr class=\"high\">" : "<tr>");
 			for (final String c : r) body.append("<td>").append(escape(c)).append("</td>");
 			body.append("</tr>\n");
 		}
@@ -85,9 +123,15 @@ public final class HtmlReport {
 			.append("td:first-child,th:first-child{text-align:left}pre{background:#f4f4f4;padding:0.6em;overflow-x:auto;")
 			.append("white-space:pre-wrap}\nfigure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}")
 			.append("figcaption{font-size:90%;color:#555}\n.warn li{color:#a40}.ok{color:#070}\n")
-			.append("</style></head><body>\n<h1>").append(escape(title)).append("</h1>\n<ol>\n");
+			.append(".verdict{border:2px solid #888;border-radius:6px;padding:0.3em 1em;margin:1em 0}")
+			.append(".verdict .decision{font-size:125%}.apply{border-color:#2a7;background:#efe}")
+			.append(".no_distortion{border-color:#48c;background:#eef4ff}.insufficient_data{border-color:#c70;")
+			.append("background:#fff4e6}\ntr.high td{background:#fde2e2}footer{margin-top:3em;font-size:85%;color:#666}\n")
+			.append("</style></head><body>\n<h1>").append(escape(title)).append("</h1>\n").append(top).append("<ol>\n");
 		for (final String t : toc) sb.append(t).append('\n');
-		sb.append("</ol>\n").append(body).append("</body></html>\n");
+		sb.append("</ol>\n").append(body);
+		if (footer != null) sb.append("<footer>").append(escape(footer)).append("</footer>\n");
+		sb.append("</body></html>\n");
 		return sb.toString();
 	}
 

@@ -102,6 +102,28 @@ class CorrectionUncertaintyTest {
 			affine), 1e-9);
 	}
 
+	/** The report's uncertainty map: one value per grid point whose rms and max are the summary's. */
+	@Test
+	void perPointValuesAreWhatTheSummaryIsOf() {
+		final RadialDivisionModel m = RadialDivisionModel.division(W, W, 1.2e-8, 530, 495);
+		final int p = m.parameterCount();
+		final double[][] c = new double[p][p];
+		for (int i = 0; i < p; i++) c[i][i] = 1e-4 * (i + 1);
+		final CorrectionUncertainty u = CorrectionUncertainty.of(m, c, 0.09);
+		final double[] each = u.perPoint();
+		assertEquals(u.nx * u.ny, each.length);
+		double ss = 0, max = 0;
+		for (final double e : each) {
+			ss += e * e;
+			max = Math.max(max, e);
+		}
+		assertTrue(u.max > 0);
+		assertEquals(u.max, max, 1e-12 * u.max);
+		assertEquals(u.rms, Math.sqrt(ss / each.length), 1e-12 * u.rms);
+		each[0] = -1;
+		assertTrue(u.perPoint()[0] >= 0, "a copy");
+	}
+
 	@Test
 	void theCorrectionsSizeIsItsDistanceFromNoneModuloAffine() {
 		final RadialDivisionModel m = RadialDivisionModel.division(W, W, 1.2e-8, 530, 495);

@@ -53,6 +53,31 @@ class OffsetSweepTest {
 		assertEquals(106, lines.size());
 	}
 
+	/**
+	 * Issue 16: a cell whose centre ran far outside the tile (K ~ 1e-15, a shift plus a linear field) or whose
+	 * K displaces nothing must not be reported as the best, whatever its objective, and the warning names it.
+	 */
+	@Test
+	void cellsThatRanOffAreNeverTheBestWithoutAWarning() {
+		final int w = 2048;
+		final OffsetSweep.Row lens = new OffsetSweep.Row(0, 0, 2e-9, 1000, 1020, 0.31, 0.31, true, 50),
+			far = new OffsetSweep.Row(5, 0, -1.3e-15, 162252, -28413, 0.25, 0.25, true, 80),
+			flat = new OffsetSweep.Row(0, 5, 1e-16, 1000, 1000, 0.28, 0.28, true, 80);
+		assertTrue(OffsetSweep.ranOff(far, w, w), "centre a tile and more outside");
+		assertTrue(OffsetSweep.ranOff(flat, w, w), "K of no size");
+		assertTrue(!OffsetSweep.ranOff(lens, w, w));
+		final List<OffsetSweep.Row> rows = java.util.Arrays.asList(lens, far, flat);
+		assertEquals(far, OffsetSweep.best(rows), "the lowest objective");
+		assertEquals(lens, OffsetSweep.bestSettled(rows, w, w));
+		final String warning = OffsetSweep.ranOffWarning(rows, w, w);
+		assertTrue(warning.contains("dx=5 dy=0") && warning.contains("centre more than a tile outside".replace(
+			"centre more", "centre is more")) && warning.contains("the best cell that did not is dx=0 dy=0"), warning);
+		final OffsetSweep.Row flatAbove = new OffsetSweep.Row(0, 5, 1e-16, 1000, 1000, 0.35, 0.35, true, 80);
+		assertEquals(null, OffsetSweep.ranOffWarning(java.util.Arrays.asList(lens, flatAbove), w, w), "the best is a lens");
+		assertEquals(null, OffsetSweep.bestSettled(java.util.Arrays.asList(far, flat), w, w));
+		assertTrue(OffsetSweep.ranOffWarning(java.util.Arrays.asList(far, flat), w, w).contains("every cell ran off"));
+	}
+
 	/** The two starts of each cell run side by side with threads > 1: the same rows as one after the other. */
 	@Test
 	void rowsDoNotDependOnTheThreadCount() {

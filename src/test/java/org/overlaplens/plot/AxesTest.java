@@ -22,6 +22,17 @@ class AxesTest {
 		assertEquals("0.002", Axes.format(0.002, t));
 	}
 
+	/** Issue 16: the arrow key was "0 px" for 0.05 px and "1 px" for 0.5 px (a lone value got 0 decimals). */
+	@Test
+	void aLoneValueKeepsItsLeadingDigit() {
+		assertEquals("0.05", Axes.format(0.05, new double[] { 0.05 }));
+		assertEquals("0.5", Axes.format(0.5, new double[] { 0.5 }));
+		assertEquals("0.002", Axes.format(0.002, new double[] { 0.002 }));
+		assertEquals("2", Axes.format(2, new double[] { 2 }));
+		assertEquals("200", Axes.format(200, new double[] { 200 }));
+		assertEquals("0", Axes.format(0, new double[] { 0 }));
+	}
+
 	@Test
 	void mapsDataToPixelsBothWaysUp() {
 		final Axes a = new Axes(100, 50, 200, 100).range(0, 10, 0, 5);

@@ -36,6 +36,21 @@ class HeatmapFigureTest {
 		assertEquals(true, red);
 	}
 
+	/** Issue 16: sweep cells that ran off are grey and do not stretch the colour scale of the others. */
+	@Test
+	void greyedCellsAreGreyAndLeftOutOfTheColourRange() {
+		final double[] xs = { -10, -5, 0, 5, 10 }, ys = { -5, 0, 5 };
+		final double[][][] v = new double[1][3][5];
+		for (int i = 0; i < 3; i++) for (int j = 0; j < 5; j++) v[0][i][j] = i * j;
+		v[0][2][4] = 1e6; // the cell that ran off
+		final boolean[][] off = new boolean[3][5];
+		off[2][4] = true;
+		final BufferedImage img = HeatmapFigure.draw("t", new String[] { "a" }, v, xs, ys, null, off);
+		// panel 0 from (46, 54), 22 px cells, dy = 5 (iy 2) in the top row; a point off the cross's diagonals
+		assertEquals(new Color(215, 215, 215).getRGB(), img.getRGB(46 + 4 * 22 + 11, 54 + 4));
+		assertEquals(HeatmapFigure.colour(1).getRGB(), img.getRGB(46 + 3 * 22 + 11, 54 + 4), "the highest cell left");
+	}
+
 	@Test
 	void colourFractionsStayDefinedOverTheWholeDoubleRange() {
 		assertEquals(1.0, HeatmapFigure.fraction(1e308, -1e308, 1e308));

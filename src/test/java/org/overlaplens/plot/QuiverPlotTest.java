@@ -30,34 +30,75 @@ class QuiverPlotTest {
 	@Test
 	void arrowsAreLongestAtTheCornersAndLeaveTheCentreAlmostEmpty() {
 		final BufferedImage img = radialField().cells(16).render(700, 700);
-		final Color blue = new Color(31, 119, 180);
-		final int plot = 700 - 110; // square tile: the plot area is 590 px wide, from (80, 40)
-		final int corner = Pixels.countIn(img, blue, 60, 80, 40, 80 + plot / 4, 40 + plot / 4);
-		final int centre = Pixels.countIn(img, blue, 60, 80 + 3 * plot / 8, 40 + 3 * plot / 8, 80 + 5 * plot / 8, 40 +
-			5 * plot / 8);
+		final int plot = 700 - 190; // square tile: the plot area is 510 px wide, from (80, 40); the colour bar right
+		final int corner = Pixels.chromatic(img, 80, 40, 80 + plot / 4, 40 + plot / 4);
+		final int centre = Pixels.chromatic(img, 80 + 3 * plot / 8, 40 + 3 * plot / 8, 80 + 5 * plot / 8, 40 + 5 * plot /
+			8);
 		assertTrue(corner > 2 * centre, corner + " corner vs " + centre + " centre pixels");
 	}
 
 	@Test
 	void unbinnedVectorsDrawToo() {
 		final BufferedImage img = radialField().cells(0).render(500, 500);
-		assertTrue(Pixels.count(img, new Color(31, 119, 180), 60) > 1000);
+		assertTrue(Pixels.chromatic(img, 80, 40, 80 + 310, 40 + 310) > 1000);
 	}
 
 	@Test
 	void aVectorAHairInsideTheTileCornerIsDrawnAndANaNPositionIsLeftOut() {
-		final Color blue = new Color(31, 119, 180);
 		final double w = 2048, h = 1536;
 		final double[] one = { -40 }; // pointing into the plot, which clips
 		final BufferedImage corner = new QuiverPlot("corner", w, h, new double[] { Math.nextDown(w) }, new double[] { Math
 			.nextDown(h) }, one, one).cells(24).render(500, 400);
-		assertTrue(Pixels.count(corner, blue, 60) > 10, "the corner vector's arrow");
+		assertTrue(plotArea(corner) > 10, "the corner vector's arrow");
 		// a NaN position used to land in cell 0 and turn that cell's mean (and its arrow) into NaN
 		final BufferedImage nan = new QuiverPlot("nan", w, h, new double[] { 10, Double.NaN }, new double[] { 10, 10 },
 			new double[] { 40, 40 }, new double[] { 40, 40 }).cells(24).render(500, 400);
 		final BufferedImage alone = new QuiverPlot("alone", w, h, new double[] { 10 }, new double[] { 10 }, new double[] {
 			40 }, new double[] { 40 }).cells(24).render(500, 400);
-		assertTrue(Pixels.count(alone, blue, 60) > 10);
-		assertEquals(Pixels.count(alone, blue, 60), Pixels.count(nan, blue, 60), "the NaN position is left out");
+		assertTrue(plotArea(alone) > 10);
+		assertEquals(plotArea(alone), plotArea(nan), "the NaN position is left out");
+	}
+
+	/** Issue 16: before and after on one magnification, so "after" looks as small as it is. */
+	@Test
+	void plotsOnOneScaleDrawATenTimesShorterVectorTenTimesShorter() {
+		final QuiverPlot big = one(1.0), small = one(0.1);
+		assertEquals(1.0, big.longest(), 1e-12);
+		final int[] b = arrowColumns(big.render(700, 700)), own = arrowColumns(small.render(700, 700)),
+			shared = arrowColumns(small.scale(big.longest()).render(700, 700));
+		final int lb = b[1] - b[0], lown = own[1] - own[0], lshared = shared[1] - shared[0];
+		// alone, each plot blows its longest arrow up to a tenth of the tile: the two look the same
+		assertEquals(lb, lown, 2, "own magnification");
+		assertEquals(lb / 10.0, lshared, 3, "one magnification: a tenth of the length (" + lb + " px vs " + lshared + ")");
+	}
+
+	/** Arrows are coloured by length: a short one darker (low end of the ramp) than the longest. */
+	@Test
+	void arrowsAreColouredByLength() {
+		final Color shortest = QuiverPlot.colour(0.05), longest = QuiverPlot.colour(1);
+		assertTrue(shortest.getGreen() < longest.getGreen() - 100, shortest + " vs " + longest);
+		final BufferedImage img = new QuiverPlot("two", 1000, 1000, new double[] { 200, 700 }, new double[] { 500, 500 },
+			new double[] { 5, 100 }, new double[] { 0, 0 }).cells(0).render(700, 700);
+		// the long arrow's shaft at x 700 -> 800 px in data (plot pixels 80 + 0.51 * x), row of y = 500
+		final int y = 40 + (int) Math.round(0.51 * 500), x = 80 + (int) Math.round(0.51 * 750);
+		final Color c = new Color(img.getRGB(x, y));
+		assertTrue(Math.abs(c.getGreen() - longest.getGreen()) < 40, "long arrow colour " + c + " vs " + longest);
+	}
+
+	/** One vector of length len (px) along +x in the middle of a 1000 px tile. */
+	private static QuiverPlot one(final double len) {
+		return new QuiverPlot("one", 1000, 1000, new double[] { 500 }, new double[] { 500 }, new double[] { len },
+			new double[] { 0 }).cells(0);
+	}
+
+	/** The arrow's first and last column in the plot area's middle rows (700 x 700: area 510 px from (80, 40)). */
+	private static int[] arrowColumns(final BufferedImage img) {
+		final int mid = 40 + 255;
+		return Pixels.chromaticColumns(img, 82, mid - 8, 80 + 508, mid + 8);
+	}
+
+	/** Coloured pixels inside the plot area of a 500 x 400 render of a 2048 x 1536 tile (310 x 232 px). */
+	private static int plotArea(final BufferedImage img) {
+		return Pixels.chromatic(img, 80, 40, 80 + 311, 40 + 233);
 	}
 }
