@@ -21,7 +21,7 @@ public final class OffsetSweep {
 		public final boolean converged;
 		public final int evaluations;
 
-		Row(final double dx, final double dy, final double k, final double xc, final double yc, final double d,
+		public Row(final double dx, final double dy, final double k, final double xc, final double yc, final double d,
 			final double objective, final boolean converged, final int evaluations)
 		{
 			this.dx = dx;

@@ -244,7 +244,7 @@ final class EstimateReport {
 	}
 
 	/** The verdict box: result.json's verdict, with a headline that says what it means for the project. */
-	private static void verdict(final HtmlReport r, final Map<?, ?> v, final String decision) {
+	static void verdict(final HtmlReport r, final Map<?, ?> v, final String decision) {
 		if (v == null) {
 			r.verdict("unknown", "this result.json has no verdict", java.util.Collections.<String> emptyList(), null);
 			return;
