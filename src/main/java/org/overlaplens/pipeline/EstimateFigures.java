@@ -77,7 +77,7 @@ final class EstimateFigures {
 		// one magnification and colour scale for both: "after" must look as small as it is
 		final QuiverPlot qb = new QuiverPlot("Residual vectors before correction (offsets only)", w, h, x, y, u0, v0),
 			qa = new QuiverPlot("Residual vectors after correction (" + model.type() + ")", w, h, x, y, u1, v1);
-		final double common = Math.max(qb.longest(), qa.longest());
+		final double common = Math.max(qb.typical(), qa.typical());
 		f.add("residuals_before.png", qb.scale(common).render(760, 570 * h / w + 110), "Disagreement of each match in " +
 			"the montage before correction, averaged on a grid and drawn at its position in the fixed tile of the pair; " +
 			"coloured by length");

@@ -39,8 +39,8 @@ final class EstimateReport {
 		model.add(Arrays.asList("parameter", "value", "standard error"));
 		final String[] names = fit.model.reportNames();
 		for (int i = 0; i < names.length; i++)
-			model.add(Arrays.asList(names[i] + unit(names[i]).replaceFirst("^ (.+)$", " ($1)"), g(fit.modelValues[i]), fit.modelStandardErrors == null ? "" : g(
-				fit.modelStandardErrors[i])));
+			model.add(Arrays.asList(names[i] + unit(names[i]).replaceFirst("^ (.+)$", " ($1)"), g(fit.modelValues[i]),
+				fit.modelStandardErrors == null ? "" : g(fit.modelStandardErrors[i])));
 		t.put("Model (" + fit.model.type() + ")", model);
 
 		final List<List<String>> res = new ArrayList<>();
@@ -184,7 +184,8 @@ final class EstimateReport {
 		else {
 			r.paragraph(String.format(Locale.ROOT, "4-way overlap of tiles %s, %.0f x %.0f px, matched with w = %s px " +
 				"and t = %s. dx, dy = fixed tile's point minus the other's, after the offsets (patch_stats.csv, " +
-				"band_regression.csv).", regionTiles(analyses, patches), analyses.region.rect(0).width(), analyses.region.rect(0).height(),
+				"band_regression.csv).", regionTiles(analyses, patches), analyses.region.rect(0).width(), analyses.region
+					.rect(0).height(),
 				fmt(o.analysisWindow), fmt(o.norm)));
 			figure(r, figures, "figure1_patch_stats.png");
 			for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {

@@ -14,7 +14,7 @@ import org.overlaplens.util.NumberText;
 
 /**
  * Residual vectors over a tile (image coordinates, y down): an arrow from each position in the direction
- * of its residual, magnified so that the longest one spans about a tenth of the tile, coloured by its length
+ * of its residual, magnified so that the 95th percentile spans about a tenth of the tile, coloured by its length
  * (colour bar on the right), with a key arrow. Many vectors are averaged on a grid first ({@link
  * #render(int, int)} with cells &gt; 0) so the field stays readable. Plots to be compared (before and after a
  * correction) share one magnification and colour scale through {@link #scale(double)}.
@@ -50,7 +50,7 @@ public final class QuiverPlot {
 
 	/**
 	 * The arrow length (px) that spans a tenth of the tile and tops the colour bar, instead of this plot's own
-	 * longest: give two plots the same value to draw them on one magnification.
+	 * {@link #typical()}: give two plots the same value to draw them on one magnification.
 	 */
 	public QuiverPlot scale(final double longestPx) {
 		reference = longestPx;
@@ -65,6 +65,22 @@ public final class QuiverPlot {
 			if (Double.isFinite(a[2][i]) && Double.isFinite(a[3][i])) longest = Math.max(longest, Math.hypot(a[2][i],
 				a[3][i]));
 		return longest;
+	}
+
+	/**
+	 * The 95th percentile of the arrows' lengths (px): the default scale, so that one outlier does not shrink
+	 * the field to dots (longer arrows are drawn longer, in the colour bar's top colour).
+	 */
+	public double typical() {
+		final double[][] a = arrows();
+		final double[] len = new double[a[2].length];
+		int n = 0;
+		for (int i = 0; i < len.length; i++)
+			if (Double.isFinite(a[2][i]) && Double.isFinite(a[3][i])) len[n++] = Math.hypot(a[2][i], a[3][i]);
+		if (n == 0) return 0;
+		final double[] v = java.util.Arrays.copyOf(len, n);
+		java.util.Arrays.sort(v);
+		return v[(int) Math.ceil(0.95 * (n - 1))];
 	}
 
 	/** {x, y, u, v} of the arrows drawn: the vectors, or their means per grid cell. */
@@ -110,7 +126,8 @@ public final class QuiverPlot {
 		final double[][] a = arrows();
 		final double[] px = a[0], py = a[1], pu = a[2], pv = a[3];
 		final double own = longest();
-		final double longest = reference > 0 && Double.isFinite(reference) ? reference : own;
+		final double typical = typical();
+		final double longest = reference > 0 && Double.isFinite(reference) ? reference : typical;
 		final BufferedImage img = Png.canvas(width, height);
 		final Graphics2D g = Png.graphics(img);
 		// keep the tile's aspect ratio inside the plot area; the colour bar on the right
@@ -119,14 +136,14 @@ public final class QuiverPlot {
 		final int pw = (int) Math.round(tileWidth * s), ph = (int) Math.round(tileHeight * s);
 		final Axes ax = new Axes(80, 40, pw, ph).range(0, tileWidth, 0, tileHeight).yDown();
 		ax.draw(g, title, "x (px)", "y (px)");
-		// magnification: the longest arrow spans a tenth of the tile; the scale arrow has a round length
+		// magnification: the scale's arrow (95th percentile) spans a tenth of the tile; the key has a round length
 		final double unit = longest > 0 ? nice(longest / 2) : 1;
 		final double mag = longest > 0 ? 0.1 * Math.max(tileWidth, tileHeight) / longest : 1;
 		ax.clip(g);
 		g.setStroke(new BasicStroke(1.4f));
 		for (int i = 0; i < px.length; i++)
 			if (Double.isFinite(pu[i]) && Double.isFinite(pv[i])) {
-				g.setColor(colour(longest > 0 ? Math.hypot(pu[i], pv[i]) / longest : 0));
+				g.setColor(colour(longest > 0 ? Math.min(1, Math.hypot(pu[i], pv[i]) / longest) : 0));
 				arrow(g, ax.px(px[i]), ax.py(py[i]), ax.px(px[i] + mag * pu[i]), ax.py(py[i] + mag * pv[i]));
 			}
 		g.setClip(null);
@@ -135,9 +152,10 @@ public final class QuiverPlot {
 		g.setColor(Color.BLACK);
 		arrow(g, ax0, ay0, ax0 + mag * unit * s, ay0);
 		g.setFont(Axes.LABEL);
-		g.drawString(String.format(Locale.ROOT, "%s px (arrows magnified %sx); longest %s px", Axes.format(unit,
-			new double[] { unit }), FieldMapFigure.magnification(mag), NumberText.significant(own, 2)), (float) (ax0 +
-				mag * unit * s + 10), (float) ay0 + 5);
+		final String key = String.format(Locale.ROOT, "%s px (arrows magnified %sx); longest %s px, 95%% up to %s px",
+			Axes.format(unit, new double[] { unit }), FieldMapFigure.magnification(mag), NumberText.significant(own, 2),
+			NumberText.significant(typical, 2));
+		g.drawString(key, (float) (ax0 + mag * unit * s + 10), (float) ay0 + 5);
 		g.dispose();
 		return img;
 	}
@@ -168,6 +186,8 @@ public final class QuiverPlot {
 		}
 		g.setFont(Axes.LABEL);
 		g.drawString("length (px)", x - 10, y - 8);
+		g.setFont(Axes.TICK);
+		g.drawString("longer: top colour", x - 30, y + h + 14);
 	}
 
 	private static void arrow(final Graphics2D g, final double x0, final double y0, final double x1, final double y1) {

@@ -42,8 +42,8 @@ public final class HtmlReport {
 	}
 
 	/**
-	 * The verdict box, first on the page (under the title, before the contents): decision (a CSS class too: apply, no_distortion, insufficient_data),
-	 * a headline, the reasons, and the next step; id "verdict" so a browser test can find it.
+	 * The verdict box, first on the page (under the title, before the contents): decision (a CSS class too:
+	 * apply, no_distortion, insufficient_data), a headline, the reasons, and the next step; id "verdict" so a browser test can find it.
 	 */
 	public HtmlReport verdict(final String decision, final String headline, final List<String> reasons,
 		final String nextStep)

@@ -26,4 +26,25 @@ class HtmlReportTest {
 		assertFalse(html.contains("<script"), "no scripts");
 		assertFalse(html.matches("(?s).*(src|href)=\"(http|file|/).*"), "no external resources");
 	}
+
+	@Test
+	void theVerdictComesUnderTheTitleBeforeTheContents() {
+		final HtmlReport r = new HtmlReport("t");
+		r.section("Result").paragraph("body");
+		r.verdict("no_distortion", "leave <it>", Arrays.asList("small", "not significant"), "nothing to do");
+		r.footer("Written by OverlapLens 1.0");
+		final String html = r.toHtml();
+		final int v = html.indexOf("<div id=\"verdict\" class=\"verdict no_distortion\">");
+		assertTrue(v > html.indexOf("</h1>") && v < html.indexOf("<ol>") && v < html.indexOf("<h2"), html);
+		assertTrue(html.contains("Verdict: <b>no_distortion</b> - leave &lt;it&gt;"));
+		assertTrue(html.contains("<li>not significant</li>") && html.contains("<b>Next step:</b> nothing to do"));
+		assertTrue(html.indexOf("<footer>Written by OverlapLens 1.0</footer>") > html.indexOf("body"));
+	}
+
+	@Test
+	void highlightedRowsStandOut() {
+		final String html = new HtmlReport("t").table(Arrays.asList("tile", "after"), Arrays.asList(Arrays.asList("a",
+			"0.2"), Arrays.asList("b", "3.1")), Collections.singleton(1)).toHtml();
+		assertTrue(html.contains("<tr><td>a</td>") && html.contains("<tr class=\"high\"><td>b</td>"), html);
+	}
 }
