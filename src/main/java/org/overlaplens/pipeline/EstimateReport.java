@@ -19,6 +19,7 @@ import org.overlaplens.report.HtmlReport;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.util.NumberText;
+import org.overlaplens.util.Software;
 
 /**
  * report.html of an estimate run and the tables it shares with Fiji's results tables: the verdict first, then
@@ -428,16 +429,17 @@ final class EstimateReport {
 		return names.isEmpty() ? label : String.join(" - ", names);
 	}
 
-	/** The software that wrote the page, from result.json's software {name, version, commit} where present. */
+	/**
+	 * The software that wrote the page: result.json's software {name, version, commit} (what --version
+	 * prints), or, for a result.json from before that key, the software running now.
+	 */
 	static String footer(final Map<String, Object> result) {
-		// result.json "software" comes from util.Software (helper "cli"); until it lands the package's manifest
 		if (result.get("software") instanceof Map) {
 			final Map<?, ?> s = (Map<?, ?>) result.get("software");
 			return "Written by " + s.get("name") + " " + s.get("version") + (s.get("commit") == null ? "" : " (commit " + s
 				.get("commit") + ")") + ".";
 		}
-		final String v = EstimateReport.class.getPackage().getImplementationVersion();
-		return "Written by OverlapLens " + (v == null ? "(development build)" : v) + ".";
+		return "Written by " + Software.running().describe() + ".";
 	}
 
 	/** The model's parameters with their standard errors, e.g. "K = 2.001e-11 +- 4e-15, xc = ...". */
