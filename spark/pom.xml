@@ -110,12 +110,35 @@
 				<artifactId>maven-compiler-plugin</artifactId>
 				<version>3.14.0</version>
 			</plugin>
+			<!-- A SPARK_HOME for the tests' local-cluster: executors are child JVMs started by Spark's launcher,
+			     which takes its class path from SPARK_HOME/jars (the job's own classes come from target/classes). -->
+			<plugin>
+				<artifactId>maven-dependency-plugin</artifactId>
+				<version>3.8.1</version>
+				<executions>
+					<execution>
+						<id>spark-home-for-tests</id>
+						<phase>process-test-resources</phase>
+						<goals>
+							<goal>copy-dependencies</goal>
+						</goals>
+						<configuration>
+							<outputDirectory>${project.build.directory}/spark-home/jars</outputDirectory>
+							<includeScope>runtime</includeScope>
+						</configuration>
+					</execution>
+				</executions>
+			</plugin>
 			<plugin>
 				<artifactId>maven-surefire-plugin</artifactId>
 				<version>3.5.3</version>
 				<configuration>
 					<argLine>-Xmx2g -Djava.awt.headless=true ${spark.addOpens}</argLine>
 					<trimStackTrace>true</trimStackTrace>
+					<environmentVariables>
+						<SPARK_HOME>${project.build.directory}/spark-home</SPARK_HOME>
+						<SPARK_SCALA_VERSION>${scala.binary.version}</SPARK_SCALA_VERSION>
+					</environmentVariables>
 				</configuration>
 			</plugin>
 			<plugin>

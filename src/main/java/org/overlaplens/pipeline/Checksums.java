@@ -10,12 +10,15 @@ import java.security.NoSuchAlgorithmException;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 
-/** SHA-256 of input files, so a report says exactly which data it was made from. */
-final class Checksums {
+/**
+ * SHA-256 of input files, so a report says exactly which data it was made from. Public for the Spark job, whose
+ * executors hash the images they read.
+ */
+public final class Checksums {
 
 	private Checksums() {}
 
-	static String sha256(final Path file) {
+	public static String sha256(final Path file) {
 		final MessageDigest md;
 		try {
 			md = MessageDigest.getInstance("SHA-256");

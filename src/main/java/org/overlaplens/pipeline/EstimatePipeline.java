@@ -99,8 +99,12 @@ public final class EstimatePipeline {
 		final List<Path> inputs = new ArrayList<>();
 		inputs.add(project.file);
 		for (final TrakEM2Patch p : patches) inputs.add(p.imagePath);
-		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1)) {
+		// a distributed backend hashes the images where it reads them
+		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1 && backend == null)) {
 			final LayerEstimate layer = estimateLayer(patches, tiles, overlaps);
+			if (layer.imageChecksums != null) for (int i = 0; i < patches.size(); i++) checksums.known(patches.get(i)
+				.imagePath, layer.imageChecksums[i]);
+			if (backend != null) timer.backend(backend.runInfo());
 			return EstimateOutputs.write(folder, o, project, sel, layer, checksums, timer, progress);
 		}
 	}
@@ -125,6 +129,7 @@ public final class EstimatePipeline {
 		try (MatchingBackend.Layer features = b.extract(patches, regions, sift, o.threads)) {
 			// a distributed backend may extract lazily, when the counts are asked for
 			r.featureCounts = features.featureCounts();
+			r.imageChecksums = features.imageChecksums();
 			if (!local) timer.stop();
 			// the local backend reports each tile as it is done; a distributed one has them all at once
 			if (!local) for (int i = 0; i < n; i++) progress.stage("features", featureLine(patches.get(i),

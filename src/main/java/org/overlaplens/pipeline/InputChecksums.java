@@ -76,6 +76,14 @@ final class InputChecksums implements AutoCloseable {
 		}
 	}
 
+	/**
+	 * A digest computed elsewhere (a Spark executor that read the file anyway); ignored while hashing in the
+	 * background, which hashes every file itself.
+	 */
+	void known(final Path file, final String sha256) {
+		if (parallel == null && sha256 != null) digests.putIfAbsent(file, CompletableFuture.completedFuture(sha256));
+	}
+
 	/** Seconds spent hashing (on whichever thread). */
 	double seconds() {
 		return busyNanos * 1e-9;

@@ -21,6 +21,8 @@ final class LayerEstimate {
 	final List<Overlap> overlaps;
 	/** Features found per tile, in its overlaps. */
 	int[] featureCounts;
+	/** The images' SHA-256 as the backend computed them where it read them, or null (hashed here). */
+	String[] imageChecksums;
 	/** Pair k's translation pre-estimate and each tile's offset correction (world px). */
 	List<TranslationEstimate> estimates;
 	double[][] shift;

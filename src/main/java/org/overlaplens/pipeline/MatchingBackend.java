@@ -1,6 +1,8 @@
 package org.overlaplens.pipeline;
 
+import java.util.Collections;
 import java.util.List;
+import java.util.Map;
 
 import org.overlaplens.match.Rect;
 import org.overlaplens.match.TileGeometry;
@@ -27,11 +29,24 @@ public interface MatchingBackend {
 	 */
 	Layer extract(List<TrakEM2Patch> patches, List<List<Rect>> regions, SiftParameters sift, int threads);
 
+	/** What run.json records about where the work ran (a cluster's executors and cores); empty by default. */
+	default Map<String, Object> runInfo() {
+		return Collections.emptyMap();
+	}
+
 	/** One layer's features, held wherever the backend keeps them, and the per-pair work on them. */
 	interface Layer extends AutoCloseable {
 
 		/** Features found per tile, in tile order. */
 		int[] featureCounts();
+
+		/**
+		 * The SHA-256 (hex, as {@link Checksums#sha256}) of each tile's image, in tile order, where the backend
+		 * read the images anyway; null (the default) has the driver hash them.
+		 */
+		default String[] imageChecksums() {
+			return null;
+		}
 
 		/**
 		 * The translation pre-estimate of each pair (pa[k], pb[k]) of tile indices, with

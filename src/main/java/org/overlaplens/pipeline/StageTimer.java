@@ -11,6 +11,8 @@ final class StageTimer {
 
 	private final Map<String, Double> seconds = new LinkedHashMap<>(), cpu = new LinkedHashMap<>(),
 		background = new LinkedHashMap<>();
+	/** Where the work ran (a Spark cluster's executors), from the matching backend; empty in this process. */
+	private final Map<String, Object> backend = new LinkedHashMap<>();
 	private String current;
 	private long since, cpuSince;
 	private final long start = System.nanoTime(), cpuStart = processCpuNanos();
@@ -45,6 +47,10 @@ final class StageTimer {
 		return -1;
 	}
 
+	void backend(final Map<String, Object> info) {
+		backend.putAll(info);
+	}
+
 	Map<String, Double> seconds() {
 		return seconds;
 	}
@@ -60,6 +66,7 @@ final class StageTimer {
 		m.put("background_seconds", new LinkedHashMap<>(background));
 		m.put("peak_heap_mb", peakHeapBytes() / 1048576.0);
 		m.put("max_heap_mb", Runtime.getRuntime().maxMemory() / 1048576.0);
+		if (!backend.isEmpty()) m.put("backend", new LinkedHashMap<>(backend));
 		return m;
 	}
 

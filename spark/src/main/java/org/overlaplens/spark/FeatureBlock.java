@@ -7,7 +7,10 @@ import java.util.List;
 
 import org.overlaplens.sift.Feature;
 
-/** One tile's features as flat arrays: what executors keep and shuffle between the extraction and the pairs. */
+/**
+ * One tile's features as flat arrays: what executors keep and shuffle between the extraction and the pairs; and
+ * the SHA-256 of its image, hashed by the executor that read it (result.json's image_sha256).
+ */
 final class FeatureBlock implements Serializable {
 
 	private static final long serialVersionUID = 1L;
@@ -17,9 +20,11 @@ final class FeatureBlock implements Serializable {
 	/** The descriptors one after another, {@code length} bytes each. */
 	final byte[] descriptors;
 	final int length;
+	final String imageSha256;
 
-	FeatureBlock(final int tile, final List<Feature> features) {
+	FeatureBlock(final int tile, final List<Feature> features, final String imageSha256) {
 		this.tile = tile;
+		this.imageSha256 = imageSha256;
 		final int n = features.size();
 		x = new double[n];
 		y = new double[n];

@@ -6,6 +6,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.function.Function;
+import java.util.function.ToIntFunction;
 
 import org.apache.spark.api.java.JavaSparkContext;
 import org.overlaplens.OverlapLensException;
@@ -23,6 +25,7 @@ import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import java.io.IOException;
 import java.nio.file.Files;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Parallel;
 
 /**
  * estimate on Spark: the single-machine {@link EstimatePipeline} with {@link SparkMatching} as its backend,
@@ -42,9 +45,20 @@ public final class SparkEstimate {
 	 * Every layer with two or more patches, each into DIR/layer-Z/ (the same outputs as estimate --layer Z),
 	 * then one model pooled over the layers (one camera): their matches with tile ids made unique per layer
 	 * ("Z/oid") fitted together, each layer's gauge fixed by its own fixed tile, into DIR/result.json and
-	 * DIR/matches.csv. Layers run one after another; within a layer all tiles and pairs are distributed.
+	 * DIR/matches.csv. Independent layers run at once where the cluster has cores for them ({@link
+	 * #layersInFlight}); within a layer all tiles and pairs are distributed.
 	 */
 	public static Pooled runAllLayers(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
+		return runAllLayers(o, progress, layers -> layersInFlight(sc, layers), lo -> run(sc, lo, progress));
+	}
+
+	/**
+	 * The same with each layer estimated by {@code layer} ({@code inFlight} of them at once): the tests pool
+	 * single-machine runs this way, to compare the cluster's pooled outputs with one machine's.
+	 */
+	static Pooled runAllLayers(final EstimateOptions o, final Progress progress,
+		final ToIntFunction<List<TrakEM2Layer>> inFlight, final Function<EstimateOptions, EstimateResult> layer)
+	{
 		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
 		if (o.tiles != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
 		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
@@ -66,7 +80,7 @@ public final class SparkEstimate {
 				AtomicFiles.describe(e));
 		}
 		try {
-			return pool(sc, o, progress);
+			return pool(o, progress, inFlight, layer);
 		}
 		catch (final RuntimeException e) {
 			try {
@@ -80,7 +94,9 @@ public final class SparkEstimate {
 		}
 	}
 
-	private static Pooled pool(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
+	private static Pooled pool(final EstimateOptions o, final Progress progress,
+		final ToIntFunction<List<TrakEM2Layer>> layersInFlight, final Function<EstimateOptions, EstimateResult> layer)
+	{
 		final List<TrakEM2Layer> layers = new ArrayList<>();
 		for (final TrakEM2Layer l : TrakEM2ProjectReader.read(o.project).layers())
 			if (l.patches().size() >= 2) layers.add(l);
@@ -92,12 +108,28 @@ public final class SparkEstimate {
 		final Map<String, int[]> sizes = new LinkedHashMap<>();
 		final Map<String, double[]> initial = new LinkedHashMap<>();
 		final List<String> fixed = new ArrayList<>();
+		final List<EstimateOptions> options = new ArrayList<>();
 		for (final TrakEM2Layer l : layers) {
 			final EstimateOptions lo = o.copy();
 			lo.layer = l.z;
 			lo.outDir = o.outDir.resolve(layerFolder(l.z));
-			progress.stage("layer", "z=" + fmt(l.z) + " -> " + lo.outDir);
-			final EstimateResult r = run(sc, lo, progress);
+			options.add(lo);
+		}
+		final int inFlight = layersInFlight.applyAsInt(layers);
+		if (inFlight > 1) progress.stage("layers", layers.size() + " layers, " + inFlight + " at a time");
+		// each layer is its own pipeline writing its own folder; they are pooled in layer order, so the
+		// result does not depend on which finished first
+		final List<EstimateResult> done = new ArrayList<>();
+		try (Parallel parallel = new Parallel(inFlight)) {
+			parallel.inOrder(layers.size(), i -> {
+				progress.stage("layer", "z=" + fmt(layers.get(i).z) + " -> " + options.get(i).outDir);
+				return layer.apply(options.get(i));
+			}, (i, r) -> done.add(r));
+		}
+		for (int i = 0; i < layers.size(); i++) {
+			final TrakEM2Layer l = layers.get(i);
+			final EstimateOptions lo = options.get(i);
+			final EstimateResult r = done.get(i);
 			results.add(r);
 			final Map<String, Object> s = new LinkedHashMap<>();
 			s.put("z", l.z);
@@ -120,6 +152,23 @@ public final class SparkEstimate {
 		progress.stage("pooled", fit.model.type() + " " + Arrays.toString(fit.model.reportNames()) + " = " + Arrays
 			.toString(fit.modelValues) + " -> " + o.outDir.resolve("result.json"));
 		return new Pooled(fit, results);
+	}
+
+	/** Setting for how many layers run at once (default: as many as fill the cluster's cores, at least 2). */
+	static final String LAYERS_IN_FLIGHT = "spark.overlaplens.layersInFlight";
+
+	/**
+	 * Layers run at once: a layer keeps at most one core per tile busy (SIFT, then its pairs) and leaves the
+	 * executors idle while the driver fits it, so enough layers to fill the cores, and at least two so one
+	 * layer's fit overlaps the next one's features.
+	 */
+	static int layersInFlight(final JavaSparkContext sc, final List<TrakEM2Layer> layers) {
+		int tiles = 1;
+		for (final TrakEM2Layer l : layers) tiles = Math.max(tiles, l.patches().size());
+		final int fill = Math.max(2, (sc.defaultParallelism() + tiles - 1) / tiles);
+		final int n = sc.getConf().getInt(LAYERS_IN_FLIGHT, fill);
+		if (n < 1) throw OverlapLensException.badOption("-D" + LAYERS_IN_FLIGHT + " must be 1 or more, not " + n);
+		return Math.min(n, layers.size());
 	}
 
 	/** The pooled fit and each layer's own run. */

@@ -18,7 +18,9 @@ import picocli.CommandLine;
 /**
  * The Spark job's command line: {@code [--master URL] [--app-name NAME] estimate PROJECT.xml --out DIR
  * [--all-layers] [estimate's options]}. Under spark-submit the master comes from spark-submit; run directly
- * ({@code java -jar}) it defaults to local[*]. estimate's options are parsed by the single-machine command.
+ * ({@code java -jar}) it defaults to local[*], and Spark's settings come as {@code -Dspark.*} (SparkConf reads
+ * them). On a cluster the job ships its own jar ({@link SparkCluster}); estimate's options are parsed by the
+ * single-machine command.
  */
 public final class SparkMain {
 
@@ -79,9 +81,14 @@ public final class SparkMain {
 		final SparkConf conf = new SparkConf().setAppName(appName);
 		if (master != null) conf.setMaster(master);
 		else if (!conf.contains("spark.master")) conf.setMaster("local[*]");
-		if (conf.get("spark.master").startsWith("local")) conf.setIfMissing("spark.ui.enabled", "false");
+		if (SparkCluster.inProcess(conf.get("spark.master"))) conf.setIfMissing("spark.ui.enabled", "false");
+		SparkCluster.shipThisJob(conf);
+		ExecutorLog.register(conf);
+		JavaSparkContext context = null;
 		try (JavaSparkContext sc = new JavaSparkContext(conf)) {
+			context = sc;
 			sc.setLogLevel("WARN");
+			SparkCluster.awaitExecutors(sc);
 			final Progress progress = Progress.console(out);
 			if (allLayers) {
 				final SparkEstimate.Pooled p = SparkEstimate.runAllLayers(sc, o, progress);
@@ -97,13 +104,20 @@ public final class SparkMain {
 		catch (final Exception | Error e) {
 			// Spark's own exceptions are checked ones thrown unchecked from Scala
 			if (debug) e.printStackTrace(err);
-			err.println("overlap-lens-spark estimate: " + message(e));
+			final String m = message(e);
+			err.println("overlap-lens-spark estimate: " + (isOurs(e) ? m : SparkCluster.explain(m, context)));
 			return 1;
 		}
 		finally {
 			out.flush();
 			err.flush();
 		}
+	}
+
+	private static boolean isOurs(final Throwable e) {
+		for (Throwable t = e; t != null; t = t.getCause())
+			if (t instanceof OverlapLensException) return true;
+		return false;
 	}
 
 	/** The OverlapLensException an executor threw (Spark wraps it), else the error itself, on one line. */

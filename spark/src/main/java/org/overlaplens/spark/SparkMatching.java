@@ -32,8 +32,9 @@ import scala.Tuple2;
  * {@link MatchingBackend} on Spark: one task per tile reads its image on an executor and runs SIFT in its
  * overlaps; the features stay on the executors (cached). Each pair's two feature sets are joined by pair
  * on an executor for the translation pre-estimate and, once the driver has solved the offsets, for the
- * window matching. Only estimates, matches and feature counts come back to the driver (and the features of
- * the first four tiles, which the report's analyses need).
+ * window matching. Only estimates, matches, feature counts and the images' checksums (hashed by the executor
+ * that read the image) come back to the driver (and the features of the first four tiles, which the report's
+ * analyses need).
  */
 public final class SparkMatching implements MatchingBackend {
 
@@ -41,6 +42,11 @@ public final class SparkMatching implements MatchingBackend {
 
 	public SparkMatching(final JavaSparkContext sc) {
 		this.sc = sc;
+	}
+
+	@Override
+	public Map<String, Object> runInfo() {
+		return SparkCluster.describe(sc);
 	}
 
 	@Override
@@ -65,9 +71,10 @@ public final class SparkMatching implements MatchingBackend {
 
 	/**
 	 * A Spark action; a failed job (Spark wraps what the executor threw) becomes the executor's
-	 * OverlapLensException (a bad image names its file), else one line saying the job failed.
+	 * OverlapLensException (a bad image names its file and the executor's host), else one line saying the job
+	 * failed, with the executors lost and where their logs are.
 	 */
-	static <T> T action(final java.util.function.Supplier<T> job) {
+	<T> T action(final java.util.function.Supplier<T> job) {
 		try {
 			return job.get();
 		}
@@ -75,7 +82,7 @@ public final class SparkMatching implements MatchingBackend {
 			for (Throwable t = e; t != null; t = t.getCause())
 				if (t instanceof OverlapLensException) throw new OverlapLensException(t.getMessage(), e);
 			final String m = e.getMessage() == null ? e.toString() : e.getMessage().split("\n")[0];
-			throw new OverlapLensException("the Spark job failed: " + m, e);
+			throw new OverlapLensException(SparkCluster.explain("the Spark job failed: " + m, sc), e);
 		}
 	}
 
@@ -84,6 +91,7 @@ public final class SparkMatching implements MatchingBackend {
 		final JavaPairRDD<Integer, FeatureBlock> features;
 		final int n;
 		int[] counts;
+		String[] checksums;
 
 		OnSpark(final JavaPairRDD<Integer, FeatureBlock> features, final int n) {
 			this.features = features;
@@ -94,14 +102,29 @@ public final class SparkMatching implements MatchingBackend {
 		public int[] featureCounts() {
 			if (counts == null) {
 				counts = new int[n];
-				for (final Map.Entry<Integer, Integer> e : action(() -> features.mapValues(FeatureBlock::size).collectAsMap()).entrySet())
-					counts[e.getKey()] = e.getValue();
+				checksums = new String[n];
+				for (final Map.Entry<Integer, Tuple2<Integer, String>> e : action(() -> features.mapValues(f -> new Tuple2<>(f
+					.size(), f.imageSha256)).collectAsMap()).entrySet()) {
+					counts[e.getKey()] = e.getValue()._1;
+					checksums[e.getKey()] = e.getValue()._2;
+				}
 			}
 			return counts.clone();
 		}
 
-		/** Both feature sets of every pair k (pa[k], pb[k]), side by side on an executor: (k, [a, b]). */
-		private JavaPairRDD<Integer, FeatureBlock[]> byPair(final int[] pa, final int[] pb) {
+		@Override
+		public String[] imageChecksums() {
+			featureCounts();
+			return checksums.clone();
+		}
+
+		/**
+		 * Both feature sets of every pair k (pa[k], pb[k]), side by side on an executor: (k, [a, b]), for one
+		 * action: the broadcast it needs is destroyed once {@code job} has run.
+		 */
+		private <T> T byPair(final int[] pa, final int[] pb, final java.util.function.Function<JavaPairRDD<Integer,
+			FeatureBlock[]>, T> job)
+		{
 			final int[][] pairsOf = new int[n][];
 			final int[] fill = new int[n];
 			for (int k = 0; k < pa.length; k++) {
@@ -117,15 +140,20 @@ public final class SparkMatching implements MatchingBackend {
 			final Broadcast<int[][]> pairs = sc.broadcast(pairsOf);
 			final int[] a = pa.clone();
 			final int partitions = Math.max(1, Math.min(pa.length, sc.defaultParallelism() * 4));
-			return features.flatMapToPair(t -> {
-				final List<Tuple2<Integer, FeatureBlock>> out = new ArrayList<>();
-				for (final int k : pairs.value()[t._1]) out.add(new Tuple2<>(k, t._2));
-				return out.iterator();
-			}).groupByKey(partitions).mapToPair(g -> {
-				final FeatureBlock[] ab = new FeatureBlock[2];
-				for (final FeatureBlock f : g._2) ab[f.tile == a[g._1] ? 0 : 1] = f;
-				return new Tuple2<>(g._1, ab);
-			});
+			try {
+				return action(() -> job.apply(features.flatMapToPair(t -> {
+					final List<Tuple2<Integer, FeatureBlock>> out = new ArrayList<>();
+					for (final int k : pairs.value()[t._1]) out.add(new Tuple2<>(k, t._2));
+					return out.iterator();
+				}).groupByKey(partitions).mapToPair(g -> {
+					final FeatureBlock[] ab = new FeatureBlock[2];
+					for (final FeatureBlock f : g._2) ab[f.tile == a[g._1] ? 0 : 1] = f;
+					return new Tuple2<>(g._1, ab);
+				})));
+			}
+			finally {
+				pairs.destroy();
+			}
 		}
 
 		@Override
@@ -134,7 +162,7 @@ public final class SparkMatching implements MatchingBackend {
 		{
 			final ArrayList<TileSpec> specs = TileSpec.of(tiles);
 			final int[] a = pa.clone(), b = pb.clone();
-			final Map<Integer, double[]> est = action(() -> byPair(pa, pb).mapToPair(p -> {
+			final Map<Integer, double[]> est = byPair(pa, pb, rdd -> rdd.mapToPair(p -> {
 				final int k = p._1;
 				final TranslationEstimate e = new TranslationEstimator().tolerance(tolerance).norm(norm).estimate(
 					new FeatureIndex(p._2[0].features()), specs.get(a[k]).geometry(), new FeatureIndex(p._2[1].features()),
@@ -155,7 +183,7 @@ public final class SparkMatching implements MatchingBackend {
 		{
 			final ArrayList<TileSpec> specs = TileSpec.of(placed);
 			final int[] a = pa.clone(), b = pb.clone();
-			final Map<Integer, double[]> got = action(() -> byPair(pa, pb).mapToPair(p -> {
+			final Map<Integer, double[]> got = byPair(pa, pb, rdd -> rdd.mapToPair(p -> {
 				final int k = p._1;
 				final List<Feature> fa = p._2[0].features(), fb = p._2[1].features();
 				final PairMatches pm = new PairMatches(a[k], b[k], new WindowMatcher().window(window).norm(norm).threads(

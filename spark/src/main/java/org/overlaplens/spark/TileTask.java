@@ -1,11 +1,15 @@
 package org.overlaplens.spark;
 
 import java.io.Serializable;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.Rect;
+import org.overlaplens.pipeline.Checksums;
 import org.overlaplens.pipeline.TileFeatures;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
@@ -42,12 +46,22 @@ final class TileTask implements Serializable {
 		}
 	}
 
-	/** The same SIFT call as the single-machine estimate; results do not depend on {@code threads}. */
+	/**
+	 * The same SIFT call as the single-machine estimate (results do not depend on {@code threads}), and the
+	 * image's SHA-256 while it is at hand. A bad or missing image names the executor and its host.
+	 */
 	FeatureBlock extract(final SiftParameters sift, final int threads) {
 		final List<Rect> rects = new ArrayList<>();
 		for (final double[] r : regions) rects.add(new Rect(r[0], r[1], r[2], r[3]));
-		final List<Feature> f = TileFeatures.extract(Paths.get(image), slice, width, height, min, max, rects, sift,
-			threads);
-		return new FeatureBlock(tile, f);
+		final Path file = Paths.get(image);
+		try {
+			final List<Feature> f = TileFeatures.extract(file, slice, width, height, min, max, rects, sift, threads);
+			return new FeatureBlock(tile, f, Checksums.sha256(file));
+		}
+		catch (final OverlapLensException e) {
+			throw new OverlapLensException(e.kind(), e.getMessage() + " (" + SparkCluster.thisExecutor() + (Files
+				.isRegularFile(file) ? "" : "; every executor must see the project's images under the paths the project " +
+					"names, e.g. on a shared file system") + ")", e);
+		}
 	}
 }

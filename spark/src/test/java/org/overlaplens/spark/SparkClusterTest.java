@@ -1,0 +1,161 @@
+package org.overlaplens.spark;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicReference;
+
+import org.apache.spark.SparkConf;
+import org.apache.spark.scheduler.SparkListener;
+import org.apache.spark.scheduler.SparkListenerTaskStart;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.pipeline.EstimateOptions;
+import org.overlaplens.pipeline.EstimatePipeline;
+import org.overlaplens.pipeline.Progress;
+import org.overlaplens.util.Json;
+
+/**
+ * The job on a real cluster: Spark's local-cluster[2,1,1024] (a master and two workers in this JVM, each
+ * executor a child JVM launched from SPARK_HOME, which the build makes under target/spark-home) gives one
+ * machine's matches.csv and result.json byte for byte, for one layer and for --all-layers (each layer and the
+ * pooled model), the latter with an executor killed while it works; run.json says which executors with how
+ * many cores did the work. Skipped without SPARK_HOME (an IDE's run; the build sets it).
+ */
+class SparkClusterTest {
+
+	static final String CLUSTER = "local-cluster[2,1,1024]";
+
+	@TempDir
+	static Path dir;
+
+	static Path project;
+
+	@BeforeAll
+	static void render() throws Exception {
+		final String home = System.getenv("SPARK_HOME");
+		assumeTrue(home != null && Files.isDirectory(Paths.get(home, "jars")),
+			"SPARK_HOME with jars/ is not set: local-cluster executors cannot start (mvn test sets it)");
+		project = TwoLayerProject.make(dir, 1024);
+	}
+
+	static int job(final StringWriter err, final String... args) {
+		return SparkMain.run(args, new PrintWriter(new StringWriter(), true), new PrintWriter(err, true));
+	}
+
+	static EstimateOptions options(final Path out) {
+		final EstimateOptions o = new EstimateOptions();
+		o.project = project;
+		o.outDir = out;
+		o.threads = 2;
+		return o;
+	}
+
+	@Test
+	void oneLayerOnTheClusterGivesOneMachinesAnswer() throws Exception {
+		final StringWriter err = new StringWriter();
+		final Path spark = dir.resolve("cluster-one");
+		assertEquals(0, job(err, "--master", CLUSTER, "estimate", project.toString(), "--out", spark.toString()), err
+			.toString());
+		final Path one = dir.resolve("one-machine");
+		new EstimatePipeline(options(one), Progress.NONE).run();
+		sameBytes(one, spark, "matches.csv");
+		sameBytes(one, spark, "result.json");
+		final Map<String, Object> backend = backend(spark);
+		assertEquals(CLUSTER, backend.get("spark_master"));
+		assertEquals(2, ((Number) backend.get("executor_cores")).intValue(), backend.toString());
+		assertEquals(2, ((List<?>) backend.get("executors")).size(), backend.toString());
+	}
+
+	@Test
+	void allLayersSurviveAnExecutorKilledMidRun() throws Exception {
+		final StringWriter err = new StringWriter();
+		final Path spark = dir.resolve("cluster-all");
+		KillAnExecutor.killed.set(null);
+		System.setProperty("spark.extraListeners", KillAnExecutor.class.getName());
+		try {
+			assertEquals(0, job(err, "--master", CLUSTER, "estimate", project.toString(), "--out", spark.toString(),
+				"--all-layers"), err.toString());
+		}
+		finally {
+			System.clearProperty("spark.extraListeners");
+		}
+		assertTrue(KillAnExecutor.killed.get() != null, "an executor was killed during the run");
+		// one machine, layer by layer, pooled the same way
+		final Path one = dir.resolve("one-machine-all");
+		SparkEstimate.runAllLayers(options(one), Progress.NONE, layers -> 1, lo -> new EstimatePipeline(lo,
+			Progress.NONE).run());
+		for (final double z : new double[] { 0, 1 }) {
+			final String layer = SparkEstimate.layerFolder(z);
+			sameBytes(one.resolve(layer), spark.resolve(layer), "matches.csv");
+			sameBytes(one.resolve(layer), spark.resolve(layer), "result.json");
+		}
+		sameBytes(one, spark, "matches.csv");
+		sameBytes(one, spark, "result.json");
+		assertFalse(Files.exists(spark.resolve("error.txt")), "error.txt");
+	}
+
+	/**
+	 * Kills one executor's JVM (a child of this one, where local-cluster's workers live) shortly after the
+	 * run's first task started: Spark must rerun what was lost on it, and the answer must not change.
+	 */
+	public static final class KillAnExecutor extends SparkListener {
+
+		static final AtomicReference<String> killed = new AtomicReference<>();
+		private final AtomicBoolean armed = new AtomicBoolean(true);
+
+		public KillAnExecutor(final SparkConf conf) {}
+
+		@Override
+		public void onTaskStart(final SparkListenerTaskStart e) {
+			if (!armed.getAndSet(false)) return;
+			final String executor = e.taskInfo().executorId();
+			final Thread t = new Thread(() -> {
+				try {
+					Thread.sleep(300);
+				}
+				catch (final InterruptedException x) {
+					return;
+				}
+				ProcessHandle.current().descendants().filter(p -> {
+					final Optional<String> c = p.info().commandLine();
+					return c.isPresent() && c.get().contains("CoarseGrainedExecutorBackend") && c.get().contains(
+						"--executor-id " + executor + " ");
+				}).findFirst().ifPresent(p -> {
+					p.destroyForcibly();
+					killed.set(executor);
+				});
+			}, "kill-an-executor");
+			t.setDaemon(true);
+			t.start();
+		}
+	}
+
+	@SuppressWarnings("unchecked")
+	private static Map<String, Object> backend(final Path out) throws Exception {
+		final Map<String, Object> r = (Map<String, Object>) Json.parse(text(out.resolve("run.json")));
+		return (Map<String, Object>) r.get("backend");
+	}
+
+	private static void sameBytes(final Path one, final Path spark, final String file) throws Exception {
+		assertTrue(Files.exists(spark.resolve(file)), spark.resolve(file) + " exists");
+		assertEquals(text(one.resolve(file)), text(spark.resolve(file)), spark.resolve(file) + " as one machine's");
+	}
+
+	private static String text(final Path p) throws Exception {
+		return new String(Files.readAllBytes(p), StandardCharsets.UTF_8);
+	}
+}
