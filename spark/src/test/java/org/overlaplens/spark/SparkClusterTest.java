@@ -47,9 +47,37 @@ class SparkClusterTest {
 	@BeforeAll
 	static void render() throws Exception {
 		final String home = System.getenv("SPARK_HOME");
-		assumeTrue(home != null && Files.isDirectory(Paths.get(home, "jars")),
+		if (home != null && Files.isDirectory(Paths.get(home, "jars"))) project = LayeredProject.make(dir, 512);
+	}
+
+	static void assumeSparkHome() {
+		assumeTrue(project != null,
 			"SPARK_HOME with jars/ is not set: local-cluster executors cannot start (mvn test sets it)");
-		project = TwoLayerProject.make(dir, 1024);
+	}
+
+	@Test
+	void onlyLocalAndLocalNRunInProcess() {
+		for (final String m : new String[] { "local", "local[2]", "local[*]", "local[2,3]" })
+			assertTrue(SparkCluster.inProcess(m), m);
+		for (final String m : new String[] { CLUSTER, "spark://host:7077", "yarn" })
+			assertFalse(SparkCluster.inProcess(m), m);
+	}
+
+	@Test
+	void theJobShipsItselfToAClusterOnly() throws Exception {
+		final String self = Paths.get(SparkCluster.class.getProtectionDomain().getCodeSource().getLocation().toURI())
+			.toString();
+		final SparkConf local = new SparkConf(false).setMaster("local[2]");
+		SparkCluster.shipThisJob(local);
+		assertFalse(local.contains("spark.jars") || local.contains("spark.executor.extraClassPath"), local
+			.toDebugString());
+		final SparkConf cluster = new SparkConf(false).setMaster("spark://host:7077").set("spark.jars", "/x/other.jar");
+		SparkCluster.shipThisJob(cluster);
+		// from the build's classes folder: onto the executors' class path; from the jar: into spark.jars
+		final String shipped = cluster.get("spark.executor.extraClassPath", "") + "," + cluster.get("spark.jars");
+		assertTrue(shipped.contains(self), shipped);
+		assertTrue(cluster.get("spark.jars").startsWith("/x/other.jar"), "the user's jars stay: " + cluster.get(
+			"spark.jars"));
 	}
 
 	static int job(final StringWriter err, final String... args) {
@@ -66,6 +94,7 @@ class SparkClusterTest {
 
 	@Test
 	void oneLayerOnTheClusterGivesOneMachinesAnswer() throws Exception {
+		assumeSparkHome();
 		final StringWriter err = new StringWriter();
 		final Path spark = dir.resolve("cluster-one");
 		assertEquals(0, job(err, "--master", CLUSTER, "estimate", project.toString(), "--out", spark.toString()), err
@@ -82,6 +111,7 @@ class SparkClusterTest {
 
 	@Test
 	void allLayersSurviveAnExecutorKilledMidRun() throws Exception {
+		assumeSparkHome();
 		final StringWriter err = new StringWriter();
 		final Path spark = dir.resolve("cluster-all");
 		KillAnExecutor.killed.set(null);
@@ -106,6 +136,11 @@ class SparkClusterTest {
 		sameBytes(one, spark, "matches.csv");
 		sameBytes(one, spark, "result.json");
 		assertFalse(Files.exists(spark.resolve("error.txt")), "error.txt");
+		// the driver heard of the loss: the layers' run.json list it
+		boolean recorded = false;
+		for (final double z : new double[] { 0, 1 })
+			recorded |= backend(spark.resolve(SparkEstimate.layerFolder(z))).containsKey("executors_lost");
+		assertTrue(recorded, "run.json records the executor lost");
 	}
 
 	/**
@@ -152,6 +187,8 @@ class SparkClusterTest {
 
 	private static void sameBytes(final Path one, final Path spark, final String file) throws Exception {
 		assertTrue(Files.exists(spark.resolve(file)), spark.resolve(file) + " exists");
+		if (file.equals("matches.csv")) assertTrue(Files.readAllLines(one.resolve(file)).size() > 100, one.resolve(file) +
+			" has matches to compare");
 		assertEquals(text(one.resolve(file)), text(spark.resolve(file)), spark.resolve(file) + " as one machine's");
 	}
 

@@ -36,7 +36,7 @@ class SparkEstimateTest {
 
 	@BeforeAll
 	static void render() throws Exception {
-		project = TwoLayerProject.make(dir, 1024);
+		project = LayeredProject.make(dir, 1024);
 	}
 
 	/** The single-machine estimate into DIR/name. */
@@ -105,7 +105,7 @@ class SparkEstimateTest {
 	void aBadImageReadOnAnExecutorIsReportedOnOneLine() throws Exception {
 		final Path bad = dir.resolve("bad");
 		Files.createDirectories(bad);
-		try (java.util.stream.Stream<Path> files = Files.list(project.getParent())) {
+		try (java.util.stream.Stream<Path> files = Files.list(project.getParent().resolve("m0"))) {
 			for (final Path f : (Iterable<Path>) files::iterator)
 				if (Files.isRegularFile(f)) Files.copy(f, bad.resolve(f.getFileName().toString()));
 		}
