@@ -143,6 +143,27 @@ class SparkClusterTest {
 		assertTrue(recorded, "run.json records the executor lost");
 	}
 
+	@Test
+	void aClusterWithNoRoomForAnExecutorFailsInTimeSayingWhatToCheck() {
+		assumeSparkHome();
+		final StringWriter err = new StringWriter();
+		// executors of 2 cores on workers of 1: Spark alone would wait for ever ("Initial job has not accepted
+		// any resources")
+		System.setProperty("spark.executor.cores", "2");
+		System.setProperty(SparkCluster.EXECUTOR_TIMEOUT, "5");
+		try {
+			assertEquals(1, job(err, "--master", CLUSTER, "estimate", project.toString(), "--out", dir.resolve(
+				"no-room").toString()));
+		}
+		finally {
+			System.clearProperty("spark.executor.cores");
+			System.clearProperty(SparkCluster.EXECUTOR_TIMEOUT);
+		}
+		final String e = err.toString();
+		assertTrue(e.contains("no executor accepted the application in 5 s") && e.contains("/stderr"), e);
+		assertEquals(1, e.trim().split("\n").length, "one line: " + e);
+	}
+
 	/**
 	 * Kills one executor's JVM (a child of this one, where local-cluster's workers live) shortly after the
 	 * run's first task started: Spark must rerun what was lost on it, and the answer must not change.
