@@ -36,6 +36,17 @@ class InputChecksumsTest {
 	}
 
 	@Test
+	void aDigestComputedElsewhereIsTakenAsItIsAndTheFileIsNotRead() {
+		// a file that is not there: reading it would fail, so the digest can only come from known()
+		final Path remote = dir.resolve("on-an-executor.tif");
+		try (InputChecksums c = new InputChecksums(Collections.singletonList(remote), false)) {
+			c.known(remote, "00ff");
+			assertEquals("00ff", c.get(remote));
+			assertEquals(0, c.seconds());
+		}
+	}
+
+	@Test
 	void aMissingFileFailsWithItsName() {
 		final Path gone = dir.resolve("gone.tif");
 		for (final boolean background : new boolean[] { true, false }) {
