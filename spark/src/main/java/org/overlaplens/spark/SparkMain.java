@@ -25,7 +25,8 @@ import picocli.CommandLine;
 public final class SparkMain {
 
 	static final String USAGE = "usage: overlap-lens-spark [--master URL] [--app-name NAME] estimate PROJECT.xml " +
-		"--out DIR [--all-layers] [estimate options, see: estimate --help]";
+		"--out DIR [--all-layers] [estimate options, see: estimate --help]; Spark settings as -Dspark.* before -jar " +
+		"(-Dspark.executor.memory=3g, -Dspark.overlaplens.executorTimeout=120 s, -Dspark.overlaplens.layersInFlight=N)";
 
 	private SparkMain() {}
 
