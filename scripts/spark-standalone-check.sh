@@ -7,8 +7,8 @@
 #   2. --all-layers with one executor killed (kill -9) while the job runs: every layer's matches.csv and
 #      result.json as `overlap-lens.jar estimate --layer Z`, and the pooled DIR/result.json and matches.csv
 #      as the same job on local[2] (one JVM).
-# Exits non-zero on any difference. Took 9 minutes with 1024 px tiles on 2 cores at load 20 (other jobs);
-# the default 512 px tiles take about half; .ci/run calls it.
+# Exits non-zero on any difference. With the default 512 px tiles: 3.7 min on 2 cores at load 4-10, 8.3 min
+# at load 20-27 (other jobs); 1024 px tiles: 9 min at load 20. .ci/run calls it.
 # Usage: scripts/spark-standalone-check.sh [TILE_PX]   (after: mvn install -DskipTests; cd spark && mvn verify)
 set -euo pipefail
 cd "$(dirname "$0")/.."
