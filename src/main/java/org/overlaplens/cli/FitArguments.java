@@ -13,7 +13,7 @@ public final class FitArguments {
 	private static final FitOptions DEFAULTS = new FitOptions();
 
 	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto (auto: " +
-		"the family with the lowest held-out residual; default: ${DEFAULT-VALUE}).")
+		"chosen by spatial cross-validation over tile blocks, the simplest within noise of the best, polynomial degree 2..--degree; default: ${DEFAULT-VALUE}).")
 	String model = DEFAULTS.model.toString();
 
 	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
@@ -27,8 +27,8 @@ public final class FitArguments {
 	@Option(names = "--lambda", paramLabel = "L", description = "Regularizer weight (default: ${DEFAULT-VALUE}).")
 	double lambda = DEFAULTS.lambda;
 
-	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine placement " +
-		"per tile (default: ${DEFAULT-VALUE}).")
+	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine|auto placement " +
+		"per tile (auto: chosen as --model auto chooses; default: ${DEFAULT-VALUE}).")
 	String tileModel = DEFAULTS.tileModel.toString();
 
 	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the polynomial model and of the " +

@@ -10,7 +10,7 @@ import org.overlaplens.util.Choices;
  */
 public final class FitOptions implements Cloneable {
 
-	/** One family, or auto (lowest held-out residual). */
+	/** One family, or auto (chosen by spatial cross-validation, {@link ModelSelection}). */
 	public ModelChoice model = ModelChoice.DIVISION;
 	/** reprojection (default) or paper (the report's D, eq. 3-6, Nelder-Mead, offsets fixed). */
 	public Objective objective = Objective.REPROJECTION;
@@ -18,6 +18,8 @@ public final class FitOptions implements Cloneable {
 	public Regularizer regularizer = Regularizer.NONE;
 	public double lambda = 1;
 	public TilePlacement tileModel = TilePlacement.TRANSLATION;
+	/** {@code --tile-model auto}: the placement is chosen as the model is ({@link ModelSelection}). */
+	public boolean tileModelAuto = false;
 	/** Polynomial degree (of the polynomial family and of the NonLinearTransform written to TrakEM2). */
 	public int degree = 5;
 	/** k of the k-fold held-out residual; 0 or 1 skips it (the command line asks for 2..{@link #MAX_FOLDS}). */
@@ -28,8 +30,6 @@ public final class FitOptions implements Cloneable {
 	/** Huber threshold in robust sigmas. */
 	public double huberSigma = 2;
 	public int maxRobustRounds = 8;
-	/** Near-tie margin of --model auto: a simpler family wins when within this fraction of the best. */
-	public double autoTie = 0.02;
 	/** Threads for the estimator's passes over the matches; the result does not depend on it. */
 	public int threads = 1;
 
@@ -53,7 +53,8 @@ public final class FitOptions implements Cloneable {
 
 	/**
 	 * Sets the four options that are words, as the command line and the Fiji command spell them; an unknown
-	 * word is refused with one line naming the option and the words it takes.
+	 * word is refused with one line naming the option and the words it takes. The tile model may also be
+	 * {@link #TILE_MODEL_AUTO}.
 	 */
 	public void parseChoices(final String model, final String objective, final String regularizer,
 		final String tileModel)
@@ -61,7 +62,20 @@ public final class FitOptions implements Cloneable {
 		this.model = Choices.parse("--model", model, ModelChoice.values());
 		this.objective = Choices.parse("--objective", objective, Objective.values());
 		this.regularizer = Choices.parse("--regularizer", regularizer, Regularizer.values());
-		this.tileModel = Choices.parse("--tile-model", tileModel, TilePlacement.values());
+		this.tileModelAuto = TILE_MODEL_AUTO.equals(tileModel);
+		final TilePlacement t = tileModelAuto ? TilePlacement.TRANSLATION : Choices.find(TilePlacement.values(),
+			tileModel);
+		if (t == null) throw OverlapLensException.badOption("--tile-model '" + tileModel + "': expected one of " + String
+			.join(", ", Choices.labels(TilePlacement.values())) + ", " + TILE_MODEL_AUTO);
+		this.tileModel = t;
+	}
+
+	/** The {@code --tile-model} word that asks for the placement to be chosen. */
+	public static final String TILE_MODEL_AUTO = "auto";
+
+	/** The tile model as the command line spells it: a placement, or auto. */
+	public String tileModelLabel() {
+		return tileModelAuto ? TILE_MODEL_AUTO : tileModel.label();
 	}
 
 	/** An independent copy (every field is a value). */

@@ -17,8 +17,8 @@ import org.overlaplens.util.Parallel;
  * {@link ReprojectionProblem} of the model family, runs the chosen {@link Estimator} (the raw-pixel
  * reprojection objective by robust Levenberg-Marquardt, {@link ReprojectionEstimator}, or the report's
  * mean-distance objective by Nelder-Mead, {@link MeanDistanceEstimator}) and summarises its solution
- * ({@link FitSummary}); under {@code --model auto} it does so for every family and keeps the simplest of
- * those whose held-out residual is within a near-tie of the best.
+ * ({@link FitSummary}); under {@code --model auto} (or {@code --tile-model auto}) {@link ModelSelection}
+ * does so for every candidate and chooses by spatial cross-validation.
  */
 public final class LensEstimator {
 
@@ -66,53 +66,10 @@ public final class LensEstimator {
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);
 		try (Parallel parallel = new Parallel(options.threads)) {
-			if (options.model == ModelChoice.AUTO) return auto(data, options, parallel);
+			if (options.model == ModelChoice.AUTO || options.tileModelAuto) return ModelSelection.choose(data, options,
+				parallel);
 			return fitFamily(data, options, options.model.family(), null, options.folds, parallel);
 		}
-	}
-
-	/** Every family, each with k-fold (5 folds unless options say 2 or more): the simplest near-best wins. */
-	static LensFit auto(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
-		if (o.objective != Objective.REPROJECTION)
-			throw OverlapLensException.badOption("--model auto needs the reprojection objective");
-		final int folds = o.folds < 2 ? 5 : o.folds;
-		final List<LensFit.Candidate> cands = new ArrayList<>();
-		final List<LensFit> fits = new ArrayList<>();
-		LensFit division = null;
-		OverlapLensException.Kind firstRefusal = null; // the kind of the error the first family's refusal quotes
-		for (final LensFamily family : LensFamily.values()) {
-			try {
-				// division2 nests division: start it from division's optimum (K2 = 0), which saves
-				// the slow crawl along its nearly degenerate K1-K2 valley
-				double[] start = null;
-				if (family == LensFamily.DIVISION2 && division != null) {
-					final double[] d = division.model.parameters();
-					start = new double[] { d[0], 0, d[1], d[2] };
-				}
-				final LensFit f = fitFamily(data, o, family, start, folds, parallel);
-				if (family == LensFamily.DIVISION) division = f;
-				fits.add(f);
-				cands.add(new LensFit.Candidate(family.toString(), f.model.parameterCount(), f.heldout.rms, f.after.rms, f.inliers,
-					null));
-			}
-			catch (final OverlapLensException e) {
-				if (fits.isEmpty()) firstRefusal = e.kind();
-				fits.add(null);
-				cands.add(new LensFit.Candidate(family.toString(), template(family, data.width, data.height, o.degree)
-					.parameterCount(), Double.NaN, Double.NaN, 0, e.getMessage()));
-			}
-		}
-		double best = Double.POSITIVE_INFINITY;
-		for (final LensFit.Candidate c : cands) if (c.refused == null) best = Math.min(best, c.heldoutRms);
-		int pick = -1;
-		for (int i = 0; i < cands.size(); i++) {
-			final LensFit.Candidate c = cands.get(i);
-			if (c.refused != null || c.heldoutRms > best * (1 + o.autoTie)) continue;
-			if (pick < 0 || c.parameters < cands.get(pick).parameters) pick = i;
-		}
-		if (pick < 0) throw new OverlapLensException(firstRefusal, "no model family could be fitted: " + cands.get(0)
-			.refused);
-		return fits.get(pick).withCandidates(cands);
 	}
 
 	/** The identity model of a family. */

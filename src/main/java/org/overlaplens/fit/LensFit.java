@@ -36,27 +36,43 @@ public final class LensFit {
 	/** The mean-distance objective's final mean D (eq. 3) in px, NaN for reprojection. */
 	public final double meanDistance;
 	public final List<String> warnings;
-	/** --model auto: every family tried; else just this one. */
+	/** --model auto: every candidate tried; else just this one. */
 	public final List<Candidate> candidates;
+	/** What --model auto / --tile-model auto tried and why it chose this fit; null otherwise. */
+	public final ModelChoiceRecord modelChoice;
 
-	/** One family's figures under --model auto. */
+	/** One candidate's figures under --model auto. */
 	public static final class Candidate {
 		public final String type;
+		/** The polynomial's degree; 0 for the other families. */
+		public final int degree;
 		public final int parameters;
+		/** Under --model auto the spatial cross-validation's held-out rms ({@link ModelSelection}). */
 		public final double heldoutRms, afterRms;
 		public final int inliers;
 		/** Null when usable, else why it was refused. */
 		public final String refused;
+		/** Whether this candidate is the fit. */
+		public final boolean chosen;
 
+		/** The fit's only candidate. */
 		public Candidate(final String type, final int parameters, final double heldoutRms, final double afterRms,
 			final int inliers, final String refused)
 		{
+			this(type, 0, parameters, heldoutRms, afterRms, inliers, refused, true);
+		}
+
+		public Candidate(final String type, final int degree, final int parameters, final double heldoutRms,
+			final double afterRms, final int inliers, final String refused, final boolean chosen)
+		{
 			this.type = type;
+			this.degree = degree;
 			this.parameters = parameters;
 			this.heldoutRms = heldoutRms;
 			this.afterRms = afterRms;
 			this.inliers = inliers;
 			this.refused = refused;
+			this.chosen = chosen;
 		}
 	}
 
@@ -121,6 +137,13 @@ public final class LensFit {
 	LensFit(final ModelEstimate m, final TileEstimate t, final Residuals r, final String objective,
 		final double meanDistance, final List<String> warnings, final List<Candidate> candidates)
 	{
+		this(m, t, r, objective, meanDistance, warnings, candidates, null);
+	}
+
+	private LensFit(final ModelEstimate m, final TileEstimate t, final Residuals r, final String objective,
+		final double meanDistance, final List<String> warnings, final List<Candidate> candidates,
+		final ModelChoiceRecord modelChoice)
+	{
 		this.model = m.model;
 		this.modelValues = m.values;
 		this.modelStandardErrors = m.standardErrors;
@@ -143,12 +166,14 @@ public final class LensFit {
 		this.meanDistance = meanDistance;
 		this.warnings = warnings;
 		this.candidates = candidates;
+		this.modelChoice = modelChoice;
 	}
 
-	/** This fit with another list of candidates (--model auto). */
-	LensFit withCandidates(final List<Candidate> c) {
+	/** This fit with another list of candidates and the record of its choice (--model / --tile-model auto). */
+	LensFit withChoice(final List<Candidate> c, final ModelChoiceRecord record) {
 		return new LensFit(new ModelEstimate(model, modelValues, modelStandardErrors, modelCorrelation,
 			conditionNumber, correctionUncertainty), new TileEstimate(tileModel, tiles, fixedTile, placements, offsets, offsetStandardErrors),
-			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c);
+			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c,
+			record);
 	}
 }

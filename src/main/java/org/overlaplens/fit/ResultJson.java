@@ -73,20 +73,27 @@ public final class ResultJson {
 			for (final LensFit.Candidate k : fit.candidates) {
 				final Map<String, Object> e = new LinkedHashMap<>();
 				e.put("type", k.type);
+				if (k.degree > 0) e.put("degree", k.degree);
 				e.put("parameters", k.parameters);
 				e.put("heldout_rms_px", k.heldoutRms);
 				e.put("after_rms_px", k.afterRms);
 				e.put("inliers", k.inliers);
-				e.put("chosen", k.type.equals(model.type()));
+				e.put("chosen", k.chosen);
 				if (k.refused != null) e.put("refused", k.refused);
 				c.add(e);
 			}
 			root.put("candidates", c);
 		}
+		putModelChoice(root, fit);
 		root.put("warnings", new ArrayList<Object>(fit.warnings));
 		root.put("verdict", Verdict.of(fit).toJson());
 		if (nonlinearTransformOrNull != null) root.put("nonlinear_transform", nonlinearTransformOrNull);
 		return root;
+	}
+
+	/** model_choice: what --model auto / --tile-model auto tried and why ({@link ModelChoiceRecord}). */
+	static void putModelChoice(final Map<String, Object> root, final LensFit fit) {
+		if (fit.modelChoice != null) root.put("model_choice", fit.modelChoice.toJson());
 	}
 
 	/** division: {"K", "center": [x, y]}; division2: {"K1", "K2", "center"}; others: one entry per name. */

@@ -147,7 +147,7 @@ public final class EstimateOptions implements Cloneable {
 		m.put("objective", fit.objective.toString());
 		m.put("regularizer", fit.regularizer.toString());
 		m.put("lambda", fit.lambda);
-		m.put("tile_model", fit.tileModel.toString());
+		m.put("tile_model", fit.tileModelLabel());
 		m.put("degree", fit.degree);
 		m.put("folds", fit.folds);
 		m.put("seed", fit.seed);

@@ -49,8 +49,8 @@ final class EstimateReport {
 			final List<List<String>> c = new ArrayList<>();
 			c.add(Arrays.asList("model", "parameters", "held-out rms (px)", "after rms (px)", "inliers", "chosen / refused"));
 			for (final LensFit.Candidate k : fit.candidates)
-				c.add(Arrays.asList(k.type, Integer.toString(k.parameters), f3(k.heldoutRms), f3(k.afterRms), Integer
-					.toString(k.inliers), k.refused != null ? k.refused : k.type.equals(fit.model.type()) ? "chosen" : ""));
+				c.add(Arrays.asList(k.degree > 0 ? k.type + " d=" + k.degree : k.type, Integer.toString(k.parameters), f3(k.heldoutRms), f3(k.afterRms), Integer
+					.toString(k.inliers), k.refused != null ? k.refused : k.chosen ? "chosen" : ""));
 			t.put("Model families (--model auto)", c);
 		}
 

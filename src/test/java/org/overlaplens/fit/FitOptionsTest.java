@@ -1,6 +1,7 @@
 package org.overlaplens.fit;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -40,11 +41,15 @@ class FitOptionsTest {
 		assertSame(Objective.PAPER, o.objective);
 		assertSame(Regularizer.R2, o.regularizer);
 		assertSame(TilePlacement.AFFINE, o.tileModel);
+		assertFalse(o.tileModelAuto);
+		o.parseChoices("division", "reprojection", "none", "auto");
+		assertTrue(o.tileModelAuto, "--tile-model auto: chosen by the fit");
+		assertEquals("auto", o.tileModelLabel());
 		final String[][] bad = { { "fisheye", "paper", "r2", "affine", "--model 'fisheye': expected one of division, " +
 			"division2, brown, polynomial, auto" }, { "auto", "nm", "r2", "affine", "--objective 'nm': expected one of " +
 				"reprojection, paper" }, { "auto", "paper", "r3", "affine", "--regularizer 'r3': expected one of none, " +
 					"r1, r2, r4" }, { "auto", "paper", "r2", "warp", "--tile-model 'warp': expected one of translation, " +
-						"rigid, similarity, affine" }, { "Division", "paper", "r2", "affine", "--model 'Division'" } };
+						"rigid, similarity, affine, auto" }, { "Division", "paper", "r2", "affine", "--model 'Division'" } };
 		for (final String[] b : bad) {
 			final OverlapLensException e = assertThrows(OverlapLensException.class, () -> new FitOptions().parseChoices(
 				b[0], b[1], b[2], b[3]));
@@ -71,11 +76,11 @@ class FitOptionsTest {
 	void copyIsIndependent() {
 		final FitOptions o = new FitOptions();
 		o.model = ModelChoice.BROWN;
-		o.autoTie = 0.5;
+		o.rejectSigma = 5.5;
 		final FitOptions c = o.copy();
 		assertNotSame(o, c);
 		assertSame(ModelChoice.BROWN, c.model);
-		assertEquals(0.5, c.autoTie);
+		assertEquals(5.5, c.rejectSigma);
 		c.folds = 9;
 		assertEquals(5, o.folds);
 	}

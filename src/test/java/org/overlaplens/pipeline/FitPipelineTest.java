@@ -1,13 +1,25 @@
 package org.overlaplens.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.ModelChoice;
+import org.overlaplens.fit.SyntheticMatches;
+import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.Json;
 
 class FitPipelineTest {
 
@@ -27,5 +39,29 @@ class FitPipelineTest {
 		assertEquals(2, off.get("B")[1], 1e-12);
 		assertEquals(900, off.get("C")[0], 1e-12);
 		assertEquals(802, off.get("C")[1], 1e-12);
+	}
+
+	/** Issue 15 item 6: fit MATCHES.csv --model auto makes estimate's choice and writes its model_choice. */
+	@Test
+	void autoOnMatchesCsvChoosesBySpatialCrossValidation(@TempDir final Path dir) throws Exception {
+		final int w = 768;
+		final SyntheticMatches s = SyntheticMatches.grid(w, 3, 3, 0.25);
+		final List<PointMatch> m = s.matches(RadialDivisionModel.division(w, w, 1.5e-8, 400, 370), 300, 0.3, 0.02, 7);
+		final Path csv = dir.resolve("matches.csv");
+		MatchesCsv.write(csv, m);
+		final FitOptions o = new FitOptions();
+		o.model = ModelChoice.AUTO;
+		o.degree = 3;
+		o.folds = 2;
+		final LensFit fit = FitPipeline.run(csv, w, w, dir.resolve("out"), o, null, null);
+		assertEquals("division", fit.model.type(), fit.modelChoice.model.reason);
+		final Map<?, ?> root = (Map<?, ?>) Json.parse(new String(Files.readAllBytes(dir.resolve("out").resolve(
+			"result.json")), StandardCharsets.UTF_8));
+		final Map<?, ?> mc = (Map<?, ?>) root.get("model_choice");
+		assertNotNull(mc, "result.json records the choice");
+		// division, division2, brown, polynomial of degree 2 and 3 (--degree 3 caps the degrees tried)
+		assertEquals(5, ((List<?>) mc.get("candidates")).size());
+		assertEquals("division", ((Map<?, ?>) mc.get("chosen")).get("model"));
+		assertEquals(fit.modelChoice.model.reason, mc.get("reason"));
 	}
 }

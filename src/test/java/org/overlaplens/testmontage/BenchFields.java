@@ -177,8 +177,9 @@ public final class BenchFields {
 			final Map<?, ?> m = (Map<?, ?>) result.get("model");
 			final Object degree = m.get("degree");
 			final Object after = ((Map<?, ?>) ((Map<?, ?>) result.get("residual_px")).get("after")).get("rms");
+			final Object verdict = ((Map<?, ?>) result.get("verdict")).get("decision");
 			final String model = m.get("type") + (degree instanceof Number ? " d=" + ((Number) degree).intValue() : "") +
-				String.format(Locale.ROOT, " (overlap residual %.3f px)", ((Number) after).doubleValue());
+				String.format(Locale.ROOT, " (overlap residual %.3f px; verdict %s)", ((Number) after).doubleValue(), verdict);
 			return new Outcome(c.index, c.id, none, FieldError.of(written, field, width, height), model, null);
 		}
 		finally {

@@ -1,0 +1,137 @@
+package org.overlaplens.fit;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * What {@code --model auto} and {@code --tile-model auto} tried and why they chose what they did
+ * ({@link ModelSelection}): result.json's {@code model_choice}. No timings, nothing random.
+ */
+public final class ModelChoiceRecord {
+
+	/** One candidate (a lens family, its polynomial degree, a tile placement) and its figures. */
+	public static final class Entry {
+		public final String model;
+		/** The polynomial's degree; 0 for the other families. */
+		public final int degree;
+		public final String tileModel;
+		/** Estimated parameters: the model's and the placements of every tile but the fixed ones. */
+		public final int parameters;
+		/** The spatial cross-validation's held-out rms (px) with its loss cap; NaN when refused. */
+		public final double cvRmsPx;
+		/** Rms over the tile of the correction's standard error, modulo affine (px), and of its size. */
+		public final double uncertaintyRmsPx, correctionRmsPx;
+		/** Whether its CV score is within one standard error of the best eligible candidate's. */
+		public final boolean withinNoise;
+		/** Null when eligible, else why not. */
+		public final String refused;
+
+		Entry(final String model, final int degree, final String tileModel, final int parameters, final double cvRmsPx,
+			final double uncertaintyRmsPx, final double correctionRmsPx, final boolean withinNoise, final String refused)
+		{
+			this.model = model;
+			this.degree = degree;
+			this.tileModel = tileModel;
+			this.parameters = parameters;
+			this.cvRmsPx = cvRmsPx;
+			this.uncertaintyRmsPx = uncertaintyRmsPx;
+			this.correctionRmsPx = correctionRmsPx;
+			this.withinNoise = withinNoise;
+			this.refused = refused;
+		}
+
+		/** "division", "polynomial d=3" (as the reason and the report spell it). */
+		public String label() {
+			return degree > 0 ? model + " d=" + degree : model;
+		}
+
+		Map<String, Object> toJson(final boolean chosen) {
+			final Map<String, Object> m = new LinkedHashMap<>();
+			m.put("model", model);
+			if (degree > 0) m.put("degree", degree);
+			m.put("tile_model", tileModel);
+			m.put("params", parameters);
+			m.put("cv_rms_px", cvRmsPx);
+			m.put("uncertainty_rms_px", uncertaintyRmsPx);
+			m.put("correction_rms_px", correctionRmsPx);
+			m.put("within_noise", withinNoise);
+			m.put("chosen", chosen);
+			if (refused != null) m.put("refused", refused);
+			return m;
+		}
+	}
+
+	/** One stage: the tile placement (under --tile-model auto), then the lens model. */
+	public static final class Stage {
+		public final List<Entry> candidates;
+		/** Index of the chosen entry. */
+		public final int chosen;
+		/** The held-out loss cap (px): each held-out residual counts as min(rho, cap). */
+		public final double capPx;
+		public final String reason;
+
+		Stage(final List<Entry> candidates, final int chosen, final double capPx, final String reason) {
+			this.candidates = Collections.unmodifiableList(new ArrayList<>(candidates));
+			this.chosen = chosen;
+			this.capPx = capPx;
+			this.reason = reason;
+		}
+
+		public Entry chosen() {
+			return candidates.get(chosen);
+		}
+
+		List<Object> candidatesJson() {
+			final List<Object> l = new ArrayList<>();
+			for (int i = 0; i < candidates.size(); i++) l.add(candidates.get(i).toJson(i == chosen));
+			return l;
+		}
+	}
+
+	/** Blocks per side of the tile and the number of non-empty blocks (folds). */
+	public final int blocks, folds;
+	/** The placement's stage (null unless --tile-model auto) and the lens model's (null unless --model auto). */
+	public final Stage placement, model;
+
+	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model) {
+		this.blocks = blocks;
+		this.folds = folds;
+		this.placement = placement;
+		this.model = model;
+	}
+
+	/** The stage that made the final choice. */
+	public Stage last() {
+		return model != null ? model : placement;
+	}
+
+	/** result.json's {@code model_choice}. */
+	public Map<String, Object> toJson() {
+		final Map<String, Object> m = new LinkedHashMap<>();
+		m.put("method", "spatial cross-validation: each fold holds out every match with either end in one block of " +
+			"the tile, refits on the rest and scores the held-out residuals; the fewest parameters within one " +
+			"standard error of the best wins; candidates whose correction is not well above its uncertainty are refused");
+		m.put("blocks", java.util.Arrays.<Object> asList(blocks, blocks));
+		m.put("folds", folds);
+		if (placement != null) {
+			m.put("tile_model_candidates", placement.candidatesJson());
+			m.put("tile_model_loss_cap_px", placement.capPx);
+			m.put("tile_model_reason", placement.reason);
+		}
+		if (model != null) {
+			m.put("candidates", model.candidatesJson());
+			m.put("loss_cap_px", model.capPx);
+		}
+		final Entry c = last().chosen();
+		final Map<String, Object> ch = new LinkedHashMap<>();
+		ch.put("model", c.model);
+		if (c.degree > 0) ch.put("degree", c.degree);
+		ch.put("tile_model", c.tileModel);
+		m.put("chosen", ch);
+		m.put("reason", last().reason);
+		return m;
+	}
+}

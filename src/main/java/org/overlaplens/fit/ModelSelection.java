@@ -1,0 +1,304 @@
+package org.overlaplens.fit;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.LensFamily;
+import org.overlaplens.model.TilePlacement;
+import org.overlaplens.util.Parallel;
+
+/**
+ * {@code --model auto} and {@code --tile-model auto} (issue 15 items 3 and 5): the choice that targets the
+ * whole tile, not the overlaps. Every candidate is fitted to all matches, then scored by spatial
+ * cross-validation ({@link SpatialFolds}: each fold holds out a block of the camera frame, the refit must
+ * extrapolate into it). The score of a candidate is the mean over folds of the held-out mean squared residual,
+ * each residual capped at rejectSigma x the best candidate's noise sigma (so that gross outliers, wrong for
+ * every candidate alike, do not decide; the fit's own outlier rejection uses the same threshold). Then:
+ * <ol>
+ * <li>a candidate whose correction's uncertainty over the whole tile ({@link CorrectionUncertainty}, rms
+ * modulo affine) is above {@link #UNCERTAINTY_LIMIT_PX} or above {@link #UNCERTAINTY_FRACTION} of the
+ * correction's own rms size is refused: the data cannot tell its correction from a wrong one (when every
+ * candidate is refused so, e.g. on a montage without distortion, the choice is made among all of them and
+ * the reason says so; the {@link Verdict} then speaks);</li>
+ * <li>parsimony (the one-standard-error rule of cross-validation): of the remaining candidates, the one with
+ * the fewest parameters whose score is within one standard error of the best score (the spread of the best's
+ * per-fold scores over sqrt(folds)) wins; a tie in parameters goes to the lower score. The paired difference
+ * of two candidates' scores is no better a yardstick here: every match is held out in up to two folds, and
+ * nested families differ by amounts far below the noise but consistently over all folds.</li>
+ * </ol>
+ * Candidates: division, division2, brown and the polynomial of every degree 2 .. --degree. Under
+ * --tile-model auto the placement (translation, rigid, similarity, affine) is chosen first the same way, with
+ * the asked family (under --model auto: the polynomial of degree min(3, --degree)), then the model with that
+ * placement.
+ */
+final class ModelSelection {
+
+	/** Blocks per side of the tile: 3 x 3, so a held-out block is a third of each overlap strip it meets. */
+	static final int BLOCKS = 3;
+	/** Largest rms uncertainty of an eligible correction over the tile (px). */
+	static final double UNCERTAINTY_LIMIT_PX = 0.5;
+	/** Largest rms uncertainty of an eligible correction as a fraction of its rms size (as Verdict's 3 x). */
+	static final double UNCERTAINTY_FRACTION = 1.0 / 3;
+	/** The family that chooses the placement under --model auto, and its highest degree. */
+	static final int PLACEMENT_REFERENCE_DEGREE = 3;
+
+	private final IndexedMatches data;
+	private final FitOptions options;
+	private final Parallel parallel;
+	private final SpatialFolds folds;
+	/** Trials by label and placement: division2 starts from division's optimum, and no candidate runs twice. */
+	private final Map<String, Trial> tried = new LinkedHashMap<>();
+
+	private ModelSelection(final IndexedMatches data, final FitOptions options, final Parallel parallel) {
+		this.data = data;
+		this.options = options;
+		this.parallel = parallel;
+		this.folds = SpatialFolds.of(data, BLOCKS);
+	}
+
+	/** One fitted (or refused) candidate with its held-out residuals per fold. */
+	private static final class Trial {
+		final LensFamily family;
+		final int degree;
+		final TilePlacement placement;
+		int parameters;
+		ReprojectionProblem problem;
+		Estimator estimator;
+		Solution solution;
+		LensFit fit;
+		/** Per fold, the held-out matches' residuals in match order (the same matches for every candidate). */
+		double[][] held;
+		String refused;
+		OverlapLensException.Kind refusedKind;
+		/** Mean over folds of the capped held-out mean squared residual, and each fold's. */
+		double score = Double.NaN;
+		double[] foldScores;
+		boolean withinNoise;
+
+		Trial(final LensFamily family, final int degree, final TilePlacement placement) {
+			this.family = family;
+			this.degree = degree;
+			this.placement = placement;
+		}
+
+		String label() {
+			return family == LensFamily.POLYNOMIAL ? family + " d=" + degree : family.toString();
+		}
+	}
+
+	/** The chosen fit, with result.json's model_choice and the candidates' figures. */
+	static LensFit choose(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
+		if (o.objective != Objective.REPROJECTION) throw OverlapLensException.badOption((o.model == ModelChoice.AUTO ?
+			"--model auto" : "--tile-model auto") + " needs the reprojection objective");
+		final ModelSelection m = new ModelSelection(data, o, parallel);
+		if (m.folds.folds() < 2) throw new OverlapLensException("the matches fall in fewer than 2 of the " + BLOCKS +
+			" x " + BLOCKS + " blocks of the tile: no spatial cross-validation is possible; name a model (--model)");
+		ModelChoiceRecord.Stage placementStage = null, modelStage = null;
+		TilePlacement placement = o.tileModel;
+		Trial chosen = null;
+		if (o.tileModelAuto) {
+			final boolean auto = o.model == ModelChoice.AUTO;
+			final LensFamily ref = auto ? LensFamily.POLYNOMIAL : o.model.family();
+			final int degree = auto ? Math.min(PLACEMENT_REFERENCE_DEGREE, o.degree) : o.degree;
+			final List<Trial> ts = new ArrayList<>();
+			for (final TilePlacement p : TilePlacement.values()) ts.add(m.trial(ref, degree, p));
+			placementStage = m.decide(ts);
+			chosen = ts.get(placementStage.chosen);
+			placement = chosen.placement;
+		}
+		if (o.model == ModelChoice.AUTO) {
+			final List<Trial> ts = new ArrayList<>();
+			for (final LensFamily f : LensFamily.values()) {
+				if (f != LensFamily.POLYNOMIAL) ts.add(m.trial(f, o.degree, placement));
+				else for (int d = 2; d <= Math.max(2, o.degree); d++) ts.add(m.trial(f, d, placement));
+			}
+			modelStage = m.decide(ts);
+			chosen = ts.get(modelStage.chosen);
+		}
+		final LensFit fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution,
+			o.folds, o.seed) : chosen.fit;
+		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage);
+		return fit.withChoice(modelStage == null ? fit.candidates : m.candidates(modelStage), record);
+	}
+
+	/** The fit of one candidate on all matches (its cross-validation comes in {@link #decide}). */
+	private Trial trial(final LensFamily family, final int degree, final TilePlacement placement) {
+		final Trial t = new Trial(family, degree, placement);
+		final String key = t.label() + "/" + placement;
+		if (tried.containsKey(key)) return tried.get(key);
+		tried.put(key, t);
+		try {
+			// division2 nests division: start it from division's optimum (K2 = 0), which saves the slow crawl
+			// along its nearly degenerate K1-K2 valley
+			double[] start = null;
+			final Trial division = tried.get(LensFamily.DIVISION + "/" + placement);
+			if (family == LensFamily.DIVISION2 && division != null && division.fit != null) {
+				final double[] p = division.fit.model.parameters();
+				start = new double[] { p[0], 0, p[1], p[2] };
+			}
+			t.problem = new ReprojectionProblem(data, LensEstimator.template(family, data.width, data.height, degree),
+				placement);
+			t.parameters = t.problem.parameterCount();
+			data.requireEnough(t.parameters, t.label(), placement.label());
+			t.estimator = LensEstimator.estimator(data, t.problem, options, start, family, parallel);
+			t.solution = t.estimator.fit();
+			t.fit = FitSummary.of(data, t.problem, t.estimator, t.solution, 0, options.seed);
+		}
+		catch (final OverlapLensException e) {
+			t.refused = e.getMessage();
+			t.refusedKind = e.kind();
+			if (t.parameters == 0) t.parameters = family.identity(2, 2, degree).parameterCount() + (data.ids.size() - 1) *
+				placement.count;
+		}
+		return t;
+	}
+
+	/** Per fold: refit on the inliers outside the block, the held-out matches' residuals. */
+	private double[][] crossValidate(final Trial t) {
+		final ReprojectionProblem pr = t.problem;
+		final double[][] held = new double[folds.folds()][];
+		final double[] ones = pr.unitWeights(), r = new double[4 * pr.n], rho = new double[pr.n];
+		final int need = Math.max(10, pr.parameterCount() + 5);
+		for (int f = 0; f < held.length; f++) {
+			final boolean[] out = folds.heldOut[f], train = new boolean[pr.n];
+			int nTrain = 0, nHeld = 0;
+			for (int i = 0; i < pr.n; i++) {
+				train[i] = t.solution.inlier[i] && !out[i];
+				if (train[i]) nTrain++;
+				if (out[i]) nHeld++;
+			}
+			if (nTrain < need) throw new OverlapLensException(String.format(Locale.ROOT, "too few matches outside " +
+				"block (%d, %d) of the tile to refit the %s model: %d, need %d", folds.block[f][0], folds.block[f][1],
+				t.label(), nTrain, need));
+			pr.evaluate(t.estimator.refit(train, t.solution), ones, r, null, rho);
+			held[f] = new double[nHeld];
+			for (int i = 0, k = 0; i < pr.n; i++) if (out[i]) held[f][k++] = rho[i];
+		}
+		return held;
+	}
+
+	/** Scores, refusals and the parsimonious choice among trials (see the class comment). */
+	private ModelChoiceRecord.Stage decide(final List<Trial> ts) {
+		final List<Trial> pool = new ArrayList<>();
+		for (final Trial t : ts) if (t.refused == null) {
+			if (t.held == null) try {
+				t.held = crossValidate(t);
+			}
+			catch (final OverlapLensException e) {
+				t.refused = e.getMessage();
+				t.refusedKind = e.kind();
+				continue;
+			}
+			pool.add(t);
+		}
+		if (pool.isEmpty()) {
+			Trial first = ts.get(0);
+			for (final Trial t : ts) if (t.refused != null) {
+				first = t;
+				break;
+			}
+			throw new OverlapLensException(first.refusedKind, "no model could be fitted and cross-validated: " + first
+				.label() + ": " + first.refused);
+		}
+		double sigma = Double.POSITIVE_INFINITY;
+		for (final Trial t : pool) sigma = Math.min(sigma, t.fit.residualSigma);
+		final double cap = options.rejectSigma * sigma;
+		for (final Trial t : pool) score(t, cap);
+		Trial best = null;
+		for (final Trial t : pool) if (best == null || t.score < best.score) best = t;
+		// one standard error of the best score: the spread of its per-fold scores over the folds
+		final double se = foldError(best);
+		final String[] uncertain = new String[ts.size()];
+		Trial pick = null, pinned = null;
+		for (final Trial t : pool) {
+			t.withinNoise = t.score - best.score <= se;
+			uncertain[ts.indexOf(t)] = uncertainty(t);
+			if (!t.withinNoise) continue;
+			if (pinned == null || t.fit.correctionUncertainty.rms < pinned.fit.correctionUncertainty.rms) pinned = t;
+			if (uncertain[ts.indexOf(t)] != null) continue;
+			if (pick == null || t.parameters < pick.parameters || t.parameters == pick.parameters && t.score < pick.score)
+				pick = t;
+		}
+		final boolean fallback = pick == null;
+		if (fallback) pick = pinned;
+		final List<ModelChoiceRecord.Entry> entries = new ArrayList<>();
+		for (int i = 0; i < ts.size(); i++) {
+			final Trial t = ts.get(i);
+			final boolean fitted = t.fit != null, scored = pool.contains(t);
+			entries.add(new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
+				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? t.fit
+					.correctionUncertainty.rms : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
+						Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]));
+		}
+		return new ModelChoiceRecord.Stage(entries, ts.indexOf(pick), cap, reason(pick, best, se, fallback, ts.get(0)
+			.placement != ts.get(ts.size() - 1).placement));
+	}
+
+	/** The capped held-out mean squared residual per fold and their mean. */
+	private static void score(final Trial t, final double cap) {
+		t.foldScores = new double[t.held.length];
+		double sum = 0;
+		for (int f = 0; f < t.held.length; f++) {
+			double s = 0;
+			for (final double v : t.held[f]) {
+				final double c = Math.min(v, cap);
+				s += c * c;
+			}
+			t.foldScores[f] = s / t.held[f].length;
+			sum += t.foldScores[f];
+		}
+		t.score = sum / t.held.length;
+	}
+
+	/** Standard error of a trial's score, the mean of its per-fold scores: their standard deviation / sqrt(k). */
+	private static double foldError(final Trial t) {
+		final int k = t.foldScores.length;
+		if (k < 2) return 0;
+		double ss = 0;
+		for (final double v : t.foldScores) ss += (v - t.score) * (v - t.score);
+		return Math.sqrt(ss / (k - 1) / k);
+	}
+
+	/** Null when the correction is well above its uncertainty over the whole tile, else why not. */
+	private static String uncertainty(final Trial t) {
+		final double u = t.fit.correctionUncertainty.rms, size = CorrectionUncertainty.affineFreeSize(t.fit.model)[0];
+		if (u > UNCERTAINTY_LIMIT_PX) return String.format(Locale.ROOT, "its uncertainty over the tile, %.3f px rms, " +
+			"is above %.1f px", u, UNCERTAINTY_LIMIT_PX);
+		if (u > UNCERTAINTY_FRACTION * size) return String.format(Locale.ROOT, "its uncertainty over the tile, %.3f " +
+			"px rms, is more than a third of its correction, %.3f px rms", u, size);
+		return null;
+	}
+
+	private String reason(final Trial pick, final Trial best, final double se, final boolean fallback,
+		final boolean placements)
+	{
+		final String what = placements ? pick.label() + " with " + pick.placement + " tiles" : pick.label();
+		final String bestWhat = placements ? best.label() + " with " + best.placement + " tiles" : best.label();
+		final String cv = String.format(Locale.ROOT, "spatial-CV rms %.3f px (best: %s, %.3f px; %d blocks of %d x %d; " +
+			"one standard error of the best's mean squared residual %.3g px^2)", Math.sqrt(pick.score), bestWhat, Math
+				.sqrt(best.score), folds.folds(), BLOCKS, BLOCKS, se);
+		if (fallback) return String.format(Locale.ROOT, "every candidate within one standard error of the best is " +
+			"uncertain over the tile (rms above %.1f px or above a third of its correction): %s is the best pinned of " +
+			"them (uncertainty %.3f px rms); %s", UNCERTAINTY_LIMIT_PX, what, pick.fit.correctionUncertainty.rms, cv);
+		if (pick == best) return what + " has the lowest " + cv + ", and nothing simpler is within one standard error";
+		return String.format(Locale.ROOT, "%s has the fewest parameters (%d) of the candidates within one standard " +
+			"error of the best whose correction is well above its uncertainty over the tile: %s", what, pick.parameters,
+			cv);
+	}
+
+	/** result.json's older {@code candidates} list: the model stage, its CV rms as the held-out rms. */
+	private List<LensFit.Candidate> candidates(final ModelChoiceRecord.Stage stage) {
+		final List<LensFit.Candidate> c = new ArrayList<>();
+		for (int i = 0; i < stage.candidates.size(); i++) {
+			final ModelChoiceRecord.Entry e = stage.candidates.get(i);
+			final Trial t = tried.get((e.degree > 0 ? e.model + " d=" + e.degree : e.model) + "/" + e.tileModel);
+			c.add(new LensFit.Candidate(e.model, e.degree, e.parameters, e.cvRmsPx, t.fit == null ? Double.NaN :
+				t.fit.after.rms, t.fit == null ? 0 : t.fit.inliers, t.refused, i == stage.chosen));
+		}
+		return c;
+	}
+}

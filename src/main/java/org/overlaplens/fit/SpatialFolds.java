@@ -1,0 +1,70 @@
+package org.overlaplens.fit;
+
+/**
+ * The folds of the spatial cross-validation behind {@code --model auto} (issue 15 item 3): the tile is cut
+ * into a blocks x blocks grid in tile (camera) coordinates, and fold k holds out every match with either end
+ * inside block k, in whichever tiles. All tiles share one lens, so a held-out block is a region of the camera
+ * frame without any data: the refit has to extrapolate into it, which is what a correction does over the
+ * tile's interior, and which k-fold over matches ({@link KFold}) cannot test (its held-out matches lie in the
+ * same overlap strips as the training ones). Blocks that no match touches (e.g. the middle of a tile whose
+ * overlaps are narrow) hold out nothing and are no fold. No random choice: the folds follow from the data.
+ */
+final class SpatialFolds {
+
+	/** Blocks per side of the tile. */
+	final int blocks;
+	/** Per fold (non-empty block), per match: held out. */
+	final boolean[][] heldOut;
+	/** Per fold, the block it holds out as {column, row}. */
+	final int[][] block;
+
+	private SpatialFolds(final int blocks, final boolean[][] heldOut, final int[][] block) {
+		this.blocks = blocks;
+		this.heldOut = heldOut;
+		this.block = block;
+	}
+
+	/** The folds of matches in w x h tiles; a match is held out when either end falls in the block. */
+	static SpatialFolds of(final IndexedMatches d, final int blocks) {
+		return of(d.xa, d.ya, d.xb, d.yb, d.width, d.height, blocks);
+	}
+
+	static SpatialFolds of(final double[] xa, final double[] ya, final double[] xb, final double[] yb, final int width,
+		final int height, final int blocks)
+	{
+		if (blocks < 2) throw new IllegalArgumentException("spatial cross-validation needs at least 2 x 2 blocks");
+		final int n = xa.length, nb = blocks * blocks;
+		final boolean[][] all = new boolean[nb][n];
+		final int[] count = new int[nb];
+		for (int i = 0; i < n; i++) {
+			final int a = index(xa[i], ya[i], width, height, blocks), b = index(xb[i], yb[i], width, height, blocks);
+			all[a][i] = true;
+			all[b][i] = true;
+			count[a]++;
+			if (b != a) count[b]++;
+		}
+		int folds = 0;
+		for (final int c : count) if (c > 0) folds++;
+		final boolean[][] held = new boolean[folds][];
+		final int[][] block = new int[folds][];
+		for (int k = 0, f = 0; k < nb; k++) if (count[k] > 0) {
+			held[f] = all[k];
+			block[f++] = new int[] { k % blocks, k / blocks };
+		}
+		return new SpatialFolds(blocks, held, block);
+	}
+
+	int folds() {
+		return heldOut.length;
+	}
+
+	/** The block (row-major index) of a point; points on or past the tile's edge go to the edge block. */
+	static int index(final double x, final double y, final int width, final int height, final int blocks) {
+		return cell(y, height, blocks) * blocks + cell(x, width, blocks);
+	}
+
+	private static int cell(final double v, final int size, final int blocks) {
+		final int c = (int) Math.floor(v * blocks / size);
+		return Math.max(0, Math.min(blocks - 1, c));
+	}
+}

@@ -1,0 +1,110 @@
+package org.overlaplens.fit;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.PolynomialModel;
+import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.model.TilePlacement;
+
+class ModelSelectionTest {
+
+	static final int W = 768;
+
+	static LensFit auto(final SyntheticMatches s, final List<PointMatch> m, final FitOptions o) {
+		return LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(3, 2), s.ids.get(0), o);
+	}
+
+	static FitOptions autoOptions() {
+		final FitOptions o = new FitOptions();
+		o.model = ModelChoice.AUTO;
+		o.folds = 0;
+		return o;
+	}
+
+	@Test
+	void aDivisionTruthPicksDivisionByParsimonyAndRecordsEveryCandidate() {
+		final SyntheticMatches s = SyntheticMatches.grid(W, 3, 3, 0.25);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.5e-8, 400, 370);
+		final List<PointMatch> m = s.matches(truth, 400, 0.3, 0.02, 41);
+		final LensFit f = auto(s, m, autoOptions());
+		assertEquals("division", f.model.type(), f.modelChoice.model.reason);
+		final ModelChoiceRecord.Stage st = f.modelChoice.model;
+		final List<String> labels = new ArrayList<>();
+		for (final ModelChoiceRecord.Entry e : st.candidates) labels.add(e.label());
+		assertEquals(java.util.Arrays.asList("division", "division2", "brown", "polynomial d=2", "polynomial d=3",
+			"polynomial d=4", "polynomial d=5"), labels, "the polynomial's degree is chosen too");
+		assertEquals("division", st.chosen().label());
+		assertTrue(st.chosen().withinNoise);
+		// the more flexible families fit these matches as well: they are within noise, division is simplest
+		double best = Double.POSITIVE_INFINITY;
+		for (final ModelChoiceRecord.Entry e : st.candidates) if (e.refused == null) best = Math.min(best, e.cvRmsPx);
+		assertTrue(st.chosen().cvRmsPx < 1.05 * best, st.chosen().cvRmsPx + " vs " + best);
+		assertTrue(st.reason.startsWith("division "), st.reason);
+		assertEquals(8, f.modelChoice.folds, "3 x 3 blocks, the middle one outside 25% strips");
+		assertEquals(1.5e-8, f.modelValues[0], 0.05 * 1.5e-8, "K");
+		// result.json
+		final Map<String, Object> root = ResultJson.build(f, null);
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> mc = (Map<String, Object>) root.get("model_choice");
+		assertNotNull(mc);
+		assertEquals(7, ((List<?>) mc.get("candidates")).size());
+		assertEquals("division", ((Map<?, ?>) mc.get("chosen")).get("model"));
+		assertFalse(mc.containsKey("tile_model_candidates"), "the placement was not asked to be chosen");
+		int chosen = 0;
+		for (final Object c : (List<?>) root.get("candidates")) if (Boolean.TRUE.equals(((Map<?, ?>) c).get("chosen")))
+			chosen++;
+		assertEquals(1, chosen, "exactly one candidate is the fit");
+	}
+
+	/** The polynomial-3 of LensEstimatorTest at W: 1 to 2 px at the tile's edge, not radial. */
+	static PolynomialModel cubicTruth() {
+		final PolynomialModel id = PolynomialModel.identity(W, W, 3);
+		final double[] p = new double[id.parameterCount()];
+		final String[] names = id.parameterNames();
+		final Object[][] set = { { "a_2_0", 0.003 }, { "a_1_1", -0.002 }, { "b_0_2", 0.004 }, { "b_1_1", 0.002 },
+			{ "a_3_0", 0.004 }, { "a_1_2", -0.003 }, { "b_0_3", -0.003 }, { "b_2_1", 0.005 } };
+		for (final Object[] e : set) for (int i = 0; i < names.length; i++) if (names[i].equals(e[0]))
+			p[i] = (Double) e[1];
+		return (PolynomialModel) id.withParameters(p);
+	}
+
+	@Test
+	void aCubicTruthSeenOnlyInTenPercentStripsDoesNotPickDegreeFive() {
+		final SyntheticMatches s = SyntheticMatches.grid(W, 3, 3, 0.1);
+		final PolynomialModel truth = cubicTruth();
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0.02, 43);
+		final LensFit f = auto(s, m, autoOptions());
+		final ModelChoiceRecord.Entry c = f.modelChoice.model.chosen();
+		assertFalse(c.model.equals("polynomial") && c.degree == 5, "chose " + c.label() + ": " + f.modelChoice.model
+			.reason);
+		// and what it chose is nearer the truth over the whole tile than no correction
+		final double none = CorrectionUncertainty.affineFreeSize(truth)[0];
+		final double err = CorrectionUncertainty.affineFreeRms(f.model, truth);
+		assertTrue(err < none, c.label() + ": field error " + err + " px against " + none + " px uncorrected");
+	}
+
+	@Test
+	void tileModelAutoKeepsTranslationsForTilesThatAreTranslated() {
+		final SyntheticMatches s = SyntheticMatches.grid(W, 3, 3, 0.25);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.5e-8, 400, 370);
+		final List<PointMatch> m = s.matches(truth, 400, 0.3, 0.02, 45);
+		final FitOptions o = new FitOptions();
+		o.parseChoices("division", "reprojection", "none", "auto");
+		o.folds = 0;
+		final LensFit f = auto(s, m, o);
+		assertEquals(TilePlacement.TRANSLATION, f.tileModel, f.modelChoice.placement.reason);
+		assertEquals(4, f.modelChoice.placement.candidates.size());
+		assertEquals(null, f.modelChoice.model, "--model division: only the placement was chosen");
+		final Map<String, Object> mc = ResultJson.build(f, null);
+		assertEquals("translation", ((Map<?, ?>) ((Map<?, ?>) mc.get("model_choice")).get("chosen")).get("tile_model"));
+	}
+}
