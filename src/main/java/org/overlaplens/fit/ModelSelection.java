@@ -296,7 +296,8 @@ final class ModelSelection {
 		for (int i = 0; i < stage.candidates.size(); i++) {
 			final ModelChoiceRecord.Entry e = stage.candidates.get(i);
 			final Trial t = tried.get((e.degree > 0 ? e.model + " d=" + e.degree : e.model) + "/" + e.tileModel);
-			c.add(new LensFit.Candidate(e.model, e.degree, e.parameters, e.cvRmsPx, t.fit == null ? Double.NaN :
+			// the model's own parameters, as this list always counted them (model_choice counts the placements too)
+			c.add(new LensFit.Candidate(e.model, e.degree, t.family.parameterCount(t.degree), e.cvRmsPx, t.fit == null ? Double.NaN :
 				t.fit.after.rms, t.fit == null ? 0 : t.fit.inliers, t.refused, i == stage.chosen));
 		}
 		return c;
