@@ -4,7 +4,7 @@ import java.util.Locale;
 
 import org.overlaplens.model.LensFamily;
 
-/** What {@code --model} asks for: one lens family, or auto (the family with the lowest held-out residual). */
+/** What {@code --model} asks for: one lens family, or auto (chosen by spatial cross-validation, {@link ModelSelection}). */
 public enum ModelChoice {
 	DIVISION(LensFamily.DIVISION), DIVISION2(LensFamily.DIVISION2), BROWN(LensFamily.BROWN),
 	POLYNOMIAL(LensFamily.POLYNOMIAL), AUTO(null);
@@ -15,7 +15,7 @@ public enum ModelChoice {
 		this.family = family;
 	}
 
-	/** The family to fit; null for {@link #AUTO}, which tries every family. */
+	/** The family to fit; null for {@link #AUTO}, which tries every candidate. */
 	public LensFamily family() {
 		return family;
 	}

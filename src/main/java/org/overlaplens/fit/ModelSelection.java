@@ -19,16 +19,17 @@ import org.overlaplens.util.Parallel;
  * each residual capped at rejectSigma x the best candidate's noise sigma (so that gross outliers, wrong for
  * every candidate alike, do not decide; the fit's own outlier rejection uses the same threshold). Then:
  * <ol>
- * <li>a candidate whose correction's uncertainty over the whole tile ({@link CorrectionUncertainty}, rms
+ * <li>parsimony (the one-standard-error rule of cross-validation): of the candidates whose score is within one
+ * standard error of the best score (the spread of the best's per-fold scores over sqrt(folds)), the one with
+ * the fewest parameters wins; a tie in parameters goes to the lower score. The paired difference of two
+ * candidates' scores is no better a yardstick here: every match is held out in up to two folds, and nested
+ * families differ by amounts far below the noise but consistently over all folds;</li>
+ * <li>but a candidate whose correction's uncertainty over the whole tile ({@link CorrectionUncertainty}, rms
  * modulo affine) is above {@link #UNCERTAINTY_LIMIT_PX} or above {@link #UNCERTAINTY_FRACTION} of the
- * correction's own rms size is refused: the data cannot tell its correction from a wrong one (when every
- * candidate is refused so, e.g. on a montage without distortion, the choice is made among all of them and
- * the reason says so; the {@link Verdict} then speaks);</li>
- * <li>parsimony (the one-standard-error rule of cross-validation): of the remaining candidates, the one with
- * the fewest parameters whose score is within one standard error of the best score (the spread of the best's
- * per-fold scores over sqrt(folds)) wins; a tie in parameters goes to the lower score. The paired difference
- * of two candidates' scores is no better a yardstick here: every match is held out in up to two folds, and
- * nested families differ by amounts far below the noise but consistently over all folds.</li>
+ * correction's own rms size is refused: the data cannot tell its correction from a wrong one. When every
+ * candidate within noise of the best is refused so (e.g. a cubic field seen only in 10% strips, or no
+ * distortion at all), the best pinned of them (lowest uncertainty) is kept, and the {@link Verdict} speaks:
+ * a biased family that is certain is never preferred to one that fits.</li>
  * </ol>
  * Candidates: division, division2, brown and the polynomial of every degree 2 .. --degree. Under
  * --tile-model auto the placement (translation, rigid, similarity, affine) is chosen first the same way, with
