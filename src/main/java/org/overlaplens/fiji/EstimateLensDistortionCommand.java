@@ -71,9 +71,10 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 			"at most 2000 px and half the tile. Raise it when a tile finds no reliable matches.")
 	private double offsetTolerance = DEFAULTS.offsetTolerance;
 
-	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine" }, description =
-		"How each tile may be placed: translation for tiles as the microscope took them; rigid, similarity or " +
-			"affine after a montage alignment rotated or scaled them.")
+	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine", "auto" },
+		description = "How each tile may be placed: translation for tiles as the microscope took them; rigid, " +
+			"similarity or affine after a montage alignment rotated or scaled them; auto: chosen by spatial " +
+			"cross-validation over blocks of the tile.")
 	private String tileModel = DEFAULTS.fit.tileModel.toString();
 
 	@Parameter(label = "Upsample (small, low-contrast tiles; slower)", description = "Double each overlap before " +

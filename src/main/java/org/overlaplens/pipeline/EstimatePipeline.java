@@ -205,7 +205,8 @@ public final class EstimatePipeline {
 	/** 5. The fit: a problem of the data is one of this project's tiles (named), an option error stays one. */
 	private void fit(final LayerEstimate r) {
 		timer.start("fit");
-		r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.fit.tileModel));
+		// under --tile-model auto the placement is chosen by the fit (tileModel is its translation placeholder)
+		if (!o.fit.tileModelAuto) r.placementWarnings.addAll(linearPartWarnings(r.placed.geometry(), o.fit.tileModel));
 		for (final String w : r.placementWarnings) progress.warning(w);
 		if (o.fit.folds > r.matches.size()) throw OverlapLensException.inFile(o.project, "--folds " + o.fit.folds +
 			" is more " +

@@ -24,6 +24,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.cli.EstimateCommand;
+import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.ModelChoice;
 import org.overlaplens.fit.Objective;
 import org.overlaplens.fit.Regularizer;
@@ -126,7 +127,9 @@ class EstimateLensDistortionCommandTest {
 		assertEquals(Choices.labels(ModelChoice.values()), info.getInput("model").getChoices());
 		assertEquals(Choices.labels(Objective.values()), info.getInput("objective").getChoices());
 		assertEquals(Choices.labels(Regularizer.values()), info.getInput("regularizer").getChoices());
-		assertEquals(Choices.labels(TilePlacement.values()), info.getInput("tileModel").getChoices());
+		final List<String> tileModels = new ArrayList<>(Choices.labels(TilePlacement.values()));
+		tileModels.add(FitOptions.TILE_MODEL_AUTO);
+		assertEquals(tileModels, info.getInput("tileModel").getChoices());
 	}
 
 	/** tiles takes what --tiles takes: indices, oid:N and file names, read the same way. */
