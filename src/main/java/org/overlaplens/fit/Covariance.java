@@ -5,9 +5,11 @@ import org.apache.commons.math3.linear.EigenDecomposition;
 import org.apache.commons.math3.linear.RealMatrix;
 
 /**
- * (J^T J)^-1 and the condition number of a least-squares problem. Columns are normalised first (so the
- * condition number says how well the data separate the parameters, independent of their units), and
- * the inverse is a pseudo-inverse that drops directions the data do not constrain at all.
+ * (J^T J)^-1 and the condition number of a least-squares problem, from its normal matrix J^T J (as
+ * {@link NormalEquations} accumulates it match by match: J itself, 4 rows per match, is never stored - for a
+ * pool of 20 report-scale layers it would be many GB). Columns are normalised first (so the condition number
+ * says how well the data separate the parameters, independent of their units), and the inverse is a
+ * pseudo-inverse that drops directions the data do not constrain at all.
  */
 final class Covariance {
 
@@ -16,15 +18,11 @@ final class Covariance {
 	/** sqrt(lambda_max / lambda_min) of the column-normalised J^T J (the condition number of J). */
 	final double condition;
 
-	Covariance(final double[][] jac) {
-		final int p = jac.length == 0 ? 0 : jac[0].length;
+	/** @param normal J^T J, p x p; only its upper triangle and diagonal are read (it is not changed) */
+	Covariance(final double[][] normal) {
+		final int p = normal.length;
 		final double[][] jtj = new double[p][p];
-		for (final double[] row : jac) for (int a = 0; a < p; a++) {
-			final double ra = row[a];
-			if (ra == 0) continue;
-			for (int b = a; b < p; b++) jtj[a][b] += ra * row[b];
-		}
-		for (int a = 0; a < p; a++) for (int b = 0; b < a; b++) jtj[a][b] = jtj[b][a];
+		for (int a = 0; a < p; a++) for (int b = a; b < p; b++) jtj[a][b] = jtj[b][a] = normal[a][b];
 		final double[] d = new double[p];
 		for (int a = 0; a < p; a++) d[a] = jtj[a][a] > 0 ? 1 / Math.sqrt(jtj[a][a]) : 0;
 		final double[][] m = new double[p][p];

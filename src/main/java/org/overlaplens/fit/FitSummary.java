@@ -39,8 +39,7 @@ final class FitSummary {
 		final double[] weight = new double[pr.n];
 		for (int i = 0; i < pr.n; i++) weight[i] = inlier[i] ? 1 : 0;
 		final double[] r = new double[4 * pr.n], rho = new double[pr.n];
-		final double[][] jac = new double[4 * pr.n][theta.length];
-		pr.evaluate(theta, weight, r, jac, rho);
+		pr.evaluate(theta, weight, r, null, rho);
 		int nIn = 0;
 		double ss = 0;
 		for (int i = 0; i < pr.n; i++) if (inlier[i]) nIn++;
@@ -50,10 +49,13 @@ final class FitSummary {
 			before[k] = s.rhoBefore[i];
 			after[k++] = rho[i];
 		}
-		// Covariance: sigma^2 (J^T J)^-1, sigma^2 from 2 scalar residuals per inlier match.
-		final double[][] jUse = s.placementsEstimated ? jac : modelColumns(jac, nm);
-		final Covariance cov = new Covariance(jUse);
-		final int dof = Math.max(1, 2 * nIn - jUse[0].length);
+		// Covariance: sigma^2 (J^T J)^-1, sigma^2 from 2 scalar residuals per inlier match; J^T J summed match by
+		// match (the Jacobian, 4 rows per match, is never held)
+		final double[][] jtj = new double[theta.length][theta.length];
+		new NormalEquations(pr, weight, null).at(theta, jtj, new double[theta.length]);
+		final double[][] nUse = s.placementsEstimated ? jtj : modelBlock(jtj, nm);
+		final Covariance cov = new Covariance(nUse);
+		final int dof = Math.max(1, 2 * nIn - nUse.length);
 		// floored: duplicated or noise-free data must not make the errors vanish (see NOISE_FLOOR)
 		final double floor = ReprojectionEstimator.NOISE_FLOOR;
 		final double s2 = Math.max(ss / dof, floor * floor);
@@ -101,9 +103,10 @@ final class FitSummary {
 		return new LensFit.TileEstimate(pr.placement, d.ids, d.ids.get(pr.fixed), placements, offsets, offsetSe);
 	}
 
-	static double[][] modelColumns(final double[][] jac, final int nm) {
-		final double[][] out = new double[jac.length][];
-		for (int i = 0; i < jac.length; i++) out[i] = Arrays.copyOf(jac[i], nm);
+	/** The model parameters' block of J^T J: the normal matrix of the model columns alone. */
+	static double[][] modelBlock(final double[][] jtj, final int nm) {
+		final double[][] out = new double[nm][];
+		for (int i = 0; i < nm; i++) out[i] = Arrays.copyOf(jtj[i], nm);
 		return out;
 	}
 

@@ -51,9 +51,9 @@ class LevenbergMarquardtTest {
 			final double costOurs = eq.at(ours, null, null), costRef = eq.at(ref, null, null);
 			assertEquals(costRef, costOurs, 1e-8 * costRef, t.type() + " " + kind + " cost at the minimum");
 			// the parameters agree to a small fraction of their standard errors (both stop within the tolerance)
-			final double[][] jac = new double[4 * pr.n][ours.length];
-			pr.evaluate(ours, weight, new double[4 * pr.n], jac, null);
-			final double[][] cov = new Covariance(jac).inverse;
+			final double[][] jtj = new double[ours.length][ours.length];
+			eq.at(ours, jtj, new double[ours.length]);
+			final double[][] cov = new Covariance(jtj).inverse;
 			final double s2 = costOurs / (2 * pr.n - ours.length);
 			for (int j = 0; j < ours.length; j++)
 				assertEquals(ref[j], ours[j], 0.01 * Math.sqrt(cov[j][j] * s2), t.type() + " " + kind + " parameter " + j);
