@@ -2,6 +2,9 @@
 # Benchmarks of the estimators (not unit tests): Cramer-Rao efficiency and the offset sweep.
 #   scripts/bench-fit.sh crb [tile width] [matches per Mpx^2] [seeds]
 #   scripts/bench-fit.sh sweep [out dir] [matches per Mpx^2]
+#   scripts/bench-fit.sh pooled [layers=1] [matches per Mpx^2=2500] [threads=2] [folds=5]
+#     driver heap and time of one pooled fit over report-scale layers (issue 18), in a JVM with
+#     JAVA_OPTS (default -Xmx2g); e.g. for L in 1 5 20; do scripts/bench-fit.sh pooled $L; done
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mvn -B -o -q test-compile
@@ -11,5 +14,6 @@ shift || true
 case "$what" in
 	crb) exec java -cp "$cp" org.overlaplens.fit.BenchCrb "$@" ;;
 	sweep) exec java -cp "$cp" org.overlaplens.fit.BenchSweep "$@" ;;
-	*) echo "usage: $0 crb|sweep [args]" >&2; exit 2 ;;
+	pooled) exec java ${JAVA_OPTS:--Xmx2g} -cp "$cp" org.overlaplens.fit.BenchPooledFit "$@" ;;
+	*) echo "usage: $0 crb|sweep|pooled [args]" >&2; exit 2 ;;
 esac
