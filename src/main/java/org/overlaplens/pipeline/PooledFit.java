@@ -2,8 +2,10 @@ package org.overlaplens.pipeline;
 
 import java.nio.file.Path;
 import java.util.Collection;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Function;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
@@ -12,6 +14,7 @@ import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.plot.Png;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 
 /**
@@ -35,9 +38,40 @@ public final class PooledFit {
 		return run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, outDir, extra);
 	}
 
+	/**
+	 * The same, and the lens over the dataset: each layer's own fit (z[i] -> layerFits[i]) beside the pooled one
+	 * in DIR/lens_by_layer.csv and DIR/lens_by_layer.png ({@link LensByLayer}), the layers whose model differs
+	 * from the others' beyond their uncertainty in result.json's "layers_differing" (z; empty when none).
+	 */
+	public static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final Path outDir, final Map<String, Object> extra, final List<Double> z,
+		final List<LensFit> layerFits)
+	{
+		final LensByLayer[] byLayer = new LensByLayer[1];
+		run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, outDir, extra, fit -> {
+			byLayer[0] = LensByLayer.of(fit, z, layerFits);
+			byLayer[0].write(outDir.resolve(LENS_BY_LAYER_CSV));
+			Png.write(outDir.resolve(LENS_BY_LAYER_PNG), byLayer[0].figure());
+			final Map<String, Object> more = new LinkedHashMap<>();
+			more.put("layers_differing", byLayer[0].differing());
+			return more;
+		});
+		return byLayer[0];
+	}
+
+	public static final String LENS_BY_LAYER_CSV = "lens_by_layer.csv", LENS_BY_LAYER_PNG = "lens_by_layer.png";
+
 	/** @param tiles every layer's tiles, each layer's gauge fixed by its own fixed tile */
 	public static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
 		final Path outDir, final Map<String, Object> extra)
+	{
+		return run(matches, tiles, o, outDir, extra, fit -> java.util.Collections.<String, Object> emptyMap());
+	}
+
+	/** @param before more files written after the fit, before result.json; returns more result.json entries */
+	private static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
+		final Path outDir, final Map<String, Object> extra, final Function<LensFit, Map<String, Object>> before)
 	{
 		final LensFit fit;
 		try {
@@ -51,6 +85,7 @@ public final class PooledFit {
 		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
 			fit.model, tile[0], tile[1], o.fit.degree)));
 		result.putAll(extra);
+		result.putAll(before.apply(fit));
 		result.put("options", o.toMap());
 		MatchesCsv.write(outDir.resolve("matches.csv"), matches);
 		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(result));

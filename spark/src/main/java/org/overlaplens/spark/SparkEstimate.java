@@ -115,8 +115,15 @@ public final class SparkEstimate {
 		final Map<String, Object> extra = new LinkedHashMap<>();
 		extra.put("layers", summary);
 		progress.stage("pooled", "one model over " + layers.size() + " layers, " + pooled.size() + " matches");
+		final List<Double> zs = new ArrayList<>();
+		final List<LensFit> layerFits = new ArrayList<>();
+		for (int i = 0; i < layers.size(); i++) {
+			zs.add(layers.get(i).z);
+			layerFits.add(results.get(i).fit());
+		}
+		// also DIR/lens_by_layer.csv and .png: each layer's model against the others'
 		final LensFit fit = PooledFit.run(pooled, sizes, initial, fixed.get(0), fixed.subList(1, fixed.size()), o,
-			o.outDir, extra);
+			o.outDir, extra, zs, layerFits).pooled;
 		progress.stage("pooled", fit.model.type() + " " + Arrays.toString(fit.model.reportNames()) + " = " + Arrays
 			.toString(fit.modelValues) + " -> " + o.outDir.resolve("result.json"));
 		return new Pooled(fit, results);
