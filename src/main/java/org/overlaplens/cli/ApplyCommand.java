@@ -47,6 +47,11 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Option(names = "--force-size", description = "Also correct patches whose source size differs from the model's tile size.")
 	boolean forceSize;
 
+	@Option(names = "--per-layer", description = "RESULT.json is the pooled result of estimate --all-layers: the layers " +
+		"its \"layers_differing\" names (their model differs from the others', see lens_by_layer.csv) get their own " +
+		"model, layer-Z/result.json beside it; every other layer the pooled one.")
+	boolean perLayer;
+
 	@Option(names = "--degree", paramLabel = "D",
 		description = "Degree of the NonLinearTransform fitted to the model (default: ${DEFAULT-VALUE}).")
 	int degree = new FitOptions().degree;
@@ -58,6 +63,7 @@ public final class ApplyCommand implements Callable<Integer> {
 		o.force = force;
 		o.replace = replace;
 		o.append = append;
+		o.perLayer = perLayer;
 		ApplyPipeline.run(project, model, out, forceSize, degree, o, Progress.lines(log));
 		return 0;
 	}

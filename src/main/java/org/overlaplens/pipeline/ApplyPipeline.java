@@ -40,6 +40,11 @@ public final class ApplyPipeline {
 		public boolean force;
 		/** Swap an existing lens correction for the new one ({@code --replace}) or add after it ({@code --append}). */
 		public boolean replace, append;
+		/**
+		 * {@code --per-layer}: the model file is estimate --all-layers' pooled result.json; the layers it names in
+		 * "layers_differing" get their own model from DIR/layer-Z/result.json ({@link PerLayerModels}).
+		 */
+		public boolean perLayer;
 		/** Create the corrected project's mipmaps folder beside it (estimate does this itself, at the end). */
 		boolean createMipmaps = true;
 	}
@@ -101,8 +106,10 @@ public final class ApplyPipeline {
 		}
 		AtomicFiles.refuseExisting(out, options.force);
 		AtomicFiles.refuseExisting(renderSpec, options.force);
+		final Map<String, CoordinateTransformSpec> own = options.perLayer ? PerLayerModels.transforms(root, resultJson,
+			p, tile, degree, progress) : new LinkedHashMap<>();
 		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options,
-			progress);
+			own, progress);
 		RenderTransformJson.write(renderSpec, s.fit);
 		progress.stage(STAGE, "render transform spec -> " + renderSpec);
 		return s;
@@ -117,6 +124,14 @@ public final class ApplyPipeline {
 	public static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName,
 		final int[] tile, final Path out, final boolean forceSize, final int degree, final Options options,
 		final Progress progress)
+	{
+		return correct(p, map, modelName, tile, out, forceSize, degree, options, new LinkedHashMap<>(), progress);
+	}
+
+	/** @param own patches (oid) that get another transform than map's (apply --per-layer) */
+	static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName, final int[] tile,
+		final Path out, final boolean forceSize, final int degree, final Options options,
+		final Map<String, CoordinateTransformSpec> own, final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
 		if (map instanceof LensModel) {
@@ -199,7 +214,7 @@ public final class ApplyPipeline {
 
 		final CoordinateTransformSpec ct = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, fit.transform.format());
 		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
-		for (final String oid : corrected) cts.put(oid, ct);
+		for (final String oid : corrected) cts.put(oid, own.getOrDefault(oid, ct));
 		final String mipmaps = writeWithMipmaps(p, cts, out, options);
 		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out);
 		return new Summary(fit, corrected, skipped, mipmaps);

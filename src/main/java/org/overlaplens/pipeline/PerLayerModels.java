@@ -1,0 +1,84 @@
+package org.overlaplens.pipeline;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.ModelJson;
+import org.overlaplens.model.PointMap;
+import org.overlaplens.trakem2.CoordinateTransformSpec;
+import org.overlaplens.trakem2.NonLinearTransform;
+import org.overlaplens.trakem2.NonLinearTransformFit;
+import org.overlaplens.trakem2.TrakEM2Layer;
+import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.util.NumberText;
+
+/**
+ * {@code apply --per-layer}: the pooled result.json of estimate --all-layers for every layer but those whose
+ * model differs from the others' (its "layers_differing", see {@link LensByLayer}: a camera moved, refocused
+ * or changed mid-dataset); those get their own model, DIR/layer-Z/result.json beside the pooled one.
+ */
+final class PerLayerModels {
+
+	private PerLayerModels() {}
+
+	/** The folder of layer z's own outputs in estimate --all-layers' DIR. */
+	static String layerFolder(final double z) {
+		return "layer-" + NumberText.integerOrShortest(z);
+	}
+
+	/**
+	 * The NonLinearTransform of each differing layer's own model, for each of its patches (oid); empty when
+	 * no layer differs.
+	 *
+	 * @param root the pooled result.json (read from {@code resultJson})
+	 * @param tile the pooled model's tile size: every layer's model must have it (one camera)
+	 */
+	static Map<String, CoordinateTransformSpec> transforms(final Map<String, Object> root, final Path resultJson,
+		final TrakEM2Project p, final int[] tile, final int degree, final Progress progress)
+	{
+		final Object list = root.get("layers_differing");
+		if (!(list instanceof List)) throw OverlapLensException.badOption("--per-layer needs the result.json of " +
+			"estimate --all-layers (with \"layers_differing\"); " + resultJson + " has none");
+		final Map<String, CoordinateTransformSpec> out = new LinkedHashMap<>();
+		final List<String> own = new ArrayList<>();
+		for (final Object o : (List<?>) list) {
+			if (!(o instanceof Number)) throw OverlapLensException.inFile(resultJson, "\"layers_differing\" holds " + o +
+				", not a z");
+			final double z = ((Number) o).doubleValue();
+			final Path file = resultJson.toAbsolutePath().getParent().resolve(layerFolder(z)).resolve("result.json");
+			if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "is missing: layer z=" + NumberText
+				.integerOrShortest(z) + " differs from the pooled model, and --per-layer corrects it with its own");
+			final Map<String, Object> model = ApplyPipeline.readModel(file);
+			final PointMap map = ModelJson.fromJson(model, file);
+			final int[] size = ModelJson.tileSize(model, file);
+			if (!Arrays.equals(size, tile)) throw OverlapLensException.inFile(file, "is a model of " + size[0] + " x " +
+				size[1] + " px tiles, the pooled one of " + tile[0] + " x " + tile[1]);
+			final String fold = ModelJson.lensModel(model, file).foldProblem();
+			if (fold != null) throw OverlapLensException.inFile(file, fold + "; it cannot be written as a correction");
+			TrakEM2Layer layer = null;
+			for (final TrakEM2Layer l : p.layers()) if (l.z == z) layer = l;
+			if (layer == null) {
+				progress.warning(String.format(Locale.ROOT, "layer z=%s of %s is not in %s; its model is not used",
+					NumberText.integerOrShortest(z), resultJson, p.file));
+				continue;
+			}
+			final NonLinearTransformFit.Result fit = NonLinearTransformFit.fit(map, tile[0], tile[1], degree);
+			final CoordinateTransformSpec ct = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, fit.transform
+				.format());
+			for (final TrakEM2Patch patch : layer.patches()) out.put(patch.oid, ct);
+			own.add(NumberText.integerOrShortest(z) + " (" + file + ", max fit error " + NumberText.significant(
+				fit.maxErrorPx, 3) + " px)");
+		}
+		progress.stage(ApplyPipeline.STAGE, own.isEmpty() ? "--per-layer: no layer differs, every layer gets the pooled " +
+			"model" : "--per-layer: layers with their own model: " + String.join(", ", own));
+		return out;
+	}
+}
