@@ -8,7 +8,8 @@ package org.overlaplens.sift;
  */
 final class DescriptorBuilder {
 
-	private static final double HIST_SIGMAS = 3, CLIP = 0.2, NORM = 512;
+	static final double HIST_SIGMAS = 3;
+	private static final double CLIP = 0.2, NORM = 512;
 
 	private final int d, n;
 	private final float[] hist;

@@ -13,7 +13,7 @@ final class ExtremaDetector {
 
 	/** Keypoints closer than this to the octave's border are not searched (OpenCV: 5). */
 	static final int BORDER = 5;
-	private static final int MAX_MOVES = 5;
+	static final int MAX_MOVES = 5;
 
 	private ExtremaDetector() {}
 
@@ -132,6 +132,8 @@ final class ExtremaDetector {
 		final double r = p.edgeThreshold;
 		if (det2 <= 0 || tr * tr * r >= (r + 1) * (r + 1) * det2) return null;
 		final double sigma = p.initialSigma * Math.pow(2, (s + os) / steps);
-		return new Keypoint(x, y, s, x + ox, y + oy, sigma);
+		// the sub-pixel position in the whole octave: the same bits whether this octave is a chunk or not
+		final int gx = x + o.originX, gy = y + o.originY;
+		return new Keypoint(x, y, s, gx + ox, gy + oy, sigma);
 	}
 }

@@ -12,27 +12,54 @@ import org.overlaplens.util.Parallel;
 final class Octave {
 
 	final int index, width, height;
+	/**
+	 * Where this octave's pixel (0, 0) lies in the octave of the whole region: 0, 0 unless it is one chunk of it
+	 * ({@link Sift}'s first octave, in chunks); keypoint positions are given in the whole octave's pixels.
+	 */
+	final int originX, originY;
 	/** Source pixels per octave pixel (2^index, halved when the input was upsampled). */
 	final double pixelSize;
 	final float[][] gauss, dog;
 
-	private Octave(final int index, final int width, final int height, final double pixelSize,
-		final float[][] gauss, final float[][] dog)
+	private Octave(final int index, final int width, final int height, final int originX, final int originY,
+		final double pixelSize, final float[][] gauss, final float[][] dog)
 	{
 		this.index = index;
 		this.width = width;
 		this.height = height;
+		this.originX = originX;
+		this.originY = originY;
 		this.pixelSize = pixelSize;
 		this.gauss = gauss;
 		this.dog = dog;
+	}
+
+	static Octave build(final int index, final float[] base, final int w, final int h, final double pixelSize,
+		final SiftParameters p, final Parallel par)
+	{
+		return build(index, base, w, h, 0, 0, pixelSize, p, par);
+	}
+
+	/**
+	 * Sum of the kernel radii of the incremental blurs from level 0 to the top level: a level's pixel depends
+	 * on level-0 pixels at most this far away (in each direction), so a chunk's levels equal the whole
+	 * octave's this far inside the chunk's cut edges.
+	 */
+	static int blurSupport(final SiftParameters p) {
+		final double k = Math.pow(2, 1.0 / p.steps);
+		int r = 0;
+		for (int s = 1; s < p.steps + 3; s++)
+			r += GaussianBlur.kernel(p.initialSigma * Math.pow(k, s - 1) * Math.sqrt(k * k - 1)).length - 1;
+		return r;
 	}
 
 	/**
 	 * Builds an octave from a base image that already carries blur initialSigma. The base array becomes
 	 * level 0 (it is not copied).
 	 */
-	static Octave build(final int index, final float[] base, final int w, final int h, final double pixelSize,
-		final SiftParameters p, final Parallel par)
+	/** @param originX where the base's pixel (0, 0) lies in the whole octave (see {@link #originX}) */
+	static Octave build(final int index, final float[] base, final int w, final int h, final int originX,
+		final int originY, final double pixelSize, final SiftParameters p, final Parallel par)
 	{
 		final int steps = p.steps;
 		final float[][] g = new float[steps + 3][];
@@ -73,7 +100,7 @@ final class Octave {
 					out[i] = b[i] - a[i];
 			});
 		}
-		return new Octave(index, w, h, pixelSize, g, d);
+		return new Octave(index, w, h, originX, originY, pixelSize, g, d);
 	}
 
 	/** The base of the next octave (every other pixel of level steps), or null below minOctaveSize. */

@@ -8,7 +8,8 @@ package org.overlaplens.sift;
 final class OrientationHistogram {
 
 	static final int BINS = 36;
-	private static final double PEAK_RATIO = 0.8, SIGMA_FACTOR = 1.5, RADIUS_FACTOR = 3 * SIGMA_FACTOR;
+	private static final double PEAK_RATIO = 0.8, SIGMA_FACTOR = 1.5;
+	static final double RADIUS_FACTOR = 3 * SIGMA_FACTOR;
 
 	private final float[] raw = new float[BINS + 4], smooth = new float[BINS];
 	private float[] weight = new float[64];

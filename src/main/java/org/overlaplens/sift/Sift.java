@@ -56,6 +56,39 @@ public final class Sift {
 	public static List<Feature> extract(final PixelSource source, Region roi, final SiftParameters params,
 		final int threads)
 	{
+		return extract(source, roi, params, threads, CHUNK);
+	}
+
+	/**
+	 * The first octave (about three quarters of the memory and time: it has four times the pixels of the second)
+	 * of a region longer than this along its longer side is built in chunks of this many pixels along that side
+	 * (plus {@link #halo} on each cut side), the second octave's base put together from the chunks; the features
+	 * are exactly those of the whole region at once. For an overlap strip of a 12288 px tile (~1430 x 12288 px)
+	 * the first octave's ~11 float images then take ~140 MB instead of ~770 MB. -Doverlaplens.sift.chunk=N sets
+	 * it (0: no chunks), for the memory benchmark's baseline.
+	 */
+	static final int CHUNK = Integer.getInteger("overlaplens.sift.chunk", 2048);
+
+	/**
+	 * Pixels of a first-octave chunk beyond its cut sides: the levels' blur support, plus the widest descriptor
+	 * window (of the largest keypoint blur the octave holds) and a pixel for its gradients, plus the extremum
+	 * refinement's moves and its neighbours, rounded up to {@link #ALIGN} so the second octave's grid stays the
+	 * whole region's. A keypoint whose integer position is in the chunk proper then sees exactly the whole
+	 * octave's values along its refinement path and in its orientation and descriptor windows.
+	 */
+	static int halo(final SiftParameters p) {
+		final double sigmaMax = p.initialSigma * Math.pow(2, (p.steps + 0.5) / p.steps);
+		final int descriptor = (int) Math.round(DescriptorBuilder.HIST_SIGMAS * sigmaMax * Math.sqrt(2) * (p.fdSize +
+			1) * 0.5);
+		final int orientation = (int) Math.round(OrientationHistogram.RADIUS_FACTOR * sigmaMax);
+		final int need = Octave.blurSupport(p) + Math.max(descriptor, orientation) + 1 + ExtremaDetector.MAX_MOVES + 2;
+		return (need + ALIGN - 1) / ALIGN * ALIGN;
+	}
+
+	/** @param chunk see {@link #CHUNK}; 0: the first octave in one piece */
+	static List<Feature> extract(final PixelSource source, Region roi, final SiftParameters params, final int threads,
+		final int chunk)
+	{
 		params.validate();
 		if (roi == null) roi = Region.whole(source);
 		final int iw = source.width(), ih = source.height();
@@ -84,7 +117,18 @@ public final class Sift {
 			GaussianBlur.blur(base, base, GaussianBlur.scratch(w, h), w, h, Math.sqrt(Math.max(s0 * s0 - assumed * assumed,
 				0.01)), par);
 			t = lap("initial blur", t);
-			for (int o = 0; base != null; o++) {
+			int first = 0;
+			final boolean alongX = w >= h;
+			final int halo = halo(params);
+			if (chunk > 0 && (alongX ? w : h) > chunk + 2 * halo) {
+				base = firstOctaveInChunks(base, w, h, alongX, chunk, halo, pixelSize, params, par, ex0, ey0, roi, features);
+				first = 1;
+				w /= 2;
+				h /= 2;
+				pixelSize *= 2;
+				t = lap("octave 0 in chunks", t);
+			}
+			for (int o = first; base != null; o++) {
 				final Octave oct = Octave.build(o, base, w, h, pixelSize, params, par);
 				t = lap("octave " + o + " scale space", t);
 				final boolean search = Math.max(w, h) <= params.maxOctaveSize;
@@ -101,6 +145,48 @@ public final class Sift {
 		}
 		features.sort(FeatureOrder.INSTANCE);
 		return features;
+	}
+
+	/**
+	 * The first octave chunk by chunk along its longer side (see {@link #CHUNK}): each chunk's keypoints whose
+	 * integer position lies in the chunk proper are described, and the chunk proper's part of the next octave's
+	 * base is copied out. Returns the second octave's base (null below minOctaveSize).
+	 */
+	private static float[] firstOctaveInChunks(final float[] base, final int w, final int h, final boolean alongX,
+		final int chunk, final int halo, final double pixelSize, final SiftParameters params, final Parallel par,
+		final int ex0, final int ey0, final Region roi, final List<Feature> features)
+	{
+		final int len = alongX ? w : h, nw = w / 2, nh = h / 2;
+		final float[] next = Math.min(nw, nh) < params.minOctaveSize ? null : new float[nw * nh];
+		// searched or not by the whole octave's size, as unchunked
+		final boolean search = Math.max(w, h) <= params.maxOctaveSize;
+		for (int c0 = 0; c0 < len; c0 += chunk) {
+			final int c1 = Math.min(len, c0 + chunk), a0 = Math.max(0, c0 - halo), a1 = Math.min(len, c1 + halo);
+			final int cw = alongX ? a1 - a0 : w, ch = alongX ? h : a1 - a0, ox = alongX ? a0 : 0, oy = alongX ? 0 : a0;
+			final float[] part = new float[cw * ch];
+			for (int y = 0; y < ch; y++)
+				System.arraycopy(base, (y + oy) * w + ox, part, y * cw, cw);
+			final Octave oct = Octave.build(0, part, cw, ch, ox, oy, pixelSize, params, par);
+			final List<Keypoint> kps = new ArrayList<>();
+			if (search) for (final Keypoint k : ExtremaDetector.detect(oct, params, par)) {
+				final int at = alongX ? k.px + ox : k.py + oy;
+				if (at >= c0 && at < c1) kps.add(k);
+			}
+			oct.releaseDog();
+			if (next != null) {
+				// the next base's pixel i is level steps' pixel 2i (a0 is even: halo and chunk are)
+				final float[] src = oct.gauss[params.steps];
+				for (int y = 0; y < nh; y++) {
+					if (!alongX && (2 * y < c0 || 2 * y >= c1)) continue;
+					final int row = (2 * y - oy) * cw;
+					final int xa = alongX ? (c0 + 1) / 2 : 0, xb = alongX ? Math.min(nw, (c1 + 1) / 2) : nw;
+					for (int x = xa; x < xb; x++)
+						next[y * nw + x] = src[row + 2 * x - ox];
+				}
+			}
+			describe(oct, kps, params, par, ex0, ey0, roi, features);
+		}
+		return next;
 	}
 
 	/**

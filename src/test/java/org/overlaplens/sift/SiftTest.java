@@ -134,6 +134,35 @@ class SiftTest {
 		assertEquals(2, median(ratio), 0.1);
 	}
 
+	/**
+	 * The first octave in chunks (issue 18: bounded memory) gives exactly the features of the whole region at once,
+	 * in both strip orientations, inside a larger image (the cut sides read real pixels), at image edges, with and
+	 * without orientations and upsampling; the chunks are small here so that a strip holds several.
+	 */
+	@Test
+	void chunkedFirstOctaveGivesExactlyTheWholeRegionsFeatures() {
+		final int w = 1200, h = 1100;
+		final float[] a = TEXTURE.render(w, h, 0, 0, 1, 0.02, 11);
+		final ArrayPixelSource src = new ArrayPixelSource(a, w, h);
+		final Region[] strips = { new Region(0, 150, w, 230), new Region(400, 0, 190, h), new Region(37, 801, 1101, 170) };
+		final int chunk = 256;
+		for (final Region roi : strips) for (final boolean upright : new boolean[] { true, false }) {
+			for (final boolean upsample : new boolean[] { false, true }) {
+				if (upsample && !upright) continue; // the slowest case adds nothing the others do not test
+				final SiftParameters p = params(upright);
+				p.upsample = upsample;
+				final int len = Math.max(roi.width, roi.height) + 2 * p.roiMargin;
+				assertTrue(len > (upsample ? 1 : 2) * (chunk + 2 * Sift.halo(p)), "the test cuts " + roi + " into chunks");
+				final List<Feature> whole = Sift.extract(src, roi, p, 2, 0), chunked = Sift.extract(src, roi, p, 2, chunk);
+				final String what = roi + (upright ? " upright" : " oriented") + (upsample ? " upsampled" : "");
+				assertTrue(whole.size() > 100, what + ": " + whole.size() + " features");
+				assertEquals(whole.size(), chunked.size(), what + ": feature count");
+				for (int i = 0; i < whole.size(); i++)
+					assertSame(whole.get(i), chunked.get(i));
+			}
+		}
+	}
+
 	@Test
 	void outputDoesNotDependOnThreadCount() {
 		final float[] a = TEXTURE.render(300, 260, 0, 0, 1, 0.02, 9);
