@@ -25,8 +25,9 @@ import org.overlaplens.util.NumberText;
  * consistent layers, m = (sum P_k)^-1 sum P_k theta_k with P_k = C_k^-1, by chi^2 = d^T (C_l + C_m)^-1 d,
  * d = theta_l - m (independent, so the covariances add). The layer with the smallest p-value below
  * {@link #P_DIFFERS} is flagged and left out of the reference, and the test is repeated, so a changed layer
- * does not drag the reference (as it drags the pooled fit) and make the others look changed. Layers of
- * another family than the pooled model (--model auto) are not compared.
+ * does not drag the reference (as it drags the pooled fit) and make the others look changed; of two layers
+ * that differ neither can be the reference, and both are flagged. Layers of another family than the pooled
+ * model (--model auto) are not compared.
  */
 public final class LensByLayer {
 
@@ -90,7 +91,7 @@ public final class LensByLayer {
 		// the parameters in units of the pooled standard errors, so K (1e-11) and the centre (1e3 px) are alike
 		final double[] unit = pooled.modelStandardErrors.clone();
 		for (int a = 0; a < unit.length; a++) if (!(unit[a] > 0) || !Double.isFinite(unit[a])) unit[a] = 1;
-		final List<Row> reference = new ArrayList<>(same);
+		final List<Row> reference = new ArrayList<>(same), flagged = new ArrayList<>();
 		while (true) {
 			Row worst = null;
 			for (final Row r : reference) {
@@ -98,11 +99,21 @@ public final class LensByLayer {
 				if (r.dof > 0 && r.p < P_DIFFERS && (worst == null || r.chi2 / r.dof > worst.chi2 / worst.dof)) worst = r;
 			}
 			if (worst == null) break;
+			// two that differ: neither is the reference, both keep their test against the other
+			if (reference.size() == 2) {
+				flagged.addAll(reference);
+				reference.clear();
+				break;
+			}
 			reference.remove(worst);
+			flagged.add(worst);
 		}
 		for (final Row r : same) {
-			if (!reference.contains(r)) test(r, reference, unit);
-			r.verdict = r.dof == 0 ? ALONE : reference.contains(r) ? CONSISTENT : DIFFERS;
+			if (flagged.contains(r)) {
+				if (!reference.isEmpty()) test(r, reference, unit);
+				r.verdict = DIFFERS;
+			}
+			else r.verdict = r.dof == 0 ? ALONE : CONSISTENT;
 		}
 		return new LensByLayer(pooled, rows);
 	}

@@ -39,6 +39,10 @@ class LensByLayerTest {
 
 	/** Layers z = 0..4; the layer at {@code changed} (or none: -1) through the other lens. */
 	private LensByLayer run(final int changed, final Path out) throws Exception {
+		return run(changed, out, 5);
+	}
+
+	private LensByLayer run(final int changed, final Path out, final int layers) throws Exception {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final FitOptions fo = new FitOptions();
 		fo.folds = 0;
@@ -51,7 +55,7 @@ class LensByLayerTest {
 		final List<String> fixed = new ArrayList<>();
 		final List<Double> z = new ArrayList<>();
 		final List<LensFit> fits = new ArrayList<>();
-		for (int l = 0; l < 5; l++) {
+		for (int l = 0; l < layers; l++) {
 			final List<PointMatch> m = s.matches(l == changed ? OTHER : LENS, 1500, 0.3, 0.02, 20 + l);
 			final Map<String, double[]> start = s.perturbedOffsets(3, 40 + l);
 			final LensFit f = LensEstimator.estimate(m, s.sizes, start, "T0", fo);
@@ -95,6 +99,14 @@ class LensByLayerTest {
 		final Map<String, Object> r = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
 			"result.json")), StandardCharsets.UTF_8));
 		assertEquals(Arrays.asList(3.0), r.get("layers_differing"));
+	}
+
+	/** Of two layers that differ neither can be the reference: both are flagged (apply --per-layer: each its own). */
+	@Test
+	void twoLayersThatDifferAreBothFlagged() throws Exception {
+		final LensByLayer b = run(1, dir.resolve("two"), 2);
+		assertEquals(Arrays.asList(0.0, 1.0), b.differing(), b.rows.toString());
+		assertEquals(b.rows.get(0).chi2, b.rows.get(1).chi2, 1e-9 * b.rows.get(0).chi2, "the same test both ways");
 	}
 
 	@Test
