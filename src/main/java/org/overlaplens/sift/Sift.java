@@ -120,8 +120,10 @@ public final class Sift {
 			int first = 0;
 			final boolean alongX = w >= h;
 			final int halo = halo(params);
-			if (chunk > 0 && (alongX ? w : h) > chunk + 2 * halo) {
-				base = firstOctaveInChunks(base, w, h, alongX, chunk, halo, pixelSize, params, par, ex0, ey0, roi, features);
+			// chunk starts on multiples of ALIGN, as the halo: the next octave's grid stays the whole region's
+			final int step = (chunk + ALIGN - 1) / ALIGN * ALIGN;
+			if (chunk > 0 && (alongX ? w : h) > step + 2 * halo) {
+				base = firstOctaveInChunks(base, w, h, alongX, step, halo, pixelSize, params, par, ex0, ey0, roi, features);
 				first = 1;
 				w /= 2;
 				h /= 2;
