@@ -50,7 +50,7 @@ killed=
 for ((t = 0; t < 3000; t++)); do
 	# the first layer's features are done and cached on the executors: kill one while the pairs are joined
 	# (and the other layer runs SIFT); Spark must recompute what it held
-	if grep -q '^\[features\]' "$W/cluster-all.log" 2>/dev/null; then
+	if grep -q '^\[features' "$W/cluster-all.log" 2>/dev/null; then
 		e=$(executors_of_worker 1 | head -1)
 		if [ -n "$e" ]; then kill -9 "$e" && killed=$e && echo "  killed executor JVM $e of worker 1"; fi
 		break
