@@ -51,6 +51,21 @@ public final class FieldError {
 		return new FieldError(Math.sqrt(s / pts.length), max, n);
 	}
 
+	/**
+	 * The least-squares affine of a map's displacement, map(x) - x, on the n x n {@link #grid}: the part that
+	 * "modulo an affine" takes out of a correction (the tile placements absorb it).
+	 */
+	public static double[][] displacementAffine(final PointMap map, final int width, final int height, final int n) {
+		final double[][] pts = grid(width, height, n), d = new double[pts.length][2];
+		final double[] c = new double[2];
+		for (int k = 0; k < pts.length; k++) {
+			map.apply(pts[k][0], pts[k][1], c);
+			d[k][0] = c[0] - pts[k][0];
+			d[k][1] = c[1] - pts[k][1];
+		}
+		return affineFit(pts, d);
+	}
+
 	/** n x n points from pixel centre (0, 0) to (width - 1, height - 1), row-major. */
 	public static double[][] grid(final int width, final int height, final int n) {
 		if (n < 2) throw new IllegalArgumentException("the grid needs at least 2 x 2 points");

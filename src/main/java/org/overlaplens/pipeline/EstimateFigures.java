@@ -89,19 +89,15 @@ final class EstimateFigures {
 				"95th percentile per radius bin");
 
 		final int g = CorrectionUncertainty.GRID;
-		final double[][] pts = FieldError.grid(w, h, g), d = new double[pts.length][2];
-		final double[] c = new double[2];
-		for (int k = 0; k < pts.length; k++) {
-			model.apply(pts[k][0], pts[k][1], c);
-			d[k][0] = c[0] - pts[k][0];
-			d[k][1] = c[1] - pts[k][1];
-		}
+		final double[][] pts = FieldError.grid(w, h, g);
 		// the verdict's size: the displacement after its own least-squares affine (the placements absorb that)
-		final double[][] affine = FieldError.affineFit(pts, d);
+		final double[][] affine = FieldError.displacementAffine(model, w, h, g);
+		final double[] c = new double[2];
 		final double[] du = new double[pts.length], dv = new double[pts.length], size = new double[pts.length];
 		for (int k = 0; k < pts.length; k++) {
-			du[k] = d[k][0] - FieldError.evaluate(affine[0], pts[k]);
-			dv[k] = d[k][1] - FieldError.evaluate(affine[1], pts[k]);
+			model.apply(pts[k][0], pts[k][1], c);
+			du[k] = c[0] - pts[k][0] - FieldError.evaluate(affine[0], pts[k]);
+			dv[k] = c[1] - pts[k][1] - FieldError.evaluate(affine[1], pts[k]);
 			size[k] = Math.hypot(du[k], dv[k]);
 		}
 		f.add("correction_magnitude.png", new FieldMapFigure("Size of the correction modulo an affine (px)", "px", w, h,

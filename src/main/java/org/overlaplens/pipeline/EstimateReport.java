@@ -295,15 +295,9 @@ final class EstimateReport {
 
 	/** The correction at the corners, the edge midpoints and the middle: raw displacement and modulo affine. */
 	static List<List<String>> corrections(final LensModel model) {
-		final int w = model.width, h = model.height, g = CorrectionUncertainty.GRID;
-		final double[][] pts = FieldError.grid(w, h, g), d = new double[pts.length][2];
+		final int w = model.width, h = model.height;
+		final double[][] affine = FieldError.displacementAffine(model, w, h, CorrectionUncertainty.GRID);
 		final double[] c = new double[2];
-		for (int k = 0; k < pts.length; k++) {
-			model.apply(pts[k][0], pts[k][1], c);
-			d[k][0] = c[0] - pts[k][0];
-			d[k][1] = c[1] - pts[k][1];
-		}
-		final double[][] affine = FieldError.affineFit(pts, d);
 		final String[] names = { "top left", "top middle", "top right", "left middle", "middle", "right middle",
 			"bottom left", "bottom middle", "bottom right" };
 		final List<List<String>> rows = new ArrayList<>();

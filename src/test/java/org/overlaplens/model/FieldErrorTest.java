@@ -36,6 +36,20 @@ class FieldErrorTest {
 		for (int k = 0; k < 6; k++) assertEquals(want[k], a[k / 3][k % 3], 1e-9 * Math.max(1, Math.abs(want[k])));
 	}
 
+	/** The displacement's affine: the identity plus an affine gives that affine; adding a bulge changes it. */
+	@Test
+	void displacementAffineIsTheAffinePartOfMapMinusIdentity() {
+		final PointMap identity = (x, y, out) -> {
+			out[0] = x;
+			out[1] = y;
+		};
+		final double[][] a = FieldError.displacementAffine(withAffine(identity), 1000, 800, 21);
+		final double[] want = { 0.002, 0.003, 17.5, -0.001, -0.002, -4.25 };
+		for (int k = 0; k < 6; k++) assertEquals(want[k], a[k / 3][k % 3], 1e-9);
+		final double[][] b = FieldError.displacementAffine(withAffine(bulge(1)), 1000, 800, 21);
+		assertTrue(Math.abs(b[0][2] - 17.5) > 1e-3, "the bulge has an affine part of its own: " + b[0][2]);
+	}
+
 	@Test
 	void aCorrectionThatIsTheTruthUpToAnAffineHasNoError() {
 		final PointMap truth = bulge(1);
