@@ -2,13 +2,13 @@ package org.overlaplens.fiji;
 
 import java.io.File;
 import java.util.Collections;
-import java.util.Locale;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.SweepRange;
+import org.overlaplens.util.NumberText;
 import org.scijava.ItemVisibility;
 import org.scijava.command.Command;
 import org.scijava.plugin.Parameter;
@@ -53,8 +53,8 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
 	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "auto" },
-		description = "division: the method's one-parameter radial model; auto: the family with the lowest held-out " +
-			"residual.")
+		description = "division: the method's one-parameter radial model; auto: chosen by spatial cross-validation " +
+			"over blocks of the tile (the simplest within one standard error of the best, its uncertainty bounded).")
 	private String model = DEFAULTS.fit.model.toString();
 
 	@Parameter(label = "Threads (0 = all cores)", min = "0", max = "" + EstimateOptions.MAX_THREADS,
@@ -191,19 +191,15 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	String macroLine() {
 		return "run(\"Estimate Lens Distortion...\", \"project=[" + absolute(project) + "] out=[" + absolute(out) +
 			"] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] model=" + model + " threads=" + threads +
-			" offsettolerance=" + num(offsetTolerance) + " tilemodel=" + tileModel + (upsample ? " upsample" : "") +
-			" contrastthreshold=" + num(contrastThreshold) + " norm=" + num(norm) + " window=" + num(window) +
-			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + num(lambda) +
-			" analysiswindow=" + num(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
+			" offsettolerance=" + NumberText.integerOrShortest(offsetTolerance) + " tilemodel=" + tileModel + (upsample ? " upsample" : "") +
+			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
+			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + NumberText.integerOrShortest(lambda) +
+			" analysiswindow=" + NumberText.integerOrShortest(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
 			"] folds=" + folds + " seed=" + seed + "\");";
 	}
 
 	private static String absolute(final File f) {
 		return f == null ? "" : f.getAbsolutePath();
-	}
-
-	private static String num(final double v) {
-		return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : String.format(Locale.ROOT, "%s", v);
 	}
 
 	private static String nz(final String s) {

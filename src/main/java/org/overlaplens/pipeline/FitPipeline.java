@@ -69,12 +69,15 @@ public final class FitPipeline {
 		}
 		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
 		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
-		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
 		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
 			final MeanDistanceObjective base = tiles.sweepObjective(matches, options);
 			rows = OffsetSweep.run(base, 1, dxs, dys);
+			// as estimate: a best cell that ran off is never reported without saying so (console and result.json)
+			final String ranOff = OffsetSweep.ranOffWarning(rows, width, height);
+			if (ranOff != null) fit.warnings.add(ranOff);
 		}
+		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
 		// everything computed: only now does the earlier run's output go
 		folder.removeEarlierOutputs();
 		try {

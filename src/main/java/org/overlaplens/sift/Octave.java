@@ -56,8 +56,9 @@ final class Octave {
 	/**
 	 * Builds an octave from a base image that already carries blur initialSigma. The base array becomes
 	 * level 0 (it is not copied).
+	 *
+	 * @param originX where the base's pixel (0, 0) lies in the whole octave (see {@link #originX}; a chunk's)
 	 */
-	/** @param originX where the base's pixel (0, 0) lies in the whole octave (see {@link #originX}) */
 	static Octave build(final int index, final float[] base, final int w, final int h, final int originX,
 		final int originY, final double pixelSize, final SiftParameters p, final Parallel par)
 	{

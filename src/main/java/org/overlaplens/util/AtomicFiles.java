@@ -182,7 +182,6 @@ public final class AtomicFiles {
 		}
 	}
 
-	/** An IOException as a short phrase ("no such file", "permission denied", ...). */
 	/**
 	 * Creates an output folder and its parents, or refuses with one line naming the folder and the real reason:
 	 * the nearest existing ancestor is a file ("... exists and is not a folder"), or may not be written
@@ -217,6 +216,7 @@ public final class AtomicFiles {
 			dir, "cannot create " + what + ": permission denied (" + existing + " is not writable)");
 	}
 
+	/** An IOException as a short phrase ("no such file", "permission denied", ...). */
 	public static String describe(final IOException e) {
 		if (e instanceof java.nio.file.NoSuchFileException) return "no such file or folder";
 		if (e instanceof java.nio.file.AccessDeniedException) return "permission denied";

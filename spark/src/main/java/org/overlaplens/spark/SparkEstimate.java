@@ -34,6 +34,10 @@ import org.overlaplens.util.Parallel;
  */
 public final class SparkEstimate {
 
+	/** What --all-layers writes into DIR itself (each layer's files go to its own layer folder). */
+	private static final String[] POOLED_OUTPUTS = { "result.json", "matches.csv", "error.txt",
+		PooledFit.LENS_BY_LAYER_CSV, PooledFit.LENS_BY_LAYER_PNG };
+
 	private SparkEstimate() {}
 
 	/** One layer (the one the options name, or the first with two or more patches), outputs in DIR. */
@@ -63,16 +67,11 @@ public final class SparkEstimate {
 		if (o.tiles != null || o.tileNames != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
 		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
 		// as estimate: never replace the project, and no pooled result of an earlier run survives a failed one
-		for (final String name : new String[] { "result.json", "matches.csv", "error.txt" })
+		for (final String name : POOLED_OUTPUTS)
 			if (AtomicFiles.sameFile(o.project, o.outDir.resolve(name))) throw OverlapLensException.inFile(o.project,
 				"is " + name + " in the output folder " + o.outDir + ", which --all-layers replaces; choose another --out");
-		try {
-			Files.createDirectories(o.outDir);
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(o.outDir, "cannot create the output folder: " + AtomicFiles.describe(e));
-		}
-		for (final String name : new String[] { "result.json", "matches.csv", "error.txt" }) try {
+		AtomicFiles.createFolders(o.outDir, "the output folder");
+		for (final String name : POOLED_OUTPUTS) try {
 			Files.deleteIfExists(o.outDir.resolve(name));
 		}
 		catch (final IOException e) {

@@ -33,8 +33,8 @@ import scala.Tuple2;
  * overlaps; the features stay on the executors (cached). Each pair's two feature sets are joined by pair
  * on an executor for the translation pre-estimate and, once the driver has solved the offsets, for the
  * window matching. Only estimates, matches, feature counts and the images' checksums (hashed by the executor
- * that read the image) come back to the driver (and the features of the first four tiles, which the report's
- * analyses need).
+ * that read the image) come back to the driver (and the features of the 2x2 block whose 4-way overlap the
+ * method's analyses use, the one nearest the montage centre).
  */
 public final class SparkMatching implements MatchingBackend {
 
