@@ -39,9 +39,15 @@ final class FourWayOverlapAnalysis {
 
 	/**
 	 * The four tiles whose shared region (at least {@link #MIN_REGION} px per side) lies nearest the centre of
-	 * the montage's bounding box, ties to the lowest indices; null when no four tiles share one. Candidates are
+	 * the montage's bounding box, ties to the lowest indices; null when no four tiles share one. A tie is any
+	 * distance within {@link #TIE} of the smallest tile side: a regular grid has several central blocks the
+	 * same distance away, and a pixel of offset correction must not change which one (--list-tiles names the
+	 * block from the project's positions, the run from the corrected ones). Candidates are
 	 * the 4-cliques of the overlapping pairs (any shared area), so a grid costs a few per tile, not n^4.
 	 */
+	/** Distances closer than this fraction of the smallest tile side are a tie. */
+	static final double TIE = 0.02;
+
 	static int[] centralBlock(final List<TileGeometry> placed) {
 		final int n = placed.size();
 		if (n < 4) return null;
@@ -58,6 +64,9 @@ final class FourWayOverlapAnalysis {
 			y1 = Math.max(y1, c[1]);
 		}
 		final double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+		double side = Double.POSITIVE_INFINITY;
+		for (final TileGeometry t : placed) side = Math.min(side, Math.min(t.width, t.height));
+		final double tie = TIE * side;
 		int[] best = null;
 		double bestD = Double.POSITIVE_INFINITY;
 		for (int a = 0; a < n; a++) for (int b = a + 1; b < n; b++) {
@@ -70,8 +79,8 @@ final class FourWayOverlapAnalysis {
 					if (!large(r)) continue;
 					final double[] m = middle(r.worldPolygon());
 					final double dist = Math.hypot(m[0] - cx, m[1] - cy);
-					// strictly nearer only: the first (lowest indices) wins a tie
-					if (best == null || dist < bestD - 1e-9 * Math.max(1, bestD)) {
+					// nearer by more than a tie only: the first (lowest indices) wins a tie
+					if (best == null || dist < bestD - tie) {
 						bestD = dist;
 						best = new int[] { a, b, c, d };
 					}

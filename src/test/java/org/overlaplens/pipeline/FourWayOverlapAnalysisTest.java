@@ -43,6 +43,23 @@ class FourWayOverlapAnalysisTest {
 		assertArrayEquals(new int[] { 1, 2, 4, 5 }, block(grid(3, 3, s)));
 	}
 
+	/**
+	 * A pixel of offset correction does not change the block: the 3x3's four central blocks stay tied under
+	 * sub-tie jitter (1 px of 100), so --list-tiles (project positions) and the run (corrected) agree.
+	 */
+	@Test
+	void aPixelOfJitterKeepsTheTiedFirstBlock() {
+		final double[][] s = new double[9][2];
+		final java.util.Random random = new java.util.Random(3);
+		for (int seed = 0; seed < 20; seed++) {
+			for (final double[] t : s) {
+				t[0] = 2 * random.nextDouble() - 1;
+				t[1] = 2 * random.nextDouble() - 1;
+			}
+			assertArrayEquals(new int[] { 0, 1, 3, 4 }, block(grid(3, 3, s)), "jitter draw " + seed);
+		}
+	}
+
 	@Test
 	void noBlockWithoutAFourWayOverlap() {
 		assertNull(block(grid(4, 1, null)));
