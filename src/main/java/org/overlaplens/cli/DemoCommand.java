@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.concurrent.Callable;
 
+import org.overlaplens.fit.Verdict;
 import org.overlaplens.pipeline.DemoPipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
@@ -16,7 +17,7 @@ import picocli.CommandLine.Model.CommandSpec;
 
 @Command(name = "demo", mixinStandardHelpOptions = true, description = { "Makes a small synthetic montage with " +
 	"known distortion (DIR/montage) and runs estimate on it (DIR/estimate).",
-	"Prints where report.html is and how close the estimate came to the truth." })
+	"Prints where report.html is, how close the estimate came to the truth, and the verdict last." })
 public final class DemoCommand implements Callable<Integer> {
 
 	@Mixin
@@ -37,6 +38,8 @@ public final class DemoCommand implements Callable<Integer> {
 		final EstimateResult r = DemoPipeline.run(out, CommonOptions.threads(threads), Progress.console(spec
 			.commandLine().getOut()));
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
+		// last, as estimate prints it
+		spec.commandLine().getOut().println(Verdict.of(r.fit()).summary());
 		return 0;
 	}
 }
