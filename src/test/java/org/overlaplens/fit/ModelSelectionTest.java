@@ -67,14 +67,7 @@ class ModelSelectionTest {
 
 	/** The polynomial-3 of LensEstimatorTest at W: 1 to 2 px at the tile's edge, not radial. */
 	static PolynomialModel cubicTruth() {
-		final PolynomialModel id = PolynomialModel.identity(W, W, 3);
-		final double[] p = new double[id.parameterCount()];
-		final String[] names = id.parameterNames();
-		final Object[][] set = { { "a_2_0", 0.003 }, { "a_1_1", -0.002 }, { "b_0_2", 0.004 }, { "b_1_1", 0.002 },
-			{ "a_3_0", 0.004 }, { "a_1_2", -0.003 }, { "b_0_3", -0.003 }, { "b_2_1", 0.005 } };
-		for (final Object[] e : set) for (int i = 0; i < names.length; i++) if (names[i].equals(e[0]))
-			p[i] = (Double) e[1];
-		return (PolynomialModel) id.withParameters(p);
+		return LensEstimatorTest.nonRadialTruth(W);
 	}
 
 	@Test
