@@ -24,13 +24,16 @@ public final class ModelChoiceRecord {
 		public final double cvRmsPx;
 		/** Rms over the tile of the correction's standard error, modulo affine (px), and of its size. */
 		public final double uncertaintyRmsPx, correctionRmsPx;
-		/** Whether its CV score is within one standard error of the best eligible candidate's. */
+		/** sqrt(CV mean square + 2 x uncertainty^2) (px), what the choice compares; NaN when refused. */
+		public final double tileScorePx;
+		/** Whether its tile score is within one standard error of the best eligible candidate's. */
 		public final boolean withinNoise;
 		/** Null when eligible, else why not. */
 		public final String refused;
 
 		Entry(final String model, final int degree, final String tileModel, final int parameters, final double cvRmsPx,
-			final double uncertaintyRmsPx, final double correctionRmsPx, final boolean withinNoise, final String refused)
+			final double uncertaintyRmsPx, final double correctionRmsPx, final double tileScorePx, final boolean withinNoise,
+			final String refused)
 		{
 			this.model = model;
 			this.degree = degree;
@@ -39,6 +42,7 @@ public final class ModelChoiceRecord {
 			this.cvRmsPx = cvRmsPx;
 			this.uncertaintyRmsPx = uncertaintyRmsPx;
 			this.correctionRmsPx = correctionRmsPx;
+			this.tileScorePx = tileScorePx;
 			this.withinNoise = withinNoise;
 			this.refused = refused;
 		}
@@ -57,6 +61,7 @@ public final class ModelChoiceRecord {
 			m.put("cv_rms_px", cvRmsPx);
 			m.put("uncertainty_rms_px", uncertaintyRmsPx);
 			m.put("correction_rms_px", correctionRmsPx);
+			m.put("tile_score_px", tileScorePx);
 			m.put("within_noise", withinNoise);
 			m.put("chosen", chosen);
 			if (refused != null) m.put("refused", refused);
@@ -112,8 +117,10 @@ public final class ModelChoiceRecord {
 	public Map<String, Object> toJson() {
 		final Map<String, Object> m = new LinkedHashMap<>();
 		m.put("method", "spatial cross-validation: each fold holds out every match with either end in one block of " +
-			"the tile, refits on the rest and scores the held-out residuals; the fewest parameters within one " +
-			"standard error of the best wins; candidates whose correction is not well above its uncertainty are refused");
+			"the tile, refits on the rest and scores the held-out residuals; the tile score adds twice the squared " +
+			"uncertainty of the correction over the tile, which no fold sees; the fewest parameters within one " +
+			"standard error of the best tile score wins; candidates whose correction is not well above its uncertainty " +
+			"are refused");
 		m.put("blocks", java.util.Arrays.<Object> asList(blocks, blocks));
 		m.put("folds", folds);
 		if (placement != null) {

@@ -17,11 +17,18 @@ import org.overlaplens.util.Parallel;
  * cross-validation ({@link SpatialFolds}: each fold holds out a block of the camera frame, the refit must
  * extrapolate into it). The score of a candidate is the mean over folds of the held-out mean squared residual,
  * each residual capped at rejectSigma x the best candidate's noise sigma (so that gross outliers, wrong for
- * every candidate alike, do not decide; the fit's own outlier rejection uses the same threshold). Then:
+ * every candidate alike, do not decide; the fit's own outlier rejection uses the same threshold). The
+ * held-out blocks lie in the overlaps, so the score cannot see how a candidate extrapolates into the tile's
+ * interior, which no match observes: the tile score adds the variance the candidate's correction has over the
+ * whole tile, TILE_VARIANCE_WEIGHT x (its {@link CorrectionUncertainty} rms)^2. The factor 2: a held-out residual
+ * is the difference of two tiles' corrections, so its mean square carries twice a point's squared error, and the
+ * uncertainty is a point's. (Measured on real TEMCA fields seen through 3x3 montages with 20% overlap: the CV
+ * alone preferred a quartic, 0.17-0.23 px rms off over the tile with an uncertainty of 0.12 px, to a cubic 0.06-0.07
+ * px off with 0.03 px; the tile score picks the cubic.) Then:
  * <ol>
- * <li>parsimony (the one-standard-error rule of cross-validation): of the candidates whose score is within one
- * standard error of the best score (the spread of the best's per-fold scores over sqrt(folds)), the one with
- * the fewest parameters wins; a tie in parameters goes to the lower score. The paired difference of two
+ * <li>parsimony (the one-standard-error rule of cross-validation): of the candidates whose tile score is within
+ * one standard error of the best tile score (the spread of the best's per-fold scores over sqrt(folds)), the one
+ * with the fewest parameters wins; a tie in parameters goes to the lower tile score. The paired difference of two
  * candidates' scores is no better a yardstick here: every match is held out in up to two folds, and nested
  * families differ by amounts far below the noise but consistently over all folds;</li>
  * <li>but a candidate whose correction's uncertainty over the whole tile ({@link CorrectionUncertainty}, rms
@@ -46,6 +53,8 @@ final class ModelSelection {
 	static final double UNCERTAINTY_FRACTION = 1.0 / 3;
 	/** The family that chooses the placement under --model auto, and its highest degree. */
 	static final int PLACEMENT_REFERENCE_DEGREE = 3;
+	/** Weight of a candidate's squared uncertainty over the tile in its tile score (see the class comment). */
+	static final double TILE_VARIANCE_WEIGHT = 2;
 
 	private final IndexedMatches data;
 	private final FitOptions options;
@@ -77,6 +86,8 @@ final class ModelSelection {
 		OverlapLensException.Kind refusedKind;
 		/** Mean over folds of the capped held-out mean squared residual, and each fold's. */
 		double score = Double.NaN;
+		/** score + TILE_VARIANCE_WEIGHT x the correction's squared rms uncertainty over the tile: what decides. */
+		double tileScore = Double.NaN;
 		double[] foldScores;
 		boolean withinNoise;
 
@@ -211,18 +222,19 @@ final class ModelSelection {
 		final double cap = options.rejectSigma * sigma;
 		for (final Trial t : pool) score(t, cap);
 		Trial best = null;
-		for (final Trial t : pool) if (best == null || t.score < best.score) best = t;
+		for (final Trial t : pool) if (best == null || t.tileScore < best.tileScore) best = t;
 		// one standard error of the best score: the spread of its per-fold scores over the folds
 		final double se = foldError(best);
 		final String[] uncertain = new String[ts.size()];
 		Trial pick = null, pinned = null;
 		for (final Trial t : pool) {
-			t.withinNoise = t.score - best.score <= se;
+			t.withinNoise = t.tileScore - best.tileScore <= se;
 			uncertain[ts.indexOf(t)] = uncertainty(t);
 			if (!t.withinNoise) continue;
 			if (pinned == null || t.fit.correctionUncertainty.rms < pinned.fit.correctionUncertainty.rms) pinned = t;
 			if (uncertain[ts.indexOf(t)] != null) continue;
-			if (pick == null || t.parameters < pick.parameters || t.parameters == pick.parameters && t.score < pick.score)
+			if (pick == null || t.parameters < pick.parameters || t.parameters == pick.parameters && t.tileScore < pick
+				.tileScore)
 				pick = t;
 		}
 		final boolean fallback = pick == null;
@@ -234,13 +246,13 @@ final class ModelSelection {
 			entries.add(new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
 				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? t.fit
 					.correctionUncertainty.rms : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
-						Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]));
+						Double.NaN, scored ? Math.sqrt(t.tileScore) : Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]));
 		}
 		return new ModelChoiceRecord.Stage(entries, ts.indexOf(pick), cap, reason(pick, best, se, fallback, ts.get(0)
 			.placement != ts.get(ts.size() - 1).placement));
 	}
 
-	/** The capped held-out mean squared residual per fold and their mean. */
+	/** The capped held-out mean squared residual per fold, their mean, and the tile score. */
 	private static void score(final Trial t, final double cap) {
 		t.foldScores = new double[t.held.length];
 		double sum = 0;
@@ -254,6 +266,8 @@ final class ModelSelection {
 			sum += t.foldScores[f];
 		}
 		t.score = sum / t.held.length;
+		final double u = t.fit.correctionUncertainty.rms;
+		t.tileScore = t.score + TILE_VARIANCE_WEIGHT * u * u;
 	}
 
 	/** Standard error of a trial's score, the mean of its per-fold scores: their standard deviation / sqrt(k). */
@@ -280,9 +294,10 @@ final class ModelSelection {
 	{
 		final String what = placements ? pick.label() + " with " + pick.placement + " tiles" : pick.label();
 		final String bestWhat = placements ? best.label() + " with " + best.placement + " tiles" : best.label();
-		final String cv = String.format(Locale.ROOT, "spatial-CV rms %.3f px (best: %s, %.3f px; %d blocks of %d x %d; " +
-			"one standard error of the best's mean squared residual %.3g px^2)", Math.sqrt(pick.score), bestWhat, Math
-				.sqrt(best.score), folds.folds(), BLOCKS, BLOCKS, se);
+		final String cv = String.format(Locale.ROOT, "tile score %.3f px (spatial-CV rms %.3f px, uncertainty over the " +
+			"tile %.3f px rms; best: %s, %.3f px; %d blocks of %d x %d; one standard error of the best's mean squared " +
+			"residual %.3g px^2)", Math.sqrt(pick.tileScore), Math.sqrt(pick.score), pick.fit.correctionUncertainty.rms,
+			bestWhat, Math.sqrt(best.tileScore), folds.folds(), BLOCKS, BLOCKS, se);
 		if (fallback) return String.format(Locale.ROOT, "every candidate within one standard error of the best is " +
 			"uncertain over the tile (rms above %.1f px or above a third of its correction): %s is the best pinned of " +
 			"them (uncertainty %.3f px rms); %s", UNCERTAINTY_LIMIT_PX, what, pick.fit.correctionUncertainty.rms, cv);

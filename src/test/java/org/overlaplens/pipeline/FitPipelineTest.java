@@ -2,22 +2,29 @@ package org.overlaplens.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.zip.GZIPInputStream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 
+import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.ModelChoice;
 import org.overlaplens.fit.SyntheticMatches;
+import org.overlaplens.io.LensCalibrationFile;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.FieldError;
+import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.util.Json;
 
@@ -63,5 +70,42 @@ class FitPipelineTest {
 		assertEquals(5, ((List<?>) mc.get("candidates")).size());
 		assertEquals("division", ((Map<?, ?>) mc.get("chosen")).get("model"));
 		assertEquals(fit.modelChoice.model.reason, mc.get("reason"));
+	}
+
+	static final Path CALIBRATIONS = Paths.get("..", "shared", "data", "render-lens-calibrations", "calibrations.json");
+
+	/**
+	 * Issue 15's 3x3 @ 20% target on real data: the matches (the fixture, 7578 of them, first six columns at 1e-4
+	 * px) of synth's 3x3 montage with 20% overlap, 1280 x 1080 px tiles, rendered through the real TEMCA
+	 * calibration 141028offset_temca2_camera2 (../shared; synth --distortion, --offset-error 4, --seed 1, matched
+	 * by estimate). By spatial CV alone auto chose the quartic, 0.226 px rms off over the tile (the cubic: 0.062
+	 * px): the strips' edges favour it, and it swings in the interior no match sees. The tile score (the CV plus
+	 * the correction's variance over the tile) must keep the choice within 0.1 px of the true field.
+	 */
+	@Test
+	void autoOnARealFieldSeenThroughTwentyPercentStripsHoldsOverTheWholeTile(@TempDir final Path dir) throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(CALIBRATIONS), CALIBRATIONS + " is absent (the real lens " +
+			"calibrations of ../shared); skipped");
+		PointMap field = null;
+		for (final LensCalibrationFile.Calibration c : LensCalibrationFile.read(CALIBRATIONS))
+			if (c.id.equals("141028offset_temca2_camera2")) field = SynthPipeline.field(c.transform, 1280, 1080);
+		assertNotNull(field, "calibration 141028offset_temca2_camera2 in " + CALIBRATIONS);
+		final Path csv = dir.resolve("matches.csv");
+		try (java.io.InputStream in = new GZIPInputStream(FitPipelineTest.class.getResourceAsStream(
+			"camera2-3x3-20-matches.csv.gz")))
+		{
+			Files.copy(in, csv);
+		}
+		final FitOptions o = new FitOptions();
+		o.model = ModelChoice.AUTO;
+		o.folds = 2;
+		final LensFit fit = FitPipeline.run(csv, 1280, 1080, dir.resolve("out"), o, null, null);
+		final double none = FieldError.of((x, y, out) -> {
+			out[0] = x;
+			out[1] = y;
+		}, field, 1280, 1080).rms, err = FieldError.of(fit.model, field, 1280, 1080).rms;
+		assertTrue(none > 2, "the field bends the tile by " + none + " px rms");
+		assertTrue(err < 0.1, fit.modelChoice.model.chosen().label() + ": " + err + " px rms off over the tile; " + fit
+			.modelChoice.model.reason);
 	}
 }
