@@ -12,8 +12,10 @@ public final class FitArguments {
 
 	private static final FitOptions DEFAULTS = new FitOptions();
 
-	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|auto (auto: " +
-		"chosen by spatial cross-validation over tile blocks, the simplest within noise of the best, polynomial degree 2..--degree; default: ${DEFAULT-VALUE}).")
+	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|smooth|auto " +
+		"(smooth: the polynomial of --degree with a bending-energy penalty over the whole tile; auto: chosen by " +
+		"spatial cross-validation over tile blocks, the simplest within noise of the best, polynomial degree " +
+		"2..--degree and smooth; default: ${DEFAULT-VALUE}).")
 	String model = DEFAULTS.model.toString();
 
 	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
@@ -30,6 +32,11 @@ public final class FitArguments {
 	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine|auto placement " +
 		"per tile (auto: chosen as --model auto chooses; default: ${DEFAULT-VALUE}).")
 	String tileModel = DEFAULTS.tileModel.toString();
+
+	@Option(names = "--bending-lambda", paramLabel = "L", description = "Weight of --model smooth's bending " +
+		"penalty relative to the data (1: as strong as all matches together; default: chosen by spatial " +
+		"cross-validation over 1e-9..1).")
+	Double bendingLambda;
 
 	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the polynomial model and of the " +
 		"NonLinearTransform written to TrakEM2 (default: ${DEFAULT-VALUE}).")
@@ -48,6 +55,7 @@ public final class FitArguments {
 		f.parseChoices(model, objective, regularizer, tileModel);
 		f.lambda = lambda;
 		f.degree = degree;
+		f.bendingLambda = bendingLambda == null ? Double.NaN : bendingLambda;
 		f.folds = folds;
 		f.seed = seed;
 	}

@@ -52,7 +52,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	private String layer = "";
 
 	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
-	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "auto" },
+	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "smooth", "auto" },
 		description = "division: the method's one-parameter radial model; auto: chosen by spatial cross-validation " +
 			"over blocks of the tile (the simplest within one standard error of the best, its uncertainty bounded).")
 	private String model = DEFAULTS.fit.model.toString();

@@ -20,6 +20,11 @@ public final class FitOptions implements Cloneable {
 	public TilePlacement tileModel = TilePlacement.TRANSLATION;
 	/** {@code --tile-model auto}: the placement is chosen as the model is ({@link ModelSelection}). */
 	public boolean tileModelAuto = false;
+	/**
+	 * --model smooth: the bending-energy weight relative to the data ({@link BendingPenalty}); NaN: chosen by
+	 * spatial cross-validation.
+	 */
+	public double bendingLambda = Double.NaN;
 	/** Polynomial degree (of the polynomial family and of the NonLinearTransform written to TrakEM2). */
 	public int degree = 5;
 	/** k of the k-fold held-out residual; 0 or 1 skips it (the command line asks for 2..{@link #MAX_FOLDS}). */
@@ -47,6 +52,10 @@ public final class FitOptions implements Cloneable {
 		if (tileModel == null) throw OverlapLensException.badOption("--tile-model is missing");
 		if (!(lambda >= 0) || !Double.isFinite(lambda))
 			throw OverlapLensException.badOption("--lambda must be a finite number >= 0, not " + lambda);
+		if (model == ModelChoice.SMOOTH && tileModelAuto) throw OverlapLensException.badOption("--tile-model auto " +
+			"chooses the placement with --model auto or a family; with --model smooth name the placement");
+		if (!Double.isNaN(bendingLambda) && !(bendingLambda >= 0 && Double.isFinite(bendingLambda)))
+			throw OverlapLensException.badOption("--bending-lambda must be a finite number >= 0, not " + bendingLambda);
 		if (folds < 2 || folds > MAX_FOLDS)
 			throw OverlapLensException.badOption("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}

@@ -78,9 +78,11 @@ final class FitSummary {
 			new ResidualStats(after), held, pr.n, nIn);
 		final List<LensFit.Candidate> c = new ArrayList<>();
 		c.add(new LensFit.Candidate(model.type(), nm, held == null ? Double.NaN : held.rms, res.after.rms, nIn, null));
-		return new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition,
+		final LensFit fit = new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition,
 			CorrectionUncertainty.of(model, cov.inverse, s2)), tiles, res,
 			estimator.objective(), s.meanDistance, warnings, c);
+		fit.bending = pr.bending; // a penalised problem's covariance above is (J^T J + lambda B)^-1 sigma^2
+		return fit;
 	}
 
 	/** Placements, offsets (montage position of the tile's pixel (0, 0)) and their standard errors. */

@@ -18,7 +18,8 @@ import org.overlaplens.util.Parallel;
  * reprojection objective by robust Levenberg-Marquardt, {@link ReprojectionEstimator}, or the report's
  * mean-distance objective by Nelder-Mead, {@link MeanDistanceEstimator}) and summarises its solution
  * ({@link FitSummary}); under {@code --model auto} (or {@code --tile-model auto}) {@link ModelSelection}
- * does so for every candidate and chooses by spatial cross-validation.
+ * does so for every candidate and chooses by spatial cross-validation; {@code --model smooth} is the penalised
+ * polynomial of {@link SmoothField}.
  */
 public final class LensEstimator {
 
@@ -67,7 +68,8 @@ public final class LensEstimator {
 		data.notes.addAll(notes);
 		try (Parallel parallel = new Parallel(options.threads)) {
 			final LensFit fit = options.model == ModelChoice.AUTO || options.tileModelAuto ? ModelSelection.choose(data,
-				options, parallel) : fitFamily(data, options, options.model.family(), null, options.folds, parallel);
+				options, parallel) : options.model == ModelChoice.SMOOTH ? fitSmooth(data, options, parallel) : fitFamily(
+					data, options, options.model.family(), null, options.folds, parallel);
 			// per match, for matches.csv: looked up by the caller's match objects (repeats included)
 			fit.matchResiduals = fit.matchResiduals.of(distinct);
 			return fit;
@@ -90,6 +92,15 @@ public final class LensEstimator {
 		final Solution s = e.fit();
 		final LensFit fit = FitSummary.of(d, pr, e, s, folds, o.seed);
 		fit.matchResiduals = MatchResiduals.at(pr, s);
+		return fit;
+	}
+
+	/** --model smooth: the penalised polynomial of --degree, its weight by spatial CV unless --bending-lambda. */
+	static LensFit fitSmooth(final IndexedMatches d, final FitOptions o, final Parallel parallel) {
+		final SpatialFolds folds = Double.isNaN(o.bendingLambda) ? SpatialFolds.of(d, ModelSelection.BLOCKS) : null;
+		final SmoothField s = SmoothField.fit(d, o, parallel, o.tileModel, o.degree, folds);
+		final LensFit fit = FitSummary.of(d, s.problem, s.estimator, s.solution, o.folds, o.seed);
+		fit.matchResiduals = MatchResiduals.at(s.problem, s.solution);
 		return fit;
 	}
 

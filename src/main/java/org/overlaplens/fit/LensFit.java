@@ -38,6 +38,8 @@ public final class LensFit {
 	public final List<String> warnings;
 	/** --model auto: every candidate tried; else just this one. */
 	public final List<Candidate> candidates;
+	/** The smooth field's bending-energy penalty (--model smooth, or chosen under auto); null otherwise. */
+	BendingPenalty bending;
 	/** Each match's residual and inlier flag after the fit (set by LensEstimator once the fit is chosen). */
 	MatchResiduals matchResiduals;
 
@@ -183,6 +185,7 @@ public final class LensFit {
 			new Residuals(residualSigma, before, after, heldout, total, inliers), objective, meanDistance, warnings, c,
 			record);
 		f.matchResiduals = matchResiduals;
+		f.bending = bending;
 		return f;
 	}
 }

@@ -37,7 +37,8 @@ final class NormalEquations {
 	/**
 	 * The weighted sum of squared residuals at theta and, when jtj is not null, J^T J (upper triangle and
 	 * diagonal; the lower triangle is left alone) and J^T r. Matches with weight 0 are skipped (they add
-	 * exact zeros).
+	 * exact zeros). The problem's penalty, when it has one, is added as pseudo-residual rows L theta_m with
+	 * L^T L = lambda B: cost += theta_m^T lambda B theta_m, J^T J += lambda B, J^T r += lambda B theta_m.
 	 */
 	double at(final double[] theta, final double[][] jtj, final double[] jtr) {
 		final int n = problem.n, p = theta.length;
@@ -45,7 +46,7 @@ final class NormalEquations {
 		final double[][] q = problem.placements(theta);
 		// Large p (many tiles) stays in one chunk: a p x p partial per chunk.
 		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
-		if (chunks == 1) return accumulate(model, q, 0, n, p, jtj, jtr);
+		if (chunks == 1) return penalise(theta, accumulate(model, q, 0, n, p, jtj, jtr), jtj, jtr);
 		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
 		final double[][] pg = jtj == null ? null : new double[chunks][p];
 		// one task per chunk (mapChunks over the chunk indices), each writing only its own partial sums
@@ -65,7 +66,23 @@ final class NormalEquations {
 					for (int b = a; b < p; b++) jtj[a][b] += pj[c][a][b];
 				}
 		}
-		return sum;
+		return penalise(theta, sum, jtj, jtr);
+	}
+
+	/** cost plus the problem's penalty (none: cost itself, the same bits), its rows added to jtj and jtr. */
+	private double penalise(final double[] theta, final double cost, final double[][] jtj, final double[] jtr) {
+		final double[][] pen = problem.penalty;
+		if (pen == null) return cost;
+		double e = 0;
+		for (int a = 0; a < pen.length; a++) {
+			double g = 0;
+			for (int b = 0; b < pen.length; b++) g += pen[a][b] * theta[b];
+			e += theta[a] * g;
+			if (jtj == null) continue;
+			jtr[a] += g;
+			for (int b = a; b < pen.length; b++) jtj[a][b] += pen[a][b];
+		}
+		return cost + e;
 	}
 
 	private static List<Double> serial(final int chunks, final Parallel.RangeTask<Double> task) {

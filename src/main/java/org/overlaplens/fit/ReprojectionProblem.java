@@ -31,6 +31,14 @@ public final class ReprojectionProblem {
 	final int n;
 	final int[] ta, tb;
 	final double[] xa, ya, xb, yb;
+	/**
+	 * A quadratic penalty lambda B on the model's parameters (model block, nm x nm), or null: the smooth
+	 * field's bending energy ({@link SmoothField}). {@link NormalEquations} adds theta_m^T (lambda B) theta_m to
+	 * the cost; the residuals ({@link #evaluate}) stay the matches' own.
+	 */
+	final double[][] penalty;
+	/** What the penalty is and how its weight was chosen (result.json), or null. */
+	final BendingPenalty bending;
 
 	private static final double HALF = Math.sqrt(0.5);
 	/** Residual given to a point whose inverse does not exist (folded model): large but finite. */
@@ -65,6 +73,35 @@ public final class ReprojectionProblem {
 		this.ya = m.ya;
 		this.xb = m.xb;
 		this.yb = m.yb;
+		this.penalty = null;
+		this.bending = null;
+	}
+
+	/** The same problem with a penalty lambda B on the model's parameters (null: none). */
+	private ReprojectionProblem(final ReprojectionProblem o, final double[][] penalty, final BendingPenalty bending) {
+		template = o.template;
+		placement = o.placement;
+		tiles = o.tiles;
+		fixed = o.fixed;
+		fixedQ = o.fixedQ;
+		base = o.base;
+		estimated = o.estimated;
+		n = o.n;
+		ta = o.ta;
+		tb = o.tb;
+		xa = o.xa;
+		ya = o.ya;
+		xb = o.xb;
+		yb = o.yb;
+		this.penalty = penalty;
+		this.bending = bending;
+	}
+
+	/** This problem (unpenalised) with the penalty lambda B (modelCount() square) on the model's parameters. */
+	ReprojectionProblem penalised(final double[][] lambdaB, final BendingPenalty bending) {
+		if (lambdaB.length != modelCount()) throw new IllegalArgumentException(lambdaB.length + " x " + lambdaB.length +
+			" penalty for " + modelCount() + " model parameters");
+		return new ReprojectionProblem(this, lambdaB, bending);
 	}
 
 	int modelCount() {

@@ -32,6 +32,7 @@ public final class ResultJson {
 		corr.put("matrix", rows);
 		m.put("correlation", corr);
 		m.put("condition_number", fit.conditionNumber);
+		if (fit.bending != null) m.put("bending_energy", fit.bending.toJson());
 		root.put("model", m);
 		final Map<String, Object> offsets = new LinkedHashMap<>(), offSe = new LinkedHashMap<>();
 		for (final String id : fit.tiles) {

@@ -1,5 +1,9 @@
 package org.overlaplens.fit;
 
+import java.util.Locale;
+
+import org.overlaplens.OverlapLensException;
+
 /**
  * The folds of the spatial cross-validation behind {@code --model auto} (issue 15 item 3): the tile is cut
  * into a blocks x blocks grid in tile (camera) coordinates, and fold k holds out every match with either end
@@ -56,6 +60,50 @@ final class SpatialFolds {
 
 	int folds() {
 		return heldOut.length;
+	}
+
+	/**
+	 * Per fold: the estimator refitted on the solution's inliers outside the block (from the solution), the
+	 * held-out matches' residuals in match order (the same matches for every candidate).
+	 *
+	 * @param label the candidate, for the message when a fold leaves too few matches to refit
+	 */
+	double[][] heldOutResiduals(final ReprojectionProblem pr, final Estimator estimator, final Solution solution,
+		final String label)
+	{
+		return heldOutResiduals(pr, estimator, solution, label, null);
+	}
+
+	/**
+	 * The same, each fold's refit started from starts[f] when that is not null (a neighbouring problem's refit of
+	 * the same fold: {@link SmoothField}'s weights), and its result stored there when starts is not null.
+	 */
+	double[][] heldOutResiduals(final ReprojectionProblem pr, final Estimator estimator, final Solution solution,
+		final String label, final double[][] starts)
+	{
+		final double[][] held = new double[folds()][];
+		final double[] ones = pr.unitWeights(), r = new double[4 * pr.n], rho = new double[pr.n];
+		final int need = Math.max(10, pr.parameterCount() + 5);
+		for (int f = 0; f < held.length; f++) {
+			final boolean[] out = heldOut[f], train = new boolean[pr.n];
+			int nTrain = 0, nHeld = 0;
+			for (int i = 0; i < pr.n; i++) {
+				train[i] = solution.inlier[i] && !out[i];
+				if (train[i]) nTrain++;
+				if (out[i]) nHeld++;
+			}
+			if (nTrain < need) throw new OverlapLensException(String.format(Locale.ROOT, "too few matches outside " +
+				"block (%d, %d) of the tile to refit the %s model: %d, need %d", block[f][0], block[f][1], label, nTrain,
+				need));
+			final Solution from = starts == null || starts[f] == null ? solution : new Solution(starts[f], solution.inlier,
+				solution.rhoBefore, solution.placementsEstimated, solution.meanDistance, solution.warnings);
+			final double[] theta = estimator.refit(train, from);
+			if (starts != null) starts[f] = theta;
+			pr.evaluate(theta, ones, r, null, rho);
+			held[f] = new double[nHeld];
+			for (int i = 0, k = 0; i < pr.n; i++) if (out[i]) held[f][k++] = rho[i];
+		}
+		return held;
 	}
 
 	/** The block (row-major index) of a point; points on or past the tile's edge go to the edge block. */

@@ -20,7 +20,7 @@ class FitOptionsTest {
 	/** The words of --model, --objective, --regularizer and --tile-model, as result.json and macros spell them. */
 	@Test
 	void choicesAreSpelledAsOnTheCommandLine() {
-		assertEquals(Arrays.asList("division", "division2", "brown", "polynomial", "auto"), Choices.labels(ModelChoice
+		assertEquals(Arrays.asList("division", "division2", "brown", "polynomial", "smooth", "auto"), Choices.labels(ModelChoice
 			.values()));
 		assertEquals(Arrays.asList("reprojection", "paper"), Choices.labels(Objective.values()));
 		assertEquals(Arrays.asList("none", "r1", "r2", "r4"), Choices.labels(Regularizer.values()));
@@ -30,7 +30,8 @@ class FitOptionsTest {
 		assertEquals(Arrays.asList(0, 1, 2, 4), Arrays.asList(Regularizer.NONE.sigma, Regularizer.R1.sigma,
 			Regularizer.R2.sigma, Regularizer.R4.sigma));
 		for (final ModelChoice m : ModelChoice.values())
-			assertSame(m == ModelChoice.AUTO ? null : LensFamily.find(m.toString()), m.family(), m.toString());
+			assertSame(m == ModelChoice.AUTO ? null : m == ModelChoice.SMOOTH ? LensFamily.POLYNOMIAL : LensFamily.find(m
+				.toString()), m.family(), m.toString());
 	}
 
 	@Test
@@ -46,7 +47,7 @@ class FitOptionsTest {
 		assertTrue(o.tileModelAuto, "--tile-model auto: chosen by the fit");
 		assertEquals("auto", o.tileModelLabel());
 		final String[][] bad = { { "fisheye", "paper", "r2", "affine", "--model 'fisheye': expected one of division, " +
-			"division2, brown, polynomial, auto" }, { "auto", "nm", "r2", "affine", "--objective 'nm': expected one of " +
+			"division2, brown, polynomial, smooth, auto" }, { "auto", "nm", "r2", "affine", "--objective 'nm': expected one of " +
 				"reprojection, paper" }, { "auto", "paper", "r3", "affine", "--regularizer 'r3': expected one of none, " +
 					"r1, r2, r4" }, { "auto", "paper", "r2", "warp", "--tile-model 'warp': expected one of translation, " +
 						"rigid, similarity, affine, auto" }, { "Division", "paper", "r2", "affine", "--model 'Division'" } };
@@ -70,6 +71,18 @@ class FitOptionsTest {
 		final FitOptions r = new FitOptions();
 		r.regularizer = null;
 		assertTrue(assertThrows(OverlapLensException.class, r::validate).getMessage().startsWith("--regularizer"));
+	}
+
+	@Test
+	void validateRefusesANegativeBendingWeightAndSmoothWithAChosenPlacement() {
+		final FitOptions b = new FitOptions();
+		b.bendingLambda = -1e-3;
+		assertTrue(assertThrows(OverlapLensException.class, b::validate).getMessage().startsWith("--bending-lambda"));
+		b.bendingLambda = Double.NaN; // chosen by cross-validation
+		b.validate();
+		final FitOptions t = new FitOptions();
+		t.parseChoices("smooth", "reprojection", "none", "auto");
+		assertTrue(assertThrows(OverlapLensException.class, t::validate).getMessage().startsWith("--tile-model"));
 	}
 
 	@Test
