@@ -52,7 +52,9 @@ import picocli.CommandLine.Model.OptionSpec;
 class EstimateLensDistortionCommandTest {
 
 	/** Command-line options that are no estimate option (the output folder is {@code out} in Fiji too). */
-	private static final Set<String> CLI_ONLY = new HashSet<>(Arrays.asList("--debug", "--help", "--version", "--list-tiles"));
+	private static final Set<String> CLI_ONLY = new HashSet<>(Arrays.asList("--debug", "--help", "--version", "--list-tiles",
+		// --model smooth takes its weight from the spatial cross-validation in Fiji; the weight by hand is the CLI's
+		"--bending-lambda"));
 
 	private Context context;
 

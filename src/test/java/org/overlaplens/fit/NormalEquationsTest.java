@@ -51,6 +51,35 @@ class NormalEquationsTest {
 		}
 	}
 
+	/** A penalised problem adds exactly theta_m^T P theta_m, P and P theta_m on the model block, nothing else. */
+	@Test
+	void aPenaltyAddsItsQuadraticFormToTheModelBlockOnly() {
+		final SyntheticMatches s = SyntheticMatches.grid(512, 2, 2, 0.2);
+		final org.overlaplens.model.PolynomialModel truth = LensEstimatorTest.nonRadialTruth(512);
+		final List<PointMatch> m = s.matches(truth, 400, 0.3, 0, 7);
+		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(2, 1), s.ids.get(0));
+		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
+		final int nm = pr.modelCount(), p = pr.parameterCount();
+		final double[][] pen = org.overlaplens.model.BendingEnergy.matrix(truth, 3);
+		for (final double[] row : pen) for (int j = 0; j < nm; j++) row[j] *= 1e3;
+		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION));
+		final double[][] a = new double[p][p], b = new double[p][p];
+		final double[] ga = new double[p], gb = new double[p];
+		final double ca = new NormalEquations(pr, pr.unitWeights(), null).at(theta, a, ga);
+		final double cb = new NormalEquations(pr.penalised(pen, null), pr.unitWeights(), null).at(theta, b, gb);
+		double e = 0;
+		for (int i = 0; i < nm; i++) for (int j = 0; j < nm; j++) e += theta[i] * pen[i][j] * theta[j];
+		assertTrue(e > 0);
+		assertEquals(ca + e, cb, 1e-12 * cb, "cost");
+		for (int i = 0; i < p; i++) {
+			double g = 0;
+			for (int j = 0; j < nm && i < nm; j++) g += pen[i][j] * theta[j];
+			assertEquals(ga[i] + g, gb[i], 1e-12 * (1 + Math.abs(gb[i])), "J'r " + i);
+			for (int j = i; j < p; j++)
+				assertEquals(a[i][j] + (i < nm && j < nm ? pen[i][j] : 0), b[i][j], 1e-12 * (1 + Math.abs(b[i][j])));
+		}
+	}
+
 	/** Chunked, threaded passes give the same bits for any thread count (the pipeline promises that). */
 	@Test
 	void normalEquationsDoNotDependOnTheThreadCount() {
