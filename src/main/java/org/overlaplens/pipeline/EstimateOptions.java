@@ -169,6 +169,7 @@ public final class EstimateOptions implements Cloneable {
 		m.put("lambda", fit.lambda);
 		m.put("tile_model", fit.tileModelLabel());
 		m.put("degree", fit.degree);
+		if (!Double.isNaN(fit.bendingLambda)) m.put("bending_lambda", fit.bendingLambda); // --model smooth's, by hand
 		m.put("folds", fit.folds);
 		m.put("seed", fit.seed);
 		m.put("sweep_dx", sweepDx == null ? null : sweepDx.toString());

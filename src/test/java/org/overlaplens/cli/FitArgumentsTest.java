@@ -48,6 +48,14 @@ class FitArgumentsTest {
 	}
 
 	@Test
+	void smoothAndItsBendingWeightAreParsed() {
+		final FitOptions o = parse("--model", "smooth", "--bending-lambda", "1e-3");
+		assertSame(ModelChoice.SMOOTH, o.model);
+		assertEquals(1e-3, o.bendingLambda);
+		assertEquals(Double.NaN, parse("--model", "smooth").bendingLambda, "without it: chosen by cross-validation");
+	}
+
+	@Test
 	void wordsAndNumbersAreParsed() {
 		final FitOptions o = parse("--model", "division2", "--objective", "paper", "--regularizer", "r4", "--lambda",
 			"0.25", "--tile-model", "similarity", "--degree", "7", "--folds", "3", "--seed", "11");
