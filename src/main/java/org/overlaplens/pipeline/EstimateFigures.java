@@ -16,6 +16,7 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.FieldMapFigure;
 import org.overlaplens.plot.PatchStatsFigure;
 import org.overlaplens.plot.Png;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.plot.QuiverPlot;
 import org.overlaplens.plot.ScatterPlot;
 import org.overlaplens.plot.SweepFigure;
@@ -136,9 +137,16 @@ final class EstimateFigures {
 		captions.put(file, caption);
 	}
 
+	/** File name -> PNG bytes, encoded once for the file and the report. */
+	private final Map<String, byte[]> encoded = new LinkedHashMap<>();
+
+	/** The figure {@code file} as PNG bytes. */
+	byte[] png(final String file) {
+		return encoded.computeIfAbsent(file, f -> Png.encode(images.get(f)));
+	}
+
 	void writeAll(final Path dir) {
-		for (final Map.Entry<String, BufferedImage> e : images.entrySet()) Png.write(dir.resolve(e.getKey()), e
-			.getValue());
+		for (final String file : images.keySet()) AtomicFiles.writeBytes(dir.resolve(file), png(file));
 	}
 
 	/** The distortion centre where the model has one, else the tile middle. */

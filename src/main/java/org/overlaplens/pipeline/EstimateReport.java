@@ -472,7 +472,7 @@ final class EstimateReport {
 	}
 
 	private static void figure(final HtmlReport r, final EstimateFigures figures, final String file) {
-		if (figures.images.containsKey(file)) r.figure(figures.images.get(file), figures.captions.get(file) + " (" +
+		if (figures.images.containsKey(file)) r.figure(figures.png(file), figures.captions.get(file) + " (" +
 			file + ")");
 	}
 

@@ -107,8 +107,13 @@ public final class HtmlReport {
 	}
 
 	public HtmlReport figure(final BufferedImage image, final String caption) {
+		return figure(Png.encode(image), caption);
+	}
+
+	/** A figure already encoded as PNG (the bytes its file holds: encoding is most of a small report's time). */
+	public HtmlReport figure(final byte[] png, final String caption) {
 		body.append("<figure><img alt=\"").append(escape(caption)).append("\" src=\"data:image/png;base64,")
-			.append(Base64.getEncoder().encodeToString(Png.encode(image))).append("\"><figcaption>").append(escape(caption))
+			.append(Base64.getEncoder().encodeToString(png)).append("\"><figcaption>").append(escape(caption))
 			.append("</figcaption></figure>\n");
 		return this;
 	}

@@ -59,6 +59,11 @@ public final class ExecutorLog extends SparkListener {
 		return String.join("; ", lost);
 	}
 
+	/** The ids of the executors alive now. */
+	synchronized java.util.Set<String> aliveExecutors() {
+		return new java.util.TreeSet<>(alive.keySet());
+	}
+
 	/** Cores of the executors alive now. */
 	synchronized int aliveCores() {
 		int n = 0;

@@ -66,6 +66,20 @@ final class SparkCluster {
 	}
 
 	/**
+	 * On a cluster, a task that failed on an executor is retried on another one (Spark's default retries it
+	 * where it failed, up to spark.task.maxFailures = 4 times: useless when that executor's host lacks the
+	 * image). Unless the user set Spark's own exclusion settings: an executor is excluded for a task after one
+	 * failure of it, and for the whole run after two failed tasks (Spark's defaults once enabled); excluded
+	 * executors are not killed. {@link ImageSeenNowhere} ends the job when the image is missing everywhere.
+	 */
+	static void retryElsewhere(final SparkConf conf) {
+		if (inProcess(conf.get("spark.master"))) return;
+		if (conf.contains("spark.excludeOnFailure.enabled") || conf.contains("spark.blacklist.enabled")) return;
+		conf.set("spark.excludeOnFailure.enabled", "true");
+		conf.setIfMissing("spark.excludeOnFailure.task.maxTaskAttemptsPerExecutor", "1");
+	}
+
+	/**
 	 * Waits until at least one executor has registered; a cluster that never gives one (no free worker with the
 	 * asked memory and cores, or executors that die at start) fails after the timeout with what to check.
 	 */

@@ -84,11 +84,13 @@ public final class SparkMain {
 		else if (!conf.contains("spark.master")) conf.setMaster("local[*]");
 		if (SparkCluster.inProcess(conf.get("spark.master"))) conf.setIfMissing("spark.ui.enabled", "false");
 		SparkCluster.shipThisJob(conf);
+		SparkCluster.retryElsewhere(conf);
 		ExecutorLog.register(conf);
 		JavaSparkContext context = null;
 		try (JavaSparkContext sc = new JavaSparkContext(conf)) {
 			context = sc;
 			sc.setLogLevel("WARN");
+			if (!SparkCluster.inProcess(sc.master())) ImageSeenNowhere.watch(sc.sc());
 			SparkCluster.awaitExecutors(sc);
 			final Progress progress = Progress.console(out);
 			if (allLayers) {

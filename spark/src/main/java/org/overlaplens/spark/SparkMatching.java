@@ -71,7 +71,8 @@ public final class SparkMatching implements MatchingBackend {
 
 	/**
 	 * A Spark action; a failed job (Spark wraps what the executor threw) becomes the executor's
-	 * OverlapLensException (a bad image names its file and the executor's host), else one line saying the job
+	 * OverlapLensException (a bad image names its file and the executor's host; an image no executor sees, the
+	 * message {@link ImageSeenNowhere} ended the job with), else one line saying the job
 	 * failed, with the executors lost and where their logs are.
 	 */
 	<T> T action(final java.util.function.Supplier<T> job) {
@@ -81,9 +82,25 @@ public final class SparkMatching implements MatchingBackend {
 		catch (final Exception e) {
 			for (Throwable t = e; t != null; t = t.getCause())
 				if (t instanceof OverlapLensException) throw new OverlapLensException(t.getMessage(), e);
+			// a job the driver ended itself: an image no executor can see (Spark's cause is only "cancelled")
+			final String nowhere = ImageSeenNowhere.endedWith();
+			if (nowhere != null) throw new OverlapLensException(nowhere, e);
+			// Spark's own abort (a task excluded on every executor) quotes the executor's error in its text only
+			final String quoted = quoted(e.getMessage());
+			if (quoted != null) throw new OverlapLensException(quoted, e);
 			final String m = e.getMessage() == null ? e.toString() : e.getMessage().split("\n")[0];
 			throw new OverlapLensException(SparkCluster.explain("the Spark job failed: " + m, sc), e);
 		}
+	}
+
+	/** The message of an OverlapLensException that Spark's text of a failed job quotes, or null. */
+	static String quoted(final String sparkMessage) {
+		if (sparkMessage == null) return null;
+		final String name = OverlapLensException.class.getName() + ": ";
+		final int at = sparkMessage.indexOf(name);
+		if (at < 0) return null;
+		final int end = sparkMessage.indexOf('\n', at);
+		return sparkMessage.substring(at + name.length(), end < 0 ? sparkMessage.length() : end).trim();
 	}
 
 	private final class OnSpark implements Layer {

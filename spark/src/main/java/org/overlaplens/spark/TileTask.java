@@ -24,6 +24,9 @@ final class TileTask implements Serializable {
 
 	private static final long serialVersionUID = 1L;
 
+	/** What an executor adds when the image is not there at all (the driver's {@link ImageSeenNowhere} looks for it). */
+	static final String NOT_SEEN = "every executor must see the project's images under the paths the project names";
+
 	final int tile;
 	final String image;
 	final int slice, width, height;
@@ -60,8 +63,7 @@ final class TileTask implements Serializable {
 		}
 		catch (final OverlapLensException e) {
 			throw new OverlapLensException(e.kind(), e.getMessage() + " (" + SparkCluster.thisExecutor() + (Files
-				.isRegularFile(file) ? "" : "; every executor must see the project's images under the paths the project " +
-					"names, e.g. on a shared file system") + ")", e);
+				.isRegularFile(file) ? "" : "; " + NOT_SEEN + ", e.g. on a shared file system") + ")", e);
 		}
 	}
 }

@@ -164,6 +164,70 @@ class SparkClusterTest {
 		assertEquals(1, e.trim().split("\n").length, "one line: " + e);
 	}
 
+	@Test
+	void retriesGoToAnotherExecutorUnlessTheUserSaysOtherwise() {
+		final SparkConf cluster = new SparkConf(false).setMaster("spark://host:7077");
+		SparkCluster.retryElsewhere(cluster);
+		assertEquals("true", cluster.get("spark.excludeOnFailure.enabled"));
+		assertEquals("1", cluster.get("spark.excludeOnFailure.task.maxTaskAttemptsPerExecutor"));
+		final SparkConf theirs = new SparkConf(false).setMaster("spark://host:7077").set(
+			"spark.excludeOnFailure.enabled", "false");
+		SparkCluster.retryElsewhere(theirs);
+		assertEquals("false", theirs.get("spark.excludeOnFailure.enabled"));
+		assertFalse(theirs.contains("spark.excludeOnFailure.task.maxTaskAttemptsPerExecutor"));
+		final SparkConf local = new SparkConf(false).setMaster("local[2]");
+		SparkCluster.retryElsewhere(local);
+		assertFalse(local.contains("spark.excludeOnFailure.enabled"));
+	}
+
+	@Test
+	void anImageMissingEverywhereFailsOnceOnEachExecutorAndThenStops() throws Exception {
+		assumeSparkHome();
+		// the first patch's image is nowhere: Spark alone retried it 4 times, on whichever executor was free
+		final String xml = text(project);
+		final Path broken = dir.resolve("missing-image.xml");
+		Files.write(broken, xml.replaceFirst("file_path=\"", "file_path=\"gone/").getBytes(StandardCharsets.UTF_8));
+		final StringWriter err = new StringWriter();
+		CountFailures.failures.clear();
+		System.setProperty("spark.extraListeners", CountFailures.class.getName());
+		// both executors up before the first task (else the first failure may come while only one is alive)
+		System.setProperty("spark.cores.max", "2");
+		System.setProperty("spark.scheduler.minRegisteredResourcesRatio", "1");
+		final long t0 = System.nanoTime();
+		try {
+			assertEquals(1, job(err, "--master", CLUSTER, "estimate", broken.toString(), "--out", dir.resolve(
+				"missing").toString()));
+		}
+		finally {
+			System.clearProperty("spark.extraListeners");
+			System.clearProperty("spark.cores.max");
+			System.clearProperty("spark.scheduler.minRegisteredResourcesRatio");
+		}
+		final double seconds = (System.nanoTime() - t0) * 1e-9;
+		final String e = err.toString();
+		assertEquals(1, e.trim().split("\n").length, "one line: " + e);
+		assertTrue(e.contains("no such image file") && e.contains("every executor must see the project's images") &&
+			e.contains("on host") && e.contains("failed the same way on every executor (0, 1)"), e);
+		// one failed attempt on each of the two executors, no more
+		assertEquals(2, CountFailures.failures.size(), CountFailures.failures.toString());
+		assertEquals(2, new java.util.HashSet<>(CountFailures.failures).size(), CountFailures.failures.toString());
+		assertTrue(seconds < 90, "ended in " + seconds + " s");
+		assertFalse(Files.exists(dir.resolve("missing").resolve("result.json")), "no result.json");
+	}
+
+	/** The executors where a task failed, in order (one entry per failed attempt). */
+	public static final class CountFailures extends SparkListener {
+
+		static final List<String> failures = new java.util.concurrent.CopyOnWriteArrayList<>();
+
+		public CountFailures(final SparkConf conf) {}
+
+		@Override
+		public void onTaskEnd(final org.apache.spark.scheduler.SparkListenerTaskEnd e) {
+			if (e.taskInfo().failed()) failures.add(e.taskInfo().executorId());
+		}
+	}
+
 	/**
 	 * Kills one executor's JVM (a child of this one, where local-cluster's workers live) shortly after the
 	 * run's first task started: Spark must rerun what was lost on it, and the answer must not change.
