@@ -26,7 +26,7 @@ public final class SparkMain {
 
 	static final String USAGE = "usage: overlap-lens-spark [--master URL] [--app-name NAME] estimate PROJECT.xml " +
 		"--out DIR [--all-layers] [estimate options, see: estimate --help]; Spark settings as -Dspark.* before -jar " +
-		"(-Dspark.executor.memory=3g, -Dspark.overlaplens.executorTimeout=120 s, -Dspark.overlaplens.layersInFlight=N)";
+		"(-Dspark.executor.memory=1g, -Dspark.overlaplens.executorTimeout=120 s, -Dspark.overlaplens.layersInFlight=N)";
 
 	private SparkMain() {}
 
