@@ -39,10 +39,10 @@ final class ImageSeenNowhere extends SparkListener {
 		current = w;
 	}
 
-	/** The message a job was ended with (the last executor's), or null when none was. */
-	static String endedWith() {
+	/** The message a job of {@code sc} was ended with (the last executor's), or null when none was. */
+	static String endedWith(final SparkContext sc) {
 		final ImageSeenNowhere w = current;
-		return w == null ? null : w.message;
+		return w == null || w.sc != sc ? null : w.message;
 	}
 
 	@Override

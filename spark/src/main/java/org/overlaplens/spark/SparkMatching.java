@@ -83,7 +83,7 @@ public final class SparkMatching implements MatchingBackend {
 			for (Throwable t = e; t != null; t = t.getCause())
 				if (t instanceof OverlapLensException) throw new OverlapLensException(t.getMessage(), e);
 			// a job the driver ended itself: an image no executor can see (Spark's cause is only "cancelled")
-			final String nowhere = ImageSeenNowhere.endedWith();
+			final String nowhere = ImageSeenNowhere.endedWith(sc.sc());
 			if (nowhere != null) throw new OverlapLensException(nowhere, e);
 			// Spark's own abort (a task excluded on every executor) quotes the executor's error in its text only
 			final String quoted = quoted(e.getMessage());

@@ -28,9 +28,11 @@ class ExecutorLogTest {
 		log.onExecutorAdded(new SparkListenerExecutorAdded(1, "0", info("hostA", 1)));
 		log.onExecutorAdded(new SparkListenerExecutorAdded(2, "1", info("hostB", 3)));
 		assertEquals(4, log.aliveCores());
+		assertEquals("[0, 1]", log.aliveExecutors().toString());
 		assertEquals("", log.lost());
 		log.onExecutorRemoved(new SparkListenerExecutorRemoved(3, "1", "Command exited with code 137"));
 		assertEquals(1, log.aliveCores());
+		assertEquals("[0]", log.aliveExecutors().toString());
 		assertEquals("executor 1 on hostB: Command exited with code 137", log.lost());
 		final Map<String, Object> m = new LinkedHashMap<>();
 		log.describe(m);

@@ -1,0 +1,26 @@
+package org.overlaplens.spark;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * The executor's error inside the text of a job Spark aborted itself (a task excluded on every executor
+ * carries no cause, only "Most recent failure:" and the failure's text). The matching itself is compared
+ * with one machine's in SparkEstimateTest and SparkClusterTest.
+ */
+class SparkMatchingTest {
+
+	@Test
+	void findsTheExecutorsMessageInSparksText() {
+		final String spark = "Job aborted due to stage failure: \nAborting TaskSet 0.0 because task 0 (partition 0)\n" +
+			"cannot run anywhere due to node and executor excludeOnFailure.\nMost recent failure:\n" +
+			"org.overlaplens.OverlapLensException: /data/t.tif: no such image file (executor 1 on host h; every " +
+			"executor must see ...)\n\tat org.overlaplens.spark.TileTask.extract(TileTask.java:60)\n";
+		assertEquals("/data/t.tif: no such image file (executor 1 on host h; every executor must see ...)", SparkMatching
+			.quoted(spark));
+		assertNull(SparkMatching.quoted("Job aborted due to stage failure: Task 0 failed 4 times; java.io.IOException"));
+		assertNull(SparkMatching.quoted(null));
+	}
+}
