@@ -26,7 +26,7 @@ public final class SparkMain {
 
 	static final String USAGE = "usage: overlap-lens-spark [--master URL] [--app-name NAME] estimate PROJECT.xml " +
 		"--out DIR [--all-layers] [estimate options, see: estimate --help]; Spark settings as -Dspark.* before -jar " +
-		"(-Dspark.executor.memory=3g, -Dspark.overlaplens.executorTimeout=120 s, -Dspark.overlaplens.layersInFlight=N)";
+		"(-Dspark.executor.memory=1g, -Dspark.overlaplens.executorTimeout=120 s, -Dspark.overlaplens.layersInFlight=N)";
 
 	private SparkMain() {}
 
@@ -84,11 +84,13 @@ public final class SparkMain {
 		else if (!conf.contains("spark.master")) conf.setMaster("local[*]");
 		if (SparkCluster.inProcess(conf.get("spark.master"))) conf.setIfMissing("spark.ui.enabled", "false");
 		SparkCluster.shipThisJob(conf);
+		SparkCluster.retryElsewhere(conf);
 		ExecutorLog.register(conf);
 		JavaSparkContext context = null;
 		try (JavaSparkContext sc = new JavaSparkContext(conf)) {
 			context = sc;
 			sc.setLogLevel("WARN");
+			if (!SparkCluster.inProcess(sc.master())) ImageSeenNowhere.watch(sc.sc());
 			SparkCluster.awaitExecutors(sc);
 			final Progress progress = Progress.console(out);
 			if (allLayers) {
