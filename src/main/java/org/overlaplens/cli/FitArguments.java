@@ -14,8 +14,8 @@ public final class FitArguments {
 
 	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|smooth|auto " +
 		"(smooth: the polynomial of --degree with a bending-energy penalty over the whole tile; auto: chosen by " +
-		"spatial cross-validation over tile blocks, the simplest within noise of the best, polynomial degree " +
-		"2..--degree and smooth; default: ${DEFAULT-VALUE}).")
+		"spatial cross-validation over tile blocks plus each correction's uncertainty over the tile, the simplest " +
+		"within noise of the best, polynomial degree 2..--degree; default: ${DEFAULT-VALUE}).")
 	String model = DEFAULTS.model.toString();
 
 	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +

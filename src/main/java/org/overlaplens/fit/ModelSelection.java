@@ -38,8 +38,10 @@ import org.overlaplens.util.Parallel;
  * distortion at all), the best pinned of them (lowest uncertainty) is kept, and the {@link Verdict} speaks:
  * a biased family that is certain is never preferred to one that fits.</li>
  * </ol>
- * Candidates: division, division2, brown, the polynomial of every degree 2 .. --degree and the smooth field of
- * degree --degree ({@link SmoothField}, counted by its effective parameters). Under
+ * Candidates: division, division2, brown and the polynomial of every degree 2 .. --degree. Not the smooth field
+ * ({@link SmoothField}, {@code --model smooth}): tried as a candidate on real TEMCA fields through 3x3 montages
+ * with 20% overlap, it was chosen where the cubic was better (0.111 against 0.072 px rms over the tile) and
+ * doubled the cost of the choice (its weight needs about 70 more refits). Under
  * --tile-model auto the placement (translation, rigid, similarity, affine) is chosen first the same way, with
  * the asked family (under --model auto: the polynomial of degree min(3, --degree)), then the model with that
  * placement.
@@ -76,8 +78,6 @@ final class ModelSelection {
 		final LensFamily family;
 		final int degree;
 		final TilePlacement placement;
-		/** The smooth field ({@link SmoothField}): the polynomial of this degree with a bending penalty. */
-		final boolean smooth;
 		int parameters;
 		ReprojectionProblem problem;
 		Estimator estimator;
@@ -95,23 +95,13 @@ final class ModelSelection {
 		boolean withinNoise;
 
 		Trial(final LensFamily family, final int degree, final TilePlacement placement) {
-			this(family, degree, placement, false);
-		}
-
-		Trial(final LensFamily family, final int degree, final TilePlacement placement, final boolean smooth) {
 			this.family = family;
 			this.degree = degree;
 			this.placement = placement;
-			this.smooth = smooth;
-		}
-
-		/** model_choice's model name: the family's, or smooth. */
-		String model() {
-			return smooth ? SmoothField.NAME : family.toString();
 		}
 
 		String label() {
-			return family == LensFamily.POLYNOMIAL ? model() + " d=" + degree : family.toString();
+			return family == LensFamily.POLYNOMIAL ? family + " d=" + degree : family.toString();
 		}
 	}
 
@@ -141,7 +131,6 @@ final class ModelSelection {
 				if (f != LensFamily.POLYNOMIAL) ts.add(m.trial(f, o.degree, placement));
 				else for (int d = 2; d <= Math.max(2, o.degree); d++) ts.add(m.trial(f, d, placement));
 			}
-			ts.add(m.smoothTrial(o.degree, placement));
 			modelStage = m.decide(ts);
 			chosen = ts.get(modelStage.chosen);
 		}
@@ -180,30 +169,6 @@ final class ModelSelection {
 			t.refusedKind = e.kind();
 			if (t.parameters == 0) t.parameters = family.identity(2, 2, degree).parameterCount() + (data.ids.size() - 1) *
 				placement.count;
-		}
-		return t;
-	}
-
-	/**
-	 * The smooth field of this degree ({@link SmoothField}: its weight by the same folds, unless --bending-lambda),
-	 * its held-out residuals kept for {@link #decide}; its parameters are the effective ones, rounded up.
-	 */
-	private Trial smoothTrial(final int degree, final TilePlacement placement) {
-		final Trial t = new Trial(LensFamily.POLYNOMIAL, degree, placement, true);
-		tried.put(t.label() + "/" + placement, t);
-		try {
-			t.parameters = t.family.parameterCount(degree) + (data.ids.size() - 1) * placement.count;
-			final SmoothField s = SmoothField.fit(data, options, parallel, placement, degree, folds);
-			t.problem = s.problem;
-			t.estimator = s.estimator;
-			t.solution = s.solution;
-			t.held = s.held;
-			t.parameters = s.parameters;
-			t.fit = FitSummary.of(data, t.problem, t.estimator, t.solution, 0, options.seed);
-		}
-		catch (final OverlapLensException e) {
-			t.refused = e.getMessage();
-			t.refusedKind = e.kind();
 		}
 		return t;
 	}
@@ -262,7 +227,7 @@ final class ModelSelection {
 		for (int i = 0; i < ts.size(); i++) {
 			final Trial t = ts.get(i);
 			final boolean fitted = t.fit != null, scored = pool.contains(t);
-			entries.add(new ModelChoiceRecord.Entry(t.model(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
+			entries.add(new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
 				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? t.fit
 					.correctionUncertainty.rms : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
 						Double.NaN, scored ? Math.sqrt(t.tileScore) : Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]));

@@ -41,8 +41,7 @@ class ModelSelectionTest {
 		final List<String> labels = new ArrayList<>();
 		for (final ModelChoiceRecord.Entry e : st.candidates) labels.add(e.label());
 		assertEquals(java.util.Arrays.asList("division", "division2", "brown", "polynomial d=2", "polynomial d=3",
-			"polynomial d=4", "polynomial d=5", "smooth d=5"), labels, "the polynomial's degree is chosen too, and the " +
-				"smooth field competes");
+			"polynomial d=4", "polynomial d=5"), labels, "the polynomial's degree is chosen too");
 		assertEquals("division", st.chosen().label());
 		assertTrue(st.chosen().withinNoise);
 		// the more flexible families fit these matches as well: they are within noise, division is simplest
@@ -57,7 +56,7 @@ class ModelSelectionTest {
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> mc = (Map<String, Object>) root.get("model_choice");
 		assertNotNull(mc);
-		assertEquals(8, ((List<?>) mc.get("candidates")).size());
+		assertEquals(7, ((List<?>) mc.get("candidates")).size());
 		assertEquals("division", ((Map<?, ?>) mc.get("chosen")).get("model"));
 		assertFalse(mc.containsKey("tile_model_candidates"), "the placement was not asked to be chosen");
 		int chosen = 0;

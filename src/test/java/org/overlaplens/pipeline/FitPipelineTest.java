@@ -66,8 +66,8 @@ class FitPipelineTest {
 			"result.json")), StandardCharsets.UTF_8));
 		final Map<?, ?> mc = (Map<?, ?>) root.get("model_choice");
 		assertNotNull(mc, "result.json records the choice");
-		// division, division2, brown, polynomial of degree 2 and 3 (--degree 3 caps the degrees tried), smooth d=3
-		assertEquals(6, ((List<?>) mc.get("candidates")).size());
+		// division, division2, brown, polynomial of degree 2 and 3 (--degree 3 caps the degrees tried)
+		assertEquals(5, ((List<?>) mc.get("candidates")).size());
 		assertEquals("division", ((Map<?, ?>) mc.get("chosen")).get("model"));
 		assertEquals(fit.modelChoice.model.reason, mc.get("reason"));
 	}
