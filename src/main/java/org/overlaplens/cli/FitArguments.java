@@ -1,5 +1,6 @@
 package org.overlaplens.cli;
 
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 
 import picocli.CommandLine.Option;
@@ -35,7 +36,7 @@ public final class FitArguments {
 
 	@Option(names = "--bending-lambda", paramLabel = "L", description = "Weight of --model smooth's bending " +
 		"penalty relative to the data (1: as strong as all matches together; default: chosen by spatial " +
-		"cross-validation over 1e-9..1).")
+		"cross-validation over 1e-7..1).")
 	Double bendingLambda;
 
 	@Option(names = "--degree", paramLabel = "D", description = "Polynomial degree of the polynomial model and of the " +
@@ -55,6 +56,9 @@ public final class FitArguments {
 		f.parseChoices(model, objective, regularizer, tileModel);
 		f.lambda = lambda;
 		f.degree = degree;
+		// NaN means "by cross-validation" inside; a NaN typed on the command line is refused, not read as that
+		if (bendingLambda != null && bendingLambda.isNaN()) throw OverlapLensException.badOption(
+			"--bending-lambda must be a finite number >= 0, not NaN");
 		f.bendingLambda = bendingLambda == null ? Double.NaN : bendingLambda;
 		f.folds = folds;
 		f.seed = seed;

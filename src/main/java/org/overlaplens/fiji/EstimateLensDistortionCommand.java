@@ -53,8 +53,10 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
 	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "smooth", "auto" },
-		description = "division: the method's one-parameter radial model; auto: chosen by spatial cross-validation " +
-			"over blocks of the tile (the simplest within one standard error of the best, its uncertainty bounded).")
+		description = "division: the method's one-parameter radial model; smooth: the polynomial of the degree with " +
+			"a bending penalty over the whole tile, its weight by cross-validation; auto: chosen by spatial " +
+			"cross-validation over blocks of the tile plus each correction's uncertainty over the tile (the simplest " +
+			"within one standard error of the best, its uncertainty bounded).")
 	private String model = DEFAULTS.fit.model.toString();
 
 	@Parameter(label = "Threads (0 = all cores)", min = "0", max = "" + EstimateOptions.MAX_THREADS,

@@ -56,6 +56,13 @@ public final class FitOptions implements Cloneable {
 			"chooses the placement with --model auto or a family; with --model smooth name the placement");
 		if (!Double.isNaN(bendingLambda) && !(bendingLambda >= 0 && Double.isFinite(bendingLambda)))
 			throw OverlapLensException.badOption("--bending-lambda must be a finite number >= 0, not " + bendingLambda);
+		if (!Double.isNaN(bendingLambda) && model != ModelChoice.SMOOTH) throw OverlapLensException.badOption(
+			"--bending-lambda weighs --model smooth's penalty; it means nothing with --model " + model);
+		if (model == ModelChoice.SMOOTH && degree < SmoothField.ORDER) throw OverlapLensException.badOption(
+			"--model smooth needs --degree " + SmoothField.ORDER + " or more (its penalty leaves quadratic fields free), " +
+			"not " + degree);
+		if (model == ModelChoice.SMOOTH && objective != Objective.REPROJECTION) throw OverlapLensException.badOption(
+			"--model smooth needs the reprojection objective, not --objective " + objective);
 		if (folds < 2 || folds > MAX_FOLDS)
 			throw OverlapLensException.badOption("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}

@@ -38,7 +38,7 @@ public final class LensFit {
 	public final List<String> warnings;
 	/** --model auto: every candidate tried; else just this one. */
 	public final List<Candidate> candidates;
-	/** The smooth field's bending-energy penalty (--model smooth, or chosen under auto); null otherwise. */
+	/** The smooth field's bending-energy penalty (--model smooth); null otherwise. */
 	BendingPenalty bending;
 	/** Each match's residual and inlier flag after the fit (set by LensEstimator once the fit is chosen). */
 	MatchResiduals matchResiduals;

@@ -24,7 +24,7 @@ public final class ModelChoiceRecord {
 		public final double cvRmsPx;
 		/** Rms over the tile of the correction's standard error, modulo affine (px), and of its size. */
 		public final double uncertaintyRmsPx, correctionRmsPx;
-		/** sqrt(CV mean square + 2 x uncertainty^2) (px), what the choice compares; NaN when refused. */
+		/** sqrt(CV mean square + 2 x uncertainty^2) (px), what the choice compares; NaN when not scored (its fit or a refit failed). */
 		public final double tileScorePx;
 		/** Whether its tile score is within one standard error of the best eligible candidate's. */
 		public final boolean withinNoise;

@@ -41,19 +41,11 @@ final class SmoothField {
 	final ReprojectionProblem problem;
 	final Estimator estimator;
 	final Solution solution;
-	/** The spatial CV's held-out residuals at the chosen weight (null when the weight was given). */
-	final double[][] held;
-	/** Effective parameters (model and placements), rounded up: the count parsimony compares. */
-	final int parameters;
 
-	private SmoothField(final ReprojectionProblem problem, final Estimator estimator, final Solution solution,
-		final double[][] held, final int parameters)
-	{
+	private SmoothField(final ReprojectionProblem problem, final Estimator estimator, final Solution solution) {
 		this.problem = problem;
 		this.estimator = estimator;
 		this.solution = solution;
-		this.held = held;
-		this.parameters = parameters;
 	}
 
 	/**
@@ -75,7 +67,7 @@ final class SmoothField {
 			final double lambda = o.bendingLambda * unit;
 			final ReprojectionProblem pr = base.penalised(scaled(b, lambda), new BendingPenalty(o.bendingLambda, lambda,
 				BendingPenalty.BY_OPTION, Double.NaN, Double.NaN, new double[0], new double[0], new double[0]));
-			return finish(data, pr, new ReprojectionEstimator(data, pr, o, null, NAME, parallel).fit(), null, o, parallel);
+			return finish(data, pr, new ReprojectionEstimator(data, pr, o, null, NAME, parallel).fit(), o, parallel);
 		}
 		if (folds == null || folds.folds() < 2) throw new OverlapLensException("the matches fall in fewer than 2 of " +
 			"the " + ModelSelection.BLOCKS + " x " + ModelSelection.BLOCKS + " blocks of the tile: the bending weight " +
@@ -110,11 +102,12 @@ final class SmoothField {
 		final double lambda = GRID[pick] * unit;
 		final ReprojectionProblem pr = base.penalised(scaled(b, lambda), new BendingPenalty(GRID[pick], lambda,
 			BendingPenalty.BY_CV, Double.NaN, Double.NaN, GRID.clone(), rms, se));
-		return finish(data, pr, sol[pick], held[pick], o, parallel);
+		return finish(data, pr, sol[pick], o, parallel);
 	}
 
 	/** The effective parameters at the solution, recorded in the problem's penalty. */
-	private static SmoothField finish(final IndexedMatches data, final ReprojectionProblem pr, final Solution s, final double[][] held, final FitOptions o, final Parallel parallel)
+	private static SmoothField finish(final IndexedMatches data, final ReprojectionProblem pr, final Solution s,
+		final FitOptions o, final Parallel parallel)
 	{
 		final double[] weight = new double[pr.n];
 		for (int i = 0; i < pr.n; i++) weight[i] = s.inlier[i] ? 1 : 0;
@@ -136,8 +129,7 @@ final class SmoothField {
 			if (a < nm) edfModel += t;
 		}
 		final ReprojectionProblem out = pr.penalised(pr.penalty, pr.bending.withEffective(edf, edfModel));
-		return new SmoothField(out, new ReprojectionEstimator(data, out, o, null, NAME, parallel), s, held, (int) Math
-			.ceil(edf - 1e-6));
+		return new SmoothField(out, new ReprojectionEstimator(data, out, o, null, NAME, parallel), s);
 	}
 
 	/** lambda's unit: trace of J^T J's model block at the start (identity, initial placements) over trace(B). */

@@ -1,12 +1,14 @@
 package org.overlaplens.model;
 
 /**
- * The thin-plate bending energy of a {@link PolynomialModel}'s displacement over the whole tile, as a quadratic
- * form of its coefficients: E(c) = c^T B c = sum over the two components U of the integral over the tile
- * rectangle of U_XX^2 + 2 U_XY^2 + U_YY^2, in the model's normalised coordinates (X = (x - w/2) / R,
- * Y = (y - h/2) / R, R = w/2, so the tile is [-1, 1] x [-h/w, h/w]) and normalised displacement (the
- * parameters themselves, px / R). It vanishes exactly on affine fields, which a lens correction is defined up to,
- * and penalises curvature where no match constrains it as much as where matches do: the tile's interior, never
+ * The bending energy of a {@link PolynomialModel}'s displacement over the whole tile, as a quadratic form of its
+ * coefficients: E(c) = c^T B c = sum over the two components U of the integral over the tile rectangle of the
+ * squared derivatives of one order with their binomial weights; order 2 is the thin plate's U_XX^2 + 2 U_XY^2 +
+ * U_YY^2, order 3 (what fit/SmoothField uses) U_XXX^2 + 3 U_XXY^2 + 3 U_XYY^2 + U_YYY^2. Both are taken in the
+ * model's normalised coordinates (X = (x - w/2) / R, Y = (y - h/2) / R, R = w/2, so the tile is [-1, 1] x
+ * [-h/w, h/w]) and normalised displacement (the parameters themselves, px / R). Order k vanishes exactly on
+ * fields of degree below k (order 2: affine fields, which a lens correction is defined up to), and penalises
+ * bending where no match constrains it as much as where matches do: the tile's interior, never
  * seen in the overlaps, is then as smooth as the data allow (issue 15's smooth regularised field).
  * <p>
  * For monomials the integrals are exact: the integral of X^a Y^b over the symmetric rectangle is

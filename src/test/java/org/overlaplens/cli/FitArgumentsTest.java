@@ -53,6 +53,9 @@ class FitArgumentsTest {
 		assertSame(ModelChoice.SMOOTH, o.model);
 		assertEquals(1e-3, o.bendingLambda);
 		assertEquals(Double.NaN, parse("--model", "smooth").bendingLambda, "without it: chosen by cross-validation");
+		// NaN is the inside's "by cross-validation": typed, it is refused rather than read as that
+		assertEquals("--bending-lambda must be a finite number >= 0, not NaN", assertThrows(OverlapLensException.class,
+			() -> parse("--model", "smooth", "--bending-lambda", "NaN")).getMessage());
 	}
 
 	@Test

@@ -85,6 +85,24 @@ class FitOptionsTest {
 		assertTrue(assertThrows(OverlapLensException.class, t::validate).getMessage().startsWith("--tile-model"));
 	}
 
+	/** Before any work (estimate runs SIFT first): what smooth cannot do, and a weight without smooth. */
+	@Test
+	void validateRefusesSmoothBelowDegreeThreeOrWithThePaperObjectiveAndAWeightWithoutSmooth() {
+		final FitOptions d = new FitOptions();
+		d.parseChoices("smooth", "reprojection", "none", "translation");
+		d.degree = 2; // the order-3 penalty is all zeros on quadratics: its weight's unit would be infinite
+		assertTrue(assertThrows(OverlapLensException.class, d::validate).getMessage().startsWith(
+			"--model smooth needs --degree 3"));
+		d.degree = 3;
+		d.validate();
+		d.parseChoices("smooth", "paper", "none", "translation");
+		assertTrue(assertThrows(OverlapLensException.class, d::validate).getMessage().contains("reprojection objective"));
+		final FitOptions w = new FitOptions();
+		w.bendingLambda = 1e-3;
+		assertTrue(assertThrows(OverlapLensException.class, w::validate).getMessage().startsWith(
+			"--bending-lambda weighs --model smooth's penalty"));
+	}
+
 	@Test
 	void copyIsIndependent() {
 		final FitOptions o = new FitOptions();

@@ -66,9 +66,9 @@ final class SparkCluster {
 	}
 
 	/**
-	 * On a cluster, a task that failed on an executor is retried on another one (Spark's default retries it
-	 * where it failed, up to spark.task.maxFailures = 4 times: useless when that executor's host lacks the
-	 * image). Unless the user set Spark's own exclusion settings: an executor is excluded for a task after one
+	 * On a cluster, a task that failed on an executor is retried on another one (Spark's default may retry it
+	 * on the executor where it failed, up to spark.task.maxFailures = 4 times: useless when that executor's host
+	 * lacks the image). Unless the user set Spark's own exclusion settings: an executor is excluded for a task after one
 	 * failure of it, and for the whole run after two failed tasks (Spark's defaults once enabled); excluded
 	 * executors are not killed. {@link ImageSeenNowhere} ends the job when the image is missing everywhere.
 	 */
