@@ -7,7 +7,7 @@
 # with and without the correction, and how often the correction was worse. Skips when ../shared is absent.
 #   scripts/bench-fields.sh [calibrations=3|all] [tile=1280x1080] [geometries=all|2x2-10,3x3-20,3x3-50] [jobs=cores] [file]
 # calibrations counts distinct fields (15 in ../shared). Defaults (3 fields x 3 geometries, 1280x1080) take about 6 min on 2 cores;
-# all 15 about 30 min.
+# all 15 about an hour (2 jobs on 2 shared cores).
 # RENDERER=testmontage renders with the tests' independent MontageRenderer instead of synth (same fields).
 # Set CP to a ready classpath to skip Maven's dependency plugin.
 set -euo pipefail
