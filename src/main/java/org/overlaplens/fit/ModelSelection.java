@@ -238,29 +238,15 @@ final class ModelSelection {
 
 	/** The capped held-out mean squared residual per fold, their mean, and the tile score. */
 	private static void score(final Trial t, final double cap) {
-		t.foldScores = new double[t.held.length];
-		double sum = 0;
-		for (int f = 0; f < t.held.length; f++) {
-			double s = 0;
-			for (final double v : t.held[f]) {
-				final double c = Math.min(v, cap);
-				s += c * c;
-			}
-			t.foldScores[f] = s / t.held[f].length;
-			sum += t.foldScores[f];
-		}
-		t.score = sum / t.held.length;
+		t.foldScores = SpatialFolds.cappedMeanSquares(t.held, cap);
+		t.score = SpatialFolds.mean(t.foldScores);
 		final double u = t.fit.correctionUncertainty.rms;
 		t.tileScore = t.score + TILE_VARIANCE_WEIGHT * u * u;
 	}
 
 	/** Standard error of a trial's score, the mean of its per-fold scores: their standard deviation / sqrt(k). */
 	private static double foldError(final Trial t) {
-		final int k = t.foldScores.length;
-		if (k < 2) return 0;
-		double ss = 0;
-		for (final double v : t.foldScores) ss += (v - t.score) * (v - t.score);
-		return Math.sqrt(ss / (k - 1) / k);
+		return SpatialFolds.standardError(t.foldScores);
 	}
 
 	/** Null when the correction is well above its uncertainty over the whole tile, else why not. */

@@ -164,22 +164,8 @@ final class SmoothField {
 
 	/** {mean over folds of the capped held-out mean square, its standard error (spread over sqrt(folds))}. */
 	static double[] score(final double[][] held, final double cap) {
-		final int k = held.length;
-		final double[] f = new double[k];
-		double sum = 0;
-		for (int i = 0; i < k; i++) {
-			double s = 0;
-			for (final double v : held[i]) {
-				final double c = Math.min(v, cap);
-				s += c * c;
-			}
-			f[i] = s / held[i].length;
-			sum += f[i];
-		}
-		final double mean = sum / k;
-		double ss = 0;
-		for (final double v : f) ss += (v - mean) * (v - mean);
-		return new double[] { mean, k < 2 ? 0 : Math.sqrt(ss / (k - 1) / k) };
+		final double[] f = SpatialFolds.cappedMeanSquares(held, cap);
+		return new double[] { SpatialFolds.mean(f), SpatialFolds.standardError(f) };
 	}
 
 	private static double[][] scaled(final double[][] b, final double lambda) {

@@ -106,6 +106,40 @@ final class SpatialFolds {
 		return held;
 	}
 
+	/**
+	 * Per fold, the mean square of the held-out residuals, each capped at cap (so that a gross outlier, wrong for
+	 * every candidate alike, does not decide): the scores that --model auto and the smooth field's weight compare.
+	 */
+	static double[] cappedMeanSquares(final double[][] held, final double cap) {
+		final double[] f = new double[held.length];
+		for (int i = 0; i < held.length; i++) {
+			double s = 0;
+			for (final double v : held[i]) {
+				final double c = Math.min(v, cap);
+				s += c * c;
+			}
+			f[i] = s / held[i].length;
+		}
+		return f;
+	}
+
+	/** The mean of per-fold scores. */
+	static double mean(final double[] foldScores) {
+		double sum = 0;
+		for (final double v : foldScores) sum += v;
+		return sum / foldScores.length;
+	}
+
+	/** Standard error of that mean: the per-fold scores' standard deviation over sqrt(folds); 0 for one fold. */
+	static double standardError(final double[] foldScores) {
+		final int k = foldScores.length;
+		if (k < 2) return 0;
+		final double mean = mean(foldScores);
+		double ss = 0;
+		for (final double v : foldScores) ss += (v - mean) * (v - mean);
+		return Math.sqrt(ss / (k - 1) / k);
+	}
+
 	/** The block (row-major index) of a point; points on or past the tile's edge go to the edge block. */
 	static int index(final double x, final double y, final int width, final int height, final int blocks) {
 		return cell(y, height, blocks) * blocks + cell(x, width, blocks);

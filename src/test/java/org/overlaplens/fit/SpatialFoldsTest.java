@@ -56,4 +56,15 @@ class SpatialFoldsTest {
 		}
 		assertTrue(held > 0);
 	}
+
+	@Test
+	void foldScoresAreCappedMeanSquaresAndTheirMeansStandardError() {
+		// fold 0: 1 and 3 capped at 2 -> (1 + 4) / 2; fold 1: 0 and 2 -> (0 + 4) / 2; fold 2: a gross 100 -> 4
+		final double[] f = SpatialFolds.cappedMeanSquares(new double[][] { { 1, 3 }, { 0, 2 }, { 100 } }, 2);
+		assertArrayEquals(new double[] { 2.5, 2, 4 }, f, 0);
+		assertEquals(8.5 / 3, SpatialFolds.mean(f), 1e-15);
+		final double m = 8.5 / 3, sd = Math.sqrt(((2.5 - m) * (2.5 - m) + (2 - m) * (2 - m) + (4 - m) * (4 - m)) / 2);
+		assertEquals(sd / Math.sqrt(3), SpatialFolds.standardError(f), 1e-15);
+		assertEquals(0, SpatialFolds.standardError(new double[] { 7 }), "one fold has no spread");
+	}
 }
