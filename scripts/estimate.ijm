@@ -1,6 +1,8 @@
 // Overlap Lens: estimate the lens distortion of a TrakEM2 project from a Fiji macro.
-// Run it from Fiji's script editor (language: IJ1 Macro), or headless:
-//   ImageJ-linux64 --headless -macro estimate.ijm "/data/project.xml,/data/lens-out"
+// Installed as Fiji.app/scripts/Plugins/Overlap_Lens/Estimate_Lens_Distortion_Macro.ijm (menu: Plugins >
+// Overlap Lens > Estimate Lens Distortion Macro); from a checkout this file is scripts/estimate.ijm. Run it
+// from the menu, from Fiji's script editor (language: IJ1 Macro), or headless:
+//   ImageJ-linux64 --headless -macro /path/to/Fiji.app/scripts/Plugins/Overlap_Lens/Estimate_Lens_Distortion_Macro.ijm "/data/project.xml,/data/lens-out"
 // Every parameter is given (the command line's defaults), so the result never depends on values last
 // typed into the dialog; change them here. A failed run leaves no result.json in the output folder
 // (error.txt says why): this macro checks for a result.json written by this run and stops with the reason.

@@ -1,26 +1,30 @@
 #!/usr/bin/env bash
 # Overlap Lens in a headless Fiji (no display needed), e.g. on a cluster node:
-#   scripts/headless.sh /path/to/Fiji.app/ImageJ-linux64 project.xml out-dir [corrected.xml] [name=value ...]
-# Estimates the distortion into out-dir, then applies it to the whole project (every patch of the camera's
-# size) as corrected.xml (default out-dir/corrected-all-layers.xml, which must not exist yet).
+#   scripts/headless.sh /path/to/Fiji.app/ImageJ-linux64 project.xml out-dir [name=value ...]
+# Runs Estimate Lens Distortion on project.xml into out-dir, which then holds result.json, report.html and
+# corrected.xml (the project with the correction in every patch of the camera's tile size, all layers).
 # Every estimate parameter is passed, with the command line's defaults unless given as name=value
 # (Fiji parameter names: tiles=0,1,2,3 layer=0 offsetTolerance=100 threads=8 ...), so the result never
 # depends on values last typed into a Fiji dialog.
 #
 # Fiji exits 0 even when a command fails, so success is decided here: estimate succeeded when out-dir has a
-# result.json written by this run (a failed run leaves none, and error.txt says why); apply when the
-# corrected project exists and is new. Exit status: 0 success, 1 estimate failed, 2 apply failed, 64 usage.
+# result.json and a corrected.xml written by this run (a failed run leaves neither, and error.txt says why).
+# Exit status: 0 success (the verdict and the corrected project are printed), 1 estimate failed, 64 usage.
 set -uo pipefail
-usage() { sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 64; }
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 64; }
 [ $# -ge 3 ] || usage
 fiji=$1 project=$2 out=$3
 shift 3
-corrected=$out/corrected-all-layers.xml
-if [ $# -gt 0 ] && [[ $1 != *=* ]]; then corrected=$1; shift; fi
+if [ $# -gt 0 ] && [[ $1 != *=* ]]; then
+	echo "headless.sh: '$1' is not name=value; estimate writes out-dir/corrected.xml itself (a project of another" \
+		"camera: Plugins > Transform > Overlap Lens > Apply Lens Correction to TrakEM2 Project...)" >&2
+	exit 64
+fi
 [ -x "$fiji" ] || { echo "headless.sh: $fiji is not an executable Fiji launcher" >&2; exit 64; }
 [ -f "$project" ] || { echo "headless.sh: $project: no such project" >&2; exit 64; }
 abs() { case $1 in /*) printf '%s' "$1" ;; *) printf '%s/%s' "$PWD" "$1" ;; esac; }
-project=$(abs "$project") out=$(abs "$out") corrected=$(abs "$corrected")
+project=$(abs "$project") out=$(abs "$out")
+corrected=$out/corrected.xml
 
 # the command line's defaults (EstimateLensDistortionCommandTest checks this list against EstimateOptions)
 declare -A p=([tiles]="" [layer]="" [model]=division [threads]=0 [offsetTolerance]=50 [tileModel]=translation
@@ -47,12 +51,9 @@ if [ ! -f "$out/result.json" ] || [ ! "$out/result.json" -nt "$marker" ]; then
 	fi
 	exit 1
 fi
-touch "$marker"
-"$fiji" --headless --console --run "Apply Lens Correction to TrakEM2 Project..." \
-	"project=\"$project\",model=\"$out/result.json\",out=\"$corrected\",replace=\"false\",append=\"false\",forceSize=\"false\",degree=\"${p[degree]}\"" 2>&1 | tee "$log"
 if [ ! -f "$corrected" ] || [ ! "$corrected" -nt "$marker" ]; then
-	echo "headless.sh: apply failed: $(grep -m 1 'Overlap Lens: ' "$log" || echo "no $corrected; see the log above")" >&2
-	exit 2
+	echo "headless.sh: estimate wrote result.json but no corrected.xml; see the log above" >&2
+	exit 1
 fi
 echo "verdict: $(grep -m 1 -o '"decision": *"[a-z_]*"' "$out/result.json" || echo unknown)"
 echo "corrected project: $corrected (open it in TrakEM2; previews are regenerated)"
