@@ -67,22 +67,73 @@ public final class FieldMapFigure {
 		final double[] levels = Axes.ticks(lo, hi, 6);
 		g.setStroke(new BasicStroke(1f));
 		g.setColor(new Color(255, 255, 255, 200));
-		for (final double level : levels) contour(g, ax, level, cw, ch);
+		final java.util.List<java.util.List<double[]>> lines = new java.util.ArrayList<>();
+		for (final double level : levels) lines.add(contour(g, ax, level, cw, ch));
 		final double mag = du == null ? Double.NaN : grid(g, ax, cw, ch);
+		labelContours(g, ax, levels, lines);
 		g.setClip(null);
 		if (du != null) {
 			g.setFont(Axes.TICK);
 			g.setColor(Color.BLACK);
 			g.drawString("black grid: the tile's pixels moved by the correction, magnified " + magnification(mag) + "x; " +
-				"white lines: contours", ax.left, ax.top + ax.height + 50);
+				"white lines: contours, labelled in " + unit, ax.left, ax.top + ax.height + 50);
 		}
 		colourBar(g, ax.left + pw + 20, ax.top, ph, lo, hi, levels);
 		g.dispose();
 		return img;
 	}
 
-	/** Marching squares: one or two segments per grid cell where the level crosses its edges. */
-	private void contour(final Graphics2D g, final Axes ax, final double level, final double cw, final double ch) {
+	/**
+	 * Each contour's value written on it (in a light box, as a map's contour labels): at the most interior point of
+	 * its line whose label overlaps no other label; a level with no such point is left without one. The labels
+	 * placed, as {level, x, y, width, height} of their boxes in image pixels, are kept in {@link #labels}.
+	 */
+	private void labelContours(final Graphics2D g, final Axes ax, final double[] levels,
+		final java.util.List<java.util.List<double[]>> lines)
+	{
+		labels.clear();
+		g.setFont(Axes.TICK);
+		final java.awt.FontMetrics fm = g.getFontMetrics();
+		for (int l = 0; l < levels.length; l++) {
+			final String text = Axes.format(levels[l], levels);
+			final double bw = fm.stringWidth(text) + 6, bh = fm.getAscent() + 4;
+			double[] best = null;
+			double bestDepth = -1;
+			for (final double[] m : lines.get(l)) {
+				final double x = m[0] - bw / 2, y = m[1] - bh / 2;
+				// inside the map, clear of the colour bar and of the labels already placed
+				final double depth = Math.min(Math.min(x - ax.left, ax.left + ax.width - x - bw), Math.min(y - ax.top,
+					ax.top + ax.height - y - bh));
+				if (depth < 2 || depth <= bestDepth || overlaps(x, y, bw, bh)) continue;
+				bestDepth = depth;
+				best = new double[] { levels[l], x, y, bw, bh };
+			}
+			if (best == null) continue;
+			labels.add(best);
+			g.setColor(new Color(255, 255, 255, 215));
+			g.fill(new java.awt.geom.Rectangle2D.Double(best[1], best[2], bw, bh));
+			g.setColor(Color.BLACK);
+			g.drawString(text, (float) (best[1] + 3), (float) (best[2] + bh - 3));
+		}
+	}
+
+	private boolean overlaps(final double x, final double y, final double w, final double h) {
+		for (final double[] b : labels)
+			if (x < b[1] + b[3] + 2 && b[1] < x + w + 2 && y < b[2] + b[4] + 2 && b[2] < y + h + 2) return true;
+		return false;
+	}
+
+	/** The contour labels of the last render: {level, x, y, width, height} of each box (image pixels). */
+	final java.util.List<double[]> labels = new java.util.ArrayList<>();
+
+	/**
+	 * Marching squares: one or two segments per grid cell where the level crosses its edges; returns the
+	 * segments' midpoints in image pixels (where a label may go).
+	 */
+	private java.util.List<double[]> contour(final Graphics2D g, final Axes ax, final double level, final double cw,
+		final double ch)
+	{
+		final java.util.List<double[]> mids = new java.util.ArrayList<>();
 		for (int j = 0; j + 1 < n; j++) for (int i = 0; i + 1 < n; i++) {
 			final double[] c = { values[j * n + i], values[j * n + i + 1], values[(j + 1) * n + i + 1], values[(j + 1) *
 				n + i] };
@@ -96,10 +147,14 @@ public final class FieldMapFigure {
 				final double[] p = corner[e], q = corner[(e + 1) % 4];
 				hits[k++] = new double[] { (p[0] + f * (q[0] - p[0])) * cw, (p[1] + f * (q[1] - p[1])) * ch };
 			}
-			for (int h = 0; h + 1 < k; h += 2)
-				g.draw(new Line2D.Double(ax.px(hits[h][0]), ax.py(hits[h][1]), ax.px(hits[h + 1][0]), ax.py(hits[h +
-					1][1])));
+			for (int h = 0; h + 1 < k; h += 2) {
+				final double x0 = ax.px(hits[h][0]), y0 = ax.py(hits[h][1]), x1 = ax.px(hits[h + 1][0]), y1 = ax.py(
+					hits[h + 1][1]);
+				g.draw(new Line2D.Double(x0, y0, x1, y1));
+				mids.add(new double[] { (x0 + x1) / 2, (y0 + y1) / 2 });
+			}
 		}
+		return mids;
 	}
 
 	/** Every 4th grid line moved by the displacement, magnified so the largest spans 4% of the tile. */

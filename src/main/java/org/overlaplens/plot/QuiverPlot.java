@@ -187,7 +187,8 @@ public final class QuiverPlot {
 		g.setFont(Axes.LABEL);
 		g.drawString("length (px)", x - 10, y - 8);
 		g.setFont(Axes.TICK);
-		g.drawString("longer: top colour", x - 30, y + h + 14);
+		// a row below the x axis' tick labels, whose last one sits right under the bar's left side
+		g.drawString("longer: top colour", x - 30, y + h + 34);
 	}
 
 	private static void arrow(final Graphics2D g, final double x0, final double y0, final double x1, final double y1) {

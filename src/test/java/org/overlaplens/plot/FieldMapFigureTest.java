@@ -38,6 +38,25 @@ class FieldMapFigureTest {
 		assertTrue(light > 500, light + " contour pixels");
 	}
 
+	/** Every contour line carries its value, inside the map, and no two labels overlap. */
+	@Test
+	void contoursAreLabelledWithTheirValues() {
+		final int n = 21, w = 1000;
+		final FieldMapFigure f = new FieldMapFigure("r^2", "px", w, w, n, radial(n, w));
+		f.render(760, 680);
+		// levels 0, 20, ..., 100 of a 0..100 map: 0 is the minimum, the others cross it
+		assertTrue(f.labels.size() >= 4, f.labels.size() + " labels");
+		for (int a = 0; a < f.labels.size(); a++) {
+			final double[] p = f.labels.get(a);
+			assertTrue(p[1] >= 80 && p[1] + p[3] <= 80 + 560 && p[2] >= 40 && p[2] + p[4] <= 40 + 560, "inside the map");
+			for (int b = 0; b < a; b++) {
+				final double[] q = f.labels.get(b);
+				assertTrue(p[1] + p[3] <= q[1] || q[1] + q[3] <= p[1] || p[2] + p[4] <= q[2] || q[2] + q[4] <= p[2],
+					"labels " + a + " and " + b + " overlap");
+			}
+		}
+	}
+
 	@Test
 	void theDistortedGridIsDrawnOverTheMap() {
 		final int n = 21, w = 1000;

@@ -37,6 +37,19 @@ class QuiverPlotTest {
 		assertTrue(corner > 2 * centre, corner + " corner vs " + centre + " centre pixels");
 	}
 
+	/** "longer: top colour" keeps off the row of the x axis' tick labels, where the last tick sits under the bar. */
+	@Test
+	void theColourBarsNoteLeavesTheTickRowFree() {
+		final BufferedImage img = radialField().cells(16).render(760, 680);
+		// plot 570 x 570 px from (80, 40); the bar at x = 670; tick labels of the x axis in rows 616..627
+		int dark = 0;
+		for (int y = 616; y <= 627; y++) for (int x = 666; x < 760; x++) {
+			final Color c = new Color(img.getRGB(x, y));
+			if (c.getRed() + c.getGreen() + c.getBlue() < 300) dark++;
+		}
+		assertEquals(0, dark, "nothing but ticks in the tick row right of the plot");
+	}
+
 	@Test
 	void unbinnedVectorsDrawToo() {
 		final BufferedImage img = radialField().cells(0).render(500, 500);
