@@ -20,6 +20,7 @@ import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.plot.QuiverPlot;
 import org.overlaplens.plot.ScatterPlot;
 import org.overlaplens.plot.SweepFigure;
+import org.overlaplens.trakem2.TrakEM2Patch;
 
 /**
  * The figures of an estimate run, by file name: the method's Figure 1, residual vectors before and after (one
@@ -40,7 +41,8 @@ final class EstimateFigures {
 	List<PointMatch> matches;
 
 	static EstimateFigures make(final LensFit fit, final List<PointMatch> matches, final Map<String, double[]> initial,
-		final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep, final EstimateOptions o)
+		final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep, final EstimateOptions o,
+		final List<TrakEM2Patch> patches)
 	{
 		final EstimateFigures f = new EstimateFigures();
 		final LensModel model = fit.model;
@@ -48,7 +50,7 @@ final class EstimateFigures {
 		if (analyses.patches != null) f.add("figure1_patch_stats.png", PatchStatsFigure.render(analyses.patches, String
 			.format(Locale.ROOT, "4-way overlap %.0f x %.0f px in 4 x 4 patches, w = %s px, t = %s", analyses.region.rect(
 				0).width(), analyses.region.rect(0).height(), EstimateReport.fmt(o.analysisWindow), EstimateReport.fmt(
-					o.norm))), "The method's Figure 1: mean dx, dy per patch and pair; bars: standard deviations");
+					o.norm)), pairTitles(analyses, patches)), "The method's Figure 1: mean dx, dy per patch and pair; bars: standard deviations");
 
 		final int n = matches.size();
 		final double[] x = new double[n], y = new double[n], u0 = new double[n], v0 = new double[n], u1 = new double[n],
@@ -130,6 +132,14 @@ final class EstimateFigures {
 					"Figures 2-5: K (px^-2), xc, yc and the final D per shift (dx, dy) of the second tile's origin; the best " +
 					"cell is marked, cells that ran off (centre more than a tile outside, or K of no size) are grey");
 		return f;
+	}
+
+	/** Figure 1's panel titles: each pair label ("T0T1", indices into the chosen tiles) as the two tiles' names. */
+	static Map<String, String> pairTitles(final FourWayOverlapAnalysis analyses, final List<TrakEM2Patch> patches) {
+		final Map<String, String> t = new LinkedHashMap<>();
+		for (final org.overlaplens.analysis.PatchStatistics.Patch p : analyses.patches)
+			t.computeIfAbsent(p.pair, k -> EstimateReport.pairName(k, patches).replace(" - ", " and "));
+		return t;
 	}
 
 	private void add(final String file, final BufferedImage image, final String caption) {

@@ -55,7 +55,7 @@ final class EstimateOutputs {
 
 		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
 		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
-			layer.analysis, layer.sweep, o);
+			layer.analysis, layer.sweep, o, layer.patches);
 		figures.writeAll(out);
 		if (layer.analysis.patches != null) {
 			AnalysisCsv.writePatchStatistics(folder.path("patch_stats.csv"), layer.analysis.patches);

@@ -92,7 +92,7 @@ public final class EstimatePipeline {
 		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
 		folder.removeEarlierOutputs();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
-			.getFileName(), TileSelection.zText(sel.layer.z), patches.size(), sel.describe(), patches.get(0).oid));
+			.getFileName(), TileSelection.zText(sel.layer.z), patches.size(), sel.describe(), TileName.of(patches.get(0))));
 		final List<TileGeometry> geometry = new ArrayList<>();
 		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
 		final TileSet tiles = TileSet.placed(geometry);
@@ -165,12 +165,12 @@ public final class EstimatePipeline {
 		r.layerWarnings.addAll(OffsetWarnings.of(solution, r.overlaps, patches));
 		for (final String w : r.layerWarnings) progress.warning(w);
 		for (int i = 0; i < patches.size(); i++) {
-			if (r.shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + patches.get(i).oid + " (" +
-				patches.get(i).title + "): no overlap with reliable matches connects it to the fixed tile " + patches
-					.get(0).oid + " (" + supportOf(i, pa, pb, r.estimates) + "); check its offset (more than " +
+			if (r.shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + TileName.of(patches.get(i)) +
+				": no overlap with reliable matches connects it to the fixed tile " + TileName.of(patches.get(0)) + " (" +
+				supportOf(i, pa, pb, r.estimates, patches) + "); check its offset (more than " +
 				EstimateReport.fmt(o.offsetTolerance) + " px off? raise --offset-tolerance) or the images");
 			if (i > 0) progress.stage("offsets", String.format(Locale.ROOT, "tile %s: offset corrected by (%+.2f, %+.2f)" +
-				" px", patches.get(i).oid, r.shift[i][0], r.shift[i][1]));
+				" px", TileName.of(patches.get(i)), r.shift[i][0], r.shift[i][1]));
 		}
 		r.placed = tiles.shifted(r.shift);
 		timer.stop();
@@ -182,8 +182,8 @@ public final class EstimatePipeline {
 		r.pairs = features.matches(pa, pb, r.placed.geometry(), o.window, o.norm);
 		for (int k = 0; k < r.pairs.size(); k++) {
 			r.matches.addAll(r.pairs.get(k));
-			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", r.overlaps.get(k)
-				.label(), r.overlaps.get(k).kind(), r.pairs.get(k).size(), EstimateReport.fmt(o.window)));
+			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", TileName.pair(r
+				.overlaps.get(k), r.patches), r.overlaps.get(k).kind(), r.pairs.get(k).size(), EstimateReport.fmt(o.window)));
 		}
 		timer.stop();
 	}
@@ -198,7 +198,9 @@ public final class EstimatePipeline {
 		final List<List<Feature>> f = features.features(block == null ? new int[0] : block);
 		final List<FeatureIndex> indices = new ArrayList<>();
 		for (final List<Feature> t : f) indices.add(t == null ? null : new FeatureIndex(t));
-		r.analysis = FourWayOverlapAnalysis.run(block, r.placed.geometry(), f, indices, r.overlaps, o, progress);
+		final List<String> names = new ArrayList<>();
+		for (final TrakEM2Patch p : r.patches) names.add(TileName.of(p));
+		r.analysis = FourWayOverlapAnalysis.run(block, r.placed.geometry(), names, f, indices, r.overlaps, o, progress);
 		timer.stop();
 	}
 
@@ -272,8 +274,7 @@ public final class EstimatePipeline {
 	}
 
 	static String featureLine(final TrakEM2Patch p, final int features) {
-		return String.format(Locale.ROOT, "tile %s (%s): %d features in its overlaps", p.oid, p.imagePath.getFileName(),
-			features);
+		return String.format(Locale.ROOT, "tile %s: %d features in its overlaps", TileName.of(p), features);
 	}
 
 	/**
@@ -296,10 +297,13 @@ public final class EstimatePipeline {
 		return w;
 	}
 
-	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e) {
+	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e,
+		final List<TrakEM2Patch> patches)
+	{
 		final List<String> s = new ArrayList<>();
 		for (int k = 0; k < pa.length; k++)
-			if (pa[k] == tile || pb[k] == tile) s.add("T" + pa[k] + "T" + pb[k] + ": " + e.get(k).support + " votes");
+			if (pa[k] == tile || pb[k] == tile) s.add("with " + TileName.of(patches.get(pa[k] == tile ? pb[k] : pa[k])) +
+				": " + e.get(k).support + " votes");
 		return s.isEmpty() ? "no overlaps" : String.join(", ", s) + ", " + MIN_SUPPORT + " needed";
 	}
 

@@ -10,6 +10,7 @@ import java.util.Map;
 import org.overlaplens.analysis.BandRegression;
 import org.overlaplens.fit.CorrectionUncertainty;
 import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.ModelChoiceRecord;
 import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.fit.ResidualStats;
 import org.overlaplens.match.PointMatch;
@@ -51,7 +52,8 @@ final class EstimateReport {
 		if (fit.heldout != null) res.add(stats("held out (k-fold)", fit.heldout));
 		t.put("Residuals", res);
 
-		if (fit.candidates.size() > 1) {
+		if (fit.modelChoice != null) t.put(MODEL_CHOICE, modelChoice(fit));
+		else if (fit.candidates.size() > 1) {
 			final List<List<String>> c = new ArrayList<>();
 			c.add(Arrays.asList("model", "parameters", "held-out rms (px)", "after rms (px)", "inliers", "chosen / refused"));
 			for (final LensFit.Candidate k : fit.candidates)
@@ -76,8 +78,7 @@ final class EstimateReport {
 				for (final BandRegression.Band band : analyses.bands)
 					if (band.direction.equals(dir)) b.add(Arrays.asList(band.pair, "[" + fmt(band.start) +
 						", " + fmt(band.end) + ")", Integer.toString(band.n), String.format(Locale.ROOT,
-							"%.4f", band.slope), String.format(Locale.ROOT, "%.2f", band.intercept), String.format(Locale.ROOT,
-								"%.3f", band.r2)));
+							"%.4f", band.slope), String.format(Locale.ROOT, "%.2f", band.intercept), r2(band)));
 				t.put("Table 2 (" + dir + " comparison: " + (dir.equals(BandRegression.HORIZONTAL) ? "dx = slope * x + " +
 					"intercept" : "dy = slope * y + intercept") + ")", b);
 			}
@@ -94,6 +95,65 @@ final class EstimateReport {
 			t.put("Offset sweep", s);
 		}
 		return t;
+	}
+
+	/** The title of the model-choice table (--model auto, --tile-model auto). */
+	static final String MODEL_CHOICE = "Model choice (--model auto, --tile-model auto)";
+
+	/** Fewest points of a Table 2 band whose line means something (2 to 4 points fit any line, r2 near 1). */
+	static final int BAND_MIN_POINTS = 5;
+
+	/**
+	 * Every candidate of the choice, tile placements first: its figures, the tile score that decided, and why
+	 * it was chosen, refused or passed over (never a blank row).
+	 */
+	static List<List<String>> modelChoice(final LensFit fit) {
+		final List<List<String>> c = new ArrayList<>();
+		c.add(Arrays.asList("candidate", "tile model", "parameters", "held-out rms, capped (px)", "after rms (px)",
+			"uncertainty over the tile (px rms)", "correction (px rms)", "tile score (px)", "decision"));
+		for (final ModelChoiceRecord.Stage stage : new ModelChoiceRecord.Stage[] { fit.modelChoice.placement,
+			fit.modelChoice.model })
+		{
+			if (stage == null) continue;
+			for (int i = 0; i < stage.candidates.size(); i++) {
+				final ModelChoiceRecord.Entry e = stage.candidates.get(i);
+				String after = "-";
+				for (final LensFit.Candidate k : fit.candidates)
+					if (stage == fit.modelChoice.model && k.type.equals(e.model) && k.degree == e.degree && Double.isFinite(
+						k.afterRms)) after = f3(k.afterRms);
+				final String decision = i == stage.chosen ? "chosen" : e.refused != null ? "refused: " + e.refused :
+					!Double.isFinite(e.tileScorePx) ? "not scored" : e.withinNoise ?
+						"within one standard error of the best, but more parameters than the chosen" :
+							"tile score more than one standard error above the best";
+				c.add(Arrays.asList(e.label(), e.tileModel, Integer.toString(e.parameters), dash(e.cvRmsPx), after, dash(
+					e.uncertaintyRmsPx), dash(e.correctionRmsPx), dash(e.tileScorePx), decision));
+			}
+		}
+		return c;
+	}
+
+	/** What the model-choice table's numbers mean, with the loss cap that makes held-out below after possible. */
+	static String modelChoiceNote(final ModelChoiceRecord record) {
+		final ModelChoiceRecord.Stage last = record.last();
+		return String.format(Locale.ROOT, "Each candidate is refitted with every match of one of %d blocks of the tile " +
+			"held out; its held-out rms counts each held-out residual at most at the loss cap of %.3f px (the outlier " +
+			"threshold of the best-fitting candidate, so that a few gross mismatches cannot decide the choice), so it " +
+			"can lie below " +
+			"the after rms, which counts every inlier in full. The tile score adds twice the squared uncertainty of the " +
+			"correction over the tile, which no held-out block sees: sqrt(held-out mean square + 2 x uncertainty^2).",
+			record.folds, last.capPx) + (record.placement == null ? "" : " The tile model: " + record.placement.reason + ".") +
+			(record.model == null ? "" : " The lens model: " + record.model.reason + ".");
+	}
+
+	/** A figure to 3 decimals, "-" where there is none (a refused candidate). */
+	private static String dash(final double v) {
+		return Double.isFinite(v) ? f3(v) : "-";
+	}
+
+	/** A Table 2 row's r2, or why there is none: a line through 2 to 4 points fits them without saying anything. */
+	static String r2(final BandRegression.Band band) {
+		if (band.n < BAND_MIN_POINTS) return "- (n < " + BAND_MIN_POINTS + ": too few points for a line)";
+		return String.format(Locale.ROOT, "%.3f", band.r2);
 	}
 
 	/** The method report this tool implements, named once on the page; "the method's ..." after that. */
@@ -161,6 +221,7 @@ final class EstimateReport {
 				rows.add(named);
 			}
 			r.table(t.getValue().get(0), rows);
+			if (t.getKey().equals(MODEL_CHOICE)) r.paragraph(modelChoiceNote(fit.modelChoice));
 		}
 		r.subsection("Correlation of the model parameters");
 		final List<String> head = new ArrayList<>();
@@ -378,7 +439,7 @@ final class EstimateReport {
 		final List<Double> slopes = new ArrayList<>();
 		for (final BandRegression.Band b : bands) {
 			// a line through 2 to 4 points fits them (r2 near 1) without saying anything
-			if (!Double.isFinite(b.slope) || b.n < 5) continue;
+			if (!Double.isFinite(b.slope) || b.n < BAND_MIN_POINTS) continue;
 			n++;
 			slopes.add(Math.abs(b.slope));
 			if (Double.isFinite(b.slopeStdError) && Math.abs(b.slope) > 3 * b.slopeStdError) significant++;
@@ -406,9 +467,9 @@ final class EstimateReport {
 		return String.join(", ", n);
 	}
 
-	/** "title (oid)": the one way tiles are named on the page. */
+	/** "title (oid N)": the one way tiles are named ({@link TileName}). */
 	static String name(final TrakEM2Patch p) {
-		return p.title + " (" + p.oid + ")";
+		return TileName.of(p);
 	}
 
 	/** A pair label such as "T0T1" or "T0,T1" (indices into the chosen tiles) with the tiles named. */

@@ -107,8 +107,9 @@ final class FourWayOverlapAnalysis {
 	/**
 	 * @param block the four tiles to analyse ({@link #centralBlock}), null when none share a 4-way overlap
 	 * @param features per tile, the features of the block's tiles (the others may be null)
+	 * @param names per tile, its name in messages ({@link TileName})
 	 */
-	static FourWayOverlapAnalysis run(final int[] block, final List<TileGeometry> placed,
+	static FourWayOverlapAnalysis run(final int[] block, final List<TileGeometry> placed, final List<String> names,
 		final List<List<Feature>> features, final List<FeatureIndex> indices, final List<Overlap> overlaps,
 		final EstimateOptions o, final Progress progress)
 	{
@@ -138,7 +139,7 @@ final class FourWayOverlapAnalysis {
 		int n = 0;
 		for (final PairDifferences d : a.differences) n += d.size();
 		final List<String> ids = new ArrayList<>();
-		for (final int i : block) ids.add(placed.get(i).id);
+		for (final int i : block) ids.add(names.get(i));
 		a.note = String.format(Locale.ROOT, "the 4-way overlap of tiles %s (%.0f x %.0f px)%s", String.join(", ", ids),
 			w, h, placed.size() == 4 ? "" : ", the one nearest the montage centre");
 		progress.stage("analyses", String.format(Locale.ROOT, "%s: %d matches within %s px over %d pairs -> " +

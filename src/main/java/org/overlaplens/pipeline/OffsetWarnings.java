@@ -61,17 +61,17 @@ final class OffsetWarnings {
 			if (in.contains(p.oid)) continue;
 			final List<String> counts = new ArrayList<>();
 			for (int k = 0; k < overlaps.size(); k++)
-				if (overlaps.get(k).involves(i)) counts.add(overlaps.get(k).label() + ": " + pairs.get(k).size());
-			w.add(String.format(Locale.ROOT, "tile %s (%s) is left out of the fit: none of its overlaps has matches " +
+				if (overlaps.get(k).involves(i)) counts.add("with " + TileName.of(patches.get(overlaps.get(k).index(0) == i ?
+					overlaps.get(k).index(1) : overlaps.get(k).index(0))) + ": " + pairs.get(k).size());
+			w.add(String.format(Locale.ROOT, "tile %s is left out of the fit: none of its overlaps has matches " +
 				"(%s); its offset may be wrong by more than the matching window (a period of a periodic specimen?). " +
-				"corrected.xml still gives it the correction, as all tiles come from one camera", p.oid, p.title, String
+				"corrected.xml still gives it the correction, as all tiles come from one camera", TileName.of(p), String
 					.join(", ", counts)));
 		}
 		return w;
 	}
 
 	private static String name(final int k, final List<Overlap> overlaps, final List<TrakEM2Patch> patches) {
-		final Overlap o = overlaps.get(k);
-		return o.label() + " (tiles " + patches.get(o.index(0)).oid + " and " + patches.get(o.index(1)).oid + ")";
+		return TileName.pair(overlaps.get(k), patches);
 	}
 }

@@ -33,6 +33,16 @@ public final class PatchStatsFigure {
 
 	/** @param caption a line under the panels (e.g. the patch size and window), or null */
 	public static BufferedImage render(final List<PatchStatistics.Patch> patches, final String caption) {
+		return render(patches, caption, java.util.Collections.<String, String> emptyMap());
+	}
+
+	/**
+	 * @param pairTitles a panel title per pair label (e.g. "T0T1" -> the two tiles' names); a pair not listed
+	 *   is titled "T0 and T1"
+	 */
+	public static BufferedImage render(final List<PatchStatistics.Patch> patches, final String caption,
+		final Map<String, String> pairTitles)
+	{
 		final Map<String, List<PatchStatistics.Patch>> byPair = new LinkedHashMap<>();
 		for (final PatchStatistics.Patch p : patches) byPair.computeIfAbsent(p.pair, k -> new ArrayList<>()).add(p);
 		final int panels = Math.max(1, byPair.size()), cols = Math.min(2, panels), rows = (panels + cols - 1) / cols;
@@ -56,7 +66,7 @@ public final class PatchStatsFigure {
 				ys[2 * i + 1] = q[1] + q[3];
 			}
 			ax.rangeOf(xs, ys, 0.08);
-			ax.draw(g, "(" + (char) ('a' + k) + ") " + title(e.getKey()), dx, dy);
+			ax.draw(g, "(" + (char) ('a' + k) + ") " + pairTitles.getOrDefault(e.getKey(), title(e.getKey())), dx, dy);
 			ax.clip(g);
 			g.setStroke(new BasicStroke(2f));
 			g.setColor(BAR);

@@ -4,6 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -14,6 +17,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.analysis.BandRegression;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
@@ -106,6 +110,57 @@ class EstimateReportTest {
 		assertTrue(EstimateReport.table2(withTrend, "no_distortion").contains("compare with the uncertainty map"));
 	}
 
+	/** A Table 2 band of 2 points is marked as too few, not shown with the r2 = 1 of a line through two points. */
+	@Test
+	void table2RowsWithTooFewPointsAreMarked() {
+		final List<BandRegression.Band> bands = BandRegression.compute(Collections.singletonList(
+			new org.overlaplens.analysis.PairDifferences("T0T1", new double[] { 10, 50 }, new double[] { 10, 20 },
+				new double[] { 0.1, 0.7 }, new double[] { 0.2, 0.3 })), 300, 300, 4);
+		BandRegression.Band two = null;
+		for (final BandRegression.Band b : bands) if (b.n == 2 && b.direction.equals(BandRegression.HORIZONTAL)) two = b;
+		assertTrue(two != null && Math.abs(two.r2 - 1) < 1e-9, "two points: r2 = 1");
+		assertEquals("- (n < 5: too few points for a line)", EstimateReport.r2(two));
+	}
+
+	/** --model auto: every candidate's row filled or marked, the tile score shown, the loss cap explained. */
+	@Test
+	void theModelChoiceTableExplainsEveryCandidate(@TempDir final Path dir) throws Exception {
+		ReportFixture.run();
+		final EstimateOptions o = new EstimateOptions();
+		o.project = ReportFixture.DIR.resolve("montage").resolve("project.xml");
+		o.outDir = dir.resolve("auto");
+		o.threads = 2;
+		o.fit.model = org.overlaplens.fit.ModelChoice.AUTO;
+		o.commandLine = Arrays.asList("estimate");
+		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();
+		final String html = new String(Files.readAllBytes(r.report()), StandardCharsets.UTF_8);
+		final int at = html.indexOf(EstimateReport.MODEL_CHOICE);
+		assertTrue(at > 0, "the model-choice table");
+		final String table = html.substring(at, html.indexOf("</table>", at));
+		assertTrue(table.contains("<th>tile score (px)</th>") && table.contains("<th>held-out rms, capped (px)</th>"), table);
+		final java.util.regex.Matcher row = Pattern.compile("<tr[^>]*>(<td>.*?)</tr>").matcher(table);
+		int rows = 0, chosen = 0, refused = 0;
+		while (row.find()) {
+			rows++;
+			final List<String> cells = new ArrayList<>();
+			final java.util.regex.Matcher cell = Pattern.compile("<td>(.*?)</td>").matcher(row.group(1));
+			while (cell.find()) cells.add(cell.group(1));
+			assertEquals(9, cells.size(), row.group(1));
+			for (final String c : cells) assertFalse(c.isEmpty() || c.equals("NaN"), "a blank cell: " + row.group(1));
+			final String decision = cells.get(8);
+			if (decision.equals("chosen")) chosen++;
+			else if (decision.startsWith("refused: ")) refused++;
+			else assertTrue(decision.contains("standard error"), decision);
+			if (!decision.equals("chosen") && !cells.get(7).equals("-")) assertTrue(Double.parseDouble(cells.get(7)) > 0);
+		}
+		assertEquals(7, rows, "division, division2, brown, polynomial d=2..5");
+		assertEquals(1, chosen);
+		assertTrue(refused >= 1, "the uncertain high degrees are refused, saying why");
+		final String after = html.substring(html.indexOf("</table>", at));
+		assertTrue(after.contains("loss cap of") && after.contains("can lie below the after rms"), "the cap explained");
+		assertTrue(after.contains("The lens model: "), "the reason with the deciding tile score");
+	}
+
 	@Test
 	void thePageFromARealRun() {
 		final EstimateResult r = ReportFixture.run();
@@ -125,7 +180,7 @@ class EstimateReportTest {
 		assertTrue(html.contains("<td>top left</td>") && html.contains("<td>right middle</td>"));
 		// one tile naming: the tile table, and title (oid) everywhere else
 		assertTrue(html.contains("<th>index</th><th>oid</th><th>title</th><th>file</th><th>position (px)</th>"));
-		assertTrue(html.contains("<td>tile_r0_c0 (5) - tile_r0_c1 (6)</td>"), "pairs by title (oid)");
+		assertTrue(html.contains("<td>tile_r0_c0 (oid 5) - tile_r0_c1 (oid 6)</td>"), "pairs by title (oid)");
 		assertFalse(Pattern.compile("<td>T\\d").matcher(html).find(), "no T0-style names in the tables");
 		assertTrue(html.contains("<th>tile</th><th>matches</th><th>before median</th>"), "per-tile residuals");
 		assertTrue(html.contains("<th>pair</th><th>matches</th><th>before median</th>"), "per-pair residuals");

@@ -1,6 +1,7 @@
 package org.overlaplens.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
@@ -55,8 +56,9 @@ class OffsetWarningsTest {
 		final List<String> w = OffsetWarnings.leftOut(fitted, patches, ov, pairs);
 		assertEquals(1, w.size(), w.toString());
 		final TrakEM2Patch p = patches.get(3);
-		assertTrue(w.get(0).startsWith("tile " + p.oid + " (" + p.title + ") is left out of the fit: none of its " +
-			"overlaps has matches ("), w.get(0));
+		assertTrue(w.get(0).startsWith("tile " + p.title + " (oid " + p.oid + ") is left out of the fit: none of its " +
+			"overlaps has matches (with " + patches.get(0).title + " (oid " + patches.get(0).oid + "): 0"), w.get(0));
+		assertFalse(w.get(0).contains("T0"), "no index-style pair names beside the oids: " + w.get(0));
 		assertTrue(w.get(0).endsWith("corrected.xml still gives it the correction, as all tiles come from one camera"),
 			w.get(0));
 		assertTrue(OffsetWarnings.leftOut(Arrays.asList(patches.get(0).oid, patches.get(1).oid, patches.get(2).oid, p.oid),
@@ -78,8 +80,9 @@ class OffsetWarningsTest {
 		final OffsetSolver.Solution s = OffsetSolver.consistent(4, 0, a, b, e, 20);
 		final List<String> w = OffsetWarnings.of(s, ov, patches);
 		assertEquals(1, w.size(), w.toString());
-		assertTrue(w.get(0).startsWith("pair " + ov.get(0).label() + " (tiles " + patches.get(a[0]).oid + " and " +
-			patches.get(b[0]).oid + "): the offset histogram has 2 comparable peaks"), w.get(0));
+		assertTrue(w.get(0).startsWith("pair " + patches.get(a[0]).title + " (oid " + patches.get(a[0]).oid + ") - " +
+			patches.get(b[0]).title + " (oid " + patches.get(b[0]).oid + "): the offset histogram has 2 comparable peaks"),
+			w.get(0));
 		assertTrue(w.get(0).contains("took the one nearest the project's offset, a correction of (+0.0, +0.0) px; the " +
 			"others are at (+50.0, +0.0)"), w.get(0));
 	}

@@ -63,6 +63,18 @@ class PatchStatsFigureTest {
 		assertEquals("left/right", PatchStatsFigure.title("left/right"));
 	}
 
+	/** The estimate names its panels by the tiles' titles: a given title replaces "T0 and T1" in the panel's head. */
+	@Test
+	void givenPanelTitlesAreDrawn() {
+		final List<PatchStatistics.Patch> p = patches(1);
+		final BufferedImage plain = PatchStatsFigure.render(p, null), named = PatchStatsFigure.render(p, null, java.util
+			.Collections.singletonMap(p.get(0).pair, "tile_r0_c0 (oid 5) and tile_r0_c1 (oid 6)"));
+		int differ = 0;
+		for (int y = 0; y < 40; y++) for (int x = 0; x < plain.getWidth(); x++) if (plain.getRGB(x, y) != named.getRGB(x, y))
+			differ++;
+		assertTrue(differ > 100, differ + " pixels of the title row differ");
+	}
+
 	@Test
 	void aPairWithoutMatchesStillGetsItsPanel() {
 		final List<PatchStatistics.Patch> p = PatchStatistics.compute(java.util.Collections.singletonList(
