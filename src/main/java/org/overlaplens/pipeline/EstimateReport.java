@@ -244,7 +244,7 @@ final class EstimateReport {
 		r.section("The method's analyses (Figure 1, Table 2)");
 		if (analyses.patches == null) r.paragraph("Not run: " + analyses.note);
 		else {
-			r.paragraph(String.format(Locale.ROOT, "4-way overlap of tiles %s, %.0f x %.0f px, matched with w = %s px " +
+			r.paragraph(String.format(Locale.ROOT, "4-way overlap of %s, %.0f x %.0f px, matched with w = %s px " +
 				"and t = %s. dx, dy = fixed tile's point minus the other's, after the offsets (patch_stats.csv, " +
 				"band_regression.csv).", regionTiles(analyses, patches), analyses.region.rect(0).width(), analyses.region
 					.rect(0).height(),

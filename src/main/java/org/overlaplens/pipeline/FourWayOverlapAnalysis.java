@@ -140,7 +140,7 @@ final class FourWayOverlapAnalysis {
 		for (final PairDifferences d : a.differences) n += d.size();
 		final List<String> ids = new ArrayList<>();
 		for (final int i : block) ids.add(names.get(i));
-		a.note = String.format(Locale.ROOT, "the 4-way overlap of tiles %s (%.0f x %.0f px)%s", String.join(", ", ids),
+		a.note = String.format(Locale.ROOT, "the 4-way overlap of %s (%.0f x %.0f px)%s", String.join(", ", ids),
 			w, h, placed.size() == 4 ? "" : ", the one nearest the montage centre");
 		progress.stage("analyses", String.format(Locale.ROOT, "%s: %d matches within %s px over %d pairs -> " +
 			"patch_stats.csv, band_regression.csv", a.note, n, EstimateReport.fmt(o.analysisWindow), a.differences
