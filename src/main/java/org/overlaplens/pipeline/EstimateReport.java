@@ -52,7 +52,10 @@ final class EstimateReport {
 		if (fit.heldout != null) res.add(stats("held out (k-fold)", fit.heldout));
 		t.put("Residuals", res);
 
-		if (fit.modelChoice != null) t.put(MODEL_CHOICE, modelChoice(fit));
+		if (fit.modelChoice != null) {
+			if (fit.modelChoice.placement != null) t.put(TILE_MODEL_CHOICE, modelChoice(fit, fit.modelChoice.placement));
+			if (fit.modelChoice.model != null) t.put(MODEL_CHOICE, modelChoice(fit, fit.modelChoice.model));
+		}
 		else if (fit.candidates.size() > 1) {
 			final List<List<String>> c = new ArrayList<>();
 			c.add(Arrays.asList("model", "parameters", "held-out rms (px)", "after rms (px)", "inliers", "chosen / refused"));
@@ -97,24 +100,22 @@ final class EstimateReport {
 		return t;
 	}
 
-	/** The title of the model-choice table (--model auto, --tile-model auto). */
-	static final String MODEL_CHOICE = "Model choice (--model auto, --tile-model auto)";
+	/** The titles of the choice tables: the tile placement (--tile-model auto), then the lens model (--model auto). */
+	static final String TILE_MODEL_CHOICE = "Tile model choice (--tile-model auto)", MODEL_CHOICE =
+		"Lens model choice (--model auto)";
 
 	/** Fewest points of a Table 2 band whose line means something (2 to 4 points fit any line, r2 near 1). */
 	static final int BAND_MIN_POINTS = 5;
 
 	/**
-	 * Every candidate of the choice, tile placements first: its figures, the tile score that decided, and why
-	 * it was chosen, refused or passed over (never a blank row).
+	 * Every candidate of one stage of the choice: its figures, the tile score that decided, and why it was
+	 * chosen, refused or passed over (never a blank row).
 	 */
-	static List<List<String>> modelChoice(final LensFit fit) {
+	static List<List<String>> modelChoice(final LensFit fit, final ModelChoiceRecord.Stage stage) {
 		final List<List<String>> c = new ArrayList<>();
 		c.add(Arrays.asList("candidate", "tile model", "parameters", "held-out rms, capped (px)", "after rms (px)",
 			"uncertainty over the tile (px rms)", "correction (px rms)", "tile score (px)", "decision"));
-		for (final ModelChoiceRecord.Stage stage : new ModelChoiceRecord.Stage[] { fit.modelChoice.placement,
-			fit.modelChoice.model })
 		{
-			if (stage == null) continue;
 			for (int i = 0; i < stage.candidates.size(); i++) {
 				final ModelChoiceRecord.Entry e = stage.candidates.get(i);
 				String after = "-";
@@ -221,7 +222,8 @@ final class EstimateReport {
 				rows.add(named);
 			}
 			r.table(t.getValue().get(0), rows);
-			if (t.getKey().equals(MODEL_CHOICE)) r.paragraph(modelChoiceNote(fit.modelChoice));
+			if (t.getKey().equals(fit.modelChoice == null ? null : fit.modelChoice.model != null ? MODEL_CHOICE :
+				TILE_MODEL_CHOICE)) r.paragraph(modelChoiceNote(fit.modelChoice));
 		}
 		r.subsection("Correlation of the model parameters");
 		final List<String> head = new ArrayList<>();

@@ -135,7 +135,8 @@ class EstimateReportTest {
 		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();
 		final String html = new String(Files.readAllBytes(r.report()), StandardCharsets.UTF_8);
 		final int at = html.indexOf(EstimateReport.MODEL_CHOICE);
-		assertTrue(at > 0, "the model-choice table");
+		assertTrue(at > 0, () -> "the model-choice table among " + Pattern.compile("<h3>[^<]*</h3>").matcher(html)
+			.results().map(java.util.regex.MatchResult::group).collect(java.util.stream.Collectors.joining(" ")));
 		final String table = html.substring(at, html.indexOf("</table>", at));
 		assertTrue(table.contains("<th>tile score (px)</th>") && table.contains("<th>held-out rms, capped (px)</th>"), table);
 		final java.util.regex.Matcher row = Pattern.compile("<tr[^>]*>(<td>.*?)</tr>").matcher(table);
