@@ -84,8 +84,9 @@ public final class FieldMapFigure {
 	}
 
 	/**
-	 * Each contour's value written on it (in a light box, as a map's contour labels): at the most interior point of
-	 * its line whose label overlaps no other label; a level with no such point is left without one. The labels
+	 * Each contour's value written on it (in a light box, as a map's contour labels): at the most interior points of
+	 * its lines (up to 3, 200 px apart) whose label overlaps no other label; a level with no such point is left
+	 * without one. The labels
 	 * placed, as {level, x, y, width, height} of their boxes in image pixels, are kept in {@link #labels}.
 	 */
 	private void labelContours(final Graphics2D g, final Axes ax, final double[] levels,
@@ -97,24 +98,34 @@ public final class FieldMapFigure {
 		for (int l = 0; l < levels.length; l++) {
 			final String text = Axes.format(levels[l], levels);
 			final double bw = fm.stringWidth(text) + 6, bh = fm.getAscent() + 4;
-			double[] best = null;
-			double bestDepth = -1;
-			for (final double[] m : lines.get(l)) {
-				final double x = m[0] - bw / 2, y = m[1] - bh / 2;
-				// inside the map, clear of the colour bar and of the labels already placed
-				final double depth = Math.min(Math.min(x - ax.left, ax.left + ax.width - x - bw), Math.min(y - ax.top,
-					ax.top + ax.height - y - bh));
-				if (depth < 2 || depth <= bestDepth || overlaps(x, y, bw, bh)) continue;
-				bestDepth = depth;
-				best = new double[] { levels[l], x, y, bw, bh };
+			// up to 3 labels a level, 200 px apart: a level can draw several lines (a ring around a dip, corners)
+			final java.util.List<double[]> mine = new java.util.ArrayList<>();
+			for (int round = 0; round < 3; round++) {
+				double[] best = null;
+				double bestDepth = -1;
+				for (final double[] m : lines.get(l)) {
+					final double x = m[0] - bw / 2, y = m[1] - bh / 2;
+					// inside the map, clear of the colour bar, of the labels already placed and of this level's others
+					final double depth = Math.min(Math.min(x - ax.left, ax.left + ax.width - x - bw), Math.min(y - ax.top,
+						ax.top + ax.height - y - bh));
+					if (depth < 2 || depth <= bestDepth || overlaps(x, y, bw, bh) || near(mine, x, y, 200)) continue;
+					bestDepth = depth;
+					best = new double[] { levels[l], x, y, bw, bh };
+				}
+				if (best == null) break;
+				mine.add(best);
+				labels.add(best);
+				g.setColor(new Color(255, 255, 255, 215));
+				g.fill(new java.awt.geom.Rectangle2D.Double(best[1], best[2], bw, bh));
+				g.setColor(Color.BLACK);
+				g.drawString(text, (float) (best[1] + 3), (float) (best[2] + bh - 3));
 			}
-			if (best == null) continue;
-			labels.add(best);
-			g.setColor(new Color(255, 255, 255, 215));
-			g.fill(new java.awt.geom.Rectangle2D.Double(best[1], best[2], bw, bh));
-			g.setColor(Color.BLACK);
-			g.drawString(text, (float) (best[1] + 3), (float) (best[2] + bh - 3));
 		}
+	}
+
+	private static boolean near(final java.util.List<double[]> boxes, final double x, final double y, final double d) {
+		for (final double[] b : boxes) if (Math.hypot(b[1] - x, b[2] - y) < d) return true;
+		return false;
 	}
 
 	private boolean overlaps(final double x, final double y, final double w, final double h) {
