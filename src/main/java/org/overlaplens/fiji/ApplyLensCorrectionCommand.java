@@ -20,17 +20,18 @@ import org.scijava.widget.FileWidget;
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Apply Lens Correction to TrakEM2 Project...")
 public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 
-	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE, persist = false, description =
-		"The project to correct (never modified).")
+	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE, persist = false,
+		required = false, description = "The project to correct (never modified).")
 	private File project;
 
-	@Parameter(label = "Overlap Lens result.json", style = FileWidget.OPEN_STYLE, persist = false, description =
-		"The result.json of Estimate Lens Distortion (or the command line's estimate or fit).")
+	@Parameter(label = "Overlap Lens result.json", style = FileWidget.OPEN_STYLE, persist = false,
+		required = false, description = "The result.json of Estimate Lens Distortion (or the command line's estimate or fit).")
 	private File model;
 
-	@Parameter(label = "Corrected project (.xml, new file)", style = FileWidget.SAVE_STYLE, persist = false,
-		description = "The corrected copy of the project; must not exist yet (with CORRECTED.render_transform.json " +
-			"beside it).")
+	@Parameter(label = "Corrected project (.xml, new file; empty = PROJECT-corrected.xml)", style =
+		FileWidget.SAVE_STYLE, persist = false, required = false, description = "The corrected copy of the project; " +
+			"must not exist yet (with CORRECTED.render_transform.json beside it). Empty: a new file beside the project " +
+			"(project-corrected.xml, project-corrected-2.xml, ...).")
 	private File out;
 
 	@Parameter(label = "Replace an existing lens correction", description = "Patches that already have a lens " +
@@ -56,8 +57,15 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 
 	@Override
 	protected void execute() {
-		if (project == null || model == null || out == null)
-			throw OverlapLensException.badOption("apply needs project, model and out");
+		// required = false above: SciJava would cancel a macro call without them silently, before run()
+		if (project == null) throw OverlapLensException.badOption("project is required: the TrakEM2 project (.xml) " +
+			"to correct, e.g. project=[/data/project.xml]");
+		if (model == null) throw OverlapLensException.badOption("model is required: the result.json of Estimate Lens " +
+			"Distortion, e.g. model=[/data/project-lens/result.json]");
+		if (out == null) {
+			out = DefaultOutput.besideProject(project, "-corrected", ".xml");
+			log().info("Overlap Lens: no corrected project given (out); writing " + out);
+		}
 		// the command line's --force has no counterpart here: say so instead of pointing at it
 		for (final java.nio.file.Path f : new java.nio.file.Path[] { out.toPath(), ApplyPipeline.renderSpecBeside(out
 			.toPath()) })

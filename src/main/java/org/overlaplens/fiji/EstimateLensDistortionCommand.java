@@ -31,13 +31,15 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	// --- everyday: what to measure, where to write it
 
+	// required = false: SciJava would cancel a macro call without them silently, before run(); execute() names them
 	@Parameter(label = "TrakEM2 project (.xml) or render tile specs (.json)", style = FileWidget.OPEN_STYLE,
-		persist = false, description = "The montage to measure (never modified).")
+		persist = false, required = false, description = "The montage to measure (never modified).")
 	private File project;
 
-	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, description =
-		"Where result.json, corrected.xml, report.html and the figures go. A rerun replaces only files an earlier " +
-			"estimate wrote there and nobody changed since.")
+	@Parameter(label = "Output folder (empty = PROJECT-lens beside the project)", style = FileWidget.DIRECTORY_STYLE,
+		persist = false, required = false, description = "Where result.json, corrected.xml, report.html and the " +
+			"figures go. A rerun replaces only files an earlier estimate wrote there and nobody changed since. " +
+			"Empty: a new folder beside the project, named after it (project-lens, project-lens-2, ...).")
 	private File out;
 
 	@Parameter(label = "Tiles (first = fixed; empty = all)", required = false, persist = false,
@@ -145,6 +147,12 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	@Override
 	protected void execute() {
+		if (project == null) throw OverlapLensException.badOption("project is required: the TrakEM2 project (.xml) " +
+			"or render tile specs (.json) to measure, e.g. project=[/data/project.xml]");
+		if (out == null) {
+			out = DefaultOutput.besideProject(project, "-lens", "");
+			log().info("Overlap Lens: no output folder given (out); writing to " + out);
+		}
 		final EstimateOptions o = options();
 		final EstimateResult result = new EstimatePipeline(o, progress()).run();
 		show(result.figures(), result.tables());

@@ -28,6 +28,9 @@ import org.scijava.ui.UIService;
  * A cancel ({@link #cancel}, from the task list, Esc or a caller holding the module) is seen by the pipeline
  * through {@link Progress#cancelled()} between stages and inside the SIFT and fit loops; the run then ends
  * as a failed one (no result.json, no corrected.xml) and the command is left cancelled.
+ * <p>
+ * Called by an ImageJ macro, a failed or cancelled run also stops that macro and makes a {@code -batch}
+ * Fiji exit non-zero ({@link MacroAbort}); an option of the macro that names no parameter is refused.
  */
 public abstract class OverlapLensCommand extends ContextCommand {
 
@@ -61,6 +64,8 @@ public abstract class OverlapLensCommand extends ContextCommand {
 		}
 		if (!headless()) ij.IJ.resetEscape();
 		try {
+			final String macroOptions = MacroAbort.macroOptions();
+			if (macroOptions != null) MacroAbort.checkKeys(macroOptions, macroKeys());
 			execute();
 		}
 		catch (final OverlapLensException e) {
@@ -68,6 +73,12 @@ public abstract class OverlapLensCommand extends ContextCommand {
 			log.error("Overlap Lens: " + message);
 			status.showStatus("Overlap Lens: " + message);
 			cancel(message);
+			MacroAbort.abortCallingMacro(message, headless());
+		}
+		catch (final RuntimeException | Error e) {
+			// a bug or out of memory: the stack trace follows (ImageJ prints it), but the macro must stop too
+			MacroAbort.abortCallingMacro("failed: " + e, headless());
+			throw e;
 		}
 		finally {
 			if (task != null) task.finish();
@@ -138,6 +149,16 @@ public abstract class OverlapLensCommand extends ContextCommand {
 			for (final Field f : c.getDeclaredFields())
 				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType()) && f
 					.getType() != org.scijava.Context.class) names.add(f.getName());
+		return names;
+	}
+
+	/** The parameters a macro may set: {@link #parameterNames()} less the headings (message items). */
+	Set<String> macroKeys() {
+		final Set<String> names = parameterNames();
+		for (Class<?> c = getClass(); c != null && c != Object.class; c = c.getSuperclass())
+			for (final Field f : c.getDeclaredFields())
+				if (f.isAnnotationPresent(Parameter.class) && f.getAnnotation(Parameter.class)
+					.visibility() == org.scijava.ItemVisibility.MESSAGE) names.remove(f.getName());
 		return names;
 	}
 

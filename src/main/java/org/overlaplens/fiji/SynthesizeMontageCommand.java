@@ -19,8 +19,9 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	/** The command line's defaults. */
 	private static final SynthPipeline.Options DEFAULTS = new SynthPipeline.Options();
 
-	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, description =
-		"Where the tiles, project.xml and truth.json go.")
+	// required = false: SciJava would cancel a macro call without it silently, before run(); execute() names it
+	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, required = false,
+		description = "Where the tiles, project.xml and truth.json go.")
 	private File out;
 
 	@Parameter(label = "Tile size (px)", min = "64")
@@ -69,7 +70,8 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Override
 	protected void execute() {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
-		if (out == null) throw org.overlaplens.OverlapLensException.badOption("out: choose an output folder");
+		if (out == null) throw org.overlaplens.OverlapLensException.badOption("out is required: the folder " +
+			"for the tiles, project.xml and truth.json, e.g. out=[/data/synth]");
 		o.out = out.toPath();
 		o.tile = tile;
 		if (tileHeight > 0) o.tileHeight = tileHeight;
