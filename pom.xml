@@ -143,6 +143,32 @@
 			<version>${jazzer.version}</version>
 			<scope>test</scope>
 		</dependency>
+		<!-- ImageJMacroTest's child JVM: the Maven Central part of ImageJ2's legacy layer (../shared/imagej-legacy's
+		     README lists it); the layer's own jars are not on Central and never on any classpath of this build -->
+		<dependency>
+			<groupId>net.imglib2</groupId>
+			<artifactId>imglib2</artifactId>
+			<version>7.1.4</version>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>org.javassist</groupId>
+			<artifactId>javassist</artifactId>
+			<version>3.29.2-GA</version>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>io.github.classgraph</groupId>
+			<artifactId>classgraph</artifactId>
+			<version>4.8.162</version>
+			<scope>test</scope>
+		</dependency>
+		<dependency>
+			<groupId>net.sf.trove4j</groupId>
+			<artifactId>trove4j</artifactId>
+			<version>3.0.3</version>
+			<scope>test</scope>
+		</dependency>
 		<dependency>
 			<groupId>org.boofcv</groupId>
 			<artifactId>boofcv-feature</artifactId>

@@ -197,11 +197,15 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		return o;
 	}
 
-	/** The macro line that repeats this run, with absolute paths (pastes into the macro editor as it is). */
+	/**
+	 * The macro line that repeats this run, with absolute paths (pastes into the macro editor as it is). Every
+	 * parameter is given, booleans as {@code key=true|false}: ImageJ2's macro layer ignores a bare key, and a
+	 * parameter left out takes the value remembered from the last run.
+	 */
 	String macroLine() {
 		return "run(\"Estimate Lens Distortion...\", \"project=[" + absolute(project) + "] out=[" + absolute(out) +
 			"] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] model=" + model + " threads=" + threads +
-			" offsettolerance=" + NumberText.integerOrShortest(offsetTolerance) + " tilemodel=" + tileModel + (upsample ? " upsample" : "") +
+			" offsettolerance=" + NumberText.integerOrShortest(offsetTolerance) + " tilemodel=" + tileModel + " upsample=" + upsample +
 			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
 			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + NumberText.integerOrShortest(lambda) +
 			" analysiswindow=" + NumberText.integerOrShortest(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +

@@ -76,6 +76,15 @@ final class MacroAbort {
 	 * checked box), lower case, in order.
 	 */
 	static List<String> keys(final String options) {
+		return keys(options, false);
+	}
+
+	/** The keys without a value ({@code upsample} rather than {@code upsample=true}), lower case, in order. */
+	static List<String> bareKeys(final String options) {
+		return keys(options, true);
+	}
+
+	private static List<String> keys(final String options, final boolean bareOnly) {
 		final List<String> keys = new ArrayList<>();
 		if (options == null) return keys;
 		int i = 0;
@@ -86,8 +95,9 @@ final class MacroAbort {
 			final int start = i;
 			while (i < n && options.charAt(i) != '=' && !Character.isWhitespace(options.charAt(i)))
 				i++;
-			if (i > start) keys.add(options.substring(start, i).toLowerCase(Locale.ROOT));
-			if (i < n && options.charAt(i) == '=') {
+			final boolean bare = i >= n || options.charAt(i) != '=';
+			if (i > start && (bare || !bareOnly)) keys.add(options.substring(start, i).toLowerCase(Locale.ROOT));
+			if (!bare) {
 				i++;
 				if (i < n && options.charAt(i) == '[') {
 					final int close = options.indexOf(']', i);
@@ -102,7 +112,9 @@ final class MacroAbort {
 
 	/**
 	 * Refuses a macro option that names none of the command's parameters (a typo such as {@code modle=brown}
-	 * would otherwise leave the default in place without a word).
+	 * would otherwise leave the default in place without a word), and a bare key: ImageJ 1.x's dialogs read a
+	 * bare {@code upsample} as a checked box, but ImageJ2's legacy layer reads only {@code key=value}
+	 * ({@code Macro.getValue}), so a bare key would be ignored and the remembered value used.
 	 */
 	static void checkKeys(final String options, final Set<String> parameters) {
 		final Set<String> known = new java.util.TreeSet<>();
@@ -111,5 +123,8 @@ final class MacroAbort {
 		for (final String key : keys(options))
 			if (!known.contains(key)) throw OverlapLensException.badOption(key + ": no such option of this command " +
 				"(one of: " + String.join(", ", known) + ")");
+		for (final String key : bareKeys(options))
+			throw OverlapLensException.badOption(key + ": give it a value, " + key + "=true or " + key + "=false (a " +
+				"bare " + key + " is ignored by ImageJ2's macro layer)");
 	}
 }

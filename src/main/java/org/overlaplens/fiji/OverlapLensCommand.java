@@ -73,6 +73,7 @@ public abstract class OverlapLensCommand extends ContextCommand {
 			log.error("Overlap Lens: " + message);
 			status.showStatus("Overlap Lens: " + message);
 			cancel(message);
+			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) forgetRefusedValue(message);
 			MacroAbort.abortCallingMacro(message, headless());
 		}
 		catch (final RuntimeException | Error e) {
@@ -150,6 +151,18 @@ public abstract class OverlapLensCommand extends ContextCommand {
 				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType()) && f
 					.getType() != org.scijava.Context.class) names.add(f.getName());
 		return names;
+	}
+
+	/**
+	 * SciJava remembers a macro's values before the command runs (measured: after {@code model=bogus} every later
+	 * macro call without {@code model} failed the same way); a refused value must not outlive its run, so the
+	 * parameter the message starts with (as every option error does) goes back to its default.
+	 */
+	private void forgetRefusedValue(final String message) {
+		final java.util.regex.Matcher m = java.util.regex.Pattern.compile("^([A-Za-z][A-Za-z0-9]*)").matcher(message);
+		if (!m.find() || !parameterNames().contains(m.group(1)) || getContext() == null) return;
+		final org.scijava.prefs.PrefService prefs = getContext().getService(org.scijava.prefs.PrefService.class);
+		if (prefs != null) prefs.remove(getClass(), m.group(1));
 	}
 
 	/** The parameters a macro may set: {@link #parameterNames()} less the headings (message items). */
