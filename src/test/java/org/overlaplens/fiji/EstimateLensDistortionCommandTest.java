@@ -333,11 +333,9 @@ class EstimateLensDistortionCommandTest {
 		final Map<String, String> macro = new java.util.TreeMap<>();
 		final java.util.regex.Matcher mv = java.util.regex.Pattern.compile("(\\w+)=(\\[[^\\]]*\\]|\\S+)").matcher(options);
 		while (mv.find()) macro.put(mv.group(1), mv.group(2).replaceAll("^\\[|\\]$", ""));
-		for (final String n : defaults.keySet()) {
-			final String v = defaults.get(n);
-			if (v.equals("false")) assertFalse(macro.containsKey(n.toLowerCase(java.util.Locale.ROOT)), n);
-			else assertSame(n, v, macro.get(n.toLowerCase(java.util.Locale.ROOT)), "estimate.ijm");
-		}
+		// booleans too (upsample=false): ImageJ2's macro layer ignores a bare key, and one left out is remembered
+		for (final String n : defaults.keySet())
+			assertSame(n, defaults.get(n), macro.get(n.toLowerCase(java.util.Locale.ROOT)), "estimate.ijm");
 	}
 
 	private static void assertSame(final String name, final String expected, final String actual, final String where) {

@@ -52,6 +52,33 @@ class OverlapLensCommandTest {
 			assertFalse(names.contains(service), service);
 	}
 
+	/**
+	 * SciJava remembers a macro's values before the command runs; a value the command refused must not be the
+	 * next run's: after model=bogus, the next call without model would fail the same way.
+	 */
+	@Test
+	void aRefusedValueIsNotRemembered() throws Exception {
+		final Context context = new Context();
+		try {
+			final PrefService prefs = context.service(PrefService.class);
+			prefs.clear(EstimateLensDistortionCommand.class);
+			prefs.put(EstimateLensDistortionCommand.class, "model", "bogus"); // as the macro's preprocessing leaves it
+			prefs.put(EstimateLensDistortionCommand.class, "folds", "3");
+			final org.scijava.command.CommandModule m = context.service(org.scijava.command.CommandService.class).run(
+				EstimateLensDistortionCommand.class, true, "project", new java.io.File("p.xml"), "out", new java.io.File(
+					"target/never"), "model", "bogus").get();
+			assertTrue(m.isCanceled() && m.getCancelReason().startsWith("model 'bogus'"), m.getCancelReason());
+			org.junit.jupiter.api.Assertions.assertNull(prefs.get(EstimateLensDistortionCommand.class, "model"),
+				"the refused model is forgotten");
+			org.junit.jupiter.api.Assertions.assertEquals("3", prefs.get(EstimateLensDistortionCommand.class, "folds"),
+				"the other remembered values stay");
+			prefs.clear(EstimateLensDistortionCommand.class);
+		}
+		finally {
+			context.dispose();
+		}
+	}
+
 	private static String read(final Path f) {
 		try {
 			return new String(Files.readAllBytes(f), StandardCharsets.UTF_8);
