@@ -1,6 +1,7 @@
 // Overlap Lens: estimate the lens distortion of a TrakEM2 project from a Fiji macro.
 // Run it from Fiji's script editor (language: IJ1 Macro), or headless:
-//   ImageJ-linux64 --headless -macro estimate.ijm "/data/project.xml,/data/lens-out"
+//   ImageJ-linux64 --headless -batch estimate.ijm "/data/project.xml,/data/lens-out"
+// (-batch exits 1 when the estimate fails; docs/macro.md says how a pipeline sees a failure).
 // Every parameter is given (the command line's defaults), so the result never depends on values last
 // typed into the dialog; change them here. A failed run leaves no result.json in the output folder
 // (error.txt says why): this macro checks for a result.json written by this run and stops with the reason.
