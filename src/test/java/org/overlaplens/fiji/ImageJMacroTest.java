@@ -48,6 +48,11 @@ class ImageJMacroTest {
 		"io/github/classgraph/ClassGraph.class", "gnu/trove/map/hash/TIntObjectHashMap.class",
 		"org/apache/commons/math3/util/FastMath.class", "com/google/gson/stream/JsonReader.class" };
 
+	/** Every option other than project and out, none at its default (docs/macro.md quotes this call). */
+	static final String EVERY_OPTION = "tiles=[0,1,2,3] layer=[0] model=brown threads=1 offsettolerance=60 " +
+		"tilemodel=rigid upsample=true contrastthreshold=0.03 norm=190 window=12 degree=4 objective=reprojection " +
+		"regularizer=none lambda=0.5 analysiswindow=55 sweepdx=[-1:1:1] sweepdy=[0:0:1] folds=3 seed=7";
+
 	private static Path dir, project, macros;
 	/** name -> the driver's outcome (the return value of runMacro / runMacroFile). */
 	private static final Map<String, String> outcome = new LinkedHashMap<>();
@@ -83,10 +88,7 @@ class ImageJMacroTest {
 
 		final List<String> steps = new ArrayList<>();
 		steps.add("commands\tcommands");
-		step(steps, "options", "runMacroFile", estimate("out=[" + out("options") + "] tiles=[0,1,2,3] layer=[0] " +
-			"model=brown threads=1 offsettolerance=60 tilemodel=rigid upsample=true contrastthreshold=0.03 norm=190 " +
-			"window=12 degree=4 objective=reprojection regularizer=none lambda=0.5 analysiswindow=55 sweepdx=[-1:1:1] " +
-			"sweepdy=[0:0:1] folds=3 seed=7"));
+		step(steps, "options", "runMacroFile", estimate("out=[" + out("options") + "] " + EVERY_OPTION));
 		steps.add("shipped-runMacroFile\trunMacroFile\t" + shipped() + "\t" + project + "," + out("shipped-runMacroFile"));
 		steps.add("shipped-macro\t-macro\t" + shipped() + "\t" + project + "," + out("shipped-macro"));
 		step(steps, "bogus", "runMacroFile", estimate("out=[" + out("bogus") + "] model=bogus threads=1 folds=3"));
@@ -121,8 +123,11 @@ class ImageJMacroTest {
 	}
 
 	@AfterAll
-	static void keepOnFailureOnly() {
-		// the folder stays under target/ for a look after a failure; Maven's clean removes it
+	static void removeTheMontageAndOutputs() throws IOException {
+		if (dir == null) return;
+		try (java.util.stream.Stream<Path> files = Files.walk(dir)) {
+			files.sorted(java.util.Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
+		}
 	}
 
 	/** The three commands are in ImageJ's command table under their labels. */
