@@ -16,9 +16,10 @@ import org.overlaplens.OverlapLensException;
  * happened. The interpreter's own {@code abort(message)} is what ImageJ 1.x uses for a macro error: it stops the
  * macro at its next statement, and shows "Macro Error: message in line N" (a dialog, or stderr headless).
  * <p>
- * The command knows that a macro called it because ImageJ hands it that macro's options (imagej-legacy makes
- * {@code Macro.getOptions()} see the calling thread's options from the module's thread); a run from the menu
- * or through {@code --run} has none, and leaves every macro alone.
+ * The command knows that a macro called it because ImageJ's interpreter runs (it waits for the command), and
+ * reads the options ImageJ hands it (imagej-legacy makes {@code Macro.getOptions()} see the calling thread's
+ * options from the module's thread); a run from the menu or through {@code --run} while no macro runs leaves
+ * every macro alone.
  */
 final class MacroAbort {
 
@@ -38,12 +39,25 @@ final class MacroAbort {
 	}
 
 	/**
+	 * Whether an ImageJ macro runs: the one that waits for this command, also when it gave no options
+	 * ({@code run("Estimate Lens Distortion...")} in a headless macro has none).
+	 */
+	static boolean macroRunning() {
+		try {
+			return ij.macro.Interpreter.getInstance() != null;
+		}
+		catch (final LinkageError e) {
+			return false;
+		}
+	}
+
+	/**
 	 * Stops the macro that called this command (nothing when none did): {@code message} goes to the Log window
 	 * (the caller has logged it already; headless that is stderr) and to ImageJ's macro error; then, when this
 	 * JVM was started for {@code -batch}, it exits with {@link #EXIT_FAILED}.
 	 */
 	static void abortCallingMacro(final String message, final boolean headless) {
-		if (macroOptions() == null) return;
+		if (!macroRunning()) return;
 		final String line = "Overlap Lens: " + message;
 		if (!headless) ij.IJ.log(line);
 		final ij.macro.Interpreter interpreter = ij.macro.Interpreter.getInstance();

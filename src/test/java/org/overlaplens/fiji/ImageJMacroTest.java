@@ -96,6 +96,7 @@ class ImageJMacroTest {
 		step(steps, "typo", "runMacroFile", estimate("out=[" + out("typo") + "] modle=brown threads=1 folds=3"));
 		step(steps, "noProject", "runMacroFile", "run(\"Estimate Lens Distortion...\", \"out=[" + out("noProject") +
 			"] threads=1 folds=3\");");
+		step(steps, "noOptions", "runMacroFile", "run(\"Estimate Lens Distortion...\");");
 		step(steps, "missingFile", "runMacroFile", "run(\"Estimate Lens Distortion...\", \"project=[" + dir.resolve(
 			"nothere.xml") + "] out=[" + out("missingFile") + "] threads=1 folds=3\");");
 		step(steps, "noLayer", "runMacroFile", estimate("out=[" + out("noLayer") + "] layer=[7] threads=1 folds=3"));
@@ -172,7 +173,8 @@ class ImageJMacroTest {
 	void everyFailureAbortsTheMacroWithItsOneLineMessage() {
 		final String[][] cases = { { "bogus", "model 'bogus': expected one of" }, { "bare",
 			"upsample: give it a value, upsample=true or upsample=false" }, { "typo",
-			"modle: no such option of this command (one of: " }, { "noProject", "project is required" }, { "missingFile",
+			"modle: no such option of this command (one of: " }, { "noProject", "project is required" }, { "noOptions",
+				"project is required" }, { "missingFile",
 				"nothere.xml: cannot read" }, { "noLayer", "7" }, { "cancelled", "cancel" }, { "applyNoModel",
 					"model is required" }, { "synthNoOut", "out is required" } };
 		for (final String[] c : cases) {

@@ -63,6 +63,7 @@ class MacroAbortTest {
 	/** No macro runs in this JVM: nothing to abort, and a failed command must not exit the JVM. */
 	@Test
 	void withoutAMacroNothingIsAbortedOrExited() {
+		assertFalse(MacroAbort.macroRunning());
 		assertNull(MacroAbort.macroOptions());
 		MacroAbort.abortCallingMacro("a message", true); // returns: the test goes on
 	}
