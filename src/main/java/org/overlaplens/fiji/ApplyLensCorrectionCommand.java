@@ -58,11 +58,11 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 	@Override
 	protected void execute() {
 		// required = false above: SciJava would cancel a macro call without them silently, before run()
-		if (project == null) throw OverlapLensException.badOption("project is required: the TrakEM2 project (.xml) " +
+		if (DefaultOutput.unset(project)) throw OverlapLensException.badOption("project is required: the TrakEM2 project (.xml) " +
 			"to correct, e.g. project=[/data/project.xml]");
-		if (model == null) throw OverlapLensException.badOption("model is required: the result.json of Estimate Lens " +
+		if (DefaultOutput.unset(model)) throw OverlapLensException.badOption("model is required: the result.json of Estimate Lens " +
 			"Distortion, e.g. model=[/data/project-lens/result.json]");
-		if (out == null) {
+		if (DefaultOutput.unset(out)) {
 			out = DefaultOutput.besideProject(project, "-corrected", ".xml");
 			log().info("Overlap Lens: no corrected project given (out); writing " + out);
 		}

@@ -14,6 +14,11 @@ final class DefaultOutput {
 
 	private DefaultOutput() {}
 
+	/** A file parameter left empty: null from a macro, possibly an empty path from a dialog's text field. */
+	static boolean unset(final File f) {
+		return f == null || f.getPath().trim().isEmpty();
+	}
+
 	/** {@code <project dir>/<project name without extension><suffix>[-N]<extension>}, the first that does not exist. */
 	static File besideProject(final File project, final String suffix, final String extension) {
 		final Path p = project.getAbsoluteFile().toPath();

@@ -147,9 +147,9 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	@Override
 	protected void execute() {
-		if (project == null) throw OverlapLensException.badOption("project is required: the TrakEM2 project (.xml) " +
-			"or render tile specs (.json) to measure, e.g. project=[/data/project.xml]");
-		if (out == null) {
+		if (DefaultOutput.unset(project)) throw OverlapLensException.badOption("project is required: the TrakEM2 " +
+			"project (.xml) or render tile specs (.json) to measure, e.g. project=[/data/project.xml]");
+		if (DefaultOutput.unset(out)) {
 			out = DefaultOutput.besideProject(project, "-lens", "");
 			log().info("Overlap Lens: no output folder given (out); writing to " + out);
 		}

@@ -70,7 +70,7 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	@Override
 	protected void execute() {
 		final SynthPipeline.Options o = new SynthPipeline.Options();
-		if (out == null) throw org.overlaplens.OverlapLensException.badOption("out is required: the folder " +
+		if (DefaultOutput.unset(out)) throw org.overlaplens.OverlapLensException.badOption("out is required: the folder " +
 			"for the tiles, project.xml and truth.json, e.g. out=[/data/synth]");
 		o.out = out.toPath();
 		o.tile = tile;

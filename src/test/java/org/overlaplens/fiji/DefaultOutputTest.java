@@ -12,6 +12,14 @@ import org.junit.jupiter.api.io.TempDir;
 class DefaultOutputTest {
 
 	@Test
+	void anEmptyPathIsUnset() {
+		org.junit.jupiter.api.Assertions.assertTrue(DefaultOutput.unset(null));
+		org.junit.jupiter.api.Assertions.assertTrue(DefaultOutput.unset(new File("")));
+		org.junit.jupiter.api.Assertions.assertTrue(DefaultOutput.unset(new File(" ")));
+		org.junit.jupiter.api.Assertions.assertFalse(DefaultOutput.unset(new File("out")));
+	}
+
+	@Test
 	void besideTheProjectNamedAfterItNeverOverAnExistingOne(@TempDir final Path dir) throws Exception {
 		final File project = dir.resolve("run.7.xml").toFile();
 		assertEquals(dir.resolve("run.7-lens").toFile(), DefaultOutput.besideProject(project, "-lens", ""));
