@@ -91,6 +91,14 @@ public enum TilePlacement {
 		d[0] = a; d[1] = b; d[2] = c; d[3] = e;
 	}
 
+	/** The placement A (u - m) + m + t as an affine in {@link Affine2D} order. */
+	public double[] affine(final double[] q, final int o, final double mx, final double my, final double r) {
+		final double[] a = new double[4];
+		linear(q, o, r, a);
+		return new double[] { a[0], a[2], a[1], a[3], mx + q[o] - (a[0] * mx + a[1] * my), my + q[o + 1] - (a[2] * mx +
+			a[3] * my) };
+	}
+
 	/** Montage position of tile point (x, y): A (u - m) + m + t. */
 	public void apply(final double[] q, final int o, final double mx, final double my, final double r,
 		final double x, final double y, final double[] out)

@@ -10,6 +10,7 @@ import java.util.Map;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;
@@ -45,6 +46,11 @@ public final class ApplyPipeline {
 		 * "layers_differing" get their own model from DIR/layer-Z/result.json ({@link PerLayerModels}).
 		 */
 		public boolean perLayer;
+		/**
+		 * {@code --keep-positions}: the patches keep their places (for those who re-run the montage anyway) instead of
+		 * moving to result.json's "corrected_placements", the fitted placements made consistent with the correction.
+		 */
+		public boolean keepPositions;
 		/** Create the corrected project's mipmaps folder beside it (estimate does this itself, at the end). */
 		boolean createMipmaps = true;
 	}
@@ -56,14 +62,17 @@ public final class ApplyPipeline {
 		public final List<String> corrected, skipped;
 		/** The corrected project's mipmaps_folder, relative to its folder. */
 		public final String mipmapsFolder;
+		/** Oids of the corrected patches moved to their fitted placements (the others kept theirs). */
+		public final List<String> placed;
 
 		Summary(final NonLinearTransformFit.Result fit, final List<String> corrected, final List<String> skipped,
-			final String mipmapsFolder)
+			final String mipmapsFolder, final List<String> placed)
 		{
 			this.fit = fit;
 			this.corrected = corrected;
 			this.skipped = skipped;
 			this.mipmapsFolder = mipmapsFolder;
+			this.placed = placed;
 		}
 	}
 
@@ -88,8 +97,9 @@ public final class ApplyPipeline {
 		final Map<String, Object> root = readRoot(resultJson);
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> model = (Map<String, Object>) root.get("model");
-		final PointMap map = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
+		// the correction as estimate writes it: its affine part goes into the placements
+		final PointMap map = AffineFreeCorrection.of(ModelJson.fromJson(model, resultJson), tile[0], tile[1]);
 		// one fold check for every family (division as the radial family with one term)
 		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
 		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
@@ -108,8 +118,12 @@ public final class ApplyPipeline {
 		AtomicFiles.refuseExisting(renderSpec, options.force);
 		final Map<String, CoordinateTransformSpec> own = options.perLayer ? PerLayerModels.transforms(root, resultJson,
 			p, tile, degree, progress) : new LinkedHashMap<>();
+		final Map<String, double[]> placements = options.keepPositions || options.perLayer ? new LinkedHashMap<>() :
+			placements(root, resultJson, p, progress);
+		if (options.perLayer && !options.keepPositions) progress.stage(STAGE, "--per-layer: the patches keep their " +
+			"positions (the pooled result has no placements); re-run the montage alignment");
 		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options,
-			own, progress);
+			own, placements, progress);
 		RenderTransformJson.write(renderSpec, s.fit);
 		progress.stage(STAGE, "render transform spec -> " + renderSpec);
 		return s;
@@ -125,17 +139,23 @@ public final class ApplyPipeline {
 		final int[] tile, final Path out, final boolean forceSize, final int degree, final Options options,
 		final Progress progress)
 	{
-		return correct(p, map, modelName, tile, out, forceSize, degree, options, new LinkedHashMap<>(), progress);
+		return correct(p, map, modelName, tile, out, forceSize, degree, options, new LinkedHashMap<>(),
+			new LinkedHashMap<>(), progress);
 	}
 
-	/** @param own patches (oid) that get another transform than map's (apply --per-layer) */
+	/**
+	 * @param own patches (oid) that get another transform than map's (apply --per-layer)
+	 * @param placements patch oid -> its affine after the correction ({@link CorrectedPlacements}); a corrected
+	 *          patch named there moves to it, unless it keeps a transform other than its lens correction
+	 */
 	static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName, final int[] tile,
 		final Path out, final boolean forceSize, final int degree, final Options options,
-		final Map<String, CoordinateTransformSpec> own, final Progress progress)
+		final Map<String, CoordinateTransformSpec> own, final Map<String, double[]> placements, final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
-		if (map instanceof LensModel) {
-			final String fold = ((LensModel) map).foldProblem();
+		final PointMap lens = map instanceof AffineFreeCorrection ? ((AffineFreeCorrection) map).original() : map;
+		if (lens instanceof LensModel) {
+			final String fold = ((LensModel) lens).foldProblem();
 			if (fold != null) throw OverlapLensException.inFile(p.file, "refusing to write the model: " + fold);
 		}
 		TrakEM2ProjectWriter.refuseInput(p.file, out);
@@ -215,9 +235,24 @@ public final class ApplyPipeline {
 		final CoordinateTransformSpec ct = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, fit.transform.format());
 		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
 		for (final String oid : corrected) cts.put(oid, own.getOrDefault(oid, ct));
-		final String mipmaps = writeWithMipmaps(p, cts, out, options);
-		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out);
-		return new Summary(fit, corrected, skipped, mipmaps);
+		// a placement holds for the raw pixels the fit saw: not for a patch that keeps another transform before it
+		final Map<String, double[]> moves = new LinkedHashMap<>();
+		final List<String> stay = new ArrayList<>();
+		for (final String oid : corrected) {
+			final double[] at = placements.get(oid);
+			if (at == null) continue;
+			boolean lensOnly = true;
+			for (final CoordinateTransformSpec existing : p.patch(oid).transforms)
+				lensOnly &= options.replace && existing.isLensCorrectionOnly();
+			if (lensOnly) moves.put(oid, at);
+			else stay.add(oid);
+		}
+		if (!stay.isEmpty()) progress.warning("patches " + String.join(", ", stay) + " keep their positions: they " +
+			"have coordinate transforms besides a lens correction, so the fitted placements do not hold for them");
+		final String mipmaps = writeWithMipmaps(p, cts, out, options, moves);
+		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out +
+			(moves.isEmpty() ? "" : "; " + moves.size() + " moved to their fitted placements"));
+		return new Summary(fit, corrected, skipped, mipmaps, new ArrayList<>(moves.keySet()));
 	}
 
 	/**
@@ -225,9 +260,9 @@ public final class ApplyPipeline {
 	 * the XML is moved into place and removed again when that fails, so a failed run leaves neither.
 	 */
 	private static String writeWithMipmaps(final TrakEM2Project p, final Map<String, CoordinateTransformSpec> cts,
-		final Path out, final Options options)
+		final Path out, final Options options, final Map<String, double[]> placements)
 	{
-		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace);
+		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace, placements);
 		// what a killed apply left beside its output (recognisable by name, its process gone)
 		if (options.createMipmaps) AtomicFiles.removeStaleTemporaries(out.toAbsolutePath().normalize().getParent());
 		final List<Path> created = options.createMipmaps ? TrakEM2ProjectWriter.createMipmapsFolder(out,
@@ -250,6 +285,39 @@ public final class ApplyPipeline {
 		final Path o = out.toAbsolutePath().normalize();
 		final String name = o.getFileName().toString().replaceFirst("(?i)(\\.xml)?(\\.gz)?$", "");
 		return o.resolveSibling(name + ".render_transform.json");
+	}
+
+	/**
+	 * result.json's "corrected_placements" for the patches of this project (by oid); none, with a line saying
+	 * so, when the file has none (an older result.json, or one of {@code fit}).
+	 */
+	static Map<String, double[]> placements(final Map<String, Object> root, final Path resultJson,
+		final TrakEM2Project p, final Progress progress)
+	{
+		final Map<String, double[]> out = new LinkedHashMap<>();
+		final Object cp = root.get("corrected_placements");
+		if (!(cp instanceof Map) || !(((Map<?, ?>) cp).get("tiles") instanceof Map)) {
+			progress.stage(STAGE, resultJson.getFileName() + " has no corrected_placements: the patches keep their " +
+				"positions; re-run the montage alignment");
+			return out;
+		}
+		for (final Map.Entry<?, ?> e : ((Map<?, ?>) ((Map<?, ?>) cp).get("tiles")).entrySet()) {
+			final String oid = String.valueOf(e.getKey());
+			final double[] at = new double[6];
+			final boolean ok = e.getValue() instanceof List && ((List<?>) e.getValue()).size() == 6;
+			for (int i = 0; ok && i < 6; i++) {
+				final Object v = ((List<?>) e.getValue()).get(i);
+				if (!(v instanceof Number) || !Double.isFinite(((Number) v).doubleValue())) throw OverlapLensException
+					.inFile(resultJson, "corrected_placements of tile " + oid + " is not 6 finite numbers");
+				at[i] = ((Number) v).doubleValue();
+			}
+			if (!ok) throw OverlapLensException.inFile(resultJson, "corrected_placements of tile " + oid + " is not 6 " +
+				"numbers [a, b, c, d, e, f]");
+			if (p.patch(oid) != null) out.put(oid, at);
+		}
+		if (out.isEmpty()) progress.warning(resultJson.getFileName() + "'s corrected_placements name no patch of " +
+			p.file.getFileName() + ": the patches keep their positions");
+		return out;
 	}
 
 	/** result.json's "model" object, with one-line errors for a missing or garbled file. */

@@ -9,6 +9,7 @@ import java.util.Map;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectWriter;
@@ -44,9 +45,18 @@ final class EstimateOutputs {
 		final ApplyPipeline.Options ao = new ApplyPipeline.Options();
 		ao.replace = true;
 		ao.createMipmaps = false;
-		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, layer.fit.model, layer.fit.model.type(),
-			layer.placed.tileSize(), pending, false, o.fit.degree, ao, progress.warningsOnly());
+		// the correction without its affine part, the fitted placements carrying it: the project fits as written
+		final int[] tile = layer.placed.tileSize();
+		final AffineFreeCorrection written = AffineFreeCorrection.of(layer.fit.model, tile[0], tile[1]);
+		final Map<String, double[]> placements = CorrectedPlacements.of(layer.fit, written, layer.placed.geometry()
+			.get(0));
+		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, written, layer.fit.model.type(), tile,
+			pending, false, o.fit.degree, ao, new LinkedHashMap<>(), placements, progress.warningsOnly());
 		final Map<String, Object> result = ResultJson.build(layer.fit, NonLinearTransformJson.of(applied.fit));
+		result.put("correction_affine_removed", CorrectedPlacements.removedJson(written));
+		final boolean allPlaced = applied.placed.size() == placements.size();
+		result.put("corrected_placements", CorrectedPlacements.toJson(placements, allPlaced));
+		result.put("corrected_project", asWritten(project, layer, applied, placements, allPlaced));
 		addWarnings(result, layer.placementWarnings);
 		addWarnings(result, layer.layerWarnings);
 		result.put("input", inputSummary(project, sel, layer, checksums));
@@ -78,6 +88,31 @@ final class EstimateOutputs {
 		progress.stage("done", "wrote " + folder.path("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
 		return new EstimateResult(out, layer.fit, result, figures.images, tables);
+	}
+
+	/**
+	 * result.json's "corrected_project": how far apart the inlier matches land in the raw project and in
+	 * corrected.xml as written (its NonLinearTransform, then each patch's placement), rms px; the second only when
+	 * every fitted tile was moved to its fitted placement.
+	 */
+	private static Map<String, Object> asWritten(final TrakEM2Project project, final LayerEstimate layer,
+		final ApplyPipeline.Summary applied, final Map<String, double[]> placements, final boolean allPlaced)
+	{
+		final Map<String, double[]> raw = new LinkedHashMap<>();
+		for (final TrakEM2Patch p : layer.patches) raw.put(p.oid, p.affine());
+		final Map<String, Object> m = new LinkedHashMap<>();
+		m.put("placements", allPlaced ? "fitted" : "kept");
+		m.put("raw_inlier_rms_px", CorrectedPlacements.disagreement(layer.matches, layer.fit.matchResiduals(), (x, y,
+			out) -> {
+			out[0] = x;
+			out[1] = y;
+		}, raw));
+		m.put("inlier_rms_px", allPlaced ? CorrectedPlacements.disagreement(layer.matches, layer.fit.matchResiduals(),
+			applied.fit.transform, placements) : null);
+		m.put("definition", "rms over the fit's inlier matches of the distance between a match's two points in the " +
+			"layer, each raw point through the patch's NonLinearTransform and then its placement (raw: the input " +
+			"project's patch affines alone)");
+		return m;
 	}
 
 	@SuppressWarnings("unchecked")

@@ -17,6 +17,7 @@ import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.plot.Png;
 import org.overlaplens.plot.SweepFigure;
 
@@ -68,7 +69,8 @@ public final class FitPipeline {
 			throw OverlapLensException.inFile(e.kind(), matchesCsv, e.getMessage());
 		}
 		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
-		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
+		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(AffineFreeCorrection.of(fit.model, width,
+			height), width, height, options.degree);
 		List<OffsetSweep.Row> rows = null;
 		if (dxs != null) {
 			final MeanDistanceObjective base = tiles.sweepObjective(matches, options);

@@ -10,6 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.trakem2.CoordinateTransformSpec;
@@ -57,8 +58,9 @@ final class PerLayerModels {
 			if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "is missing: layer z=" + NumberText
 				.integerOrShortest(z) + " differs from the pooled model, and --per-layer corrects it with its own");
 			final Map<String, Object> model = ApplyPipeline.readModel(file);
-			final PointMap map = ModelJson.fromJson(model, file);
 			final int[] size = ModelJson.tileSize(model, file);
+			// as the pooled one: written without its affine part
+			final PointMap map = AffineFreeCorrection.of(ModelJson.fromJson(model, file), size[0], size[1]);
 			if (!Arrays.equals(size, tile)) throw OverlapLensException.inFile(file, "is a model of " + size[0] + " x " +
 				size[1] + " px tiles, the pooled one of " + tile[0] + " x " + tile[1]);
 			final String fold = ModelJson.lensModel(model, file).foldProblem();

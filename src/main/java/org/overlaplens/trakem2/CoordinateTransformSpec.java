@@ -48,6 +48,13 @@ public final class CoordinateTransformSpec {
 		return false;
 	}
 
+	/** Whether this is a lens correction, or a list of nothing else (a patch whose place is the lens's alone). */
+	public boolean isLensCorrectionOnly() {
+		if (!isList()) return isLensCorrection(className);
+		for (final CoordinateTransformSpec c : children) if (!c.isLensCorrectionOnly()) return false;
+		return true;
+	}
+
 	static boolean isLensCorrection(final String className) {
 		return NonLinearTransform.CLASS_NAME.equals(className) || NonLinearTransform.MPICBG_CLASS_NAME.equals(className);
 	}

@@ -80,10 +80,22 @@ public final class TrakEM2ProjectWriter {
 	public static Corrected prepare(final TrakEM2Project project,
 		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens)
 	{
+		return prepare(project, newTransforms, out, replaceLens, java.util.Collections.<String, double[]> emptyMap());
+	}
+
+	/**
+	 * @param placements patch oid -> the patch affine after its coordinate transforms (world = placement o CT;
+	 *          {a, b, c, d, e, f}, without the bounding-box origin, which is added): the patch moves there. A patch
+	 *          not named keeps its place (its affine, less the old transform's box origin).
+	 */
+	public static Corrected prepare(final TrakEM2Project project,
+		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens,
+		final Map<String, double[]> placements)
+	{
 		refuseInput(project.file, out);
 		final String[] mipmaps = new String[1];
 		final String text = correctedText(project, newTransforms, out.toAbsolutePath().normalize().getParent(),
-			replaceLens, mipmaps);
+			replaceLens, mipmaps, placements);
 		return new Corrected(projectBytes(out, text, project), mipmaps[0]);
 	}
 
@@ -189,12 +201,13 @@ public final class TrakEM2ProjectWriter {
 	static String correctedText(final TrakEM2Project project, final Map<String, CoordinateTransformSpec> newTransforms,
 		final Path outDir)
 	{
-		return correctedText(project, newTransforms, outDir, false, new String[1]);
+		return correctedText(project, newTransforms, outDir, false, new String[1], java.util.Collections
+			.<String, double[]> emptyMap());
 	}
 
 	private static String correctedText(final TrakEM2Project project,
 		final Map<String, CoordinateTransformSpec> newTransforms, final Path outDir, final boolean replaceLens,
-		final String[] mipmaps)
+		final String[] mipmaps, final Map<String, double[]> placements)
 	{
 		final String t = project.text;
 		final List<Edit> edits = new ArrayList<>();
@@ -213,8 +226,10 @@ public final class TrakEM2ProjectWriter {
 		for (final Map.Entry<String, CoordinateTransformSpec> e : sorted.entrySet()) {
 			final TrakEM2Patch p = project.patch(e.getKey());
 			if (p == null) throw OverlapLensException.inFile(project.file, "has no patch with oid " + e.getKey());
-			editPatch(project, p, e.getValue(), replaceLens, nl, edits);
+			final double[] placement = placements.get(e.getKey());
+			editPatch(project, p, e.getValue(), replaceLens, placement, nl, edits);
 			key.append('|').append(e.getKey()).append(':').append(e.getValue().toXml("", "\n"));
+			if (placement != null) key.append('@').append(XmlText.matrix(placement));
 		}
 		// DOCTYPE: the CT declarations TrakEM2 needs for the new children
 		final List<String> missing = TrakEM2Doctype.missingCtDeclarations(t.substring(project.scan.subsetStart,
@@ -256,7 +271,7 @@ public final class TrakEM2ProjectWriter {
 	}
 
 	private static void editPatch(final TrakEM2Project project, final TrakEM2Patch p, final CoordinateTransformSpec ct,
-		final boolean replaceLens, final String nl, final List<Edit> edits)
+		final boolean replaceLens, final double[] placement, final String nl, final List<Edit> edits)
 	{
 		final String t = project.text;
 		if (p.transforms.size() > 1)
@@ -285,6 +300,8 @@ public final class TrakEM2ProjectWriter {
 			};
 		}
 		else combined = newMap;
+		// the patch moves to the given placement (after its transforms), else it keeps its own
+		if (placement != null) System.arraycopy(placement, 0, at, 0, 6);
 		final TransformBoundingBox box = box(project, p, combined);
 		translate(at, box.x, box.y);
 
