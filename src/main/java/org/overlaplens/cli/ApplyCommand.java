@@ -16,7 +16,9 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 @Command(name = "apply", mixinStandardHelpOptions = true,
-	description = { "Writes the lens correction of a result.json into every patch of a TrakEM2 project.",
+	description = { "Writes the lens correction of a result.json into every patch of a TrakEM2 project, without its " +
+		"affine part (the pixel size is kept), and moves the tiles the estimate fitted to their fitted placements, so " +
+		"the project fits as written (--keep-positions keeps yours).",
 		"Also writes CORRECTED.render_transform.json (the same correction as a render transform spec) beside it." })
 public final class ApplyCommand implements Callable<Integer> {
 
@@ -44,6 +46,10 @@ public final class ApplyCommand implements Callable<Integer> {
 	@Option(names = "--append", description = "Patches that already have a lens correction: add this one after it.")
 	boolean append;
 
+	@Option(names = "--keep-positions", description = "Keep the patches' positions instead of moving the tiles that " +
+		"RESULT.json placed to its corrected_placements (for those who re-run the montage alignment anyway).")
+	boolean keepPositions;
+
 	@Option(names = "--force-size", description = "Also correct patches whose source size differs from the model's tile size.")
 	boolean forceSize;
 
@@ -64,6 +70,7 @@ public final class ApplyCommand implements Callable<Integer> {
 		o.replace = replace;
 		o.append = append;
 		o.perLayer = perLayer;
+		o.keepPositions = keepPositions;
 		ApplyPipeline.run(project, model, out, forceSize, degree, o, Progress.lines(log));
 		return 0;
 	}

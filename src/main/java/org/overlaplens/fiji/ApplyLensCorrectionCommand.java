@@ -41,6 +41,10 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 		"correction: add the new one after it (otherwise apply refuses, naming the patch).")
 	private boolean append = false;
 
+	@Parameter(label = "Keep the patches' positions", description = "Keep the project's tile positions instead of " +
+		"moving the tiles the estimate placed to its fitted placements (for those who re-run the montage anyway).")
+	private boolean keepPositions = false;
+
 	@Parameter(label = "Also correct patches of another size", description = "Correct patches whose size differs " +
 		"from the model's tile size too (the polynomial extrapolates there).")
 	private boolean forceSize = false;
@@ -66,6 +70,7 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 		final ApplyPipeline.Options o = new ApplyPipeline.Options();
 		o.replace = replace;
 		o.append = append;
+		o.keepPositions = keepPositions;
 		o.force = false; // never overwrite from Fiji: choose a new file
 		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), out.toPath(), forceSize,
 			degree, o, progress());

@@ -119,11 +119,13 @@ public final class ApplyPipeline {
 		final Map<String, CoordinateTransformSpec> own = options.perLayer ? PerLayerModels.transforms(root, resultJson,
 			p, tile, degree, progress) : new LinkedHashMap<>();
 		final Map<String, double[]> placements = options.keepPositions || options.perLayer ? new LinkedHashMap<>() :
-			placements(root, resultJson, p, progress);
-		if (options.perLayer && !options.keepPositions) progress.stage(STAGE, "--per-layer: the patches keep their " +
-			"positions (the pooled result has no placements); re-run the montage alignment");
+			placements(root, resultJson, p);
+		final String kept = options.keepPositions ? "positions kept (--keep-positions)" : options.perLayer ?
+			"positions kept (--per-layer: a pooled result has no placements); re-run the montage alignment" : placements
+				.isEmpty() ? "positions kept (" + resultJson.getFileName() + " has no corrected_placements for these " +
+					"patches); re-run the montage alignment" : null;
 		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options,
-			own, placements, progress);
+			own, placements, kept, progress);
 		RenderTransformJson.write(renderSpec, s.fit);
 		progress.stage(STAGE, "render transform spec -> " + renderSpec);
 		return s;
@@ -140,17 +142,19 @@ public final class ApplyPipeline {
 		final Progress progress)
 	{
 		return correct(p, map, modelName, tile, out, forceSize, degree, options, new LinkedHashMap<>(),
-			new LinkedHashMap<>(), progress);
+			new LinkedHashMap<>(), null, progress);
 	}
 
 	/**
 	 * @param own patches (oid) that get another transform than map's (apply --per-layer)
 	 * @param placements patch oid -> its affine after the correction ({@link CorrectedPlacements}); a corrected
 	 *          patch named there moves to it, unless it keeps a transform other than its lens correction
+	 * @param kept why there are no placements, for the progress line (null: none said)
 	 */
 	static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName, final int[] tile,
 		final Path out, final boolean forceSize, final int degree, final Options options,
-		final Map<String, CoordinateTransformSpec> own, final Map<String, double[]> placements, final Progress progress)
+		final Map<String, CoordinateTransformSpec> own, final Map<String, double[]> placements, final String kept,
+		final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
 		final PointMap lens = map instanceof AffineFreeCorrection ? ((AffineFreeCorrection) map).original() : map;
@@ -251,7 +255,7 @@ public final class ApplyPipeline {
 			"have coordinate transforms besides a lens correction, so the fitted placements do not hold for them");
 		final String mipmaps = writeWithMipmaps(p, cts, out, options, moves);
 		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out +
-			(moves.isEmpty() ? "" : "; " + moves.size() + " moved to their fitted placements"));
+			(moves.isEmpty() ? kept == null ? "" : "; " + kept : "; " + moves.size() + " moved to their fitted placements"));
 		return new Summary(fit, corrected, skipped, mipmaps, new ArrayList<>(moves.keySet()));
 	}
 
@@ -288,19 +292,15 @@ public final class ApplyPipeline {
 	}
 
 	/**
-	 * result.json's "corrected_placements" for the patches of this project (by oid); none, with a line saying
-	 * so, when the file has none (an older result.json, or one of {@code fit}).
+	 * result.json's "corrected_placements" for the patches of this project (by oid); none when the file has none
+	 * (an older result.json, or one of {@code fit}).
 	 */
 	static Map<String, double[]> placements(final Map<String, Object> root, final Path resultJson,
-		final TrakEM2Project p, final Progress progress)
+		final TrakEM2Project p)
 	{
 		final Map<String, double[]> out = new LinkedHashMap<>();
 		final Object cp = root.get("corrected_placements");
-		if (!(cp instanceof Map) || !(((Map<?, ?>) cp).get("tiles") instanceof Map)) {
-			progress.stage(STAGE, resultJson.getFileName() + " has no corrected_placements: the patches keep their " +
-				"positions; re-run the montage alignment");
-			return out;
-		}
+		if (!(cp instanceof Map) || !(((Map<?, ?>) cp).get("tiles") instanceof Map)) return out;
 		for (final Map.Entry<?, ?> e : ((Map<?, ?>) ((Map<?, ?>) cp).get("tiles")).entrySet()) {
 			final String oid = String.valueOf(e.getKey());
 			final double[] at = new double[6];
@@ -315,8 +315,6 @@ public final class ApplyPipeline {
 				"numbers [a, b, c, d, e, f]");
 			if (p.patch(oid) != null) out.put(oid, at);
 		}
-		if (out.isEmpty()) progress.warning(resultJson.getFileName() + "'s corrected_placements name no patch of " +
-			p.file.getFileName() + ": the patches keep their positions");
 		return out;
 	}
 

@@ -51,7 +51,7 @@ final class EstimateOutputs {
 		final Map<String, double[]> placements = CorrectedPlacements.of(layer.fit, written, layer.placed.geometry()
 			.get(0));
 		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, written, layer.fit.model.type(), tile,
-			pending, false, o.fit.degree, ao, new LinkedHashMap<>(), placements, progress.warningsOnly());
+			pending, false, o.fit.degree, ao, new LinkedHashMap<>(), placements, null, progress.warningsOnly());
 		final Map<String, Object> result = ResultJson.build(layer.fit, NonLinearTransformJson.of(applied.fit));
 		result.put("correction_affine_removed", CorrectedPlacements.removedJson(written));
 		final boolean allPlaced = applied.placed.size() == placements.size();

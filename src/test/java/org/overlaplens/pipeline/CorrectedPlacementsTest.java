@@ -92,6 +92,43 @@ class CorrectedPlacementsTest {
 		assertTrue(Math.abs(((Number) removed.get("area_scale")).doubleValue() - 1) < 0.1);
 	}
 
+	@Test
+	void applyMovesTheTilesAsEstimateDoesUnlessAskedToKeepThem() throws Exception {
+		final EstimateOptions o = new EstimateOptions();
+		o.project = montage.project;
+		o.outDir = dir.resolve("for-apply");
+		o.fit.tileModel = TilePlacement.RIGID;
+		o.fit.tileModelAuto = false;
+		o.threads = 2;
+		new EstimatePipeline(o, Progress.NONE).run();
+		final List<String[]> inliers = inliers(o.outDir.resolve("matches.csv"));
+		final double estimated = disagreement(TrakEM2ProjectReader.read(o.outDir.resolve("corrected.xml")), inliers,
+			true);
+		final Path moved = dir.resolve("applied.xml"), kept = dir.resolve("kept.xml");
+		final ApplyPipeline.Summary s = ApplyPipeline.run(montage.project, o.outDir.resolve("result.json"), moved, false,
+			5, new ApplyPipeline.Options(), Progress.NONE);
+		assertEquals(s.corrected, s.placed);
+		assertEquals(estimated, disagreement(TrakEM2ProjectReader.read(moved), inliers, true), 1e-9,
+			"apply writes what estimate wrote");
+		final ApplyPipeline.Options keep = new ApplyPipeline.Options();
+		keep.keepPositions = true;
+		final ApplyPipelineTest.Recorded lines = new ApplyPipelineTest.Recorded();
+		assertTrue(ApplyPipeline.run(montage.project, o.outDir.resolve("result.json"), kept, false, 5, keep, lines)
+			.placed.isEmpty());
+		assertTrue(lines.lines.toString().contains("positions kept (--keep-positions)"), lines.lines.toString());
+		// kept: each patch's transform is its old one plus the correction's bounding-box origin
+		final TrakEM2Project in = TrakEM2ProjectReader.read(montage.project), k = TrakEM2ProjectReader.read(kept);
+		for (final TrakEM2Patch p : in.patches()) {
+			final TrakEM2Patch c = k.patch(p.oid);
+			final TransformBoundingBox box = TransformBoundingBox.of(NonLinearTransform.parse(c.transforms.get(0).data),
+				c.oWidth, c.oHeight, c.mres);
+			final double[] a = p.affine(), b = c.affine();
+			assertEquals(a[4] + box.x, b[4], 1e-9);
+			assertEquals(a[5] + box.y, b[5], 1e-9);
+		}
+		assertTrue(disagreement(k, inliers, true) > 2 * estimated, "kept positions do not fit as well");
+	}
+
 	/** Inlier matches of matches.csv: {tile_a, x_a, y_a, tile_b, x_b, y_b}. */
 	static List<String[]> inliers(final Path csv) throws Exception {
 		final List<String> lines = Files.readAllLines(csv, StandardCharsets.UTF_8);

@@ -21,6 +21,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.CoordinateTransforms;
 import org.overlaplens.trakem2.NonLinearTransformFit;
@@ -86,7 +87,9 @@ class PerLayerModelsTest {
 	}
 
 	private static double error(final TrakEM2Patch patch, final RadialDivisionModel truth) {
-		return NonLinearTransformFit.error(CoordinateTransforms.toPointMap(patch.transforms.get(0)), truth, 640, 480)[0];
+		// written without its affine part, as every correction (issue 25)
+		return NonLinearTransformFit.error(CoordinateTransforms.toPointMap(patch.transforms.get(0)), AffineFreeCorrection
+			.of(truth, 640, 480), 640, 480)[0];
 	}
 
 	@Test
