@@ -85,8 +85,12 @@ final class EstimateOutputs {
 		timer.stop();
 		timer.background("checksums", checksums.seconds());
 		folder.writeString("run.json", Json.write(timer.toJson(o.threads)));
+		final Object decision = result.get("verdict") instanceof Map ? ((Map<?, ?>) result.get("verdict")).get(
+			"decision") : null;
+		final String fits = EstimateReport.fitsAsWritten(result);
 		progress.stage("done", "wrote " + folder.path("result.json") + ", corrected.xml (" + applied.corrected.size() +
-			" patches) and report.html");
+			" patches) and report.html" + ("apply".equals(decision) && fits != null ? "; " + fits + "; re-running the " +
+				"montage is optional" : ""));
 		return new EstimateResult(out, layer.fit, result, figures.images, tables);
 	}
 

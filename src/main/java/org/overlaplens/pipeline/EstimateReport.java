@@ -119,13 +119,14 @@ final class EstimateReport {
 			"(max fit error %.2g px over the tile) in %d patches of corrected.xml%s.", o.fit.degree, applied.fit.maxErrorPx,
 			applied.corrected.size(), applied.skipped.isEmpty() ? "" : "; " + applied.skipped.size() +
 				" patches of another size left as they were"));
-		r.paragraph(afterwards(decision));
+		r.paragraph(afterwards(decision, fitsAsWritten(result)));
 		r.subsection("Where the correction moves the tile");
 		r.table(Arrays.asList("point", "x (px)", "y (px)", "moved dx (px)", "moved dy (px)", "moved (px)",
 			"modulo affine (px)"), corrections(fit.model));
-		r.paragraph("\"moved\" is what TrakEM2 applies to a raw pixel; most of it is an affine (a scale) that the tile " +
-			"placements absorb. \"modulo affine\" is what is left after the least-squares affine over the tile: the size " +
-			"the verdict compares with its uncertainty.");
+		r.paragraph("\"moved\" is what the fitted model does to a raw pixel; most of it is an affine (a scale) that the " +
+			"tile placements absorb. \"modulo affine\" is what is left after the least-squares affine over the tile: the " +
+			"size the verdict compares with its uncertainty, and what corrected.xml's NonLinearTransform does (the affine " +
+			"goes into the patches' placements, so the pixel size is kept; result.json's correction_affine_removed).");
 		r.subsection("Warnings");
 		final List<String> warnings = new ArrayList<>();
 		if (result.get("warnings") instanceof List) for (final Object w : (List<?>) result.get("warnings"))
@@ -275,12 +276,31 @@ final class EstimateReport {
 		r.verdict(decision, headline, reasons, v.get("next_step") == null ? null : String.valueOf(v.get("next_step")));
 	}
 
-	/** What to do with corrected.xml, following the verdict (never "tiles that fit" unless it says apply). */
-	static String afterwards(final String decision) {
+	/**
+	 * "the tiles now fit to X px (as written in corrected.xml)", X the inlier matches' rms distance measured
+	 * through corrected.xml's transforms and placements (result.json's corrected_project), or null when the
+	 * placements were not all written (then the tiles are where the project had them).
+	 */
+	static String fitsAsWritten(final Map<String, Object> result) {
+		final Object cp = result.get("corrected_project");
+		if (!(cp instanceof Map) || !"fitted".equals(((Map<?, ?>) cp).get("placements"))) return null;
+		final Object x = ((Map<?, ?>) cp).get("inlier_rms_px"), raw = ((Map<?, ?>) cp).get("raw_inlier_rms_px");
+		if (!(x instanceof Number) || !Double.isFinite(((Number) x).doubleValue())) return null;
+		return String.format(Locale.ROOT, "the tiles now fit to %.2f px (as written in corrected.xml%s)", ((Number) x)
+			.doubleValue(), raw instanceof Number ? String.format(Locale.ROOT, "; %.2f px in the input project", ((Number) raw)
+				.doubleValue()) : "");
+	}
+
+	/**
+	 * What to do with corrected.xml, following the verdict: "re-running the montage is optional" only for apply
+	 * with the fitted placements written ({@link #fitsAsWritten}, null when they were not).
+	 */
+	static String afterwards(final String decision, final String fitsAsWritten) {
 		switch (decision) {
 			case "apply":
-				return "corrected.xml keeps the project's tile positions (the fitted ones are in result.json, offsets): " +
-					"open it in TrakEM2 and run the montage alignment, which now starts from tiles that fit.";
+				if (fitsAsWritten != null) return "Use corrected.xml: " + fitsAsWritten + "; re-running the montage is " +
+					"optional.";
+				return "corrected.xml keeps the project's tile positions: open it in TrakEM2 and run the montage alignment.";
 			case "no_distortion":
 				return "corrected.xml was written all the same, but its correction is below what a user can see: keep " +
 					"working with the original project.";

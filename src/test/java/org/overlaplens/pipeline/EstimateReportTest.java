@@ -35,7 +35,8 @@ class EstimateReportTest {
 	private static String page(final String decision) {
 		final HtmlReport r = new HtmlReport("t");
 		EstimateReport.verdict(r, verdictOf(decision), decision);
-		r.section("Result").paragraph(EstimateReport.afterwards(decision));
+		r.section("Result").paragraph(EstimateReport.afterwards(decision, "the tiles now fit to 0.31 px (as written in " +
+			"corrected.xml)"));
 		return r.toHtml();
 	}
 
@@ -46,7 +47,8 @@ class EstimateReportTest {
 			assertTrue(html.contains("class=\"verdict " + d + "\""), d);
 			assertTrue(html.contains("reason of " + d) && html.contains("next step of " + d), d);
 			assertTrue(html.indexOf("id=\"verdict\"") < html.indexOf("<ol>"), "the verdict comes before the contents");
-			assertEquals(d.equals("apply"), html.contains("tiles that fit"), d + ": 'tiles that fit' only for apply");
+			assertEquals(d.equals("apply"), html.contains("re-running the montage is optional"), d + ": 'optional' only " +
+				"for apply");
 		}
 		assertTrue(page("apply").contains("use it"));
 		assertTrue(page("no_distortion").contains("leave the project as it is"));
@@ -55,6 +57,24 @@ class EstimateReportTest {
 		final HtmlReport none = new HtmlReport("t");
 		EstimateReport.verdict(none, null, "unknown");
 		assertTrue(none.toHtml().contains("no verdict"));
+	}
+
+	@Test
+	void saysTheTilesFitOnlyWhenTheFittedPlacementsWereWritten() {
+		final Map<String, Object> cp = new java.util.LinkedHashMap<>(), result = new java.util.LinkedHashMap<>();
+		cp.put("placements", "fitted");
+		cp.put("raw_inlier_rms_px", 3.1);
+		cp.put("inlier_rms_px", 0.594);
+		result.put("corrected_project", cp);
+		final String fits = EstimateReport.fitsAsWritten(result);
+		assertEquals("the tiles now fit to 0.59 px (as written in corrected.xml; 3.10 px in the input project)", fits);
+		assertTrue(EstimateReport.afterwards("apply", fits).contains("re-running the montage is optional"));
+		cp.put("placements", "kept");
+		cp.put("inlier_rms_px", null);
+		assertEquals(null, EstimateReport.fitsAsWritten(result));
+		final String kept = EstimateReport.afterwards("apply", null);
+		assertTrue(kept.contains("keeps the project's tile positions") && kept.contains("run the montage alignment") &&
+			!kept.contains("optional") && !kept.contains("fit"), kept);
 	}
 
 	@Test
