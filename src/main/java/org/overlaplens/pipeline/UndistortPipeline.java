@@ -13,8 +13,11 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.image.GreyTileImage;
 import org.overlaplens.io.RenderSpecsFile;
+import org.overlaplens.model.Affine2D;
+import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.ModelJson;
+import org.overlaplens.model.PointMap;
 import org.overlaplens.render.ImageUrl;
 import org.overlaplens.render.TilePlacementSpec;
 import org.overlaplens.render.TileSpec;
@@ -27,11 +30,13 @@ import org.overlaplens.util.Parallel;
 
 /**
  * {@code undistort}: corrected tile images for tools that take plain images (BigStitcher, Fiji's Grid/Collection
- * stitching). Each tile of the model's size is resampled by inverse mapping - output pixel (x, y) is the corrected
- * coordinate (x, y), its value the raw tile's at the model's inverse there - into DIR/&lt;name&gt;.tif, same size
- * and bit depth, strip by strip; corrected coordinates with no raw pixel are 0. Then the project (or the render
- * specs) is written to DIR under its own name, pointing at the new images, with the lens correction removed
- * from render tiles' transforms (it is now in the pixels). Images first, the project last: a failed run leaves
+ * stitching). Each tile of the model's size is resampled by inverse mapping through the correction without its
+ * least-squares affine (AffineFreeCorrection: the pixel size is kept) - output pixel (x, y) is the corrected
+ * coordinate (x + x0, y + y0), its value the raw tile's at the inverse there - into DIR/&lt;name&gt;.tif, same bit
+ * depth, on a canvas {@link #canvas} that holds every raw pixel, strip by strip; corrected coordinates with no
+ * raw pixel are 0. Then the project (or the render specs) is written to DIR under its own name, pointing at the
+ * new images with the canvas's size and origin, with the lens correction removed from render tiles' transforms
+ * (it is now in the pixels). Images first, the project last: a failed run leaves
  * no project pointing at missing tiles.
  */
 public final class UndistortPipeline {
@@ -132,8 +137,19 @@ public final class UndistortPipeline {
 		}
 		prepareFolder(outDir);
 
-		// one inverse map for all tiles (one camera, one tile size)
-		final InverseGrid grid = new InverseGrid(lens::inverse, tile[0], tile[1], GRID_STEP);
+		// one inverse map for all tiles (one camera, one tile size): the correction without its affine part (the pixel
+		// size is kept), over a canvas that holds every raw pixel (none is lost at the borders)
+		final AffineFreeCorrection written = AffineFreeCorrection.of(lens, tile[0], tile[1]);
+		final int[] frame = canvas(written, tile[0], tile[1]);
+		final double[] g = written.removed();
+		final InverseGrid grid = new InverseGrid((x, y, o) -> {
+			Affine2D.apply(g, x + frame[0], y + frame[1], o);
+			lens.inverse(o[0], o[1], o);
+		}, frame[2], frame[3], GRID_STEP);
+		final String canvasLine = String.format(Locale.ROOT, "; the corrected tiles are %d x %d px (raw %d x %d) with " +
+			"pixel (0, 0) at corrected (%d, %d), so every raw pixel is kept, and the correction's affine part (area scale " +
+			"%.5f) is left out, so the pixel size is kept", frame[2], frame[3], tile[0], tile[1], frame[0], frame[1], written
+				.areaScale());
 		try (Parallel parallel = new Parallel(threads)) {
 			int done = 0;
 			for (final Map.Entry<String, Path> e : images.entrySet()) {
@@ -145,11 +161,13 @@ public final class UndistortPipeline {
 		}
 
 		// the relinked project's fresh mipmaps folder exists with it, as apply's does (TrakEM2 warns otherwise)
+		final Map<String, int[]> frames = new LinkedHashMap<>();
+		for (final String oid : images.keySet()) frames.put(oid, frame);
 		if (source.render == null) TrakEM2ProjectWriter.createMipmapsFolder(outProject, TrakEM2ProjectWriter
-			.writeRelinked(source.project, images, outProject));
-		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input));
+			.writeRelinked(source.project, images, outProject, frames));
+		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input, frame));
 		progress.stage(STAGE, String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(),
-			patches.size(), interpolation.name().toLowerCase(Locale.ROOT), outProject));
+			patches.size(), interpolation.name().toLowerCase(Locale.ROOT), outProject) + canvasLine);
 		return new Summary(outProject, images, skipped);
 	}
 
@@ -159,17 +177,17 @@ public final class UndistortPipeline {
 		try (GreyTileImage raw = GreyTileImage.open(p.imagePath)) {
 			if (raw.width != p.oWidth || raw.height != p.oHeight) throw OverlapLensException.inFile(p.imagePath, "is " +
 				raw.width + " x " + raw.height + " px but the project says " + p.oWidth + " x " + p.oHeight);
-			final int w = raw.width, h = raw.height;
+			final int w = raw.width, h = raw.height, ow = grid.width;
 			final float max = raw.bitDepth == 8 ? 255 : 65535;
-			final float[] strip = new float[STRIP_ROWS * w];
-			GreyTileImage.writeTiff(out, w, h, raw.bitDepth, STRIP_ROWS, (y0, rows, pixels) -> {
+			final float[] strip = new float[STRIP_ROWS * ow];
+			GreyTileImage.writeTiff(out, ow, grid.height, raw.bitDepth, STRIP_ROWS, (y0, rows, pixels) -> {
 				final int[] band = StripResampler.rawRows(grid, y0, rows, h);
 				final int n = band[1] - band[0];
 				final float[] rawRows = new float[Math.max(0, n) * w];
 				raw.readRows(band[0], n, rawRows);
 				parallel.forEach(rows, 4, (from, to) -> StripResampler.resample(grid, y0 + from, to - from, rawRows, band[0],
-					n, w, h, interpolation, 0f, strip, from * w));
-				for (int i = 0; i < rows * w; i++) {
+					n, w, h, interpolation, 0f, strip, from * ow));
+				for (int i = 0; i < rows * ow; i++) {
 					final float v = Math.round(strip[i]);
 					pixels[i] = (short) (v < 0 ? 0 : v > max ? max : v);
 				}
@@ -177,8 +195,34 @@ public final class UndistortPipeline {
 		}
 	}
 
-	/** The specs with each corrected tile's image replaced and its lens correction removed. */
-	private static Object renderSpecs(final MontageInput source, final Map<String, Path> images, final Path file) {
+	/**
+	 * {x, y, width, height} of the corrected tile: the integer canvas, in corrected coordinates, that holds the
+	 * corrected position of every raw pixel centre. The correction is one-to-one and near the identity, so the
+	 * image of the tile's border bounds it; every border pixel is taken.
+	 */
+	static int[] canvas(final PointMap correction, final int w, final int h) {
+		double x0 = Double.POSITIVE_INFINITY, y0 = x0, x1 = Double.NEGATIVE_INFINITY, y1 = x1;
+		final double[] o = new double[2];
+		for (int i = 0; i < 2 * (w + h); i++) {
+			final double x = i < w ? i : i < 2 * w ? i - w : i < 2 * w + h ? 0 : w - 1;
+			final double y = i < w ? 0 : i < 2 * w ? h - 1 : i < 2 * w + h ? i - 2 * w : i - 2 * w - h;
+			correction.apply(x, y, o);
+			x0 = Math.min(x0, o[0]);
+			x1 = Math.max(x1, o[0]);
+			y0 = Math.min(y0, o[1]);
+			y1 = Math.max(y1, o[1]);
+		}
+		final int bx = (int) Math.floor(x0), by = (int) Math.floor(y0);
+		return new int[] { bx, by, (int) Math.ceil(x1) - bx + 1, (int) Math.ceil(y1) - by + 1 };
+	}
+
+	/**
+	 * The specs with each corrected tile's image replaced, its lens correction removed, its size the canvas's and a
+	 * translation to the canvas origin first (so the content stays where it was).
+	 */
+	private static Object renderSpecs(final MontageInput source, final Map<String, Path> images, final Path file,
+		final int[] frame)
+	{
 		final Map<String, Path> byTile = new LinkedHashMap<>();
 		for (final Map.Entry<String, Path> e : images.entrySet())
 			byTile.put(source.tileOf(source.project.patch(e.getKey())).tileId, e.getValue());
@@ -191,7 +235,16 @@ public final class UndistortPipeline {
 			}
 			final TransformSpec kept = TilePlacementSpec.withoutLensCorrection(t.transforms, source.render.shared(), file,
 				"tile " + t.tileId);
-			out.add(t.toJson(ImageUrl.of(img), kept));
+			final List<TransformSpec> moved = new ArrayList<>();
+			moved.add(TransformSpec.leaf(null, null, "mpicbg.trakem2.transform.TranslationModel2D", frame[0] + " " +
+				frame[1]));
+			final TransformSpec rest = kept == null ? t.transforms : kept;
+			if (rest.isList()) moved.addAll(rest.children());
+			else moved.add(rest);
+			final Map<String, Object> m = t.toJson(ImageUrl.of(img), TransformSpec.list(moved));
+			m.put("width", (double) frame[2]);
+			m.put("height", (double) frame[3]);
+			out.add(m);
 		}
 		return source.render.toJson(out);
 	}

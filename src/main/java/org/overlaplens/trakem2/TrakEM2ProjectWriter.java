@@ -159,6 +159,18 @@ public final class TrakEM2ProjectWriter {
 	public static String writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
 		final Path out)
 	{
+		return writeRelinked(project, newImages, out, java.util.Collections.<String, int[]> emptyMap());
+	}
+
+	/**
+	 * As {@link #writeRelinked(TrakEM2Project, Map, Path)}, where the new image of a patch named in {@code frames}
+	 * is a larger canvas {x, y, width, height}: its pixel (0, 0) is the old image's coordinate (x, y). The patch's
+	 * o_width, o_height, width and height become the canvas size and its transform starts at the canvas origin
+	 * (AT * T(x, y)), so the image content stays where it was.
+	 */
+	public static String writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+		final Path out, final Map<String, int[]> frames)
+	{
 		refuseInput(project.file, out);
 		final Path outDir = out.toAbsolutePath().normalize().getParent();
 		final List<Edit> edits = new ArrayList<>();
@@ -173,6 +185,18 @@ public final class TrakEM2ProjectWriter {
 			final String path = img.startsWith(outDir) ? outDir.relativize(img).toString() : img.toString();
 			edits.add(new Edit(a.valueStart, a.valueEnd, XmlText.escapeAttribute(path.replace('\\', '/')), edits.size()));
 			key.append('|').append(e.getKey()).append(':').append(path);
+			final int[] f = frames.get(e.getKey());
+			if (f != null) {
+				final XmlTextScanner.Element pe = project.scan.elements.get(p.elementIndex);
+				final double[] at = p.affine();
+				translate(at, f[0], f[1]);
+				setAttribute(project.text, pe, "transform", XmlText.matrix(at), edits);
+				for (final String n : new String[] { "o_width", "width" })
+					setAttribute(project.text, pe, n, n.startsWith("o_") ? String.valueOf(f[2]) : XmlText.number(f[2]), edits);
+				for (final String n : new String[] { "o_height", "height" })
+					setAttribute(project.text, pe, n, n.startsWith("o_") ? String.valueOf(f[3]) : XmlText.number(f[3]), edits);
+				key.append('@').append(java.util.Arrays.toString(f));
+			}
 		}
 		// the other patches keep their images, relative paths rewritten for the new folder
 		final List<Edit> relocated = new ArrayList<>();

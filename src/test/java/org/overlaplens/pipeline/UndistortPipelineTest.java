@@ -111,7 +111,9 @@ class UndistortPipelineTest {
 		for (final TileSpec t : c.tiles()) {
 			assertTrue(t.imageUrl.startsWith("file:") && t.imageUrl.endsWith(".tif"), t.imageUrl);
 			assertTrue(Files.isRegularFile(java.nio.file.Paths.get(java.net.URI.create(t.imageUrl))));
-			assertEquals(2, t.transforms.children().size(), "no lens correction was there, none is removed");
+			// the canvas origin first, then the tile's own transforms (no lens correction was there, none is removed)
+			assertEquals(3, t.transforms.children().size(), t.transforms.toString());
+			assertEquals("mpicbg.trakem2.transform.TranslationModel2D", t.transforms.children().get(0).className());
 		}
 		// a tile spec that carries the lens correction first gets it removed
 		@SuppressWarnings("unchecked")
@@ -134,10 +136,105 @@ class UndistortPipelineTest {
 		final Path out2 = dir.resolve("undistorted-lens-specs");
 		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
 			StripResampler.Interpolation.BICUBIC, 3, Progress.NONE);
-		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(2, t.transforms.children().size());
+		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(3, t.transforms.children().size());
 		// the same pixels, with 3 threads as with 1
 		for (final Path img : u.images.values())
 			assertArrayEquals(Files.readAllBytes(img), Files.readAllBytes(out2.resolve(img.getFileName())));
+	}
+
+	/**
+	 * A uniform raw tile (value 200), undistorted through a strong division model (about 13 px at the corners),
+	 * shrinking (K > 0) and stretching (K < 0): every raw pixel lands in the corrected tile (the covered area is the
+	 * area of the raw tile's outline mapped through the written correction, and content touches the canvas's edges
+	 * at a few points only), and the black bands along the borders are only as wide as the correction's non-affine
+	 * part. The pixel size is the written correction's, whose least-squares affine over the tile is removed
+	 * (AffineFreeCorrectionTest).
+	 */
+	@Test
+	void keepsThePixelSizeAndEveryRawPixel() throws Exception {
+		for (final double k : new double[] { 2e-7, -2e-7 }) {
+			final Path f = dir.resolve("borders" + (k > 0 ? "+" : "-"));
+			Files.createDirectories(f);
+			final int w = 640, h = 480;
+			final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(w, h);
+			bp.setValue(200);
+			bp.fill();
+			new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(f.resolve("a.tif").toString());
+			final Path project = f.resolve("p.xml"), model = f.resolve("result.json");
+			org.overlaplens.trakem2.TrakEM2ProjectCreator.write(project, "p", java.util.Arrays.asList(new org.overlaplens
+				.trakem2.TrakEM2ProjectCreator.NewPatch("a", "a.tif", w, h, 0, 0, 255, 100, 50)));
+			Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": " + k + ", \"center\": [330, 235], " +
+				"\"tile_size\": [640, 480]}}").getBytes(StandardCharsets.UTF_8));
+			final UndistortPipeline.Summary u = UndistortPipeline.run(project, model, f.resolve("out"), StripResampler
+				.Interpolation.BILINEAR, Progress.NONE);
+			final ij.process.ImageProcessor out = ij.IJ.openImage(u.images.values().iterator().next().toString())
+				.getProcessor();
+			final int ow = out.getWidth(), oh = out.getHeight();
+			long covered = 0;
+			for (int y = 0; y < oh; y++) for (int x = 0; x < ow; x++) if (out.get(x, y) > 100) covered++;
+			// the black bands, away from the corners (an eighth of the side)
+			int band = 0;
+			for (int y = oh / 8; y < oh - oh / 8; y++) {
+				int a = 0, b = 0;
+				while (a < ow && out.get(a, y) <= 100) a++;
+				while (b < ow && out.get(ow - 1 - b, y) <= 100) b++;
+				band = Math.max(band, Math.max(a, b));
+			}
+			for (int x = ow / 8; x < ow - ow / 8; x++) {
+				int a = 0, b = 0;
+				while (a < oh && out.get(x, a) <= 100) a++;
+				while (b < oh && out.get(x, oh - 1 - b) <= 100) b++;
+				band = Math.max(band, Math.max(a, b));
+			}
+			int onEdge = 0;
+			for (int x = 0; x < ow; x++) onEdge += (out.get(x, 0) > 100 ? 1 : 0) + (out.get(x, oh - 1) > 100 ? 1 : 0);
+			for (int y = 0; y < oh; y++) onEdge += (out.get(0, y) > 100 ? 1 : 0) + (out.get(ow - 1, y) > 100 ? 1 : 0);
+			// the area inside the raw tile's outline (pixel edges) mapped through the written correction (shoelace)
+			final org.overlaplens.model.AffineFreeCorrection c = org.overlaplens.model.AffineFreeCorrection.of(
+				org.overlaplens.model.RadialDivisionModel.division(w, h, k, 330, 235), w, h);
+			double area = 0;
+			final double[] a = new double[2], b = new double[2];
+			final int n = 2 * (w + h);
+			for (int i = 0; i < n; i++) {
+				outline(i, w, h, c, a);
+				outline((i + 1) % n, w, h, c, b);
+				area += a[0] * b[1] - a[1] * b[0];
+			}
+			area = Math.abs(area) / 2;
+			System.out.printf("undistort borders, K %.1e: %d x %d px -> %d x %d px, covered %.4f of the mapped outline's " +
+				"area (%.4f of the raw tile's), black bands up to %d px, %d canvas-edge pixels with content%n", k, w, h, ow,
+				oh, covered / area, covered / (double) (w * h), band, onEdge);
+			assertEquals(1, covered / area, 0.003, "every raw pixel is in the corrected tile");
+			assertTrue(onEdge < 0.25 * 2 * (ow + oh), "content reaches the canvas edge along a short stretch only: " + onEdge);
+			// a black band is as wide as the spread of the written correction's displacement along its edge
+			double moved = 0;
+			for (int i = 0; i < n; i++) {
+				outline(i, w, h, (x, y, o) -> {
+					o[0] = x;
+					o[1] = y;
+				}, b);
+				outline(i, w, h, c, a);
+				moved = Math.max(moved, Math.hypot(a[0] - b[0], a[1] - b[1]));
+			}
+			assertTrue(band <= 2 * moved + 1, "black bands up to " + band + " px, the correction moves the outline by up " +
+				"to " + moved + " px");
+			// the relinked project holds the larger canvas
+			final TrakEM2Patch p = TrakEM2ProjectReader.read(u.project).patches().get(0);
+			assertEquals(ow, p.oWidth);
+			assertEquals(oh, p.oHeight);
+		}
+	}
+
+	/** Point i of the raw tile's outline (pixel edges, -0.5 .. size - 0.5, one per px, counter-clockwise), mapped. */
+	private static void outline(final int i, final int w, final int h, final org.overlaplens.model.PointMap c,
+		final double[] out)
+	{
+		final double x, y;
+		if (i < w) { x = i - 0.5; y = -0.5; }
+		else if (i < w + h) { x = w - 0.5; y = i - w - 0.5; }
+		else if (i < 2 * w + h) { x = w - 0.5 - (i - w - h); y = h - 0.5; }
+		else { x = -0.5; y = h - 0.5 - (i - 2 * w - h); }
+		c.apply(x, y, out);
 	}
 
 	@Test
