@@ -9,6 +9,7 @@ import java.util.Map;
 import org.overlaplens.fit.ResultJson;
 import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
+import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
@@ -27,18 +28,20 @@ final class EstimateOutputs {
 		"run.json", "matches.csv", "report.html", "patch_stats.csv", "band_regression.csv", "sweep.csv",
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
 		"correction_field.png", "sweep.png", "render_transform.json", "correction_magnitude.png",
-		"correction_uncertainty.png" };
+		"correction_uncertainty.png", "corrected_tiles.json" };
 
 	/** What a failed run must not leave behind. */
-	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json" };
+	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json",
+		"corrected_tiles.json" };
 
 	private EstimateOutputs() {}
 
-	static EstimateResult write(final OutputFolder folder, final EstimateOptions o, final TrakEM2Project project,
+	static EstimateResult write(final OutputFolder folder, final EstimateOptions o, final MontageInput input,
 		final TileSelection sel, final LayerEstimate layer, final InputChecksums checksums, final StageTimer timer,
 		final Progress progress)
 	{
 		timer.start("write");
+		final TrakEM2Project project = input.project;
 		final Path out = folder.dir();
 		final Path pending = folder.temporary("corrected.xml");
 		// the raw tiles were measured, so an earlier lens correction in the project is superseded, not stacked
@@ -79,6 +82,9 @@ final class EstimateOutputs {
 		folder.createdFolder(applied.mipmapsFolder, TrakEM2ProjectWriter.createMipmapsFolder(folder.path(
 			"corrected.xml"), applied.mipmapsFolder));
 		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
+		// read from render specs: the corrected project in their form too
+		if (input.render != null) RenderSpecsFile.write(folder.path("corrected_tiles.json"), CorrectedTileSpecs.of(input,
+			o.project, applied.fit.transform.format(), placements, applied.placed));
 		folder.moveIntoPlace(pending, "corrected.xml");
 		folder.delete("error.txt");
 		folder.writeString("result.json", Json.write(result));

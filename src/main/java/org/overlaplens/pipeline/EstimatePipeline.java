@@ -84,7 +84,8 @@ public final class EstimatePipeline {
 	/** Reads the project, chooses the layer's tiles, estimates on them and writes the outputs. */
 	private EstimateResult estimate(final OutputFolder folder) {
 		timer.start("read");
-		final TrakEM2Project project = MontageInput.read(o.project).project; // TrakEM2 XML or render specs
+		final MontageInput input = MontageInput.read(o.project); // TrakEM2 XML or render specs
+		final TrakEM2Project project = input.project;
 		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
@@ -109,7 +110,7 @@ public final class EstimatePipeline {
 			if (layer.imageChecksums != null) for (int i = 0; i < patches.size(); i++) checksums.known(patches.get(i)
 				.imagePath, layer.imageChecksums[i]);
 			if (backend != null) timer.backend(backend.runInfo());
-			return EstimateOutputs.write(folder, o, project, sel, layer, checksums, timer, progress);
+			return EstimateOutputs.write(folder, o, input, sel, layer, checksums, timer, progress);
 		}
 	}
 

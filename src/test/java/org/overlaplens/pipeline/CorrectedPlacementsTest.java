@@ -129,6 +129,53 @@ class CorrectedPlacementsTest {
 		assertTrue(disagreement(k, inliers, true) > 2 * estimated, "kept positions do not fit as well");
 	}
 
+	@Test
+	void renderSpecsGetTheSameCorrectedTiles() throws Exception {
+		final Path specs = RenderMontage.write(montage.project, dir.resolve("specs").resolve("tiles.json"));
+		final EstimateOptions o = new EstimateOptions();
+		o.project = specs;
+		o.outDir = dir.resolve("render");
+		o.fit.tileModel = TilePlacement.RIGID;
+		o.fit.tileModelAuto = false;
+		o.threads = 2;
+		new EstimatePipeline(o, Progress.NONE).run();
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> result = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(o.outDir
+			.resolve("result.json")), StandardCharsets.UTF_8));
+		final double after = ((Number) ((Map<?, ?>) ((Map<?, ?>) result.get("residual_px")).get("after")).get("rms"))
+			.doubleValue();
+		final org.overlaplens.render.TileSpecCollection c = org.overlaplens.io.RenderSpecsFile.read(o.outDir.resolve(
+			"corrected_tiles.json"));
+		final Map<String, org.overlaplens.render.TilePlacementSpec> byTile = new java.util.HashMap<>();
+		for (final org.overlaplens.render.TileSpec t : c.tiles()) byTile.put(t.tileId, org.overlaplens.render
+			.TilePlacementSpec.of(t, c.shared(), "corrected_tiles.json"));
+		// patch titles are the tile ids; matches.csv names the patches by oid
+		final TrakEM2Project asRead = MontageInput.read(specs).project;
+		double s = 0;
+		final List<String[]> inliers = inliers(o.outDir.resolve("matches.csv"));
+		final double[] a = new double[2], b = new double[2];
+		for (final String[] m : inliers) {
+			place(byTile.get(asRead.patch(m[0]).title), Double.parseDouble(m[1]), Double.parseDouble(m[2]), a);
+			place(byTile.get(asRead.patch(m[3]).title), Double.parseDouble(m[4]), Double.parseDouble(m[5]), b);
+			s += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
+		}
+		final double rms = Math.sqrt(s / inliers.size());
+		System.out.println("render: corrected_tiles.json as written " + rms + ", after " + after);
+		assertTrue(rms <= 1.1 * after, "corrected_tiles.json as written " + rms + " px against the fit's " + after);
+	}
+
+	/** A tile spec's leaves: the lens correction (its only non-affine leaf), then the affine. */
+	private static void place(final org.overlaplens.render.TilePlacementSpec t, final double x, final double y,
+		final double[] out)
+	{
+		assertEquals(1, t.nonAffine.size());
+		NonLinearTransform.parse(t.nonAffine.get(0).dataString()).apply(x, y, out);
+		final double[] m = t.affine;
+		final double u = out[0], v = out[1];
+		out[0] = m[0] * u + m[2] * v + m[4];
+		out[1] = m[1] * u + m[3] * v + m[5];
+	}
+
 	/** Inlier matches of matches.csv: {tile_a, x_a, y_a, tile_b, x_b, y_b}. */
 	static List<String[]> inliers(final Path csv) throws Exception {
 		final List<String> lines = Files.readAllLines(csv, StandardCharsets.UTF_8);
