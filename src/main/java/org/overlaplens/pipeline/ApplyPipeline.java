@@ -97,12 +97,13 @@ public final class ApplyPipeline {
 		final Map<String, Object> root = readRoot(resultJson);
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> model = (Map<String, Object>) root.get("model");
+		final PointMap fitted = ModelJson.fromJson(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
-		// the correction as estimate writes it: its affine part goes into the placements
-		final PointMap map = AffineFreeCorrection.of(ModelJson.fromJson(model, resultJson), tile[0], tile[1]);
 		// one fold check for every family (division as the radial family with one term)
 		final String fold = ModelJson.lensModel(model, resultJson).foldProblem();
 		if (fold != null) throw OverlapLensException.inFile(resultJson, fold + "; it cannot be written as a correction");
+		// the correction as estimate writes it: its affine part goes into the placements
+		final PointMap map = AffineFreeCorrection.of(fitted, tile[0], tile[1]);
 		warnUnlessApply(root, resultJson, progress);
 		// render's form of the same correction beside the corrected project: the same guards as the project
 		final Path renderSpec = renderSpecBeside(out);

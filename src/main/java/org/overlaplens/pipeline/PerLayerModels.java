@@ -58,13 +58,14 @@ final class PerLayerModels {
 			if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "is missing: layer z=" + NumberText
 				.integerOrShortest(z) + " differs from the pooled model, and --per-layer corrects it with its own");
 			final Map<String, Object> model = ApplyPipeline.readModel(file);
+			final PointMap fitted = ModelJson.fromJson(model, file);
 			final int[] size = ModelJson.tileSize(model, file);
-			// as the pooled one: written without its affine part
-			final PointMap map = AffineFreeCorrection.of(ModelJson.fromJson(model, file), size[0], size[1]);
 			if (!Arrays.equals(size, tile)) throw OverlapLensException.inFile(file, "is a model of " + size[0] + " x " +
 				size[1] + " px tiles, the pooled one of " + tile[0] + " x " + tile[1]);
 			final String fold = ModelJson.lensModel(model, file).foldProblem();
 			if (fold != null) throw OverlapLensException.inFile(file, fold + "; it cannot be written as a correction");
+			// as the pooled one: written without its affine part
+			final PointMap map = AffineFreeCorrection.of(fitted, size[0], size[1]);
 			TrakEM2Layer layer = null;
 			for (final TrakEM2Layer l : p.layers()) if (l.z == z) layer = l;
 			if (layer == null) {

@@ -66,7 +66,9 @@ class ApplyCommandTest {
 		assertTrue(o.contains("warning: patch 7 (odd) is 320 x 240 px"), o);
 		assertTrue(o.contains("corrected 2 of 3 patches"), o);
 		final TrakEM2Project p = TrakEM2ProjectReader.read(corrected);
-		final RadialDivisionModel truth = RadialDivisionModel.exact(640, 480, 5e-8, 330, 250);
+		// written without its least-squares affine over the tile (issue 25)
+		final org.overlaplens.model.PointMap truth = org.overlaplens.model.AffineFreeCorrection.of(RadialDivisionModel
+			.exact(640, 480, 5e-8, 330, 250), 640, 480);
 		for (final TrakEM2Patch patch : p.patches()) {
 			if (patch.title.equals("odd")) {
 				assertTrue(patch.transforms.isEmpty());
@@ -139,7 +141,8 @@ class ApplyCommandTest {
 	void helpWorks() {
 		assertEquals(0, run("apply", "--help"));
 		assertTrue(out.toString().contains("--force-size") && out.toString().contains("--degree"), out.toString());
-		for (final String o : new String[] { "--force ", "--replace", "--append" }) assertTrue(out.toString().contains(o), o);
+		for (final String o : new String[] { "--force ", "--replace", "--append", "--keep-positions" })
+			assertTrue(out.toString().contains(o), o);
 	}
 
 	// issue 13: outputs never replace an input or a file the tool did not make
