@@ -53,6 +53,13 @@ public final class AffineFreeCorrection implements PointMap {
 	 * pixel size.
 	 */
 	public double[] placement(final double[] anchor, final double[] relative) {
+		final double[] r = relative;
+		// a translation stays one exactly (G^-1 o T(t) o G = T(G^-1's linear part t)), without rounding residue
+		if (r[0] == 1 && r[1] == 0 && r[2] == 0 && r[3] == 1) {
+			final double[] i = gInverse;
+			return Affine2D.compose(anchor, new double[] { 1, 0, 0, 1, i[0] * r[4] + i[2] * r[5], i[1] * r[4] + i[3] *
+				r[5] });
+		}
 		return Affine2D.compose(anchor, Affine2D.compose(gInverse, Affine2D.compose(relative, g)));
 	}
 
