@@ -25,8 +25,9 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "estimate", mixinStandardHelpOptions = true, sortOptions = false,
 	description = { "Estimates the lens distortion from the overlaps of a TrakEM2 project (or of render tile specs) and " +
 		"writes the corrected project and a report.",
-		"Outputs in DIR: result.json (with the verdict: apply, no_distortion or insufficient_data, also printed last), matches.csv (with each match's residual_px after the fit and inlier true/false), corrected.xml, render_transform.json (the correction as a render " +
-			"transform spec), report.html, patch_stats.csv, band_regression.csv, sweep.csv (when swept), figures (PNG), " +
+		"Outputs in DIR: result.json (with the verdict: apply, no_distortion or insufficient_data, also printed last), matches.csv (with each match's residual_px after the fit and inlier true/false), corrected.xml (the correction without its affine part, the tiles at their fitted " +
+			"placements: it fits as written), render_transform.json (the correction as a render transform spec), " +
+			"corrected_tiles.json (for render tile specs), report.html, patch_stats.csv, band_regression.csv, sweep.csv (when swept), figures (PNG), " +
 			"run.json (timings)." })
 public final class EstimateCommand implements Callable<Integer> {
 
