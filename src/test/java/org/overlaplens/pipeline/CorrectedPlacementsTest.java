@@ -27,7 +27,7 @@ import org.overlaplens.util.Json;
  * then the bounding-box origin and the transform attribute), the two points of a match land within ~1.1x the
  * fit's after-residual of each other; the raw project is further apart.
  */
-class CorrectedPlacementsTest {
+public class CorrectedPlacementsTest {
 
 	@TempDir
 	static Path dir;
@@ -177,7 +177,7 @@ class CorrectedPlacementsTest {
 	}
 
 	/** Inlier matches of matches.csv: {tile_a, x_a, y_a, tile_b, x_b, y_b}. */
-	static List<String[]> inliers(final Path csv) throws Exception {
+	public static List<String[]> inliers(final Path csv) throws Exception {
 		final List<String> lines = Files.readAllLines(csv, StandardCharsets.UTF_8);
 		final String[] head = lines.get(0).split(",");
 		assertEquals("inlier", head[head.length - 1]);
@@ -195,7 +195,7 @@ class CorrectedPlacementsTest {
 	 * The rms distance between the two points of each match in the layer of project p: raw pixel -> the patch's
 	 * NonLinearTransform (when lens) -> minus its bounding box's origin -> the patch's transform attribute.
 	 */
-	static double disagreement(final TrakEM2Project p, final List<String[]> matches, final boolean lens) {
+	public static double disagreement(final TrakEM2Project p, final List<String[]> matches, final boolean lens) {
 		double s = 0;
 		final double[] a = new double[2], b = new double[2];
 		for (final String[] m : matches) {

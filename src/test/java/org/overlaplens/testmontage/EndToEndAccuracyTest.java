@@ -56,6 +56,35 @@ class EndToEndAccuracyTest {
 		check(c, AccuracyCase.Renderer.TESTMONTAGE, tile, seed, EmTextures.real());
 	}
 
+	/**
+	 * Issue 25 on a montage of the independent renderer (strong K, rigid tiles): corrected.xml, parsed back and
+	 * each inlier match mapped through its patch's NonLinearTransform and then its affine, fits as closely as the
+	 * fit's after-residual (CorrectedPlacementsTest does the same on synth's montages).
+	 */
+	@ParameterizedTest
+	@ValueSource(longs = { 4 })
+	void correctedProjectFitsAsWrittenOnTheIndependentRenderer(final long seed) throws Exception {
+		final AccuracyCase.Montage m = AccuracyCase.K_STRONG.render(AccuracyCase.Renderer.TESTMONTAGE, 768, seed,
+			EmTextures.best(), dir.resolve("montage"));
+		final Path out = dir.resolve("estimate");
+		final Accuracy.Run run = Accuracy.estimate(m.project, out, 2, "--tile-model", "rigid");
+		assertEquals(0, run.rc, run.err);
+		final java.util.List<String[]> inliers = org.overlaplens.pipeline.CorrectedPlacementsTest.inliers(out.resolve(
+			"matches.csv"));
+		final double written = org.overlaplens.pipeline.CorrectedPlacementsTest.disagreement(org.overlaplens.trakem2
+			.TrakEM2ProjectReader.read(out.resolve("corrected.xml")), inliers, true);
+		final double raw = org.overlaplens.pipeline.CorrectedPlacementsTest.disagreement(org.overlaplens.trakem2
+			.TrakEM2ProjectReader.read(m.project), inliers, false);
+		final java.util.Map<?, ?> result = (java.util.Map<?, ?>) org.overlaplens.util.Json.parse(new String(java.nio.file
+			.Files.readAllBytes(out.resolve("result.json")), java.nio.charset.StandardCharsets.UTF_8));
+		final double after = ((Number) ((java.util.Map<?, ?>) ((java.util.Map<?, ?>) result.get("residual_px")).get(
+			"after")).get("rms")).doubleValue();
+		System.out.printf("independent renderer, strong K, rigid: corrected.xml as written %.4f px, after %.4f px, raw " +
+			"project %.4f px%n", written, after, raw);
+		assertTrue(written <= 1.1 * after, "as written " + written + " px, after-residual " + after + " px");
+		assertTrue(written < 0.5 * raw, "as written " + written + " px, raw project " + raw + " px");
+	}
+
 	private void check(final AccuracyCase.Renderer renderer, final long seed, final EmTextures textures) throws Exception {
 		check(AccuracyCase.DEFAULT, renderer, TILE, seed, textures);
 	}
