@@ -14,8 +14,9 @@ import groovy.lang.GroovyShell;
 
 /**
  * Runs a Groovy script as Fiji's script engine would: its SciJava {@code #@ Type (...) name} parameter lines are
- * filled with values of their declared types (a plain GroovyShell ignores those lines, they are comments to it),
- * and the script's own code runs unchanged. Every declared parameter needs a value and no other name may be given,
+ * read, filled with values of their declared types and blanked before Groovy compiles the text (SciJava's script
+ * processors do the same, keeping the line numbers; to Groovy itself a {@code #@} line is a syntax error), and the
+ * script's own code runs unchanged. Every declared parameter needs a value and no other name may be given,
  * so a renamed parameter fails the test instead of running with a default. Called from the drivers in the child
  * JVM (compiled against Groovy only; TrakEM2 is on the class path there).
  */
@@ -47,8 +48,11 @@ public final class FijiScript {
 			if (!values.containsKey(p.getKey())) throw new IllegalArgumentException("no value for " + p.getKey());
 			binding.setVariable(p.getKey(), convert(p.getValue(), String.valueOf(values.get(p.getKey()))));
 		}
+		final StringBuilder code = new StringBuilder();
+		for (final String line : Files.readAllLines(script.toPath(), StandardCharsets.UTF_8))
+			code.append(line.startsWith("#@") ? "" : line).append('\n');
 		final GroovyShell shell = new GroovyShell(Thread.currentThread().getContextClassLoader(), binding);
-		return shell.evaluate(script);
+		return shell.evaluate(code.toString(), script.getName());
 	}
 
 	private static Object convert(final String type, final String text) {

@@ -48,6 +48,9 @@ public final class RealTrakEM2 {
 	static final List<String> ADD_OPENS = Arrays.asList("java.desktop/javax.swing", "java.base/java.io",
 		"java.base/java.lang", "java.base/java.util", "java.desktop/java.awt");
 
+	/** A driver that takes longer hangs (e.g. on a modal dialog under Xvfb). */
+	static final int TIMEOUT_S = 150;
+
 	/** Skips the calling test, with a message, where ../shared/trakem2 is absent. */
 	public static void assumeAvailable() {
 		assumeTrue(Files.isRegularFile(JARS.resolve("TrakEM2.jar")), "skipped: no real TrakEM2 at " + JARS
@@ -139,9 +142,11 @@ public final class RealTrakEM2 {
 		final Path log = dir.resolve(name.replace(".groovy", "") + "-log.txt");
 		final Process p = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true).redirectOutput(log
 			.toFile()).start();
-		if (!p.waitFor(240, TimeUnit.SECONDS)) {
+		if (!p.waitFor(TIMEOUT_S, TimeUnit.SECONDS)) {
+			// xvfb-run's java is a grandchild: end it too
+			p.descendants().forEach(ProcessHandle::destroyForcibly);
 			p.destroyForcibly();
-			fail(name + " took over 240 s; its log: " + tail(log));
+			fail(name + " took over " + TIMEOUT_S + " s; its log: " + tail(log));
 		}
 		final String text = new String(Files.readAllBytes(log), StandardCharsets.UTF_8);
 		if (p.exitValue() != 0 || !Files.isRegularFile(answer)) fail(name + " failed (exit " + p.exitValue() +
