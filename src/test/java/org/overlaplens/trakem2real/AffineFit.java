@@ -7,12 +7,18 @@ import org.apache.commons.math3.linear.ArrayRealVector;
 import org.apache.commons.math3.linear.QRDecomposition;
 import org.apache.commons.math3.linear.RealVector;
 
-/** The largest distance between points {@code to} and the least-squares affine image of {@code from}. */
+/** Points {@code to} against the least-squares affine image of {@code from}. */
 final class AffineFit {
 
 	private AffineFit() {}
 
+	/** The largest distance. */
 	static double residual(final List<double[]> from, final List<double[]> to) {
+		return distances(from, to)[1];
+	}
+
+	/** The mean and the largest distance. */
+	static double[] distances(final List<double[]> from, final List<double[]> to) {
 		final int n = from.size();
 		final Array2DRowRealMatrix a = new Array2DRowRealMatrix(n, 3);
 		for (int i = 0; i < n; i++) {
@@ -28,9 +34,12 @@ final class AffineFit {
 			final RealVector coefficients = qr.getSolver().solve(b);
 			fitted[c] = a.operate(coefficients).toArray();
 		}
-		double worst = 0;
-		for (int i = 0; i < n; i++)
-			worst = Math.max(worst, Math.hypot(fitted[0][i] - to.get(i)[0], fitted[1][i] - to.get(i)[1]));
-		return worst;
+		double worst = 0, sum = 0;
+		for (int i = 0; i < n; i++) {
+			final double d = Math.hypot(fitted[0][i] - to.get(i)[0], fitted[1][i] - to.get(i)[1]);
+			worst = Math.max(worst, d);
+			sum += d;
+		}
+		return new double[] { sum / n, worst };
 	}
 }

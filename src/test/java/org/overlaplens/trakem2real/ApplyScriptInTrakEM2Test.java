@@ -37,13 +37,14 @@ class ApplyScriptInTrakEM2Test {
 	static void runTheScriptInTrakEM2() throws Exception {
 		RealTrakEM2.assumeAvailable();
 		RealTrakEM2.assumeXvfb();
-		final Path montage = dir.resolve("montage"), lens1 = dir.resolve("lens1"), lens2 = dir.resolve("lens2");
-		CorrectedProjectInTrakEM2Test.cli("synth", "--out=" + montage, "--tile=512", "--layout=2x2", "--overlap=0.2",
-			"--k=3e-7", "--threads=2");
-		CorrectedProjectInTrakEM2Test.cli("estimate", "--out=" + lens1, "--threads=2", montage.resolve("project.xml")
-			.toString());
+		// TrakEM2 writes mipmaps beside the project: a copy of the shared montage
+		final Path montage = Files.createDirectories(dir.resolve("montage")), lens1 = SharedMontage.lens(), lens2 = dir
+			.resolve("lens2");
+		try (java.util.stream.Stream<Path> files = Files.list(SharedMontage.project().getParent())) {
+			for (final Path f : (Iterable<Path>) files::iterator) Files.copy(f, montage.resolve(f.getFileName()));
+		}
 		// a second model (another degree of the NonLinearTransform), so that "replace" is seen to swap it
-		CorrectedProjectInTrakEM2Test.cli("estimate", "--out=" + lens2, "--threads=2", "--degree=3", montage.resolve(
+		SharedMontage.cli("estimate", "--out=" + lens2, "--threads=2", "--degree=3", montage.resolve(
 			"project.xml").toString());
 		data1 = data(lens1);
 		data2 = data(lens2);

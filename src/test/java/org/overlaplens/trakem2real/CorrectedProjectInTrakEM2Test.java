@@ -5,8 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -19,7 +17,6 @@ import javax.xml.parsers.DocumentBuilderFactory;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.overlaplens.cli.Main;
 import org.overlaplens.model.ModelJson;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.trakem2.NonLinearTransform;
@@ -46,23 +43,17 @@ class CorrectedProjectInTrakEM2Test {
 	static Map<String, Object> answer, result;
 	static Path montage, lens;
 
-	static int cli(final String... args) {
-		final StringWriter out = new StringWriter(), err = new StringWriter();
-		final int status = Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
-		assertEquals(0, status, String.join(" ", args) + ": " + out + err);
-		return status;
-	}
-
-	/** A 2x2 montage of 512 px with 20% overlap, its estimate, and the driver's look at both projects. */
+	/** The shared montage, its estimate, and the driver's look at both projects. */
 	@BeforeAll
 	@SuppressWarnings("unchecked")
 	static void estimateAndOpenInTrakEM2() throws Exception {
 		RealTrakEM2.assumeAvailable();
-		montage = dir.resolve("montage");
-		lens = dir.resolve("lens");
-		cli("synth", "--out=" + montage, "--tile=512", "--layout=2x2", "--overlap=0.2", "--k=3e-7", "--offset-error=3",
-			"--threads=2");
-		cli("estimate", "--out=" + lens, "--threads=2", montage.resolve("project.xml").toString());
+		// TrakEM2 saves the raw project: a copy of the shared montage
+		montage = Files.createDirectories(dir.resolve("montage"));
+		try (java.util.stream.Stream<Path> files = Files.list(SharedMontage.project().getParent())) {
+			for (final Path f : (Iterable<Path>) files::iterator) Files.copy(f, montage.resolve(f.getFileName()));
+		}
+		lens = SharedMontage.lens();
 		result = (Map<String, Object>) Json.read(lens.resolve("result.json"));
 		final Path work = Files.createDirectories(dir.resolve("work"));
 		answer = RealTrakEM2.run("open_projects.groovy", dir, false, montage.resolve("project.xml").toString(), lens
@@ -183,7 +174,7 @@ class CorrectedProjectInTrakEM2Test {
 		final Path saved = dir.resolve("work").resolve("trakem2-saved.xml");
 		assertEquals(saved.toAbsolutePath().toString(), answer.get("raw_saved_to"));
 		final Path applied = dir.resolve("work").resolve("applied.xml");
-		cli("apply", "--model=" + lens.resolve("result.json"), "--out=" + applied, saved.toString());
+		SharedMontage.cli("apply", "--model=" + lens.resolve("result.json"), "--out=" + applied, saved.toString());
 		final Document before = xml(saved), after = xml(applied);
 		final List<Element> a = elements(before), b = new ArrayList<>();
 		for (final Element e : elements(after)) if (!e.getTagName().startsWith("ict_transform") && !e.getTagName()

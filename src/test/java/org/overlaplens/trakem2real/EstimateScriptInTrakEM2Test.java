@@ -38,10 +38,12 @@ class EstimateScriptInTrakEM2Test {
 	static void runTheScriptInTrakEM2() throws Exception {
 		RealTrakEM2.assumeAvailable();
 		RealTrakEM2.assumeXvfb();
-		montage = dir.resolve("montage");
+		// TrakEM2 writes mipmaps beside the project: a copy of the shared montage
+		montage = Files.createDirectories(dir.resolve("montage"));
+		try (java.util.stream.Stream<Path> files = Files.list(SharedMontage.project().getParent())) {
+			for (final Path f : (Iterable<Path>) files::iterator) Files.copy(f, montage.resolve(f.getFileName()));
+		}
 		out = dir.resolve("lens");
-		CorrectedProjectInTrakEM2Test.cli("synth", "--out=" + montage, "--tile=512", "--layout=2x2", "--overlap=0.2",
-			"--k=3e-7", "--threads=2");
 		final byte[] projectBytes = Files.readAllBytes(montage.resolve("project.xml"));
 		final Path script = RealTrakEM2.installScripts(dir).get("scripts/estimate_in_trakem2.groovy");
 		final RealTrakEM2.Run run = RealTrakEM2.run("estimate_script.groovy", dir, true, montage.resolve("project.xml")
