@@ -26,6 +26,7 @@ class MontageInTrakEM2Test {
 	static Path dir;
 
 	static double rawError, correctedError, rawMax, correctedMax;
+	static double[] asWritten;
 
 	@BeforeAll
 	@SuppressWarnings("unchecked")
@@ -37,6 +38,7 @@ class MontageInTrakEM2Test {
 		final Map<String, Object> truth = (Map<String, Object>) Json.read(montage.resolve("truth.json"));
 		final double[] raw = error((List<Map<String, Object>>) answer.get("project.xml"), truth);
 		final double[] corrected = error((List<Map<String, Object>>) answer.get("corrected.xml"), truth);
+		asWritten = error((List<Map<String, Object>>) answer.get("corrected.xml as written"), truth);
 		rawError = raw[0];
 		rawMax = raw[1];
 		correctedError = corrected[0];
@@ -67,7 +69,9 @@ class MontageInTrakEM2Test {
 		final String figures = String.format(java.util.Locale.ROOT,
 			"TrakEM2's montage against the truth: raw %.3f px mean (%.3f max), corrected %.3f px mean (%.3f max)", rawError,
 			rawMax, correctedError, correctedMax);
-		System.out.println(figures);
+		// what a user gets without re-running the montage after apply (docs/trakem2.md): a figure, not a claim
+		System.out.println(figures + String.format(java.util.Locale.ROOT, "; corrected.xml as written, no montage: %.3f px mean (%.3f max)",
+			asWritten[0], asWritten[1]));
 		assertTrue(correctedError < 0.5 * rawError, figures);
 		assertTrue(correctedMax < 0.5 * rawMax, figures);
 		assertTrue(correctedError < 0.25, figures);
