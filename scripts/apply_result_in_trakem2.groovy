@@ -15,8 +15,9 @@
  * - all changes are one undo step (Edit > Undo, or Ctrl+Z in the display).
  * Needs Fiji with TrakEM2. Open the project, bring its display to the front, open this file in Fiji's script
  * editor (language: Groovy) and run. The project file is not written: save it afterwards (File > Save as...,
- * preferably under a new name). The calls below were checked against TrakEM2's and mpicbg's sources; this
- * script is not run by the build (there is no TrakEM2 on Maven Central).
+ * preferably under a new name). The tests run this file unchanged in real TrakEM2 with a real display
+ * (src/test/java/org/overlaplens/trakem2real/ApplyScriptInTrakEM2Test), where TrakEM2 compiled from its public
+ * sources is at hand (it is not on Maven Central).
  */
 import groovy.json.JsonSlurper
 import ij.IJ
