@@ -45,7 +45,7 @@ public final class RealTrakEM2 {
 		"commons-math3-", "gson-");
 
 	/** What Java 17 needs for TrakEM2 (openFSProject touches JTree internals; mipmap writing java.io). */
-	static final List<String> ADD_OPENS = Arrays.asList("java.desktop/javax.swing", "java.base/java.io",
+	public static final List<String> ADD_OPENS = Arrays.asList("java.desktop/javax.swing", "java.base/java.io",
 		"java.base/java.lang", "java.base/java.util", "java.desktop/java.awt");
 
 	/** A driver that takes longer hangs (e.g. on a modal dialog under Xvfb). */
@@ -71,7 +71,7 @@ public final class RealTrakEM2 {
 	}
 
 	/** The child JVM's class path: the shared jars, the Central artifacts, our classes and test classes. */
-	static List<String> classpath() {
+	public static List<String> classpath() {
 		final List<String> cp = new ArrayList<>();
 		try (Stream<Path> jars = Files.list(JARS)) {
 			jars.filter(p -> p.toString().endsWith(".jar")).sorted().forEach(p -> cp.add(p.toAbsolutePath().normalize()
@@ -92,6 +92,21 @@ public final class RealTrakEM2 {
 		cp.add(Paths.get("target", "classes").toAbsolutePath().toString());
 		cp.add(Paths.get("target", "test-classes").toAbsolutePath().toString());
 		return cp;
+	}
+
+	/**
+	 * Prints the arguments a JVM needs for real TrakEM2 ({@code --add-opens} flags, then {@code -cp} and the class
+	 * path), one per line, for benchmark scripts; run from the module root with the test class path, e.g.
+	 * {@code java -cp target/test-classes:$(test class path) org.overlaplens.trakem2real.RealTrakEM2}.
+	 */
+	public static void main(final String[] args) {
+		if (!Files.isRegularFile(JARS.resolve("TrakEM2.jar"))) {
+			System.err.println("RealTrakEM2: no " + JARS.resolve("TrakEM2.jar").toAbsolutePath().normalize());
+			System.exit(1);
+		}
+		for (final String o : ADD_OPENS) System.out.println("--add-opens=" + o + "=ALL-UNNAMED");
+		System.out.println("-cp");
+		System.out.println(String.join(File.pathSeparator, classpath()));
 	}
 
 	/** What a driver left: its exit status, its output (stdout and stderr), and its JSON answer. */
