@@ -53,13 +53,19 @@ public final class RealTrakEM2 {
 
 	/** Skips the calling test, with a message, where ../shared/trakem2 is absent. */
 	public static void assumeAvailable() {
-		assumeTrue(Files.isRegularFile(JARS.resolve("TrakEM2.jar")), "skipped: no real TrakEM2 at " + JARS
-			.toAbsolutePath().normalize() + " (../shared/trakem2 is there only in the developers' checkout and CI)");
+		skipUnless(Files.isRegularFile(JARS.resolve("TrakEM2.jar")), "no real TrakEM2 at " + JARS.toAbsolutePath()
+			.normalize() + " (../shared/trakem2 is there only in the developers' checkout and CI)");
+	}
+
+	/** An assumption in {@code @BeforeAll} skips the class without a line in Maven's output: say it on stderr too. */
+	private static void skipUnless(final boolean condition, final String why) {
+		if (!condition) System.err.println("[real TrakEM2] skipped: " + why);
+		assumeTrue(condition, "skipped: " + why);
 	}
 
 	/** Skips where there is no X virtual frame buffer (Debian package xvfb) for a real TrakEM2 Display. */
 	public static void assumeXvfb() {
-		assumeTrue(onPath("xvfb-run"), "skipped: no xvfb-run (Debian package xvfb) for a real TrakEM2 Display");
+		skipUnless(onPath("xvfb-run"), "no xvfb-run (Debian package xvfb) for a real TrakEM2 Display");
 	}
 
 	private static boolean onPath(final String program) {
