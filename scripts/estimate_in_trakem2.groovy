@@ -76,7 +76,7 @@ try {
 	throw new IllegalStateException("Overlap Lens: " + e.getMessage())
 }
 def verdict = result.resultJson().get("verdict")
-IJ.log("Overlap Lens: verdict \"" + verdict.get("decision") + "\": " + verdict.get("reasons").join("; "))
+IJ.log("Overlap Lens: verdict \"" + verdict.get("decision") + "\": " + (verdict.get("reasons") ?: []).join("; "))
 IJ.log("Overlap Lens: result " + result.resultFile() + ", report " + result.report())
 IJ.showStatus("Overlap Lens: verdict " + verdict.get("decision"))
 
