@@ -69,11 +69,24 @@ class MontageInTrakEM2Test {
 		final String figures = String.format(java.util.Locale.ROOT,
 			"TrakEM2's montage against the truth: raw %.3f px mean (%.3f max), corrected %.3f px mean (%.3f max)", rawError,
 			rawMax, correctedError, correctedMax);
-		// what a user gets without re-running the montage after apply (docs/trakem2.md): a figure, not a claim
-		System.out.println(figures + String.format(java.util.Locale.ROOT, "; corrected.xml as written, no montage: %.3f px mean (%.3f max)",
-			asWritten[0], asWritten[1]));
-		assertTrue(correctedError < 0.5 * rawError, figures);
-		assertTrue(correctedMax < 0.5 * rawMax, figures);
-		assertTrue(correctedError < 0.25, figures);
+		final String all = figures + String.format(java.util.Locale.ROOT, "; corrected.xml as written, no montage: %.3f px " +
+			"mean (%.3f max)", asWritten[0], asWritten[1]);
+		System.out.println(all);
+		assertTrue(correctedError < 0.5 * rawError, all);
+		assertTrue(correctedMax < 0.5 * rawMax, all);
+		assertTrue(correctedError < 0.25, all);
+	}
+
+	/**
+	 * What a user gets without re-running the montage (issue 25 item 4): corrected.xml carries the fitted
+	 * placements, so as written it is as close to the truth as after TrakEM2's montage.
+	 */
+	@Test
+	void theCorrectedProjectFitsAsWrittenWithoutAMontage() {
+		final String figures = String.format(java.util.Locale.ROOT, "corrected.xml as written: %.3f px mean (%.3f max); " +
+			"after TrakEM2's montage %.3f px mean; raw after the montage %.3f px", asWritten[0], asWritten[1],
+			correctedError, rawError);
+		assertTrue(asWritten[0] < 0.1 * rawError, figures);
+		assertTrue(asWritten[0] < 0.25 && asWritten[1] < 0.5, figures);
 	}
 }
