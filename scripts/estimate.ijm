@@ -16,7 +16,7 @@ if (!endsWith(out, File.separator)) out = out + File.separator;
 started = getTime();
 run("Estimate Lens Distortion...", "project=[" + project + "] out=[" + out + "]" +
 	" tiles=[] layer=[] model=division threads=0 offsettolerance=50 tilemodel=translation" +
-	" contrastthreshold=0.04 norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
+	" contrastthreshold=0.04 features=overlaplens norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
 	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1");
 // File.lastModified is in ms, getTime too; a second of slack for file systems with coarse times
 if (!File.exists(out + "result.json") || File.lastModified(out + "result.json") < started - 1000) {

@@ -24,7 +24,7 @@ project=$(abs "$project") out=$(abs "$out") corrected=$(abs "$corrected")
 
 # the command line's defaults (EstimateLensDistortionCommandTest checks this list against EstimateOptions)
 declare -A p=([tiles]="" [layer]="" [model]=division [threads]=0 [offsetTolerance]=50 [tileModel]=translation
-	[upsample]=false [contrastThreshold]=0.04 [norm]=200 [window]=10 [degree]=5 [objective]=reprojection
+	[upsample]=false [contrastThreshold]=0.04 [features]=overlaplens [norm]=200 [window]=10 [degree]=5 [objective]=reprojection
 	[regularizer]=none [lambda]=1 [analysisWindow]=59 [sweepDx]="" [sweepDy]="" [folds]=5 [seed]=1)
 for kv in "$@"; do
 	name=${kv%%=*}

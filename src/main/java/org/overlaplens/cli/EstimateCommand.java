@@ -13,6 +13,8 @@ import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
 import org.overlaplens.pipeline.SweepRange;
 import org.overlaplens.pipeline.TileSelection;
+import org.overlaplens.sift.FeatureSource;
+import org.overlaplens.util.Choices;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -96,6 +98,12 @@ public final class EstimateCommand implements Callable<Integer> {
 		"${DEFAULT-VALUE}).")
 	double contrastThreshold = DEFAULTS.sift.contrastThreshold;
 
+	@Option(names = "--features", paramLabel = "F", description = "overlaplens|mpicbg: whose SIFT finds the " +
+		"features; mpicbg: mpicbg's FloatArray2DSIFT (TrakEM2's; Fiji ships it, elsewhere it must be on the class " +
+		"path), at full resolution, its own thresholds and orientations; same matching, fit and verdict " +
+		"(default: ${DEFAULT-VALUE}).")
+	String features = DEFAULTS.sift.features.toString();
+
 	@Option(names = "--threads", paramLabel = "N", description = "Threads; 0 or absent: all cores. Results do not " +
 		"depend on it.")
 	Integer threads;
@@ -129,6 +137,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		fitArguments.into(o.fit);
 		o.sift.upsample = upsample;
 		o.sift.contrastThreshold = contrastThreshold;
+		o.sift.features = Choices.parse("--features", features, FeatureSource.values());
 		if (sweepDx != null) o.sweepDx = SweepRange.parse("--sweep-dx", sweepDx);
 		if (sweepDy != null) o.sweepDy = SweepRange.parse("--sweep-dy", sweepDy);
 		o.threads = CommonOptions.threads(threads);

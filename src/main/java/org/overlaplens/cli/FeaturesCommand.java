@@ -5,8 +5,10 @@ import java.util.concurrent.Callable;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.pipeline.FeaturesPipeline;
+import org.overlaplens.sift.FeatureSource;
 import org.overlaplens.sift.Region;
 import org.overlaplens.sift.SiftParameters;
+import org.overlaplens.util.Choices;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -58,12 +60,18 @@ public final class FeaturesCommand implements Callable<Integer> {
 		description = "OpenCV-style contrast threshold on [0,1] intensities (default ${DEFAULT-VALUE}).")
 	double contrastThreshold = DEFAULTS.contrastThreshold;
 
+	@Option(names = "--features", paramLabel = "F", description = "overlaplens|mpicbg: whose SIFT (mpicbg: " +
+		"FloatArray2DSIFT, where it is on the class path; its own thresholds and orientations; default " +
+		"${DEFAULT-VALUE}).")
+	String features = DEFAULTS.features.toString();
+
 	@Override
 	public Integer call() {
 		final SiftParameters p = new SiftParameters();
 		p.upright = upright;
 		p.upsample = upsample;
 		p.contrastThreshold = contrastThreshold;
+		p.features = Choices.parse("--features", features, FeatureSource.values());
 		final int n = CommonOptions.threads(threads);
 		final int count = FeaturesPipeline.run(image, slice, roi == null ? null : parseRoi(roi), p, n, out, force);
 		spec.commandLine().getOut().println(count + " features -> " + out);

@@ -8,6 +8,8 @@ import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.SweepRange;
+import org.overlaplens.sift.FeatureSource;
+import org.overlaplens.util.Choices;
 import org.overlaplens.util.NumberText;
 import org.scijava.ItemVisibility;
 import org.scijava.command.Command;
@@ -87,6 +89,11 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		"SIFT's contrast threshold on [0,1] intensities (OpenCV's convention); lower finds more features in flat " +
 			"images.")
 	private double contrastThreshold = DEFAULTS.sift.contrastThreshold;
+
+	@Parameter(label = "Features (whose SIFT)", choices = { "overlaplens", "mpicbg" }, description = "overlaplens: " +
+		"the plugin's own SIFT; mpicbg: mpicbg's FloatArray2DSIFT (TrakEM2's, shipped with Fiji) at full " +
+		"resolution, its own thresholds and orientations. Matching, fit and verdict are the same after either.")
+	private String features = DEFAULTS.sift.features.toString();
 
 	@Parameter(label = "Descriptor distance threshold t (OpenCV units)", min = "1", max = "10000", description =
 		"A feature matches only when its descriptor is closer than this (the method's t = 200).")
@@ -176,6 +183,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.fit.seed = seed;
 		o.sift.upsample = upsample;
 		o.sift.contrastThreshold = contrastThreshold;
+		o.sift.features = Choices.parse("features", features, FeatureSource.values());
 		final boolean dx = !nz(sweepDx).isEmpty(), dy = !nz(sweepDy).isEmpty();
 		if (dx != dy) throw OverlapLensException.badOption("sweepDx and sweepDy go together");
 		if (dx) {
@@ -194,7 +202,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		return "run(\"Estimate Lens Distortion...\", \"project=[" + absolute(project) + "] out=[" + absolute(out) +
 			"] tiles=[" + nz(tiles) + "] layer=[" + nz(layer) + "] model=" + model + " threads=" + threads +
 			" offsettolerance=" + NumberText.integerOrShortest(offsetTolerance) + " tilemodel=" + tileModel + (upsample ? " upsample" : "") +
-			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
+			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " features=" + features + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
 			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + NumberText.integerOrShortest(lambda) +
 			" analysiswindow=" + NumberText.integerOrShortest(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
 			"] folds=" + folds + " seed=" + seed + "\");";

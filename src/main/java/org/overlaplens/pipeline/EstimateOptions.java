@@ -12,6 +12,8 @@ import java.util.Set;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.match.WindowMatcher;
+import org.overlaplens.sift.FeatureSource;
+import org.overlaplens.sift.MpicbgSift;
 import org.overlaplens.sift.SiftParameters;
 
 /**
@@ -102,6 +104,7 @@ public final class EstimateOptions implements Cloneable {
 		if (!(sift.contrastThreshold >= 0 && sift.contrastThreshold < 1))
 			throw OverlapLensException.badOption("--contrast-threshold must be in [0, 1), not " + sift.contrastThreshold);
 		sift.validate();
+		if (sift.features == FeatureSource.MPICBG) MpicbgSift.require();
 	}
 
 	/** Options bounded by the tile size, once the project is read. */
@@ -176,6 +179,7 @@ public final class EstimateOptions implements Cloneable {
 		m.put("sweep_dy", sweepDy == null ? null : sweepDy.toString());
 		m.put("upsample", sift.upsample);
 		m.put("contrast_threshold", sift.contrastThreshold);
+		if (sift.features != FeatureSource.OVERLAPLENS) m.put("features", sift.features.toString()); // golden files keep the default's
 		return m;
 	}
 }

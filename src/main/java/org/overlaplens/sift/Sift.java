@@ -56,6 +56,8 @@ public final class Sift {
 	public static List<Feature> extract(final PixelSource source, Region roi, final SiftParameters params,
 		final int threads)
 	{
+		// --features mpicbg: every caller (estimate, features, the Spark job) reaches the chosen SIFT through here
+		if (params.features == FeatureSource.MPICBG) return MpicbgSift.extract(source, roi, params);
 		return extract(source, roi, params, threads, CHUNK);
 	}
 
@@ -198,7 +200,7 @@ public final class Sift {
 	static final float INTENSITY_LIMIT = 1e6f;
 
 	/** Reads the rectangle, mapped to [0,1] by the source's black and white (then clamped, see above). */
-	private static float[] read(final PixelSource source, final int x0, final int y0, final int w, final int h)
+	static float[] read(final PixelSource source, final int x0, final int y0, final int w, final int h)
 	{
 		final float[] out = new float[w * h];
 		final float black = (float) source.black();

@@ -37,6 +37,12 @@ public final class SiftParameters implements Cloneable, java.io.Serializable {
 	public boolean upright = UPRIGHT;
 	/** The default of {@link #upright}, a constant for the command line's negatable --upright. */
 	public static final boolean UPRIGHT = true;
+	/**
+	 * Whose SIFT runs: ours, or mpicbg's where it is on the classpath ({@link MpicbgSift}; Fiji ships it). Ours is
+	 * the default: on the SIFT benchmark's strips it found more correct matches, localised them as well and ran
+	 * faster (docs/benchmarks-peers.md).
+	 */
+	public FeatureSource features = FeatureSource.OVERLAPLENS;
 	/** Pixels read beyond a region of interest so filters near its border see real data. */
 	public int roiMargin = 64;
 

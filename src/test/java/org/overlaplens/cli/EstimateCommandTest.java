@@ -3,6 +3,7 @@ package org.overlaplens.cli;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -477,5 +478,38 @@ class EstimateCommandTest {
 		final String options = new String(Files.readAllBytes(up.resolve("result.json")), StandardCharsets.UTF_8);
 		assertTrue(options.contains("\"upsample\": true") && options.contains("\"contrast_threshold\": 0.04"),
 			options);
+	}
+
+	// issue 26 item 5: --features mpicbg
+
+	@Test
+	void featuresMpicbgIsRefusedInOneLineWithoutMpicbg() {
+		final Path out = dir.resolve("mpicbg");
+		final Outcome r = run("estimate", project.toString(), "--out", out.toString(), "--features", "mpicbg");
+		assertEquals(1, r.rc);
+		assertTrue(r.err.contains("--features mpicbg: mpicbg is not on the classpath (it ships with Fiji"), r.err);
+		assertEquals(1, r.err.trim().split("\n").length, r.err);
+		assertFalse(Files.exists(out), "refused before any work");
+		final Outcome bad = run("estimate", project.toString(), "--out", out.toString(), "--features", "boofcv");
+		assertEquals(1, bad.rc);
+		assertTrue(bad.err.contains("--features 'boofcv': expected one of overlaplens, mpicbg"), bad.err);
+	}
+
+	@Test
+	void featuresMpicbgRunsMpicbgsSiftWithTheSameMatchingFitAndVerdict() throws Exception {
+		final Path ours = dir.resolve("ours"), theirs = dir.resolve("theirs");
+		assertEquals(0, run("estimate", project.toString(), "--out", ours.toString(), "--threads", "2").rc);
+		final Outcome r = org.overlaplens.sift.MpicbgSiftTest.withMpicbg(() -> run("estimate", project.toString(),
+			"--out", theirs.toString(), "--threads", "2", "--features", "mpicbg"));
+		assertEquals(0, r.rc, r.err);
+		final Map<?, ?> a = (Map<?, ?>) Json.read(ours.resolve("result.json")), b = (Map<?, ?>) Json.read(theirs
+			.resolve("result.json"));
+		assertEquals("mpicbg", ((Map<?, ?>) b.get("options")).get("features"));
+		assertFalse(((Map<?, ?>) a.get("options")).containsKey("features"), "the default is not recorded (golden files)");
+		assertEquals(((Map<?, ?>) a.get("verdict")).get("decision"), ((Map<?, ?>) b.get("verdict")).get("decision"));
+		assertNotEquals(tilesOf(ours), tilesOf(theirs), "other features");
+		final double ka = ((Number) ((Map<?, ?>) a.get("model")).get("K")).doubleValue();
+		final double kb = ((Number) ((Map<?, ?>) b.get("model")).get("K")).doubleValue();
+		assertEquals(ka, kb, 0.2 * Math.abs(ka), "the same lens from either SIFT");
 	}
 }

@@ -31,6 +31,7 @@ import org.overlaplens.fit.Regularizer;
 import org.overlaplens.model.TilePlacement;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.SynthPipeline;
+import org.overlaplens.sift.FeatureSource;
 import org.overlaplens.util.Choices;
 import org.overlaplens.util.Json;
 import org.scijava.Context;
@@ -132,6 +133,7 @@ class EstimateLensDistortionCommandTest {
 		final List<String> tileModels = new ArrayList<>(Choices.labels(TilePlacement.values()));
 		tileModels.add(FitOptions.TILE_MODEL_AUTO);
 		assertEquals(tileModels, info.getInput("tileModel").getChoices());
+		assertEquals(Choices.labels(FeatureSource.values()), info.getInput("features").getChoices());
 	}
 
 	/** tiles takes what --tiles takes: indices, oid:N and file names, read the same way. */
@@ -193,7 +195,8 @@ class EstimateLensDistortionCommandTest {
 		assertTrue(m.getCancelReason().startsWith("model 'fisheye': expected one of division, division2"), m
 			.getCancelReason());
 		for (final Object[] c : new Object[][] { { "folds", 1, "folds must be 2..100" }, { "offsetTolerance", 5000.0,
-			"offsetTolerance 5000 is too large" }, { "sweepDx", "-5:5:5", "sweepDx and sweepDy go together" } }) {
+			"offsetTolerance 5000 is too large" }, { "sweepDx", "-5:5:5", "sweepDx and sweepDy go together" },
+			{ "features", "mpicbg", "features mpicbg: mpicbg is not on the classpath (it ships with Fiji" } }) {
 			final CommandModule f = context.service(CommandService.class).run(EstimateLensDistortionCommand.class, true,
 				"project", dir.resolve("p.xml").toFile(), "out", dir.resolve("out").toFile(), "model", "division",
 				c[0], c[1]).get();

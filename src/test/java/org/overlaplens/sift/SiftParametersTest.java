@@ -24,6 +24,7 @@ class SiftParametersTest {
 			if (f.getType() == double.class) f.setDouble(p, f.getDouble(p) + 0.25);
 			else if (f.getType() == int.class) f.setInt(p, f.getInt(p) - 1);
 			else if (f.getType() == boolean.class) f.setBoolean(p, !f.getBoolean(p));
+			else if (f.getType() == FeatureSource.class) f.set(p, FeatureSource.MPICBG);
 			else throw new AssertionError("the test does not know how to change " + f);
 		}
 		return p;
