@@ -165,44 +165,61 @@ public final class BenchFields {
 		return run(file, c, g, width, height, seed, dir, SECOND_RENDERER);
 	}
 
+	/** A rendered montage: its project file and the true field of its tiles (distorted -> undistorted pixels). */
+	static final class Montage {
+		final Path project;
+		final PointMap field;
+
+		Montage(final Path project, final PointMap field) {
+			this.project = project;
+			this.field = field;
+		}
+	}
+
+	/**
+	 * synth --distortion FILE#index, or {@link MontageRenderer} through the same field (see
+	 * {@link #SECOND_RENDERER}), into dir/montage; offset error 4 px. Also bench-peers' montages.
+	 */
+	static Montage montage(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
+		final int height, final long seed, final Path dir, final boolean secondRenderer) throws IOException
+	{
+		if (secondRenderer) {
+			// the tests' independent renderer (its own specimen, interpolation, noise, TIFF and project writer)
+			// through the same field; 2x2-10 as a plain 10% grid
+			final MontageRenderer.Options m = new MontageRenderer.Options();
+			m.tileWidth = width;
+			m.tileHeight = height;
+			m.columns = g.columns;
+			m.rows = g.rows;
+			m.overlap = g.overlap != null ? g.overlap : 0.1;
+			m.field = SynthPipeline.field(c.transform, width, height);
+			m.offsetError = 4;
+			m.seed = seed;
+			return new Montage(MontageRenderer.render(m, dir.resolve("montage")).project, m.field);
+		}
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("montage");
+		s.tile = width;
+		s.tileHeight = height;
+		s.columns = g.columns;
+		s.rows = g.rows;
+		s.overlap = g.overlap;
+		s.distortion = file + "#" + c.index;
+		s.offsetError = 4;
+		s.seed = seed;
+		s.threads = 1;
+		final SynthPipeline.Result r = SynthPipeline.run(s);
+		final MontageTruth truth = TruthFile.read(r.truthFile);
+		return new Montage(r.project, SynthPipeline.trueField(truth, r.truthFile));
+	}
+
 	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
 		final int height, final long seed, final Path dir, final boolean secondRenderer) throws IOException
 	{
 		try {
-			final Path project;
-			final PointMap field;
-			if (secondRenderer) {
-				// the tests' independent renderer (its own specimen, interpolation, noise, TIFF and project writer)
-				// through the same field; 2x2-10 as a plain 10% grid
-				final MontageRenderer.Options m = new MontageRenderer.Options();
-				m.tileWidth = width;
-				m.tileHeight = height;
-				m.columns = g.columns;
-				m.rows = g.rows;
-				m.overlap = g.overlap != null ? g.overlap : 0.1;
-				m.field = SynthPipeline.field(c.transform, width, height);
-				m.offsetError = 4;
-				m.seed = seed;
-				project = MontageRenderer.render(m, dir.resolve("montage")).project;
-				field = m.field;
-			}
-			else {
-				final SynthPipeline.Options s = new SynthPipeline.Options();
-				s.out = dir.resolve("montage");
-				s.tile = width;
-				s.tileHeight = height;
-				s.columns = g.columns;
-				s.rows = g.rows;
-				s.overlap = g.overlap;
-				s.distortion = file + "#" + c.index;
-				s.offsetError = 4;
-				s.seed = seed;
-				s.threads = 1;
-				final SynthPipeline.Result r = SynthPipeline.run(s);
-				final MontageTruth truth = TruthFile.read(r.truthFile);
-				field = SynthPipeline.trueField(truth, r.truthFile);
-				project = r.project;
-			}
+			final Montage montage = montage(file, c, g, width, height, seed, dir, secondRenderer);
+			final Path project = montage.project;
+			final PointMap field = montage.field;
 			final FieldError none = FieldError.of(identity(), field, width, height);
 			final Path out = dir.resolve("estimate");
 			final Accuracy.Run run = Accuracy.estimate(project, out, 1, "--model", "auto");
@@ -230,7 +247,7 @@ public final class BenchFields {
 		};
 	}
 
-	private static Map<?, ?> readJson(final Path file) throws IOException {
+	static Map<?, ?> readJson(final Path file) throws IOException {
 		try {
 			return (Map<?, ?>) Json.parse(new String(Files.readAllBytes(file), StandardCharsets.UTF_8));
 		}
