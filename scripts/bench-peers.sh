@@ -2,14 +2,16 @@
 # The published peer (issue 26 item 3): TrakEM2's own lens correction (lenscorrection.DistortionCorrectionTask.run,
 # the code behind TrakEM2's "Lens correction" on a selection, driven without its dialogs by
 # scripts/peers/TrakEM2LensCorrection.java in a child JVM on ../shared/trakem2's jars and the Maven Central
-# artifacts its README lists) against ours (estimate with its default model, and --model auto) on the same
+# artifacts its README lists) against ours (estimate with its default model, --model auto, and --features mpicbg:
+# mpicbg's SIFT with our matching and fit) on the same
 # montages: synth's radial ground truth (its default 2x2 and division model) and bench-fields' real-field
-# geometries (3x3 @ 20%, the report's 2x2 @ 10%; synth --distortion calibrations.json#N). Each correction is judged
+# geometries (3x3 @ 20%, the report's 2x2 @ 10%, and 3x3 @ 50%, nearer the calibration series TrakEM2's lens
+# correction was made for; synth --distortion calibrations.json#N). Each correction is judged
 # over the whole tile against the known field modulo an affine (bench-fields' FieldError, 41 x 41 grid); prints one
 # CSV line per correction and a markdown table (whole-tile rms / max px, wall / CPU seconds, one thread each).
-#   scripts/bench-peers.sh [cases=radial,3x3-20,2x2-10] [calibrations=2] [tile=1280x1080]
-#   MAX_OCTAVE=N  TrakEM2's SIFT size limit (default: TrakEM2's own default, 1024 px: it shrinks larger tiles)
-# Skips when ../shared/trakem2 is absent. Defaults (5 montages, 1280x1080) take about 10-15 min on 2 busy cores.
+#   scripts/bench-peers.sh [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]
+#   MAX_OCTAVE=N  TrakEM2's SIFT size limit (default: its own, printed in the note: 1600 px in ../shared's build)
+# Skips when ../shared/trakem2 is absent. Defaults (7 montages, 1280x1080) took 25 min on 2 cores at load 15-20 (the TrakEM2 runs most of it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JARS=../shared/trakem2/jars
@@ -26,7 +28,8 @@ for a in net/imagej/ij/1.54p/ij-1.54p gov/nist/math/jama/1.0.3/jama-1.0.3 net/im
 done
 mvn -B -o -q test-compile
 mvn -B -o -q dependency:build-classpath -Dmdep.includeScope=test -Dmdep.outputFile=target/bench-classpath.txt >/dev/null
-CP="target/classes:target/test-classes:$(cat target/bench-classpath.txt)"
+# mpicbg.jar also on ours: the row "ours --features mpicbg" (mpicbg's SIFT, then our matching and fit)
+CP="target/classes:target/test-classes:$(cat target/bench-classpath.txt):$JARS/mpicbg.jar"
 OPT=()
 if [ -n "${MAX_OCTAVE:-}" ]; then OPT=(-Dpeers.maxOctaveSize="$MAX_OCTAVE"); fi
 exec java -Xmx3g -Djava.awt.headless=true -Dpeers.classpath="$PEERCP" -Dpeers.java="$(command -v java)" \

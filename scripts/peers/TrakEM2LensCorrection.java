@@ -5,7 +5,7 @@
 // TrakEM2's defaults (those its dialogs show), the tiles "roughly in place", the first patch fixed, and prints
 // the NonLinearTransform it appended to the patches, its mapping at a few points (so the caller can check its
 // reading of the data string) and the wall and CPU seconds the task took (SIFT, matching, fit, applying with mipmaps).
-//   java -cp CP TrakEM2LensCorrection.java PROJECT.xml [THREADS=1] [MAX_OCTAVE_SIZE=1024 (TrakEM2's default)]
+//   java -cp CP TrakEM2LensCorrection.java PROJECT.xml [THREADS=1] [MAX_OCTAVE_SIZE (default: TrakEM2's own)]
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;

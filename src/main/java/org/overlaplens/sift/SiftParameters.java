@@ -39,8 +39,8 @@ public final class SiftParameters implements Cloneable, java.io.Serializable {
 	public static final boolean UPRIGHT = true;
 	/**
 	 * Whose SIFT runs: ours, or mpicbg's where it is on the classpath ({@link MpicbgSift}; Fiji ships it). Ours is
-	 * the default: on the SIFT benchmark's strips it found more correct matches, localised them as well and ran
-	 * faster (docs/benchmarks-peers.md).
+	 * the default: on the SIFT benchmark's shifted strips it found 18% more correct matches than mpicbg's, localised
+	 * them better (0.252 against 0.272 px rms) with a third of its CPU time (docs/benchmarks-peers.md).
 	 */
 	public FeatureSource features = FeatureSource.OVERLAPLENS;
 	/** Pixels read beyond a region of interest so filters near its border see real data. */

@@ -83,19 +83,22 @@ public final class SiftBenchmark {
 		System.out.printf("strips %d x %d, B = A shifted by (%.2f, %.2f) px, noise sd 0.03 each; window 10 px, t = 200%n", w,
 			h, SHIFT_X, SHIFT_Y);
 		System.out.println("| SIFT | features A / B | matches | correct (< 1 px) | rms error of correct, px | mean error " +
-			"x / y, px | seconds (strip A, 1 thread) |");
+			"x / y, px | wall / CPU s (strip A, 1 thread) |");
 		System.out.println("|---|---|---|---|---|---|---|");
-		for (final FeatureSource source : FeatureSource.values()) {
+		// ours as estimate runs it (upright), ours rotation-invariant (as mpicbg's always is), mpicbg's
+		for (final String label : new String[] { "overlaplens", "overlaplens --no-upright", "mpicbg" }) {
+			final FeatureSource source = label.equals("mpicbg") ? FeatureSource.MPICBG : FeatureSource.OVERLAPLENS;
 			if (source == FeatureSource.MPICBG && !MpicbgSift.available()) {
 				System.out.println("| mpicbg | skipped: " + MpicbgSift.ABSENT + " |");
 				continue;
 			}
 			final SiftParameters p = new SiftParameters();
 			p.features = source;
+			if (label.endsWith("--no-upright")) p.upright = false;
 			Sift.extract(a, w, h, null, p, 1); // JIT warm-up
-			final long t = System.nanoTime();
+			final long t = System.nanoTime(), cpu0 = processCpuNanos();
 			final List<Feature> fa = Sift.extract(a, w, h, null, p, 1);
-			final double sec = (System.nanoTime() - t) * 1e-9;
+			final double sec = (System.nanoTime() - t) * 1e-9, cpu = (processCpuNanos() - cpu0) * 1e-9;
 			final List<Feature> fb = Sift.extract(b, w, h, null, p, 1);
 			final WindowMatcher.Map shift = (x, y) -> new double[] { x + SHIFT_X, y + SHIFT_Y };
 			final List<int[]> pairs = WindowMatcher.match(fa, fb, shift, 10, 200);
@@ -109,9 +112,9 @@ public final class SiftBenchmark {
 				sx += e[0];
 				sy += e[1];
 			}
-			System.out.printf(java.util.Locale.ROOT, "| %s | %d / %d | %d | %d (%.1f%%) | %.3f | %+.3f / %+.3f | %.2f |%n",
-				source, fa.size(), fb.size(), pairs.size(), correct, 100.0 * correct / Math.max(1, pairs.size()), Math.sqrt(
-					s2 / Math.max(1, correct)), sx / Math.max(1, correct), sy / Math.max(1, correct), sec);
+			System.out.printf(java.util.Locale.ROOT, "| %s | %d / %d | %d | %d (%.1f%%) | %.3f | %+.3f / %+.3f | %.2f / %.2f |%n",
+				label, fa.size(), fb.size(), pairs.size(), correct, 100.0 * correct / Math.max(1, pairs.size()), Math.sqrt(
+					s2 / Math.max(1, correct)), sx / Math.max(1, correct), sy / Math.max(1, correct), sec, cpu);
 		}
 	}
 

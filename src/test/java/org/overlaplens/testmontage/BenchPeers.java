@@ -24,14 +24,15 @@ import org.overlaplens.trakem2.NonLinearTransform;
  * Benchmark (not a unit test), run by scripts/bench-peers.sh (issue 26 item 3): TrakEM2's own lens correction
  * ({@code lenscorrection.DistortionCorrectionTask.run}, driven headless by scripts/peers/TrakEM2LensCorrection.java
  * in a child JVM on ../shared/trakem2's class path) against ours ({@code estimate} with its default model and with
- * {@code --model auto}) on the same montages: synth's radial ground truth (its default division model, 2x2) and
- * the real-field geometries of bench-fields (3x3 @ 20%, the report's 2x2 @ 10%, through real TEMCA calibrations).
+ * {@code --model auto}, and with {@code --features mpicbg} where mpicbg is on the class path) on the same montages: synth's radial ground truth (its default division model, 2x2) and
+ * the real-field geometries of bench-fields (3x3 @ 20%, the report's 2x2 @ 10%, and 3x3 @ 50%, nearer the
+ * calibration series TrakEM2's lens correction was made for; through real TEMCA calibrations).
  * Every correction is judged as bench-fields judges (its {@link FieldError}: over the whole tile, 41 x 41 grid,
  * modulo the least-squares affine, against the known field); times are wall and process CPU seconds, one thread.
  * <p>
- * Args: [cases=radial,3x3-20,2x2-10] [calibrations=2] [tile=1280x1080]. System properties: peers.classpath (the
- * child's class path, required), peers.source (the driver's source), peers.java (the java launcher),
- * peers.maxOctaveSize (TrakEM2's SIFT size limit; default: its own, 1024).
+ * Args: [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]. System properties:
+ * peers.classpath (the child's class path, required), peers.source (the driver's source), peers.java (the java launcher),
+ * peers.maxOctaveSize (TrakEM2's SIFT size limit; default: its own, 1600 px in ../shared's build).
  */
 public final class BenchPeers {
 
@@ -54,7 +55,7 @@ public final class BenchPeers {
 	}
 
 	public static void main(final String[] args) throws Exception {
-		final List<String> cases = Arrays.asList((args.length > 0 ? args[0] : "radial,3x3-20,2x2-10").split(","));
+		final List<String> cases = Arrays.asList((args.length > 0 ? args[0] : "radial,3x3-20,2x2-10,3x3-50").split(","));
 		final int count = args.length > 1 ? Integer.parseInt(args[1]) : 2;
 		final String[] size = (args.length > 2 ? args[2] : "1280x1080").split("x");
 		final int width = Integer.parseInt(size[0]), height = size.length > 1 ? Integer.parseInt(size[1]) : width;
@@ -67,7 +68,7 @@ public final class BenchPeers {
 		final List<LensCalibrationFile.Calibration> calibrations = Files.isRegularFile(file) ? BenchFields.distinct(
 			LensCalibrationFile.read(file)) : new ArrayList<>();
 		System.out.printf(Locale.ROOT, "# %dx%d px tiles, offset error 4 px, seed 1; ours: estimate --threads 1 (default " +
-			"model, and --model auto); TrakEM2: DistortionCorrectionTask.run, its defaults, tiles in place, 1 SIFT thread; " +
+			"model, --model auto, and --features mpicbg where mpicbg is on the class path); TrakEM2: DistortionCorrectionTask.run, its defaults, tiles in place, 1 SIFT thread; " +
 			"%d cores, load %s%n", width, height, Runtime.getRuntime().availableProcessors(), load());
 		System.out.println("case,calibration,who,rms_px,max_px,wall_s,cpu_s,note");
 		final List<String[]> rows = new ArrayList<>();
@@ -88,6 +89,8 @@ public final class BenchPeers {
 					scores.add(new Score("none", FieldError.of(BenchFields.identity(), m.field, width, height), 0, 0, ""));
 					scores.add(ours(m, dir.resolve("ours"), width, height, "ours (default model)"));
 					scores.add(ours(m, dir.resolve("auto"), width, height, "ours --model auto", "--model", "auto"));
+					if (org.overlaplens.sift.MpicbgSift.available()) scores.add(ours(m, dir.resolve("mpicbg"), width, height,
+						"ours --features mpicbg", "--features", "mpicbg"));
 					scores.add(trakem2(m, cp, width, height));
 					for (final Score s : scores) {
 						System.out.printf(Locale.ROOT, "%s,%s,%s,%s,%s,%.1f,%.1f,\"%s\"%n", name, label, s.who, s.error == null ?
