@@ -10,6 +10,7 @@
 # over the whole tile against the known field modulo an affine (bench-fields' FieldError, 41 x 41 grid); prints one
 # CSV line per correction and a markdown table (whole-tile rms / max px, wall / CPU seconds, one thread each).
 #   scripts/bench-peers.sh [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]
+#   TRAKEM2=false  our rows only (e.g. ours against ours --features mpicbg without the slow TrakEM2 runs)
 #   MAX_OCTAVE=N  TrakEM2's SIFT size limit (default: its own, printed in the note: 1600 px in ../shared's build)
 # Skips when ../shared/trakem2 is absent. Defaults (7 montages, 1280x1080) took 25 min on 2 cores at load 15-20 (the TrakEM2 runs most of it).
 set -euo pipefail
@@ -30,7 +31,7 @@ mvn -B -o -q test-compile
 mvn -B -o -q dependency:build-classpath -Dmdep.includeScope=test -Dmdep.outputFile=target/bench-classpath.txt >/dev/null
 # mpicbg.jar also on ours: the row "ours --features mpicbg" (mpicbg's SIFT, then our matching and fit)
 CP="target/classes:target/test-classes:$(cat target/bench-classpath.txt):$JARS/mpicbg.jar"
-OPT=()
-if [ -n "${MAX_OCTAVE:-}" ]; then OPT=(-Dpeers.maxOctaveSize="$MAX_OCTAVE"); fi
+OPT=(-Dpeers.trakem2="${TRAKEM2:-true}")
+if [ -n "${MAX_OCTAVE:-}" ]; then OPT+=(-Dpeers.maxOctaveSize="$MAX_OCTAVE"); fi
 exec java -Xmx3g -Djava.awt.headless=true -Dpeers.classpath="$PEERCP" -Dpeers.java="$(command -v java)" \
 	-Dpeers.source=scripts/peers/TrakEM2LensCorrection.java "${OPT[@]}" -cp "$CP" org.overlaplens.testmontage.BenchPeers "$@"

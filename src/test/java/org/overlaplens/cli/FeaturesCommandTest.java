@@ -80,4 +80,22 @@ class FeaturesCommandTest {
 		assertEquals(1, run(out, err3, "features", dir.resolve("missing.tif").toString(), "--out", "x.csv"));
 		assertTrue(err3.toString().contains("missing.tif"), err3.toString());
 	}
+
+	/** --features mpicbg: refused in one line without mpicbg; with it (../shared's jar), mpicbg's features. */
+	@Test
+	void featuresMpicbg() throws Exception {
+		final Path img = image(), csv = dir.resolve("m.csv");
+		final StringWriter out = new StringWriter(), err = new StringWriter();
+		assertEquals(1, run(out, err, "features", img.toString(), "--features", "mpicbg", "--out", csv.toString()));
+		assertTrue(err.toString().contains("--features mpicbg: mpicbg is not on the classpath"), err.toString());
+		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
+		assertFalse(Files.exists(csv));
+		final StringWriter err2 = new StringWriter();
+		assertEquals(0, (int) org.overlaplens.sift.MpicbgSiftTest.withMpicbg(() -> run(out, err2, "features", img
+			.toString(), "--features", "mpicbg", "--out", csv.toString())), err2.toString());
+		final List<Feature> f = FeaturesCsv.read(csv);
+		assertFalse(f.isEmpty());
+		// mpicbg always assigns orientations (ours are upright by default)
+		assertTrue(f.stream().anyMatch(g -> g.orientation != 0));
+	}
 }

@@ -32,7 +32,8 @@ import org.overlaplens.trakem2.NonLinearTransform;
  * <p>
  * Args: [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]. System properties:
  * peers.classpath (the child's class path, required), peers.source (the driver's source), peers.java (the java launcher),
- * peers.maxOctaveSize (TrakEM2's SIFT size limit; default: its own, 1600 px in ../shared's build).
+ * peers.trakem2=false (our rows only), peers.maxOctaveSize (TrakEM2's SIFT size limit; default: its own, 1600 px
+ * in ../shared's build).
  */
 public final class BenchPeers {
 
@@ -91,7 +92,7 @@ public final class BenchPeers {
 					scores.add(ours(m, dir.resolve("auto"), width, height, "ours --model auto", "--model", "auto"));
 					if (org.overlaplens.sift.MpicbgSift.available()) scores.add(ours(m, dir.resolve("mpicbg"), width, height,
 						"ours --features mpicbg", "--features", "mpicbg"));
-					scores.add(trakem2(m, cp, width, height));
+					if (!"false".equals(System.getProperty("peers.trakem2"))) scores.add(trakem2(m, cp, width, height));
 					for (final Score s : scores) {
 						System.out.printf(Locale.ROOT, "%s,%s,%s,%s,%s,%.1f,%.1f,\"%s\"%n", name, label, s.who, s.error == null ?
 							"" : String.format(Locale.ROOT, "%.3f", s.error.rms), s.error == null ? "" : String.format(Locale.ROOT,
