@@ -24,7 +24,7 @@ import org.overlaplens.trakem2.NonLinearTransform;
  * Benchmark (not a unit test), run by scripts/bench-peers.sh (issue 26 item 3): TrakEM2's own lens correction
  * ({@code lenscorrection.DistortionCorrectionTask.run}, driven headless by scripts/peers/TrakEM2LensCorrection.java
  * in a child JVM on ../shared/trakem2's class path) against ours ({@code estimate} with its default model and with
- * {@code --model auto}, and with {@code --features mpicbg} where mpicbg is on the class path) on the same montages: synth's radial ground truth (its default division model, 2x2) and
+ * {@code --model auto}, and both with {@code --features mpicbg} where mpicbg is on the class path) on the same montages: synth's radial ground truth (its default division model, 2x2) and
  * the real-field geometries of bench-fields (3x3 @ 20%, the report's 2x2 @ 10%, and 3x3 @ 50%, nearer the
  * calibration series TrakEM2's lens correction was made for; through real TEMCA calibrations).
  * Every correction is judged as bench-fields judges (its {@link FieldError}: over the whole tile, 41 x 41 grid,
@@ -90,8 +90,12 @@ public final class BenchPeers {
 					scores.add(new Score("none", FieldError.of(BenchFields.identity(), m.field, width, height), 0, 0, ""));
 					scores.add(ours(m, dir.resolve("ours"), width, height, "ours (default model)"));
 					scores.add(ours(m, dir.resolve("auto"), width, height, "ours --model auto", "--model", "auto"));
-					if (org.overlaplens.sift.MpicbgSift.available()) scores.add(ours(m, dir.resolve("mpicbg"), width, height,
-						"ours --features mpicbg", "--features", "mpicbg"));
+					if (org.overlaplens.sift.MpicbgSift.available()) {
+						scores.add(ours(m, dir.resolve("mpicbg"), width, height, "ours --features mpicbg", "--features",
+							"mpicbg"));
+						scores.add(ours(m, dir.resolve("auto-mpicbg"), width, height, "ours --model auto --features mpicbg",
+							"--model", "auto", "--features", "mpicbg"));
+					}
 					if (!"false".equals(System.getProperty("peers.trakem2"))) scores.add(trakem2(m, cp, width, height));
 					for (final Score s : scores) {
 						System.out.printf(Locale.ROOT, "%s,%s,%s,%s,%s,%.1f,%.1f,\"%s\"%n", name, label, s.who, s.error == null ?
