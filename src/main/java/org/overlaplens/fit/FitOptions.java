@@ -63,6 +63,12 @@ public final class FitOptions implements Cloneable {
 			"not " + degree);
 		if (model == ModelChoice.SMOOTH && objective != Objective.REPROJECTION) throw OverlapLensException.badOption(
 			"--model smooth needs the reprojection objective, not --objective " + objective);
+		// found before any work, not by the fit after SIFT (issue 27)
+		if (objective == Objective.PAPER && (model == ModelChoice.AUTO || tileModelAuto))
+			throw OverlapLensException.badOption((model == ModelChoice.AUTO ? "--model auto" : "--tile-model auto") +
+				" needs the reprojection objective");
+		if (objective == Objective.PAPER && model != ModelChoice.DIVISION) throw OverlapLensException.badOption(
+			"--objective paper fits the division model only (eq. 1-2), not --model " + model);
 		if (folds < 2 || folds > MAX_FOLDS)
 			throw OverlapLensException.badOption("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}

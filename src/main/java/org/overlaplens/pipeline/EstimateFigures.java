@@ -145,8 +145,8 @@ final class EstimateFigures {
 		return encoded.computeIfAbsent(file, f -> Png.encode(images.get(f)));
 	}
 
-	void writeAll(final Path dir) {
-		for (final String file : images.keySet()) AtomicFiles.writeBytes(dir.resolve(file), png(file));
+	void writeAll(final OutputFolder folder) {
+		for (final String file : images.keySet()) AtomicFiles.writeBytes(folder.path(file), png(file));
 	}
 
 	/** The distortion centre where the model has one, else the tile middle. */

@@ -11,7 +11,6 @@ import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
-import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 import org.overlaplens.util.Json;
 
 /**
@@ -27,9 +26,6 @@ final class EstimateOutputs {
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
 		"correction_field.png", "sweep.png", "render_transform.json", "correction_magnitude.png",
 		"correction_uncertainty.png" };
-
-	/** What a failed run must not leave behind. */
-	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json" };
 
 	private EstimateOutputs() {}
 
@@ -56,7 +52,7 @@ final class EstimateOutputs {
 		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
 		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
 			layer.analysis, layer.sweep, o);
-		figures.writeAll(out);
+		figures.writeAll(folder);
 		if (layer.analysis.patches != null) {
 			AnalysisCsv.writePatchStatistics(folder.path("patch_stats.csv"), layer.analysis.patches);
 			AnalysisCsv.writeBandRegression(folder.path("band_regression.csv"), layer.analysis.bands);
@@ -66,8 +62,7 @@ final class EstimateOutputs {
 		folder.writeString("report.html", EstimateReport.html(o, project, layer.patches, result, layer.fit,
 			layer.analysis, layer.sweep, figures, tables, applied));
 		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
-		folder.createdFolder(applied.mipmapsFolder, TrakEM2ProjectWriter.createMipmapsFolder(folder.path(
-			"corrected.xml"), applied.mipmapsFolder));
+		if (applied.mipmapsFolder != null) folder.createdFolder(applied.mipmapsFolder);
 		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
 		folder.moveIntoPlace(pending, "corrected.xml");
 		folder.delete("error.txt");
@@ -75,7 +70,7 @@ final class EstimateOutputs {
 		timer.stop();
 		timer.background("checksums", checksums.seconds());
 		folder.writeString("run.json", Json.write(timer.toJson(o.threads)));
-		progress.stage("done", "wrote " + folder.path("result.json") + ", corrected.xml (" + applied.corrected.size() +
+		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html");
 		return new EstimateResult(out, layer.fit, result, figures.images, tables);
 	}

@@ -65,8 +65,8 @@ public final class EstimatePipeline {
 		// a project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything
 		OutputFolder.refuseBeingAnOutput(o.project, o.outDir, "estimate", OUTPUTS);
 		// replaces only what an earlier run wrote and nobody changed since; refuses before writing anything
+		// (and locks it: a second run into it is refused here); the earlier outputs change only when this run succeeds
 		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", OUTPUTS);
-		folder.prepare();
 		try {
 			// a stop request (Fiji's cancel) ends the run between stages or inside the SIFT and fit loops
 			final EstimateResult r = org.overlaplens.util.Cancellation.during(progress::cancelled, () -> estimate(folder));
@@ -74,10 +74,12 @@ public final class EstimatePipeline {
 			return r;
 		}
 		catch (final RuntimeException | Error e) {
-			// no result.json or corrected.xml from a failed run; say why in a clearly named file
-			folder.failed("estimate failed: " + (e instanceof OverlapLensException ? e.getMessage() : e.toString()),
-				EstimateOutputs.NOT_AFTER_A_FAILURE);
+			// the earlier outputs stay as they were; a run that got to work says why in a clearly named file
+			folder.failed("estimate failed: " + (e instanceof OverlapLensException ? e.getMessage() : e.toString()));
 			throw e;
+		}
+		finally {
+			folder.close();
 		}
 	}
 

@@ -46,53 +46,61 @@ public final class FitPipeline {
 		}
 		// replaces only what an earlier fit wrote there and nobody changed since
 		final OutputFolder folder = OutputFolder.open(outDir, "fit", java.util.Arrays.asList(OUTPUT_NAMES));
-		folder.refuseInput(matchesCsv, "input MATCHES.csv");
-		final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
-		if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
-		checkInside(matches, width, height, matchesCsv);
-		final String fixed = matches.get(0).tileA;
-		final TileSet tiles;
-		final LensFit fit;
 		try {
-			final Map<String, double[]> offsets = initialOffsets(matches, fixed);
-			if (options.folds > matches.size()) throw OverlapLensException.badOption("--folds " + options.folds +
-				" is more than the " + matches.size() + " matches of " + matchesCsv + "; use fewer folds");
-			final Map<String, int[]> sizes = new LinkedHashMap<>();
-			for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
-			tiles = new TileSet(sizes, offsets, fixed);
-			fit = tiles.fit(matches, options);
-		}
-		catch (final OverlapLensException e) {
-			// what the data cannot support is a problem of the file: say which
-			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
-			throw OverlapLensException.inFile(e.kind(), matchesCsv, e.getMessage());
-		}
-		// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
-		final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
-		List<OffsetSweep.Row> rows = null;
-		if (dxs != null) {
-			final MeanDistanceObjective base = tiles.sweepObjective(matches, options);
-			rows = OffsetSweep.run(base, 1, dxs, dys);
-			// as estimate: a best cell that ran off is never reported without saying so (console and result.json)
-			final String ranOff = OffsetSweep.ranOffWarning(rows, width, height);
-			if (ranOff != null) fit.warnings.add(ranOff);
-		}
-		final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
-		// everything computed: only now does the earlier run's output go
-		folder.removeEarlierOutputs();
-		try {
-			if (rows != null) {
-				AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
-				Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
-					fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height));
+			folder.refuseInput(matchesCsv, "input MATCHES.csv");
+			final List<PointMatch> matches = MatchesCsv.read(matchesCsv);
+			if (matches.isEmpty()) throw OverlapLensException.inFile(matchesCsv, "no matches");
+			checkInside(matches, width, height, matchesCsv);
+			final String fixed = matches.get(0).tileA;
+			final TileSet tiles;
+			final LensFit fit;
+			try {
+				final Map<String, double[]> offsets = initialOffsets(matches, fixed);
+				if (options.folds > matches.size()) throw OverlapLensException.badOption("--folds " + options.folds +
+					" is more than the " + matches.size() + " matches of " + matchesCsv + "; use fewer folds");
+				final Map<String, int[]> sizes = new LinkedHashMap<>();
+				for (final String id : offsets.keySet()) sizes.put(id, new int[] { width, height });
+				tiles = new TileSet(sizes, offsets, fixed);
+				fit = tiles.fit(matches, options);
 			}
-			RenderTransformJson.write(folder.path("render_transform.json"), nlt);
-			folder.writeString("result.json", result);
+			catch (final OverlapLensException e) {
+				// what the data cannot support is a problem of the file: say which
+				if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
+				throw OverlapLensException.inFile(e.kind(), matchesCsv, e.getMessage());
+			}
+			// the same TrakEM2 transform estimate writes, so apply and the Groovy script can use this result
+			final NonLinearTransformFit.Result nlt = NonLinearTransformFit.fit(fit.model, width, height, options.degree);
+			List<OffsetSweep.Row> rows = null;
+			if (dxs != null) {
+				final MeanDistanceObjective base = tiles.sweepObjective(matches, options);
+				rows = OffsetSweep.run(base, 1, dxs, dys);
+				// as estimate: a best cell that ran off is never reported without saying so (console and result.json)
+				final String ranOff = OffsetSweep.ranOffWarning(rows, width, height);
+				if (ranOff != null) fit.warnings.add(ranOff);
+			}
+			final String result = Json.write(ResultJson.build(fit, NonLinearTransformJson.of(nlt)));
+			// everything computed: only now is the folder made; the earlier outputs go once the new ones are in place
+			folder.removeEarlierOutputs();
+			try {
+				if (rows != null) {
+					AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
+					Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
+						fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height));
+				}
+				RenderTransformJson.write(folder.path("render_transform.json"), nlt);
+				folder.writeString("result.json", result);
+				folder.record();
+			}
+			catch (final RuntimeException | Error e) {
+				// the earlier outputs stay as they were
+				folder.failed("fit failed");
+				throw e;
+			}
+			return fit;
 		}
 		finally {
-			folder.record();
+			folder.close();
 		}
-		return fit;
 	}
 
 	/** Files fit writes into its folder. */

@@ -322,7 +322,7 @@ class EstimateCommandTest {
 	}
 
 	@Test
-	void aFailedRunRemovesAnEarlierResult() throws Exception {
+	void aRejectedReRunLeavesTheFolderByteIdentical() throws Exception {
 		final Path out = dir.resolve("o");
 		final Outcome ok = run("estimate", project.toString(), "--out", out.toString(), "--threads", "1");
 		assertEquals(0, ok.rc);
@@ -335,11 +335,38 @@ class EstimateCommandTest {
 		final Map<String, Object> verdict = (Map<String, Object>) ((Map<String, Object>) Json.parse(
 			new String(Files.readAllBytes(out.resolve("result.json")), StandardCharsets.UTF_8))).get("verdict");
 		assertTrue(last.startsWith("verdict: " + verdict.get("decision") + " ("), ok.out);
-		final Outcome r = run("estimate", project.toString(), "--out", out.toString(), "--layer", "3");
-		assertEquals(1, r.rc);
-		assertFalse(Files.exists(out.resolve("result.json")));
-		assertFalse(Files.exists(out.resolve("corrected.xml")));
-		assertTrue(new String(Files.readAllBytes(out.resolve("error.txt")), StandardCharsets.UTF_8).contains("z=3"));
+		// issue 27: each of these was refused only after the earlier outputs were deleted
+		final Map<String, byte[]> before = outputs(out);
+		for (final String[] bad : new String[][] { { "--layer", "3" }, { "--offset-tolerance=600" },
+			{ "--analysis-window=600" }, { "--layer=7" }, { "--tiles=oid:99" }, { "--objective", "paper", "--model",
+				"polynomial" } })
+		{
+			final String[] args = new String[4 + bad.length];
+			args[0] = "estimate";
+			args[1] = project.toString();
+			args[2] = "--out";
+			args[3] = out.toString();
+			System.arraycopy(bad, 0, args, 4, bad.length);
+			final Outcome r = run(args);
+			assertEquals(1, r.rc, String.join(" ", bad));
+			assertEquals(1, r.err.trim().split("\n").length, r.err);
+			final Map<String, byte[]> after = outputs(out);
+			assertEquals(before.keySet(), after.keySet(), String.join(" ", bad));
+			for (final String f : before.keySet()) assertArrayEquals(before.get(f), after.get(f), f + " after " + String
+				.join(" ", bad));
+		}
+	}
+
+	/** Every file of an output folder but its lock, with its bytes (mipmaps folders as empty entries). */
+	static Map<String, byte[]> outputs(final Path folder) throws IOException {
+		final Map<String, byte[]> m = new TreeMap<>();
+		try (Stream<Path> s = Files.walk(folder)) {
+			for (final Path p : (Iterable<Path>) s::iterator) {
+				if (p.getFileName().toString().equals(".overlaplens-lock")) continue;
+				m.put(folder.relativize(p).toString(), Files.isRegularFile(p) ? Files.readAllBytes(p) : new byte[0]);
+			}
+		}
+		return m;
 	}
 
 	@Test

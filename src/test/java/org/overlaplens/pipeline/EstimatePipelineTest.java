@@ -2,6 +2,7 @@ package org.overlaplens.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -12,6 +13,7 @@ import java.util.Map;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
@@ -162,23 +164,53 @@ class EstimatePipelineTest {
 		assertFalse(Files.exists(o.outDir.resolve("sweep.png")), "stale sweep.png removed");
 	}
 
+	/**
+	 * issue 27: a re-run refused after reading the project (--tiles out of range) changes nothing; one that fails
+	 * after it started its work (stopped during SIFT) leaves every earlier output byte-identical and says why in
+	 * error.txt; the next run replaces both.
+	 */
 	@Test
-	void aFailedRunLeavesNoResult() throws Exception {
+	void aFailedRunLeavesTheEarlierOutputs() throws Exception {
 		final EstimateOptions o = options("failed");
 		new EstimatePipeline(options("failed"), Progress.NONE).run();
-		assertTrue(Files.exists(o.outDir.resolve("result.json")));
-		assertTrue(Files.exists(o.outDir.resolve("render_transform.json")));
+		final Map<String, String> before = OutputFolderTest.hashes(o.outDir);
+		assertTrue(before.containsKey("result.json") && before.containsKey("render_transform.json"), before.toString());
 		o.tiles = new int[] { 0, 9 };
-		try {
-			new EstimatePipeline(o, Progress.NONE).run();
-		}
-		catch (final org.overlaplens.OverlapLensException e) {
-			assertTrue(e.getMessage().contains("--tiles index 9 is out of range"), e.getMessage());
-		}
-		assertFalse(Files.exists(o.outDir.resolve("result.json")), "the earlier result does not pass for this run's");
-		assertFalse(Files.exists(o.outDir.resolve("corrected.xml")));
-		assertFalse(Files.exists(o.outDir.resolve("render_transform.json")), "nor the earlier render transform spec");
-		assertTrue(new String(Files.readAllBytes(o.outDir.resolve("error.txt")), "UTF-8").contains("out of range"));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> new EstimatePipeline(o,
+			Progress.NONE).run());
+		assertTrue(e.getMessage().contains("--tiles index 9 is out of range"), e.getMessage());
+		assertEquals(before, OutputFolderTest.hashes(o.outDir), "refused before the folder is touched");
+		o.tiles = null;
+		final Progress stop = new Progress() {
+
+			boolean started;
+
+			@Override
+			public void stage(final String stage, final String message) {
+				if (stage.equals("features")) started = true;
+			}
+
+			@Override
+			public boolean cancelled() {
+				return started;
+			}
+		};
+		final OverlapLensException c = assertThrows(OverlapLensException.class, () -> new EstimatePipeline(o, stop)
+			.run());
+		assertEquals(OverlapLensException.Kind.CANCELLED, c.kind());
+		final Map<String, String> after = OutputFolderTest.hashes(o.outDir);
+		assertTrue(new String(Files.readAllBytes(o.outDir.resolve("error.txt")), "UTF-8").startsWith("estimate failed: "));
+		after.remove("error.txt");
+		after.remove(OutputFolder.MANIFEST);
+		before.remove(OutputFolder.MANIFEST);
+		assertEquals(before, after, "every earlier output byte-identical");
+		new EstimatePipeline(o, Progress.NONE).run();
+		assertFalse(Files.exists(o.outDir.resolve("error.txt")));
+		final Map<String, String> again = OutputFolderTest.hashes(o.outDir);
+		again.remove(OutputFolder.MANIFEST);
+		again.remove("run.json");
+		before.remove("run.json");
+		assertEquals(before, again, "the same run again: the same outputs");
 	}
 
 	@Test
