@@ -357,6 +357,75 @@ class EstimateCommandTest {
 		}
 	}
 
+	/**
+	 * issue 27: a re-run into a folder, in a child JVM killed with destroyForcibly (kill -9) at three moments - as
+	 * soon as it holds the folder's lock (a second run started then is refused naming the folder and the child's
+	 * pid), when its first staged output appears, and when its staged corrected.xml appears - leaves the earlier
+	 * outputs byte-identical (or, had it reached its commit, its own complete ones), and the next run succeeds
+	 * without "has changed since" and without the killed run's staged files.
+	 */
+	@Test
+	void aKilledReRunLeavesTheEarlierOutputsAndTheNextRunSucceeds() throws Exception {
+		final Path out = dir.resolve("killed");
+		final String[] earlier = { "estimate", project.toString(), "--out", out.toString(), "--threads", "1",
+			"--model", "division" };
+		for (int moment = 0; moment < 3; moment++) {
+			assertEquals(0, run(earlier).rc, "moment " + moment + ": the run after a killed one");
+			final Map<String, byte[]> before = outputs(out);
+			final Path log = dir.resolve("child-" + moment + ".log");
+			final Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+				"-cp", System.getProperty("java.class.path"), "-Djava.awt.headless=true", Main.class.getName(), "estimate",
+				project.toString(), "--out", out.toString(), "--threads", "1").redirectErrorStream(true).redirectOutput(log
+					.toFile()).start();
+			try {
+				final String me = String.valueOf(child.pid());
+				final long deadline = System.nanoTime() + 120_000_000_000L;
+				while (true) {
+					assertTrue(child.isAlive(), "the child ended before moment " + moment + ": " + new String(Files
+						.readAllBytes(log), StandardCharsets.UTF_8));
+					assertTrue(System.nanoTime() < deadline, "moment " + moment + " never came");
+					final boolean locked = Files.exists(out.resolve(".overlaplens-lock")) && new String(Files.readAllBytes(
+						out.resolve(".overlaplens-lock")), StandardCharsets.US_ASCII).trim().equals(me);
+					final boolean staged = staged(out, me, null), xml = staged(out, me, "corrected.xml");
+					if (moment == 0 && locked || moment == 1 && staged || moment == 2 && xml) break;
+					Thread.sleep(moment == 0 ? 5 : 1);
+				}
+				if (moment == 0) {
+					// two runs into one folder: the second refuses in one line naming the folder and the other pid
+					final Outcome second = run("estimate", project.toString(), "--out", out.toString());
+					assertEquals(1, second.rc);
+					assertEquals("overlap-lens estimate: " + out + ": another overlap-lens run (pid " + me + ") is writing into this folder; wait for " +
+						"it to end or choose another --out for this estimate", second.err.trim());
+				}
+			}
+			finally {
+				child.destroyForcibly().waitFor();
+			}
+			final Map<String, byte[]> after = outputs(out);
+			after.keySet().removeIf(n -> n.endsWith(".tmp") || n.equals(".overlaplens-commit.json"));
+			if (!Files.exists(out.resolve(".overlaplens-commit.json"))) {
+				assertEquals(before.keySet(), after.keySet(), "moment " + moment);
+				for (final String f : before.keySet()) assertArrayEquals(before.get(f), after.get(f), f + " at moment " +
+					moment);
+			}
+		}
+		assertEquals(0, run(earlier).rc);
+		try (Stream<Path> s = Files.list(out)) {
+			assertFalse(s.anyMatch(p -> p.getFileName().toString().endsWith(".tmp")), "no staged file left");
+		}
+	}
+
+	/** Whether the child {@code pid} has a staged output (named {@code name}, or any). */
+	private static boolean staged(final Path out, final String pid, final String name) throws IOException {
+		try (Stream<Path> s = Files.list(out)) {
+			return s.map(p -> p.getFileName().toString()).anyMatch(n -> n.endsWith(".overlaplens-" + pid + "-staged.tmp") &&
+				(name == null || n.equals("." + name + ".overlaplens-" + pid + "-staged.tmp")));
+		}
+		catch (final java.nio.file.NoSuchFileException e) {
+			return false;
+		}
+	}
+
 	/** Every file of an output folder but its lock, with its bytes (mipmaps folders as empty entries). */
 	static Map<String, byte[]> outputs(final Path folder) throws IOException {
 		final Map<String, byte[]> m = new TreeMap<>();
