@@ -52,6 +52,11 @@ public final class ApplyCommand implements Callable<Integer> {
 		"model, layer-Z/result.json beside it; every other layer the pooled one.")
 	boolean perLayer;
 
+	@Option(names = "--allow-differing-layers", description = "RESULT.json is a pooled result whose \"layers_differing\" " +
+		"names layers of PROJECT.xml: put the pooled model on them anyway (refused otherwise; --per-layer gives them " +
+		"their own).")
+	boolean allowDifferingLayers;
+
 	@Option(names = "--degree", paramLabel = "D",
 		description = "Degree of the NonLinearTransform fitted to the model (default: ${DEFAULT-VALUE}).")
 	int degree = new FitOptions().degree;
@@ -64,6 +69,7 @@ public final class ApplyCommand implements Callable<Integer> {
 		o.replace = replace;
 		o.append = append;
 		o.perLayer = perLayer;
+		o.allowDifferingLayers = allowDifferingLayers;
 		ApplyPipeline.run(project, model, out, forceSize, degree, o, Progress.lines(log));
 		return 0;
 	}

@@ -51,6 +51,11 @@ public final class UndistortCommand implements Callable<Integer> {
 	@Option(names = "--force", description = "Replace corrected tiles or the project/specs that exist already in DIR (never an input).")
 	boolean force;
 
+	@Option(names = "--allow-differing-layers", description = "RESULT.json is a pooled result whose \"layers_differing\" " +
+		"names layers of the input: put the pooled model on them anyway (refused otherwise; use the layer's own " +
+		"layer-Z/result.json).")
+	boolean allowDifferingLayers;
+
 	@Override
 	public Integer call() {
 		final StripResampler.Interpolation ip;
@@ -61,7 +66,8 @@ public final class UndistortCommand implements Callable<Integer> {
 				interpolation + "'");
 		}
 		final PrintWriter log = spec.commandLine().getOut();
-		UndistortPipeline.run(input, model, out, ip, CommonOptions.threads(threads), force, Progress.lines(log));
+		UndistortPipeline.run(input, model, out, ip, CommonOptions.threads(threads), force,
+			allowDifferingLayers, Progress.lines(log));
 		return 0;
 	}
 }

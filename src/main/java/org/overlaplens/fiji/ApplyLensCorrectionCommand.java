@@ -45,6 +45,16 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 		"from the model's tile size too (the polynomial extrapolates there).")
 	private boolean forceSize = false;
 
+	@Parameter(label = "Each differing layer its own model", description = "The model is the pooled result.json " +
+		"of estimate --all-layers: the layers its \"layers_differing\" names get their own model, " +
+		"layer-Z/result.json beside it; every other layer the pooled one.")
+	private boolean perLayer = false;
+
+	@Parameter(label = "Pooled model on differing layers too", description = "The model is a pooled result.json " +
+		"whose \"layers_differing\" names layers of the project: put the pooled model on them anyway (refused " +
+		"otherwise).")
+	private boolean allowDifferingLayers = false;
+
 	@Parameter(label = "Degree of the NonLinearTransform", min = "1", max = "12", description = "Polynomial degree " +
 		"of the correction written to TrakEM2.")
 	private int degree = new FitOptions().degree;
@@ -66,6 +76,8 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 		final ApplyPipeline.Options o = new ApplyPipeline.Options();
 		o.replace = replace;
 		o.append = append;
+		o.perLayer = perLayer;
+		o.allowDifferingLayers = allowDifferingLayers;
 		o.force = false; // never overwrite from Fiji: choose a new file
 		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), out.toPath(), forceSize,
 			degree, o, progress());

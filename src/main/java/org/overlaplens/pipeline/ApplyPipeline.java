@@ -45,6 +45,11 @@ public final class ApplyPipeline {
 		 * "layers_differing" get their own model from DIR/layer-Z/result.json ({@link PerLayerModels}).
 		 */
 		public boolean perLayer;
+		/**
+		 * {@code --allow-differing-layers}: put a pooled model on the layers its "layers_differing" names (refused
+		 * otherwise, {@link PerLayerModels#refuseDiffering}).
+		 */
+		public boolean allowDifferingLayers;
 		/** Create the corrected project's mipmaps folder beside it (estimate does this itself, at the end). */
 		boolean createMipmaps = true;
 	}
@@ -99,6 +104,8 @@ public final class ApplyPipeline {
 		TrakEM2ProjectWriter.refuseInput(project, renderSpec);
 		AtomicFiles.refuseInput(resultJson, renderSpec, "--model file");
 		final TrakEM2Project p = TrakEM2ProjectReader.read(project);
+		if (!options.perLayer && !options.allowDifferingLayers) PerLayerModels.refuseDiffering(root, resultJson, p,
+			"apply", true);
 		for (final TrakEM2Patch patch : p.patches()) if (patch.imagePath != null) {
 			AtomicFiles.refuseInput(patch.imagePath, out, "image of patch " + patch.oid + " (" + patch.title + ")");
 			AtomicFiles.refuseInput(patch.imagePath, renderSpec, "image of patch " + patch.oid + " (" + patch.title +

@@ -35,6 +35,40 @@ final class PerLayerModels {
 	}
 
 	/**
+	 * Refuses to put a pooled model (estimate --all-layers' result.json) on a layer of {@code p} that its
+	 * "layers_differing" names, in one line: that layer's lens differs from the pooled one beyond its
+	 * uncertainty, so the pooled model would mis-correct it (issue 27: 12.9 px at a corner against its own
+	 * 1.46). {@code --per-layer} (apply) gives it its own model; {@code --allow-differing-layers} puts the pooled
+	 * one on it anyway. A result.json without the key (estimate, fit) passes.
+	 *
+	 * @param command for the message ("apply", "undistort")
+	 * @param perLayer whether the command can offer --per-layer
+	 */
+	static void refuseDiffering(final Map<String, Object> root, final Path resultJson, final TrakEM2Project p,
+		final String command, final boolean perLayer)
+	{
+		final Object list = root.get("layers_differing");
+		if (!(list instanceof List)) return;
+		final List<String> hit = new ArrayList<>();
+		String folder = null;
+		for (final Object o : (List<?>) list) {
+			if (!(o instanceof Number)) continue;
+			final double z = ((Number) o).doubleValue();
+			for (final TrakEM2Layer l : p.layers()) if (l.z == z && !l.patches().isEmpty()) {
+				hit.add(NumberText.integerOrShortest(z));
+				if (folder == null) folder = layerFolder(z);
+			}
+		}
+		if (hit.isEmpty()) return;
+		throw OverlapLensException.inFile(resultJson, "is a pooled model, and its \"layers_differing\" names layer" +
+			(hit.size() == 1 ? " z=" : "s z=") + String.join(", ", hit) + " of " + p.file.getFileName() + ", whose lens " +
+			"differs from the pooled one; " + command + " would mis-correct " + (hit.size() == 1 ? "it" : "them") + ": " +
+			(perLayer ? "pass --per-layer to correct " + (hit.size() == 1 ? "it" : "each") + " with its own model (" +
+				folder + "/result.json), or " : "use the layer's own model (" + folder + "/result.json), or pass ") +
+			"--allow-differing-layers to put the pooled model on " + (hit.size() == 1 ? "it" : "them") + " anyway");
+	}
+
+	/**
 	 * The NonLinearTransform of each differing layer's own model, for each of its patches (oid); empty when
 	 * no layer differs.
 	 *

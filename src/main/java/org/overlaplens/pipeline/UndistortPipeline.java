@@ -81,7 +81,20 @@ public final class UndistortPipeline {
 		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
 		final Progress progress)
 	{
-		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
+		return run(input, resultJson, outDir, interpolation, threads, force, false, progress);
+	}
+
+	/**
+	 * @param allowDifferingLayers put a pooled model on the layers its "layers_differing" names (refused
+	 *          otherwise, {@link PerLayerModels#refuseDiffering})
+	 */
+	public static Summary run(final Path input, final Path resultJson, final Path outDir,
+		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
+		final boolean allowDifferingLayers, final Progress progress)
+	{
+		final Map<String, Object> root = ApplyPipeline.readRoot(resultJson);
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> model = (Map<String, Object>) root.get("model");
 		final LensModel lens = ModelJson.lensModel(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
 		final String fold = lens.foldProblem();
@@ -93,6 +106,7 @@ public final class UndistortPipeline {
 
 		final MontageInput source = MontageInput.read(input);
 		final List<TrakEM2Patch> patches = source.project.patches();
+		if (!allowDifferingLayers) PerLayerModels.refuseDiffering(root, resultJson, source.project, "undistort", false);
 		if (patches.isEmpty()) throw OverlapLensException.inFile(input, "has no tiles");
 		// which tiles, and where their images go: refuse every collision before anything is written
 		final Map<String, Path> images = new LinkedHashMap<>();

@@ -152,8 +152,29 @@ public final class Parallel implements AutoCloseable {
 		return (int) ((long) c * n / chunks);
 	}
 
+	/**
+	 * Interrupts what still runs and waits (up to {@link #DRAIN_SECONDS}) until it has ended: after a failure the
+	 * caller goes on (and stops a Spark context, deletes staged outputs) only once no task of this pool is left
+	 * working on it; a task still running then would fail against a stopped context and print its own trace
+	 * (issue 27: 17 RejectedExecutionException traces before the one-line reason).
+	 */
 	@Override
 	public void close() {
-		if (pool != null) pool.shutdownNow();
+		if (pool == null) return;
+		pool.shutdownNow();
+		try {
+			pool.awaitTermination(DRAIN_SECONDS, java.util.concurrent.TimeUnit.SECONDS);
+		}
+		catch (final InterruptedException e) {
+			Thread.currentThread().interrupt();
+		}
+	}
+
+	/** How long {@link #close} waits for interrupted tasks to end. */
+	static final int DRAIN_SECONDS = 60;
+
+	/** Whether every task of this pool has ended (after {@link #close}). */
+	boolean drained() {
+		return pool == null || pool.isTerminated();
 	}
 }

@@ -384,8 +384,7 @@ class EstimateCommandTest {
 					assertTrue(child.isAlive(), "the child ended before moment " + moment + ": " + new String(Files
 						.readAllBytes(log), StandardCharsets.UTF_8));
 					assertTrue(System.nanoTime() < deadline, "moment " + moment + " never came");
-					final boolean locked = Files.exists(out.resolve(".overlaplens-lock")) && new String(Files.readAllBytes(
-						out.resolve(".overlaplens-lock")), StandardCharsets.US_ASCII).trim().equals(me);
+					final boolean locked = lockHolder(out).equals(me);
 					final boolean staged = staged(out, me, null), xml = staged(out, me, "corrected.xml");
 					if (moment == 0 && locked || moment == 1 && staged || moment == 2 && xml) break;
 					Thread.sleep(moment == 0 ? 5 : 1);
@@ -412,6 +411,16 @@ class EstimateCommandTest {
 		assertEquals(0, run(earlier).rc);
 		try (Stream<Path> s = Files.list(out)) {
 			assertFalse(s.anyMatch(p -> p.getFileName().toString().endsWith(".tmp")), "no staged file left");
+		}
+	}
+
+	/** The pid in the folder's lock file ("" when none). */
+	private static String lockHolder(final Path out) {
+		try {
+			return new String(Files.readAllBytes(out.resolve(".overlaplens-lock")), StandardCharsets.US_ASCII).trim();
+		}
+		catch (final IOException e) {
+			return "";
 		}
 	}
 

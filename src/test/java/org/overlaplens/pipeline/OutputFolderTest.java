@@ -61,7 +61,7 @@ class OutputFolderTest {
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> OutputFolder.open(sub, "estimate",
 			NAMES));
 		assertTrue(e.getMessage().contains("sweep.csv") && e.getMessage().contains("not written by an earlier estimate"));
-		final String[] left = sub.toFile().list((d, n) -> !n.equals(OutputLock.NAME));
+		final String[] left = sub.toFile().list();
 		assertEquals(1, left.length);
 		// open() alone creates nothing
 		OutputFolder.open(dir.resolve("absent"), "fit", NAMES);
@@ -143,7 +143,7 @@ class OutputFolderTest {
 		f.record();
 		assertEquals("{2}", read(dir.resolve("result.json")));
 		assertFalse(Files.exists(dir.resolve("sweep.csv")));
-		assertEquals(Arrays.asList(OutputLock.NAME, OutputFolder.MANIFEST, "result.json"), listing(dir),
+		assertEquals(Arrays.asList(OutputFolder.MANIFEST, "result.json"), listing(dir),
 			"no staged file or journal left");
 	}
 
@@ -172,7 +172,7 @@ class OutputFolderTest {
 			OutputFolder.open(dir, "fit", NAMES).close();
 			assertEquals("{new}", read(dir.resolve("result.json")), "step " + at);
 			assertEquals("dx,dy,new\n", read(dir.resolve("sweep.csv")), "step " + at);
-			assertEquals(Arrays.asList(OutputLock.NAME, OutputFolder.MANIFEST, "result.json", "sweep.csv"), listing(dir));
+			assertEquals(Arrays.asList(OutputFolder.MANIFEST, "result.json", "sweep.csv"), listing(dir));
 			run("{after}", false);
 			assertEquals("{after}", read(dir.resolve("result.json")));
 		}
@@ -227,7 +227,7 @@ class OutputFolderTest {
 		Files.write(dir.resolve(OutputLock.NAME), (dead.pid() + "\n").getBytes(StandardCharsets.US_ASCII));
 		run("{2}", false);
 		assertEquals("{2}", read(dir.resolve("result.json")));
-		assertEquals(0, Files.size(dir.resolve(OutputLock.NAME)), "empty when nobody holds it");
+		assertFalse(Files.exists(dir.resolve(OutputLock.NAME)), "gone when nobody holds it");
 	}
 
 	/** SHA-256 of every file of {@code d} but the lock (its own state) and a run's staged files. */

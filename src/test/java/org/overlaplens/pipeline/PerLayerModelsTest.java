@@ -78,8 +78,13 @@ class PerLayerModelsTest {
 	}
 
 	private TrakEM2Project apply(final boolean perLayer, final String name) {
+		return apply(perLayer, false, name);
+	}
+
+	private TrakEM2Project apply(final boolean perLayer, final boolean allowDiffering, final String name) {
 		final ApplyPipeline.Options o = new ApplyPipeline.Options();
 		o.perLayer = perLayer;
+		o.allowDifferingLayers = allowDiffering;
 		final Path out = dir.resolve(name);
 		ApplyPipeline.run(project, pooled, out, false, 5, o, Progress.lines(new PrintWriter(log, true)));
 		return TrakEM2ProjectReader.read(out);
@@ -99,9 +104,31 @@ class PerLayerModelsTest {
 			assertTrue(error(patch, other) > 1, "z " + l.z + " patch " + patch.oid + " is not the other model");
 		}
 		assertTrue(log.toString().contains("layers with their own model: 1 ("), log.toString());
-		// without --per-layer every layer gets the pooled model (layer-0/result.json is never read)
-		for (final TrakEM2Patch patch : apply(false, "pooled.xml").patches())
+		// --allow-differing-layers: every layer gets the pooled model (layer-0/result.json is never read)
+		for (final TrakEM2Patch patch : apply(false, true, "pooled.xml").patches())
 			assertTrue(error(patch, POOLED) < 0.01, patch.oid);
+	}
+
+	/** issue 27: the pooled model on a layer that differs from it is refused in one line unless asked for. */
+	@Test
+	void thePooledModelOnADifferingLayerIsRefusedUnlessAsked() throws Exception {
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> apply(false, "refused.xml"));
+		assertEquals(pooled + ": is a pooled model, and its \"layers_differing\" names layer z=1 of project.xml, " +
+			"whose lens differs from the pooled one; apply would mis-correct it: pass --per-layer to correct it with its " +
+			"own model (layer-1/result.json), or --allow-differing-layers to put the pooled model on it anyway",
+			e.getMessage());
+		assertTrue(!Files.exists(dir.resolve("refused.xml")));
+		// undistort: the same refusal (it has no --per-layer)
+		final OverlapLensException u = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(project,
+			pooled, dir.resolve("undistorted"), org.overlaplens.resample.StripResampler.Interpolation.BILINEAR, 1, false,
+			Progress.NONE));
+		assertTrue(u.getMessage().contains("undistort would mis-correct it: use the layer's own model (layer-1/result.json)" +
+			", or pass --allow-differing-layers"), u.getMessage());
+		// a layer that is not in the project, or none differing: no refusal
+		write(pooled, POOLED, Arrays.asList(7.0));
+		apply(false, "other-layer.xml");
+		write(pooled, POOLED, Collections.<Double> emptyList());
+		apply(false, "none.xml");
 	}
 
 	@Test

@@ -62,4 +62,38 @@ class ParallelTest {
 			}));
 		}
 	}
+
+	/**
+	 * issue 27: after one task fails, close() returns only once the others have ended, so the caller never tears
+	 * down what they still use (a Spark context: one trace per task still running).
+	 */
+	@Test
+	void closeWaitsForTheTasksStillRunningAfterAFailure() {
+		final AtomicInteger ended = new AtomicInteger();
+		final java.util.concurrent.CountDownLatch started = new java.util.concurrent.CountDownLatch(1);
+		final Parallel p = new Parallel(2);
+		assertThrows(OverlapLensException.class, () -> {
+			try (Parallel q = p) {
+				q.inOrder(2, i -> {
+					if (i == 0) {
+						try {
+							started.await();
+						}
+						catch (final InterruptedException e) {
+							throw new IllegalStateException(e);
+						}
+						throw new OverlapLensException("tile 0: missing");
+					}
+					started.countDown();
+					// busy, deaf to the interrupt, for 300 ms
+					final long until = System.nanoTime() + 300_000_000L;
+					while (System.nanoTime() < until) Thread.onSpinWait();
+					ended.incrementAndGet();
+					return i;
+				}, (i, v) -> {});
+			}
+		});
+		assertEquals(1, ended.get(), "the other task ended before close() returned");
+		assertTrue(p.drained());
+	}
 }
