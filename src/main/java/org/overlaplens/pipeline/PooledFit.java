@@ -48,11 +48,31 @@ public final class PooledFit {
 		final EstimateOptions o, final Path outDir, final Map<String, Object> extra, final List<Double> z,
 		final List<LensFit> layerFits)
 	{
+		return run(matches, sizes, initial, fixed, alsoFixed, o, outDir::resolve, extra, z, layerFits);
+	}
+
+	/**
+	 * The same into an output folder (estimate --all-layers' DIR): the files are staged there and appear when
+	 * the caller's run succeeds ({@link OutputFolder#record}).
+	 */
+	public static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final OutputFolder folder, final Map<String, Object> extra, final List<Double> z,
+		final List<LensFit> layerFits)
+	{
+		return run(matches, sizes, initial, fixed, alsoFixed, o, folder::path, extra, z, layerFits);
+	}
+
+	private static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final Function<String, Path> at, final Map<String, Object> extra, final List<Double> z,
+		final List<LensFit> layerFits)
+	{
 		final LensByLayer[] byLayer = new LensByLayer[1];
-		run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, outDir, extra, fit -> {
+		run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, at, extra, fit -> {
 			byLayer[0] = LensByLayer.of(fit, z, layerFits);
-			byLayer[0].write(outDir.resolve(LENS_BY_LAYER_CSV));
-			Png.write(outDir.resolve(LENS_BY_LAYER_PNG), byLayer[0].figure());
+			byLayer[0].write(at.apply(LENS_BY_LAYER_CSV));
+			Png.write(at.apply(LENS_BY_LAYER_PNG), byLayer[0].figure());
 			final Map<String, Object> more = new LinkedHashMap<>();
 			more.put("layers_differing", byLayer[0].differing());
 			return more;
@@ -66,12 +86,13 @@ public final class PooledFit {
 	public static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
 		final Path outDir, final Map<String, Object> extra)
 	{
-		return run(matches, tiles, o, outDir, extra, fit -> java.util.Collections.<String, Object> emptyMap());
+		return run(matches, tiles, o, outDir::resolve, extra, fit -> java.util.Collections.<String, Object> emptyMap());
 	}
 
 	/** @param before more files written after the fit, before result.json; returns more result.json entries */
 	private static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
-		final Path outDir, final Map<String, Object> extra, final Function<LensFit, Map<String, Object>> before)
+		final Function<String, Path> at, final Map<String, Object> extra,
+		final Function<LensFit, Map<String, Object>> before)
 	{
 		final LensFit fit;
 		try {
@@ -87,8 +108,8 @@ public final class PooledFit {
 		result.putAll(extra);
 		result.putAll(before.apply(fit));
 		result.put("options", o.toMap());
-		MatchesCsv.write(outDir.resolve("matches.csv"), matches, fit.matchResiduals());
-		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(result));
+		MatchesCsv.write(at.apply("matches.csv"), matches, fit.matchResiduals());
+		AtomicFiles.writeString(at.apply("result.json"), Json.write(result));
 		return fit;
 	}
 }

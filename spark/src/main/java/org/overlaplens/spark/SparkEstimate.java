@@ -17,13 +17,12 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
+import org.overlaplens.pipeline.OutputFolder;
 import org.overlaplens.pipeline.PooledFit;
 import org.overlaplens.pipeline.Progress;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
-import java.io.IOException;
-import java.nio.file.Files;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Parallel;
 
@@ -53,7 +52,9 @@ public final class SparkEstimate {
 	 * #layersInFlight}); within a layer all tiles and pairs are distributed.
 	 */
 	public static Pooled runAllLayers(final JavaSparkContext sc, final EstimateOptions o, final Progress progress) {
-		return runAllLayers(o, progress, layers -> layersInFlight(sc, layers), lo -> run(sc, lo, progress));
+		// a failed layer cancels the others' Spark jobs, so they end (one line, not a trace each) before sc stops
+		return runAllLayers(o, progress, layers -> layersInFlight(sc, layers), lo -> run(sc, lo, progress),
+			sc::cancelAllJobs);
 	}
 
 	/**
@@ -63,38 +64,41 @@ public final class SparkEstimate {
 	static Pooled runAllLayers(final EstimateOptions o, final Progress progress,
 		final ToIntFunction<List<TrakEM2Layer>> inFlight, final Function<EstimateOptions, EstimateResult> layer)
 	{
+		return runAllLayers(o, progress, inFlight, layer, () -> {});
+	}
+
+	/** @param cancelOthers called when a layer fails, before the layers still running are waited for */
+	static Pooled runAllLayers(final EstimateOptions o, final Progress progress,
+		final ToIntFunction<List<TrakEM2Layer>> inFlight, final Function<EstimateOptions, EstimateResult> layer,
+		final Runnable cancelOthers)
+	{
 		if (o.layer != null) throw new OverlapLensException("--all-layers and --layer exclude each other");
 		if (o.tiles != null || o.tileNames != null) throw new OverlapLensException("--all-layers uses all patches of each layer; drop --tiles");
 		if (o.sweepDx != null) throw new OverlapLensException("--all-layers does not sweep; sweep one layer with --layer");
-		// as estimate: never replace the project, and no pooled result of an earlier run survives a failed one
+		// as estimate: never replace the project; the earlier pooled outputs are replaced only by a run that succeeds
 		for (final String name : POOLED_OUTPUTS)
 			if (AtomicFiles.sameFile(o.project, o.outDir.resolve(name))) throw OverlapLensException.inFile(o.project,
 				"is " + name + " in the output folder " + o.outDir + ", which --all-layers replaces; choose another --out");
-		AtomicFiles.createFolders(o.outDir, "the output folder");
-		for (final String name : POOLED_OUTPUTS) try {
-			Files.deleteIfExists(o.outDir.resolve(name));
-		}
-		catch (final IOException e) {
-			throw OverlapLensException.inFile(o.outDir.resolve(name), "cannot remove the earlier run's file: " +
-				AtomicFiles.describe(e));
-		}
+		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", Arrays.asList(POOLED_OUTPUTS));
 		try {
-			return pool(o, progress, inFlight, layer);
+			folder.removeEarlierOutputs();
+			final Pooled p = pool(o, progress, inFlight, layer, folder, cancelOthers);
+			folder.record();
+			return p;
 		}
 		catch (final RuntimeException e) {
-			try {
-				AtomicFiles.writeString(o.outDir.resolve("error.txt"), "estimate --all-layers failed: " +
-					(e instanceof OverlapLensException ? e.getMessage() : e.toString()) + "\n");
-			}
-			catch (final RuntimeException ignored) {
-				// the folder itself is the problem; the original error says more
-			}
+			folder.failed("estimate --all-layers failed: " + (e instanceof OverlapLensException ? e.getMessage() : e
+				.toString()));
 			throw e;
+		}
+		finally {
+			folder.close();
 		}
 	}
 
 	private static Pooled pool(final EstimateOptions o, final Progress progress,
-		final ToIntFunction<List<TrakEM2Layer>> layersInFlight, final Function<EstimateOptions, EstimateResult> layer)
+		final ToIntFunction<List<TrakEM2Layer>> layersInFlight, final Function<EstimateOptions, EstimateResult> layer,
+		final OutputFolder folder, final Runnable cancelOthers)
 	{
 		final List<TrakEM2Layer> layers = new ArrayList<>();
 		for (final TrakEM2Layer l : TrakEM2ProjectReader.read(o.project).layers())
@@ -119,11 +123,18 @@ public final class SparkEstimate {
 		// each layer is its own pipeline writing its own folder; they are pooled in layer order, so the
 		// result does not depend on which finished first
 		final List<EstimateResult> done = new ArrayList<>();
+		// (closing the pool waits for the layers still running: none goes on once the failure is reported)
 		try (Parallel parallel = new Parallel(inFlight)) {
-			parallel.inOrder(layers.size(), i -> {
-				progress.stage("layer", "z=" + fmt(layers.get(i).z) + " -> " + options.get(i).outDir);
-				return layer.apply(options.get(i));
-			}, (i, r) -> done.add(r));
+			try {
+				parallel.inOrder(layers.size(), i -> {
+					progress.stage("layer", "z=" + fmt(layers.get(i).z) + " -> " + options.get(i).outDir);
+					return layer.apply(options.get(i));
+				}, (i, r) -> done.add(r));
+			}
+			catch (final RuntimeException | Error e) {
+				cancelOthers.run();
+				throw e;
+			}
 		}
 		for (int i = 0; i < layers.size(); i++) {
 			final TrakEM2Layer l = layers.get(i);
@@ -154,7 +165,7 @@ public final class SparkEstimate {
 		}
 		// also DIR/lens_by_layer.csv and .png: each layer's model against the others'
 		final LensFit fit = PooledFit.run(pooled, sizes, initial, fixed.get(0), fixed.subList(1, fixed.size()), o,
-			o.outDir, extra, zs, layerFits).pooled;
+			folder, extra, zs, layerFits).pooled;
 		progress.stage("pooled", fit.model.type() + " " + Arrays.toString(fit.model.reportNames()) + " = " + Arrays
 			.toString(fit.modelValues) + " -> " + o.outDir.resolve("result.json"));
 		return new Pooled(fit, results);
