@@ -69,12 +69,19 @@ public final class PooledFit {
 		final List<LensFit> layerFits)
 	{
 		final LensByLayer[] byLayer = new LensByLayer[1];
-		run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, at, extra, fit -> {
+		final List<String> layerFixed = new java.util.ArrayList<>();
+		layerFixed.add(fixed);
+		layerFixed.addAll(alsoFixed);
+		// the layers that differ from the others are left out of the pool (PooledLayers)
+		final PooledLayers pool = PooledLayers.choose(matches, sizes, initial, layerFixed, z, layerFits, (m, t) -> fit(m,
+			t, o));
+		run(pool.matches, PooledLayers.tiles(pool.sizes, pool.initial, pool.fixed), o, at, extra, fit -> {
 			byLayer[0] = LensByLayer.of(fit, z, layerFits);
 			byLayer[0].write(at.apply(LENS_BY_LAYER_CSV));
 			Png.write(at.apply(LENS_BY_LAYER_PNG), byLayer[0].figure());
 			final Map<String, Object> more = new LinkedHashMap<>();
 			more.put("layers_differing", byLayer[0].differing());
+			more.putAll(pool.resultEntries(fit, fit.warnings));
 			return more;
 		});
 		return byLayer[0];
@@ -94,22 +101,28 @@ public final class PooledFit {
 		final Function<String, Path> at, final Map<String, Object> extra,
 		final Function<LensFit, Map<String, Object>> before)
 	{
-		final LensFit fit;
+		final LensFit fit = fit(matches, tiles, o);
+		final int[] tile = tiles.tileSize();
+		// first: it may add warnings to the fit's
+		final Map<String, Object> more = before.apply(fit);
+		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
+			fit.model, tile[0], tile[1], o.fit.degree)));
+		result.putAll(extra);
+		result.putAll(more);
+		result.put("options", o.toMap());
+		MatchesCsv.write(at.apply("matches.csv"), matches, fit.matchResiduals());
+		AtomicFiles.writeString(at.apply("result.json"), Json.write(result));
+		return fit;
+	}
+
+	/** The pooled fit; a problem of the data is one of the project's layers (named), an option error stays one. */
+	static LensFit fit(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o) {
 		try {
-			fit = tiles.fit(matches, o.fitOptions());
+			return tiles.fit(matches, o.fitOptions());
 		}
 		catch (final OverlapLensException e) {
 			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
 			throw OverlapLensException.inFile(e.kind(), o.project, "pooled fit over the layers: " + e.getMessage());
 		}
-		final int[] tile = tiles.tileSize();
-		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
-			fit.model, tile[0], tile[1], o.fit.degree)));
-		result.putAll(extra);
-		result.putAll(before.apply(fit));
-		result.put("options", o.toMap());
-		MatchesCsv.write(at.apply("matches.csv"), matches, fit.matchResiduals());
-		AtomicFiles.writeString(at.apply("result.json"), Json.write(result));
-		return fit;
 	}
 }
