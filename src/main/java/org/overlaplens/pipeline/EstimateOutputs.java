@@ -13,7 +13,6 @@ import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
-import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 import org.overlaplens.util.Json;
 
 /**
@@ -29,10 +28,6 @@ final class EstimateOutputs {
 		"figure1_patch_stats.png", "residuals_before.png", "residuals_after.png", "residual_vs_radius.png",
 		"correction_field.png", "sweep.png", "render_transform.json", "correction_magnitude.png",
 		"correction_uncertainty.png", "corrected_tiles.json" };
-
-	/** What a failed run must not leave behind. */
-	static final String[] NOT_AFTER_A_FAILURE = { "result.json", "corrected.xml", "render_transform.json",
-		"corrected_tiles.json" };
 
 	private EstimateOutputs() {}
 
@@ -69,7 +64,7 @@ final class EstimateOutputs {
 		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
 		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
 			layer.analysis, layer.sweep, o, layer.patches);
-		figures.writeAll(out);
+		figures.writeAll(folder);
 		if (layer.analysis.patches != null) {
 			AnalysisCsv.writePatchStatistics(folder.path("patch_stats.csv"), layer.analysis.patches);
 			AnalysisCsv.writeBandRegression(folder.path("band_regression.csv"), layer.analysis.bands);
@@ -79,8 +74,7 @@ final class EstimateOutputs {
 		folder.writeString("report.html", EstimateReport.html(o, project, layer.patches, result, layer.fit,
 			layer.analysis, layer.sweep, figures, tables, applied));
 		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
-		folder.createdFolder(applied.mipmapsFolder, TrakEM2ProjectWriter.createMipmapsFolder(folder.path(
-			"corrected.xml"), applied.mipmapsFolder));
+		if (applied.mipmapsFolder != null) folder.createdFolder(applied.mipmapsFolder);
 		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
 		// read from render specs: the corrected project in their form too
 		if (input.render != null) RenderSpecsFile.write(folder.path("corrected_tiles.json"), CorrectedTileSpecs.of(input,
@@ -94,7 +88,7 @@ final class EstimateOutputs {
 		final Object decision = result.get("verdict") instanceof Map ? ((Map<?, ?>) result.get("verdict")).get(
 			"decision") : null;
 		final String fits = EstimateReport.fitsAsWritten(result);
-		progress.stage("done", "wrote " + folder.path("result.json") + ", corrected.xml (" + applied.corrected.size() +
+		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html" + ("apply".equals(decision) && fits != null ? "; " + fits + "; re-running the " +
 				"montage is optional" : ""));
 		return new EstimateResult(out, layer.fit, result, figures.images, tables);

@@ -48,13 +48,40 @@ public final class PooledFit {
 		final EstimateOptions o, final Path outDir, final Map<String, Object> extra, final List<Double> z,
 		final List<LensFit> layerFits)
 	{
+		return run(matches, sizes, initial, fixed, alsoFixed, o, outDir::resolve, extra, z, layerFits);
+	}
+
+	/**
+	 * The same into an output folder (estimate --all-layers' DIR): the files are staged there and appear when
+	 * the caller's run succeeds ({@link OutputFolder#record}).
+	 */
+	public static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final OutputFolder folder, final Map<String, Object> extra, final List<Double> z,
+		final List<LensFit> layerFits)
+	{
+		return run(matches, sizes, initial, fixed, alsoFixed, o, folder::path, extra, z, layerFits);
+	}
+
+	private static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
+		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
+		final EstimateOptions o, final Function<String, Path> at, final Map<String, Object> extra, final List<Double> z,
+		final List<LensFit> layerFits)
+	{
 		final LensByLayer[] byLayer = new LensByLayer[1];
-		run(matches, new TileSet(sizes, initial, fixed, alsoFixed), o, outDir, extra, fit -> {
+		final List<String> layerFixed = new java.util.ArrayList<>();
+		layerFixed.add(fixed);
+		layerFixed.addAll(alsoFixed);
+		// the layers that differ from the others are left out of the pool (PooledLayers)
+		final PooledLayers pool = PooledLayers.choose(matches, sizes, initial, layerFixed, z, layerFits, (m, t) -> fit(m,
+			t, o));
+		run(pool.matches, PooledLayers.tiles(pool.sizes, pool.initial, pool.fixed), o, at, extra, fit -> {
 			byLayer[0] = LensByLayer.of(fit, z, layerFits);
-			byLayer[0].write(outDir.resolve(LENS_BY_LAYER_CSV));
-			Png.write(outDir.resolve(LENS_BY_LAYER_PNG), byLayer[0].figure());
+			byLayer[0].write(at.apply(LENS_BY_LAYER_CSV));
+			Png.write(at.apply(LENS_BY_LAYER_PNG), byLayer[0].figure());
 			final Map<String, Object> more = new LinkedHashMap<>();
 			more.put("layers_differing", byLayer[0].differing());
+			more.putAll(pool.resultEntries(fit, fit.warnings));
 			return more;
 		});
 		return byLayer[0];
@@ -66,29 +93,36 @@ public final class PooledFit {
 	public static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
 		final Path outDir, final Map<String, Object> extra)
 	{
-		return run(matches, tiles, o, outDir, extra, fit -> java.util.Collections.<String, Object> emptyMap());
+		return run(matches, tiles, o, outDir::resolve, extra, fit -> java.util.Collections.<String, Object> emptyMap());
 	}
 
 	/** @param before more files written after the fit, before result.json; returns more result.json entries */
 	private static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
-		final Path outDir, final Map<String, Object> extra, final Function<LensFit, Map<String, Object>> before)
+		final Function<String, Path> at, final Map<String, Object> extra,
+		final Function<LensFit, Map<String, Object>> before)
 	{
-		final LensFit fit;
+		final LensFit fit = fit(matches, tiles, o);
+		final int[] tile = tiles.tileSize();
+		// first: it may add warnings to the fit's
+		final Map<String, Object> more = before.apply(fit);
+		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
+			fit.model, tile[0], tile[1], o.fit.degree)));
+		result.putAll(extra);
+		result.putAll(more);
+		result.put("options", o.toMap());
+		MatchesCsv.write(at.apply("matches.csv"), matches, fit.matchResiduals());
+		AtomicFiles.writeString(at.apply("result.json"), Json.write(result));
+		return fit;
+	}
+
+	/** The pooled fit; a problem of the data is one of the project's layers (named), an option error stays one. */
+	static LensFit fit(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o) {
 		try {
-			fit = tiles.fit(matches, o.fitOptions());
+			return tiles.fit(matches, o.fitOptions());
 		}
 		catch (final OverlapLensException e) {
 			if (e.kind() == OverlapLensException.Kind.BAD_OPTION) throw e;
 			throw OverlapLensException.inFile(e.kind(), o.project, "pooled fit over the layers: " + e.getMessage());
 		}
-		final int[] tile = tiles.tileSize();
-		final Map<String, Object> result = ResultJson.build(fit, NonLinearTransformJson.of(NonLinearTransformFit.fit(
-			fit.model, tile[0], tile[1], o.fit.degree)));
-		result.putAll(extra);
-		result.putAll(before.apply(fit));
-		result.put("options", o.toMap());
-		MatchesCsv.write(outDir.resolve("matches.csv"), matches, fit.matchResiduals());
-		AtomicFiles.writeString(outDir.resolve("result.json"), Json.write(result));
-		return fit;
 	}
 }
