@@ -54,10 +54,10 @@ public final class UndistortCommand implements Callable<Integer> {
 	@Override
 	public Integer call() {
 		final StripResampler.Interpolation ip;
-		switch (interpolation) {
+		switch (interpolation.toLowerCase(java.util.Locale.ROOT)) {
 			case "bilinear": ip = StripResampler.Interpolation.BILINEAR; break;
 			case "bicubic": ip = StripResampler.Interpolation.BICUBIC; break;
-			default: throw new org.overlaplens.OverlapLensException("--interpolation must be bilinear or bicubic, is '" +
+			default: throw org.overlaplens.OverlapLensException.badOption("--interpolation must be bilinear or bicubic, is '" +
 				interpolation + "'");
 		}
 		final PrintWriter log = spec.commandLine().getOut();

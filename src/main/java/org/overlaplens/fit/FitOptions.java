@@ -78,7 +78,7 @@ public final class FitOptions implements Cloneable {
 		this.model = Choices.parse("--model", model, ModelChoice.values());
 		this.objective = Choices.parse("--objective", objective, Objective.values());
 		this.regularizer = Choices.parse("--regularizer", regularizer, Regularizer.values());
-		this.tileModelAuto = TILE_MODEL_AUTO.equals(tileModel);
+		this.tileModelAuto = TILE_MODEL_AUTO.equalsIgnoreCase(tileModel);
 		final TilePlacement t = tileModelAuto ? TilePlacement.TRANSLATION : Choices.find(TilePlacement.values(),
 			tileModel);
 		if (t == null) throw OverlapLensException.badOption("--tile-model '" + tileModel + "': expected one of " + String

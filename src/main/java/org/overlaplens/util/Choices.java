@@ -13,9 +13,12 @@ public final class Choices {
 
 	private Choices() {}
 
-	/** The constant spelled {@code text}, or null. */
+	/**
+	 * The constant spelled {@code text} in any case ("Auto", "AUTO" and "auto" are one word: picocli takes
+	 * option names exactly, but a word's case carries no meaning), or null.
+	 */
 	public static <E extends Enum<E>> E find(final E[] values, final String text) {
-		for (final E e : values) if (e.toString().equals(text)) return e;
+		for (final E e : values) if (e.toString().equalsIgnoreCase(text)) return e;
 		return null;
 	}
 

@@ -70,6 +70,13 @@ class FitArgumentsTest {
 		assertEquals(7, o.degree);
 		assertEquals(3, o.folds);
 		assertEquals(11, o.seed);
+		final FitOptions upper = parse("--model", "Auto", "--objective", "PAPER", "--regularizer", "R4", "--tile-model",
+			"Similarity");
+		assertSame(ModelChoice.AUTO, upper.model, "a word in any case");
+		assertSame(Objective.PAPER, upper.objective);
+		assertSame(Regularizer.R4, upper.regularizer);
+		assertSame(TilePlacement.SIMILARITY, upper.tileModel);
+		assertEquals(true, parse("--tile-model", "AUTO").tileModelAuto);
 		assertEquals("--objective 'lm': expected one of reprojection, paper", assertThrows(OverlapLensException.class,
 			() -> parse("--objective", "lm")).getMessage());
 	}

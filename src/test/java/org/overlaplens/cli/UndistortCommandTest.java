@@ -45,6 +45,11 @@ class UndistortCommandTest {
 		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", dir.resolve("o").toString()));
 		assertTrue(err.toString().contains("a.tif: no such image file"), err.toString());
 		assertEquals(1, err.toString().trim().split("\n").length, err.toString());
+		err.getBuffer().setLength(0);
+		// a word in any case: past the option, to the missing tile
+		assertEquals(1, run("undistort", specs.toString(), "--model", model.toString(), "--out", dir.resolve("o")
+			.toString(), "--interpolation", "BiLinear"));
+		assertTrue(err.toString().contains("a.tif: no such image file"), err.toString());
 		assertFalse(Files.exists(dir.resolve("o").resolve("s.json")), "no specs pointing at missing tiles");
 	}
 

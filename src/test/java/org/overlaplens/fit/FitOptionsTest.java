@@ -46,11 +46,14 @@ class FitOptionsTest {
 		o.parseChoices("division", "reprojection", "none", "auto");
 		assertTrue(o.tileModelAuto, "--tile-model auto: chosen by the fit");
 		assertEquals("auto", o.tileModelLabel());
+		o.parseChoices("Division", "Paper", "R2", "Affine");
+		assertSame(ModelChoice.DIVISION, o.model, "a word in any case");
+		assertSame(TilePlacement.AFFINE, o.tileModel);
 		final String[][] bad = { { "fisheye", "paper", "r2", "affine", "--model 'fisheye': expected one of division, " +
 			"division2, brown, polynomial, smooth, auto" }, { "auto", "nm", "r2", "affine", "--objective 'nm': expected one of " +
 				"reprojection, paper" }, { "auto", "paper", "r3", "affine", "--regularizer 'r3': expected one of none, " +
 					"r1, r2, r4" }, { "auto", "paper", "r2", "warp", "--tile-model 'warp': expected one of translation, " +
-						"rigid, similarity, affine, auto" }, { "Division", "paper", "r2", "affine", "--model 'Division'" } };
+						"rigid, similarity, affine, auto" } };
 		for (final String[] b : bad) {
 			final OverlapLensException e = assertThrows(OverlapLensException.class, () -> new FitOptions().parseChoices(
 				b[0], b[1], b[2], b[3]));

@@ -20,7 +20,7 @@ class LensFamilyTest {
 			LensFamily.values()));
 		for (final LensFamily f : LensFamily.values()) assertSame(f, LensFamily.find(f.toString()));
 		assertNull(LensFamily.find("fisheye"));
-		assertNull(LensFamily.find("DIVISION"));
+		assertSame(LensFamily.DIVISION, LensFamily.find("DIVISION"), "words in any case (util.Choices)");
 	}
 
 	@Test

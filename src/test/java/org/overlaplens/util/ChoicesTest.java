@@ -28,6 +28,8 @@ class ChoicesTest {
 		assertSame(Colour.DARK_GREEN, Choices.find(Colour.values(), "dark-green"));
 		assertNull(Choices.find(Colour.values(), "DARK_GREEN"), "the word, not the constant's name");
 		assertNull(Choices.find(Colour.values(), null));
+		assertSame(Colour.DARK_GREEN, Choices.find(Colour.values(), "Dark-Green"), "a word in any case");
+		assertSame(Colour.RED, Choices.parse("--colour", "RED", Colour.values()));
 		assertSame(Colour.RED, Choices.parse("--colour", "red", Colour.values()));
 		assertEquals("--colour 'blue': expected one of red, dark-green", assertThrows(OverlapLensException.class,
 			() -> Choices.parse("--colour", "blue", Colour.values())).getMessage());
