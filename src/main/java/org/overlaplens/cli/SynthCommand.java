@@ -39,7 +39,7 @@ public final class SynthCommand implements Callable<Integer> {
 	@Option(names = "--k", paramLabel = "K", description = "Division-model K in px^-2 (default: 2e-11 (12288/tile)^2).")
 	Double k;
 
-	@Option(names = "--center", paramLabel = "X,Y", description = "Distortion centre in tile pixels (default: 0.52,0.48 x tile).")
+	@Option(names = "--center", paramLabel = "X,Y", description = "Distortion centre in tile pixels, at most one tile off the tile (default: 0.52,0.48 x tile).")
 	String center;
 
 	@Option(names = "--noise", paramLabel = "SIGMA",
@@ -47,7 +47,7 @@ public final class SynthCommand implements Callable<Integer> {
 	double noise = DEFAULTS.noise;
 
 	@Option(names = "--offset-error", paramLabel = "PX",
-		description = "Perturb the offsets written to project.xml by up to +-PX per axis (truth keeps the true ones).")
+		description = "Perturb the offsets written to project.xml by up to +-PX per axis, at most half the tile (truth keeps the true ones).")
 	double offsetError = DEFAULTS.offsetError;
 
 	@Option(names = "--bit-depth", paramLabel = "8|16", description = "Bits per pixel (default: ${DEFAULT-VALUE}).")

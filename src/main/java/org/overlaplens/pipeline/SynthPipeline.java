@@ -11,6 +11,7 @@ import java.util.SplittableRandom;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.NumberText;
 import org.overlaplens.image.TextureImages;
 import org.overlaplens.image.TiffStripWriter;
 import org.overlaplens.io.LensCalibrationFile;
@@ -145,7 +146,8 @@ public final class SynthPipeline {
 		final RadialDivisionModel model = RadialDivisionModel.exact(o.tile, h, k, cx, cy);
 		if (!model.isMonotoneOver(o.tile - 1, h - 1))
 			throw new OverlapLensException(String.format(Locale.ROOT,
-				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners)", k, o.tile));
+				"--k %.4g folds the image inside a %d px tile (|K| r^2 must stay below 1 out to the corners%s)", k, o.tile,
+				o.center == null ? "" : ", r from --center " + NumberText.integerOrSignificant(cx, 4) + "," + NumberText.integerOrSignificant(cy, 4)));
 
 		// without --force no file of the folder is replaced, tiles and truth.json no more than project.xml
 		final PointMap field = calibration == null ? model : field(calibration.transform, o.tile, h);
@@ -271,9 +273,21 @@ public final class SynthPipeline {
 			throw OverlapLensException.badOption("--noise must be in [0, 1] (a fraction of the full grey range)");
 		if (!(o.offsetError >= 0) || !Double.isFinite(o.offsetError))
 			throw OverlapLensException.badOption("--offset-error must be a non-negative number of pixels");
+		final int h = o.tileHeight != null ? o.tileHeight : o.tile;
+		// beyond half a tile the written offsets put a tile nearer another neighbour than its own: not an error
+		// of the offsets any more but another montage
+		if (o.offsetError > Math.min(o.tile, h) / 2.0) throw OverlapLensException.badOption(String.format(Locale.ROOT,
+			"--offset-error must be at most half the tile (%s px), not %s", NumberText.integerOrSignificant(Math.min(o.tile, h) / 2.0, 4),
+			NumberText.integerOrSignificant(o.offsetError, 4)));
 		if (o.k != null && !Double.isFinite(o.k)) throw OverlapLensException.badOption("--k must be a finite number");
 		if (o.center != null && (o.center.length != 2 || !Double.isFinite(o.center[0]) || !Double.isFinite(o.center[1])))
 			throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
+		// a lens centre may lie off the tile, but not further than a tile away: beyond, any K that moves the
+		// tile's pixels folds it, and the fold would be blamed on --k
+		if (o.center != null && !(o.center[0] >= -o.tile && o.center[0] <= 2.0 * o.tile && o.center[1] >= -h &&
+			o.center[1] <= 2.0 * h)) throw OverlapLensException.badOption(String.format(Locale.ROOT,
+				"--center must lie within one tile of the %d x %d px tile (x %d..%d, y %d..%d), not %s,%s", o.tile, h,
+				-o.tile, 2 * o.tile, -h, 2 * h, NumberText.integerOrSignificant(o.center[0], 4), NumberText.integerOrSignificant(o.center[1], 4)));
 		if (o.threads < 1) throw OverlapLensException.badOption("--threads must be at least 1");
 		if (o.supersampling < 1 || o.supersampling > 8) throw OverlapLensException.badOption("--supersample must be 1 to 8");
 		if (o.distortion != null && o.k != null)

@@ -158,6 +158,16 @@ class SynthPipelineTest {
 		final SynthPipeline.Options noise = options(dir);
 		noise.noise = 3;
 		assertThrows(OverlapLensException.class, () -> SynthPipeline.run(noise));
+		// the option at fault is the one named (the hunt: 1e9 accepted; a far --center blamed on --k)
+		final SynthPipeline.Options far = options(dir);
+		far.offsetError = 1e9;
+		assertEquals("--offset-error must be at most half the tile (128 px), not 1000000000", assertThrows(
+			OverlapLensException.class, () -> SynthPipeline.run(far)).getMessage());
+		final SynthPipeline.Options centre = options(dir);
+		centre.center = new double[] { 1e9, 1 };
+		final OverlapLensException c = assertThrows(OverlapLensException.class, () -> SynthPipeline.run(centre));
+		assertTrue(c.getMessage().startsWith("--center must lie within one tile of the 256 x 256 px tile"), c.getMessage());
+		assertEquals(OverlapLensException.Kind.BAD_OPTION, c.kind());
 		assertTrue(!Files.exists(dir.resolve("project.xml")));
 	}
 
