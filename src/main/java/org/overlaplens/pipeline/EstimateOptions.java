@@ -104,12 +104,21 @@ public final class EstimateOptions implements Cloneable {
 		sift.validate();
 	}
 
+	/**
+	 * The smallest tile side estimate takes: SIFT's first octaves and the 16 x 16 px descriptor window need room,
+	 * and synth makes nothing smaller.
+	 */
+	public static final int MIN_TILE_SIDE = 64;
+
 	/** Options bounded by the tile size, once the project is read. */
 	public void validateAgainst(final int tileWidth, final int tileHeight) {
 		final double half = 0.5 * Math.min(tileWidth, tileHeight);
+		// the default is not the user's choice: say so rather than blame an option never given
+		final boolean byDefault = offsetTolerance == new EstimateOptions().offsetTolerance;
 		if (offsetTolerance > half) throw new OverlapLensException(String.format(Locale.ROOT,
-			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimateReport.fmt(
-				offsetTolerance), tileWidth, tileHeight, EstimateReport.fmt(Math.floor(half))));
+			"--offset-tolerance %s px%s is more than half the %d x %d px tile; give --offset-tolerance %s or less",
+			EstimateReport.fmt(offsetTolerance), byDefault ? " (the default)" : "", tileWidth, tileHeight,
+			EstimateReport.fmt(Math.floor(half))));
 		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimateReport.fmt(Math.max(
 				window, analysisWindow)), tileWidth, tileHeight));

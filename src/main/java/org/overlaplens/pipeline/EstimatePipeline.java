@@ -89,6 +89,9 @@ public final class EstimatePipeline {
 		final List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
 		sel.refuseSharedImages(o.project);
+		for (final TrakEM2Patch p : patches) if (Math.min(p.oWidth, p.oHeight) < EstimateOptions.MIN_TILE_SIDE)
+			throw OverlapLensException.inFile(o.project, "patch " + p.oid + " is " + p.oWidth + " x " + p.oHeight +
+				" px; SIFT needs tiles of at least " + EstimateOptions.MIN_TILE_SIDE + " px a side");
 		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
 		folder.removeEarlierOutputs();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
@@ -97,6 +100,8 @@ public final class EstimatePipeline {
 		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
 		final TileSet tiles = TileSet.placed(geometry);
 		final List<Overlap> overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+		// wrong o_width/o_height on every patch also leaves no overlap: the size mismatch is the cause to name
+		if (overlaps.isEmpty()) for (final TrakEM2Patch p : patches) TileFeatures.checkImage(p);
 		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
 			") of layer z=" + TileSelection.zText(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
 		timer.stop();

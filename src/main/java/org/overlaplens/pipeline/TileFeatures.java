@@ -41,6 +41,21 @@ public final class TileFeatures {
 		return ((long) cx << 32) ^ ((long) cy & 0xffffffffL);
 	}
 
+	/**
+	 * Opens the patch's image and closes it again: refuses, naming the file, an image that is missing or whose
+	 * size is not the patch's o_width x o_height (before "the tiles do not overlap" is blamed on the placement).
+	 */
+	static void checkImage(final TrakEM2Patch patch) {
+		final PixelSource source = TilePixels.open(patch.imagePath, patch.sliceIndex < 0 ? 0 : patch.sliceIndex,
+			patch.oWidth, patch.oHeight, patch.min, patch.max);
+		if (source instanceof AutoCloseable) try {
+			((AutoCloseable) source).close();
+		}
+		catch (final Exception ignored) {
+			// read-only image
+		}
+	}
+
 	static List<Feature> extract(final TrakEM2Patch patch, final List<Rect> regions, final SiftParameters params,
 		final int threads)
 	{

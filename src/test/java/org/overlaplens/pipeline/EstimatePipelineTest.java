@@ -226,4 +226,45 @@ class EstimatePipelineTest {
 			.OverlapLensException("too few matches to place tile 'converge-2'"), project, overlaps);
 		assertEquals("p.xml: too few matches to place tile 'converge-2'", few.getMessage());
 	}
+
+	/** The montage's project with every patch's o_width/o_height (and width/height) set to {@code w} x {@code h}. */
+	private static Path resized(final String name, final int w, final int h) throws Exception {
+		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8").replaceAll("o_width=\"\\d+\"",
+			"o_width=\"" + w + "\"").replaceAll("o_height=\"\\d+\"", "o_height=\"" + h + "\"").replaceAll(
+				"(\\s)width=\"[0-9.]+\"", "$1width=\"" + w + ".0\"").replaceAll("(\\s)height=\"[0-9.]+\"", "$1height=\"" + h +
+					".0\"");
+		final Path p = montage.folder.resolve(name);
+		Files.write(p, xml.getBytes("UTF-8"));
+		return p;
+	}
+
+	@Test
+	void tinyTilesAreRefusedAsTooSmallForSiftNotBlamedOnAnOptionNeverGiven() throws Exception {
+		// the hunt: 1 x 1 and 65535 x 1 px tiles were told "--offset-tolerance 50 px is more than half the tile"
+		for (final int[] size : new int[][] { { 1, 1 }, { 65535, 1 } }) {
+			final EstimateOptions o = options("tiny");
+			o.project = resized("tiny.xml", size[0], size[1]);
+			final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+				() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+			assertTrue(m.matches(".*tiny\\.xml: patch \\S+ is " + size[0] + " x " + size[1] + " px; SIFT needs tiles of " +
+				"at least 64 px a side"), m);
+		}
+		// an option the user gave is named; the default is said to be one
+		final EstimateOptions small = options("small");
+		small.project = resized("small.xml", 80, 80);
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(small, Progress.NONE).run()).getMessage();
+		assertTrue(m.startsWith("--offset-tolerance 50 px (the default) is more than half the 80 x 80 px tile; give " +
+			"--offset-tolerance 40 or less"), m);
+	}
+
+	@Test
+	void wrongSizesOnEveryPatchAreNamedAsSuchNotAsTilesThatDoNotOverlap() throws Exception {
+		// the hunt: o_width/o_height wrong on every patch gave "the chosen tiles do not overlap"
+		final EstimateOptions o = options("wrongsize");
+		o.project = resized("wrongsize.xml", 1000, 1000);
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+		assertTrue(m.contains("is 2048 x 2048 px but the project says o_width x o_height = 1000 x 1000"), m);
+	}
 }
