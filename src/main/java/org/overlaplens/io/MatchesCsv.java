@@ -77,6 +77,9 @@ public final class MatchesCsv {
 						f.length);
 				final String a = f[0].trim(), b = f[3].trim();
 				if (a.isEmpty() || b.isEmpty()) throw OverlapLensException.atLine(file, n, "empty tile id");
+				// a tile's overlap with itself says nothing of the lens (every residual is 0 after any model)
+				if (a.equals(b)) throw OverlapLensException.atLine(file, n, "tile '" + abbreviate(a) +
+					"' matched with itself (tile_a = tile_b); a match joins two tiles");
 				out.add(new PointMatch(a, number(f[1], file, n), number(f[2], file, n), b, number(f[4], file, n),
 					number(f[5], file, n)));
 			}

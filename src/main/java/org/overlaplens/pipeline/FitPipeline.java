@@ -95,6 +95,9 @@ public final class FitPipeline {
 		return fit;
 	}
 
+	/** How far outside its tile (a fraction of the side) a match's point may lie before the file is refused. */
+	static final double FAR_OUTSIDE = 0.1;
+
 	/** Files fit writes into its folder. */
 	static final String[] OUTPUT_NAMES = { "result.json", "sweep.csv", "sweep.png", "render_transform.json" };
 
@@ -105,10 +108,19 @@ public final class FitPipeline {
 		o.validate();
 	}
 
-	/** Refuses data where more than 5% of the points lie outside the tile. */
+	/**
+	 * Refuses data where more than 5% of the points lie outside the tile, or any lies far outside it (more than
+	 * {@link #FAR_OUTSIDE} of the tile's side): no feature of a tile is found there, whatever went wrong.
+	 */
 	static void checkInside(final List<PointMatch> matches, final int w, final int h, final Path file) {
 		int bad = 0;
 		PointMatch first = null;
+		final double fx = FAR_OUTSIDE * w, fy = FAR_OUTSIDE * h;
+		for (final PointMatch m : matches) {
+			if (m.xa < -fx || m.ya < -fy || m.xa > w + fx || m.ya > h + fy || m.xb < -fx || m.yb < -fy || m.xb > w + fx ||
+				m.yb > h + fy) throw OverlapLensException.inFile(file, "match " + m + " lies far outside the " + w + "x" +
+					h + " tile (more than " + Math.round(100 * FAR_OUTSIDE) + "% of its side); is --tile-size right?");
+		}
 		for (final PointMatch m : matches) {
 			if (m.xa < -1 || m.ya < -1 || m.xa > w + 1 || m.ya > h + 1 || m.xb < -1 || m.yb < -1 || m.xb > w + 1 ||
 				m.yb > h + 1)

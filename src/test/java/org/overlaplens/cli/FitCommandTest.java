@@ -92,6 +92,17 @@ class FitCommandTest {
 		assertTrue(r[2].contains("--tile-size"), r[2]);
 		r = run("fit", csv.toString(), "--tile-size", "10,10", "--out", dir.resolve("o").toString());
 		assertTrue(r[2].contains("outside the 10x10 tile"), r[2]);
+		// the hunt: one match among many far outside the tile passed under the 5% rule
+		final StringBuilder many = new StringBuilder("tile_a,x_a,y_a,tile_b,x_b,y_b\n");
+		for (int i = 0; i < 40; i++) many.append("A,").append(60 + i % 30).append(',').append(2 * i + 5).append(",B,")
+			.append(i % 30 + 5).append(',').append(2 * i + 5).append('\n');
+		many.append("A,1000000,50,B,20,50\n");
+		final Path far = dir.resolve("far.csv");
+		Files.write(far, many.toString().getBytes("UTF-8"));
+		r = run("fit", far.toString(), "--tile-size", "100,100", "--out", dir.resolve("o").toString());
+		assertEquals("1", r[0]);
+		assertTrue(r[2].contains("A(1000000.0,50.0) ~ B(20.0,50.0) lies far outside the 100x100 tile"), r[2]);
+		assertEquals(1, r[2].trim().split("\n").length, r[2]);
 		r = run("fit", csv.toString(), "--tile-size", "100,100", "--tile-model", "warp", "--out", dir.toString());
 		assertEquals("1", r[0]);
 		assertFalse(Files.exists(dir.resolve("o")));

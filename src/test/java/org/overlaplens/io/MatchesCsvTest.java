@@ -76,6 +76,8 @@ class MatchesCsvTest {
 		assertMessage("m.csv:2: 'x' is not a number", h + "1,x,3,4,5,6\n");
 		assertMessage("m.csv:2: expected 6 comma-separated fields, found 5", h + "1,2,3,4,5\n");
 		assertMessage("m.csv:2: empty tile id", h + ",2,3,4,5,6\n");
+		assertMessage("m.csv:3: tile 'A' matched with itself (tile_a = tile_b); a match joins two tiles", h +
+			"A,2,3,B,5,6\nA,2,3,A,5,6\n");
 		assertTrue(message("").startsWith("m.csv: empty file"));
 		assertTrue(message("x,y\n").startsWith("m.csv:1: expected the header"));
 	}
