@@ -36,6 +36,9 @@ public final class ImageRegions {
 	public static ImagePlus openImage(final Path file) {
 		if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "no such file");
 		TiffIfdChain.check(file);
+		// ImageJ reads a cut-off strip TIFF with the missing rows black; the strip reader refuses it (as estimate)
+		final TiffStripReader strips = TiffStripReader.open(file);
+		if (strips != null) strips.close();
 		final ImagePlus imp;
 		try {
 			imp = new Opener().openImage(file.toAbsolutePath().toString());

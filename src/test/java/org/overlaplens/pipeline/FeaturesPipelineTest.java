@@ -65,4 +65,20 @@ class FeaturesPipelineTest {
 			() -> FeaturesPipeline.extract(img, 1, new Region(100, 0, 100, 10), p, 1));
 		assertTrue(e.getMessage().startsWith(img.toString()), e.getMessage());
 	}
+
+	@Test
+	void aTruncatedTiffIsRefusedAsEstimateAndUndistortRefuseIt() throws Exception {
+		// the hunt: features read a cut-off TIFF (missing rows black) and wrote 1440 features, exit 0
+		final ShortProcessor sp = new ShortProcessor(120, 100);
+		for (int i = 0; i < 120 * 100; i++) sp.set(i, (i * 37) % 4000);
+		final Path whole = dir.resolve("whole.tif"), cut = dir.resolve("cut.tif"), out = dir.resolve("cut.csv");
+		assertTrue(new FileSaver(new ImagePlus("t", sp)).saveAsTiff(whole.toString()));
+		final byte[] b = java.nio.file.Files.readAllBytes(whole);
+		// ImageJ writes the header and IFD first, then the pixels: cutting the end leaves the IFD intact
+		java.nio.file.Files.write(cut, java.util.Arrays.copyOf(b, b.length - 4000));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FeaturesPipeline.run(cut, 1, null,
+			new SiftParameters(), 1, out));
+		assertTrue(e.getMessage().startsWith(cut + ": is truncated"), e.getMessage());
+		assertTrue(!java.nio.file.Files.exists(out));
+	}
 }
