@@ -226,6 +226,9 @@ public final class TrakEM2ProjectWriter {
 			for (final String d : missing) b.append('\t').append(d).append(nl);
 			edits.add(new Edit(at, at, b.toString(), edits.size()));
 		}
+		// replacing and appending write different projects even where the texts agree (no earlier lens
+		// correction): from one input into one folder they must not share a mipmaps folder
+		if (!replaceLens) key.append("|append");
 		// project: new unuid and mipmaps folder, so no stale (uncorrected) mipmaps are shown
 		final String unuid = Unuid.fromKey(key.toString());
 		final XmlTextScanner.Element pe = project.scan.elements.get(project.projectElementIndex);

@@ -104,6 +104,12 @@ class TrakEM2ProjectWriterTest {
 		final Path again = dir.resolve("again.xml");
 		TrakEM2ProjectWriter.writeCorrected(p, cts, again);
 		assertArrayEquals(Files.readAllBytes(out), Files.readAllBytes(again));
+		// the hunt: apply --replace and --append from one input into one folder shared one unuid, so both
+		// projects named one mipmaps folder
+		final TrakEM2Project replaced = TrakEM2ProjectReader.read(Files.write(dir.resolve("replaced.xml"),
+			TrakEM2ProjectWriter.prepare(p, cts, dir.resolve("replaced.xml"), true).bytes));
+		assertNotEquals(q.unuid, replaced.unuid, "--replace and --append write different projects");
+		assertNotEquals(q.mipmapsFolder, replaced.mipmapsFolder);
 	}
 
 	@Test
