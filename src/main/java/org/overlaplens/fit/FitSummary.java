@@ -22,6 +22,36 @@ final class FitSummary {
 	private FitSummary() {}
 
 	/**
+	 * The refusal of a folded model, naming what was fitted (the smooth field is written as a polynomial, so its
+	 * model says "polynomial") and, for the polynomial families, why: their high terms are pinned only where
+	 * matches lie (the overlap strips), so with strips on few sides of the tile the interior runs free.
+	 */
+	static String foldMessage(final IndexedMatches d, final ReprojectionProblem pr, final LensModel model,
+		final String fold)
+	{
+		final String family = model.type();
+		final String what = pr.bending != null ? SmoothField.NAME + " field" : family + " model";
+		final String detail = fold.startsWith(family + " model ") ? fold.substring(family.length() + 7) : fold;
+		if (!(model instanceof org.overlaplens.model.PolynomialModel)) return "refusing the fitted " + what + ": " + detail;
+		// which of the tile's four sides have an overlap strip: a point near the side's middle (within 25% of the
+		// edge, in the middle half along it), where only that side's strip reaches
+		final boolean[] side = new boolean[4];
+		for (int i = 0; i < d.xa.length; i++) for (int e = 0; e < 2; e++) {
+			final double u = (e == 0 ? d.xa[i] : d.xb[i]) / d.width, v = (e == 0 ? d.ya[i] : d.yb[i]) / d.height;
+			final boolean midU = u >= 0.25 && u <= 0.75, midV = v >= 0.25 && v <= 0.75;
+			side[0] |= u < 0.25 && midV;
+			side[1] |= u > 0.75 && midV;
+			side[2] |= v < 0.25 && midU;
+			side[3] |= v > 0.75 && midU;
+		}
+		int sides = 0;
+		for (final boolean b : side) if (b) sides++;
+		return "refusing the fitted " + what + ": it " + detail + "; its high-order terms are pinned only in the " +
+			"overlap strips, here on " + sides + " of the tile's 4 sides, and run free in the interior: use a radial " +
+			"model (--model division or auto), or a montage whose overlaps reach all 4 sides of the tile (2x2 or larger)";
+	}
+
+	/**
 	 * @param folds k of the held-out residual; below 2 there is none
 	 * @param seed the folds' shuffle
 	 */
@@ -35,7 +65,7 @@ final class FitSummary {
 		final int nm = pr.modelCount();
 		final LensModel model = pr.model(theta);
 		final String fold = model.foldProblem();
-		if (fold != null) throw new OverlapLensException("refusing the fitted model: " + fold);
+		if (fold != null) throw new OverlapLensException(foldMessage(d, pr, model, fold));
 		final double[] weight = new double[pr.n];
 		for (int i = 0; i < pr.n; i++) weight[i] = inlier[i] ? 1 : 0;
 		final double[] r = new double[4 * pr.n], rho = new double[pr.n];

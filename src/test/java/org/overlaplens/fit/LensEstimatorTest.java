@@ -183,7 +183,7 @@ class LensEstimatorTest {
 		final Estimator e0 = new ReprojectionEstimator(d, pr, new FitOptions(), null, "division", null);
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FitSummary.of(d, pr, e0, folded,
 			0, 1));
-		assertTrue(e.getMessage().startsWith("refusing the fitted model: division model folds"), e.getMessage());
+		assertTrue(e.getMessage().startsWith("refusing the fitted division model: folds"), e.getMessage());
 	}
 
 	@Test

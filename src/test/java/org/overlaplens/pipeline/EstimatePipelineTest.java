@@ -267,4 +267,27 @@ class EstimatePipelineTest {
 			() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
 		assertTrue(m.contains("is 2048 x 2048 px but the project says o_width x o_height = 1000 x 1000"), m);
 	}
+
+	@Test
+	void aFoldingSmoothFieldOnTwoTilesIsNamedAndSaysWhy() {
+		// the hunt: --model smooth on 2 tiles said "refusing the fitted model: polynomial model folds", nothing of why
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("two");
+		s.tile = 1024;
+		s.columns = 2;
+		s.rows = 1;
+		s.seed = 3;
+		final Path two = SynthPipeline.run(s).project;
+		for (final org.overlaplens.fit.ModelChoice c : new org.overlaplens.fit.ModelChoice[] {
+			org.overlaplens.fit.ModelChoice.SMOOTH, org.overlaplens.fit.ModelChoice.POLYNOMIAL }) {
+			final EstimateOptions o = options("two-" + c);
+			o.project = two;
+			o.fit.model = c;
+			final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+				() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+			assertTrue(m.contains("refusing the fitted " + (c == org.overlaplens.fit.ModelChoice.SMOOTH ? "smooth field" :
+				"polynomial model") + ": it folds inside the tile"), m);
+			assertTrue(m.contains("here on 2 of the tile's 4 sides") && m.contains("--model division or auto"), m);
+		}
+	}
 }
