@@ -171,9 +171,7 @@ public final class EstimatePipeline {
 		for (final String w : r.layerWarnings) progress.warning(w);
 		for (int i = 0; i < patches.size(); i++) {
 			if (r.shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + patches.get(i).oid + " (" +
-				patches.get(i).title + "): no overlap with reliable matches connects it to the fixed tile " + patches
-					.get(0).oid + " (" + supportOf(i, pa, pb, r.estimates) + "); check its offset (more than " +
-				EstimateReport.fmt(o.offsetTolerance) + " px off? raise --offset-tolerance) or the images");
+				patches.get(i).title + "): " + unconnected(i, pa, pb, r.estimates, r.overlaps, patches.get(0).oid));
 			if (i > 0) progress.stage("offsets", String.format(Locale.ROOT, "tile %s: offset corrected by (%+.2f, %+.2f)" +
 				" px", patches.get(i).oid, r.shift[i][0], r.shift[i][1]));
 		}
@@ -301,11 +299,37 @@ public final class EstimatePipeline {
 		return w;
 	}
 
-	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e) {
+	/**
+	 * Overlaps narrower than this (px, their short side) hold too few SIFT features to place a tile: the
+	 * descriptor window (16 x 16 samples at the feature's scale) and the first octaves' borders eat most of them.
+	 * Measured on synth's 2048 px tiles with exact offsets (2x2): 2% (41 px) and more placed every tile, 1% (20 px)
+	 * none (0 votes).
+	 */
+	static final double MIN_OVERLAP_PX = 32;
+
+	/**
+	 * Why no chain of reliable pairs reaches tile {@code tile}: overlaps too narrow for SIFT (no option helps), or
+	 * each pair's votes, with what a reliable one needs (at least MIN_SUPPORT agreeing and a fifth of all votes).
+	 */
+	static String unconnected(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e,
+		final List<Overlap> overlaps, final String fixed)
+	{
 		final List<String> s = new ArrayList<>();
-		for (int k = 0; k < pa.length; k++)
-			if (pa[k] == tile || pb[k] == tile) s.add("T" + pa[k] + "T" + pb[k] + ": " + e.get(k).support + " votes");
-		return s.isEmpty() ? "no overlaps" : String.join(", ", s) + ", " + MIN_SUPPORT + " needed";
+		double widest = 0;
+		for (int k = 0; k < pa.length; k++) {
+			if (pa[k] != tile && pb[k] != tile) continue;
+			final TranslationEstimate ek = e.get(k);
+			s.add("T" + pa[k] + "T" + pb[k] + ": " + ek.support + " of " + ek.votes + " votes agree");
+			final Rect rect = overlaps.get(k).rect(0);
+			widest = Math.max(widest, Math.min(rect.width(), rect.height()));
+		}
+		if (s.isEmpty()) return "it overlaps no other tile; check its offset or leave it out (--tiles)";
+		if (widest < MIN_OVERLAP_PX) return String.format(Locale.ROOT, "its overlaps are at most %.0f px wide, too " +
+			"narrow for SIFT to find features to match (about %.0f px or more needed; %s); no option helps: acquire " +
+			"the montage with more overlap (10%% of the tile is usual)", widest, MIN_OVERLAP_PX, String.join(", ", s));
+		return "no overlap with reliable matches connects it to the fixed tile " + fixed + " (" + String.join(", ", s) +
+			"; a pair is reliable with at least " + MIN_SUPPORT + " agreeing and a fifth of all its votes); check its " +
+			"offset (more than the --offset-tolerance off?) or the images";
 	}
 
 	/** Files of DIR that a run replaces or deletes (a failed one too). */

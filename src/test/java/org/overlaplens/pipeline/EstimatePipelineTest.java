@@ -290,4 +290,25 @@ class EstimatePipelineTest {
 			assertTrue(m.contains("here on 2 of the tile's 4 sides") && m.contains("--model division or auto"), m);
 		}
 	}
+
+	@Test
+	void anUnplacedTileIsExplainedWithoutContradictionOrUselessAdvice() {
+		final org.overlaplens.match.TileGeometry a = org.overlaplens.match.TileGeometry.translated("a", 2048, 2048, 0, 0);
+		// the hunt: 1% overlap and exact offsets were told to "raise --offset-tolerance"
+		final List<org.overlaplens.match.Overlap> narrow = org.overlaplens.match.OverlapFinder.pairs(java.util.Arrays
+			.asList(a, org.overlaplens.match.TileGeometry.translated("b", 2048, 2048, 2028, 0)), 16);
+		final List<org.overlaplens.match.TranslationEstimate> none = java.util.Collections.singletonList(
+			new org.overlaplens.match.TranslationEstimate(0, 0, 0, 0, Double.NaN));
+		final String n = EstimatePipeline.unconnected(1, new int[] { 0 }, new int[] { 1 }, none, narrow, "a");
+		assertTrue(n.startsWith("its overlaps are at most 20 px wide, too narrow for SIFT"), n);
+		assertFalse(n.contains("--offset-tolerance"), n);
+		// the hunt: a grating's "46 votes, ... 12 needed" beside "no overlap with reliable matches": 46 agreeing
+		// votes of 300 are fewer than a fifth
+		final List<org.overlaplens.match.Overlap> wide = org.overlaplens.match.OverlapFinder.pairs(java.util.Arrays
+			.asList(a, org.overlaplens.match.TileGeometry.translated("b", 2048, 2048, 1843, 0)), 16);
+		final String g = EstimatePipeline.unconnected(1, new int[] { 0 }, new int[] { 1 }, java.util.Collections
+			.singletonList(new org.overlaplens.match.TranslationEstimate(3, 1, 300, 46, 1)), wide, "a");
+		assertTrue(g.contains("T0T1: 46 of 300 votes agree; a pair is reliable with at least 12 agreeing and a fifth of " +
+			"all its votes"), g);
+	}
 }
