@@ -81,7 +81,11 @@ public final class UndistortPipeline {
 		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
 		final Progress progress)
 	{
-		final Map<String, Object> model = ApplyPipeline.readModel(resultJson);
+		final Map<String, Object> root = ApplyPipeline.readRoot(resultJson);
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> model = (Map<String, Object>) root.get("model");
+		// the same warning as apply's, in its words: a verdict other than "apply" resamples tiles it should not
+		ApplyPipeline.warnUnlessApply(root, resultJson, progress);
 		final LensModel lens = ModelJson.lensModel(model, resultJson);
 		final int[] tile = ModelJson.tileSize(model, resultJson);
 		final String fold = lens.foldProblem();

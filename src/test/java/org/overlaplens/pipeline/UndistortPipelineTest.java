@@ -175,4 +175,33 @@ class UndistortPipelineTest {
 		assertTrue(lines.get(1).startsWith("undistort: ") && lines.get(1).endsWith("a.tif"), lines.get(1));
 		assertTrue(lines.get(2).startsWith("undistort: undistorted 1 of 2 tiles (bilinear) -> "), lines.get(2));
 	}
+
+	@Test
+	void warnsWhenTheVerdictIsNotApplyInApplysWords() throws Exception {
+		// the hunt: undistort resampled every tile of an "insufficient_data" result without a word; apply warns
+		final Path f = dir.resolve("verdict");
+		Files.createDirectories(f);
+		final ij.process.ByteProcessor bp = new ij.process.ByteProcessor(64, 64);
+		for (int i = 0; i < 64 * 64; i++) bp.set(i, i % 251);
+		new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(f.resolve("a.tif").toString());
+		final Path specs = f.resolve("s.json");
+		Files.write(specs, ("[{\"tileId\": \"a\", \"width\": 64, \"height\": 64, \"mipmapLevels\": {\"0\": " +
+			"{\"imageUrl\": \"a.tif\"}}}]").getBytes(StandardCharsets.UTF_8));
+		for (final String decision : new String[] { "insufficient_data", "no_distortion", "apply" }) {
+			final Path model = f.resolve(decision + ".json");
+			Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], " +
+				"\"tile_size\": [64, 64]}, \"verdict\": {\"decision\": \"" + decision + "\", \"reasons\": [], " +
+				"\"next_step\": \"acquire a 3x3 montage\"}}").getBytes(StandardCharsets.UTF_8));
+			final List<String> warnings = new java.util.ArrayList<>();
+			UndistortPipeline.run(specs, model, f.resolve("out-" + decision), StripResampler.Interpolation.BILINEAR,
+				(stage, message) -> {
+					if (stage.equals("warning")) warnings.add(message);
+				});
+			final List<String> applys = new java.util.ArrayList<>();
+			ApplyPipeline.warnUnlessApply((java.util.Map<String, Object>) org.overlaplens.util.Json.read(model), model,
+				(stage, message) -> applys.add(message));
+			assertEquals(applys, warnings, decision);
+			assertEquals(decision.equals("apply") ? 0 : 1, warnings.size(), warnings.toString());
+		}
+	}
 }
