@@ -77,6 +77,10 @@ public final class EstimateCommand implements Callable<Integer> {
 		"to correct before matching, at most 2000 and half the tile (default: ${DEFAULT-VALUE}).")
 	double offsetTolerance = DEFAULTS.offsetTolerance;
 
+	@Option(names = "--strict", description = "Refuse a tile that overlaps no other tile; without it such a tile " +
+		"is left out with a warning naming it.")
+	boolean strict = DEFAULTS.strict;
+
 	@Mixin
 	FitArguments fitArguments;
 
@@ -126,6 +130,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.window = window;
 		o.analysisWindow = analysisWindow;
 		o.offsetTolerance = offsetTolerance;
+		o.strict = strict;
 		fitArguments.into(o.fit);
 		o.sift.upsample = upsample;
 		o.sift.contrastThreshold = contrastThreshold;

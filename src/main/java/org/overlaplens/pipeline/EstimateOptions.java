@@ -55,6 +55,8 @@ public final class EstimateOptions implements Cloneable {
 	public double analysisWindow = 59;
 	/** Largest error of the project's offsets that the translation pre-estimate must tolerate, px. */
 	public double offsetTolerance = 50;
+	/** Refuse a tile that overlaps no other instead of leaving it out with a warning. */
+	public boolean strict = false;
 	/** Model, objective, regulariser, lambda, tile model, degree, folds, seed. */
 	public FitOptions fit = new FitOptions();
 	public SiftParameters sift = new SiftParameters();

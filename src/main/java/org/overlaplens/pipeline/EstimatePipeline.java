@@ -85,8 +85,8 @@ public final class EstimatePipeline {
 	private EstimateResult estimate(final OutputFolder folder) {
 		timer.start("read");
 		final TrakEM2Project project = MontageInput.read(o.project).project; // TrakEM2 XML or render specs
-		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
-		final List<TrakEM2Patch> patches = sel.patches;
+		TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
+		List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
 		sel.refuseSharedImages(o.project);
 		for (final TrakEM2Patch p : patches) if (Math.min(p.oWidth, p.oHeight) < EstimateOptions.MIN_TILE_SIDE)
@@ -96,10 +96,23 @@ public final class EstimatePipeline {
 		folder.removeEarlierOutputs();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
 			.getFileName(), TileSelection.zText(sel.layer.z), patches.size(), sel.describe(), patches.get(0).oid));
-		final List<TileGeometry> geometry = new ArrayList<>();
-		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
-		final TileSet tiles = TileSet.placed(geometry);
-		final List<Overlap> overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+		TileSet tiles = placed(patches);
+		List<Overlap> overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+		// a stray tile (no overlap with any other) is left out with a warning, unless --strict
+		final List<String> strays = strays(patches, overlaps, sel);
+		if (!strays.isEmpty()) {
+			final java.util.Set<Integer> out = new java.util.TreeSet<>();
+			for (int i = 0; i < patches.size(); i++) out.add(i);
+			for (final Overlap ov : overlaps) {
+				out.remove(ov.index(0));
+				out.remove(ov.index(1));
+			}
+			sel = sel.without(out);
+			patches = sel.patches;
+			tiles = placed(patches);
+			overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+			for (final String w : strays) progress.warning(w);
+		}
 		// wrong o_width/o_height on every patch also leaves no overlap: the size mismatch is the cause to name
 		if (overlaps.isEmpty()) for (final TrakEM2Patch p : patches) TileFeatures.checkImage(p);
 		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
@@ -111,11 +124,40 @@ public final class EstimatePipeline {
 		// a distributed backend hashes the images where it reads them
 		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1 && backend == null)) {
 			final LayerEstimate layer = estimateLayer(patches, tiles, overlaps);
+			layer.layerWarnings.addAll(0, strays);
 			if (layer.imageChecksums != null) for (int i = 0; i < patches.size(); i++) checksums.known(patches.get(i)
 				.imagePath, layer.imageChecksums[i]);
 			if (backend != null) timer.backend(backend.runInfo());
 			return EstimateOutputs.write(folder, o, project, sel, layer, checksums, timer, progress);
 		}
+	}
+
+	private static TileSet placed(final List<TrakEM2Patch> patches) {
+		final List<TileGeometry> geometry = new ArrayList<>();
+		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
+		return TileSet.placed(geometry);
+	}
+
+	/**
+	 * One warning per tile that overlaps no other (a stray tile of the montage), which estimate leaves out;
+	 * none when no two tiles overlap at all (the caller refuses that) or when fewer than 2 tiles would remain.
+	 * With --strict such a tile is refused instead.
+	 */
+	private List<String> strays(final List<TrakEM2Patch> patches, final List<Overlap> overlaps, final TileSelection sel) {
+		final List<String> w = new ArrayList<>();
+		if (overlaps.isEmpty()) return w;
+		final boolean[] has = new boolean[patches.size()];
+		for (final Overlap ov : overlaps) has[ov.index(0)] = has[ov.index(1)] = true;
+		for (int i = 0; i < has.length; i++) {
+			if (has[i]) continue;
+			final TrakEM2Patch p = patches.get(i);
+			if (o.strict) throw OverlapLensException.inFile(o.project, "tile " + p.oid + " (" + p.title + ", index " +
+				sel.indices[i] + ") of layer z=" + TileSelection.zText(sel.layer.z) + " overlaps no other tile; check its " +
+				"offset, or leave it out (--tiles, or without --strict)");
+			w.add("tile " + p.oid + " (" + p.title + ", index " + sel.indices[i] + ") overlaps no other tile: left out " +
+				"of the estimate (check its offset; --strict refuses such a tile)");
+		}
+		return w;
 	}
 
 	/**

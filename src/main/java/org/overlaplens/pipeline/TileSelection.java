@@ -208,6 +208,17 @@ public final class TileSelection {
 		}
 	}
 
+	/** This selection without the patches at the given positions (of {@link #patches}). */
+	TileSelection without(final java.util.Set<Integer> positions) {
+		final List<TrakEM2Patch> kept = new java.util.ArrayList<>();
+		final int[] idx = new int[patches.size() - positions.size()];
+		for (int i = 0, k = 0; i < patches.size(); i++) if (!positions.contains(i)) {
+			kept.add(patches.get(i));
+			idx[k++] = indices[i];
+		}
+		return new TileSelection(layer, kept, idx);
+	}
+
 	String describe() {
 		final StringBuilder sb = new StringBuilder("indices ");
 		for (int i = 0; i < indices.length; i++) sb.append(i == 0 ? "" : ",").append(indices[i]);

@@ -311,4 +311,36 @@ class EstimatePipelineTest {
 		assertTrue(g.contains("T0T1: 46 of 300 votes agree; a pair is reliable with at least 12 agreeing and a fifth of " +
 			"all its votes"), g);
 	}
+
+	@Test
+	void aStrayTileIsLeftOutWithAWarningAndRefusedUnderStrict() throws Exception {
+		// the hunt: one tile with no overlap aborted the whole run
+		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8");
+		final String first = montage.tiles.get(0).getFileName().toString();
+		Files.copy(montage.tiles.get(0), montage.folder.resolve("stray.tif"));
+		final int p0 = xml.lastIndexOf("<t2_patch", xml.indexOf("file_path=\"" + first + "\""));
+		final int end = xml.indexOf("</t2_patch>", p0) + "</t2_patch>".length();
+		final String stray = xml.substring(p0, end).replaceFirst("oid=\"\\d+\"", "oid=\"9999\"").replaceFirst(
+			"transform=\"[^\"]*\"", "transform=\"matrix(1.0,0.0,0.0,1.0,50000.0,50000.0)\"").replace("file_path=\"" +
+				first + "\"", "file_path=\"stray.tif\"");
+		final Path p = montage.folder.resolve("stray.xml");
+		Files.write(p, (xml.substring(0, end) + "\n" + stray + xml.substring(end)).getBytes("UTF-8"));
+		final EstimateOptions strict = options("stray-strict");
+		strict.project = p;
+		strict.strict = true;
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(strict, Progress.NONE).run()).getMessage();
+		assertTrue(m.matches(".*stray\\.xml: tile 9999 \\(.*, index 1\\) of layer z=0 overlaps no other tile; .*"), m);
+		final EstimateOptions lenient = options("stray");
+		lenient.project = p;
+		final List<String> warnings = new java.util.ArrayList<>();
+		final EstimateResult r = new EstimatePipeline(lenient, (stage, message) -> {
+			if (stage.equals("warning")) warnings.add(message);
+		}).run();
+		assertEquals(4, r.fit().tiles.size(), r.fit().tiles.toString());
+		assertTrue(warnings.get(0).startsWith("tile 9999 (") && warnings.get(0).contains("overlaps no other tile: left " +
+			"out of the estimate"), warnings.toString());
+		final String result = new String(Files.readAllBytes(lenient.outDir.resolve("result.json")), "UTF-8");
+		assertTrue(result.contains("tile 9999 ("), "the warning is in result.json");
+	}
 }
