@@ -27,28 +27,54 @@ final class DegenerateMatches {
 	/** Fewest distinct matches of a pair for "all displacements identical" to mean identical pixels. */
 	static final int MIN_IDENTICAL = 3;
 
-	/** The matches without exact repeats (first occurrence kept, order kept); notes get one line if any. */
+	/**
+	 * Two matches of one pair closer than this (px, in each of the four coordinates, either orientation) are one
+	 * measurement: shot noise alone moves SIFT's sub-pixel positions by hundredths of a pixel, so independent
+	 * exposures never agree this well, while a copied row with rounding or a generator's jitter does (the hunt: 12
+	 * matches 100 times each with 1e-7 px jitter passed as 1200, "no_distortion" at a third of the true error).
+	 */
+	static final double NEAR_DUPLICATE_PX = 0.01;
+
+	/**
+	 * The matches without repeats, exact or within {@link #NEAR_DUPLICATE_PX} (first occurrence kept, order
+	 * kept); notes get one line if any.
+	 */
 	static List<PointMatch> distinct(final List<PointMatch> matches, final List<String> notes) {
-		final Set<List<Object>> seen = new HashSet<>();
+		final Map<List<Object>, List<double[]>> cells = new java.util.HashMap<>();
 		final List<PointMatch> out = new ArrayList<>(matches.size());
 		final Map<String, Integer> repeatsPerPair = new LinkedHashMap<>();
+		final double t = NEAR_DUPLICATE_PX;
 		for (final PointMatch m : matches) {
 			final boolean swap = m.tileA.compareTo(m.tileB) > 0;
-			final List<Object> key = swap ? key(m.tileB, m.xb, m.yb, m.tileA, m.xa, m.ya) : key(m.tileA, m.xa, m.ya,
-				m.tileB, m.xb, m.yb);
-			if (seen.add(key)) out.add(m);
+			final String a = swap ? m.tileB : m.tileA, b = swap ? m.tileA : m.tileB;
+			final double[] p = swap ? new double[] { m.xb, m.yb, m.xa, m.ya } : new double[] { m.xa, m.ya, m.xb, m.yb };
+			final long cx = (long) Math.floor(p[0] / t), cy = (long) Math.floor(p[1] / t);
+			boolean repeat = false;
+			for (long dy = -1; dy <= 1 && !repeat; dy++) for (long dx = -1; dx <= 1 && !repeat; dx++) {
+				final List<double[]> c = cells.get(java.util.Arrays.<Object> asList(a, b, cx + dx, cy + dy));
+				if (c != null) for (final double[] q : c)
+					if (Math.abs(q[0] - p[0]) <= t && Math.abs(q[1] - p[1]) <= t && Math.abs(q[2] - p[2]) <= t && Math.abs(
+						q[3] - p[3]) <= t) repeat = true;
+			}
+			if (!repeat) {
+				cells.computeIfAbsent(java.util.Arrays.<Object> asList(a, b, cx, cy), k -> new ArrayList<>()).add(p);
+				out.add(m);
+			}
 			else repeatsPerPair.merge(pairLabel(m.tileA, m.tileB), 1, Integer::sum);
 		}
 		if (!repeatsPerPair.isEmpty()) {
 			final List<String> per = new ArrayList<>();
 			for (final Map.Entry<String, Integer> e : repeatsPerPair.entrySet()) per.add(e.getKey() + ": " + e
 				.getValue());
-			notes.add(String.format(Locale.ROOT, "%d of %d matches are exact repeats of another match and were counted " +
+			notes.add(String.format(Locale.ROOT, "%d of %d matches are %s of another match and were counted " +
 				"once (%s): repeated rows are not independent measurements", matches.size() - out.size(), matches.size(),
-				String.join(", ", per)));
+				REPEATS, String.join(", ", per)));
 		}
 		return out;
 	}
+
+	/** What a repeat is, in every message that counts them. */
+	static final String REPEATS = "exact repeats (or within " + NEAR_DUPLICATE_PX + " px)";
 
 	/**
 	 * Refuses a pair with at least {@link #MIN_IDENTICAL} distinct matches that all share one displacement

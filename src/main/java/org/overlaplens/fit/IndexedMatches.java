@@ -150,7 +150,7 @@ final class IndexedMatches {
 		final int need = Math.max(10, 2 * unknowns);
 		if (ta.length < need) throw new OverlapLensException("too few matches for the " + family + " model with " +
 			tileModel + " tiles: found " + ta.length + (repeats > 0 ? " distinct (" + repeats +
-			" exact repeats counted once)" : "") + ", need at least " + need + " (" + unknowns + " unknowns)");
+			" " + DegenerateMatches.REPEATS + " counted once)" : "") + ", need at least " + need + " (" + unknowns + " unknowns)");
 	}
 
 	void requireInliers(final int inliers, final int unknowns, final String family) {

@@ -62,7 +62,7 @@ public final class LensEstimator {
 		catch (final OverlapLensException e) {
 			if (distinct.size() == matches.size()) throw e;
 			throw new OverlapLensException(e.kind(), e.getMessage() + " (" + (matches.size() - distinct.size()) + " of the " +
-				matches.size() + " matches are exact repeats, counted once)");
+				matches.size() + " matches are " + DegenerateMatches.REPEATS + ", counted once)");
 		}
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);

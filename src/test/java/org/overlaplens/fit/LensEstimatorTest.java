@@ -227,7 +227,45 @@ class LensEstimatorTest {
 		final OverlapLensException e = assertThrows(OverlapLensException.class,
 			() -> LensEstimator.estimate(m, sizes, s.offsets, one.tileA, new FitOptions()));
 		assertTrue(e.getMessage().contains("has 1;") && e.getMessage().endsWith("(499 of the 500 matches are exact " +
-			"repeats, counted once)"), e.getMessage());
+			"repeats (or within 0.01 px), counted once)"), e.getMessage());
+	}
+
+	@Test
+	void nearDuplicatesCountOnceAndAreRefusedLikeTheFewTheyRepeat() {
+		// the hunt: 12 distinct matches repeated 100 times with 1e-7 px jitter gave "no_distortion" with a 3x
+		// uncertainty of 0.018 px; the 12 alone are refused
+		final SyntheticMatches s = SyntheticMatches.report(W);
+		final List<PointMatch> twelve = s.matches(RadialDivisionModel.division(W, W, 3e-9, 1024, 1024), 1000, 0.3, 0.02,
+			61).subList(0, 12);
+		final java.util.Random rnd = new java.util.Random(62);
+		final List<PointMatch> jittered = new java.util.ArrayList<>();
+		for (int c = 0; c < 100; c++) for (final PointMatch p : twelve) jittered.add(new PointMatch(p.tileA, p.xa + 1e-7 *
+			rnd.nextGaussian(), p.ya + 1e-7 * rnd.nextGaussian(), p.tileB, p.xb + 1e-7 * rnd.nextGaussian(), p.yb + 1e-7 *
+				rnd.nextGaussian()));
+		// the 8 of them that one pair holds: too few for any model, with or without their 792 near-repeats
+		final List<PointMatch> few = new java.util.ArrayList<>(), fewJittered = new java.util.ArrayList<>();
+		for (final PointMatch p : twelve) if (few.size() < 8) few.add(p);
+		for (final PointMatch p : jittered) if (fewJittered.size() < 800 && few.stream().anyMatch(q -> Math.abs(q.xa -
+			p.xa) < 1e-3 && Math.abs(q.ya - p.ya) < 1e-3)) fewJittered.add(p);
+		final OverlapLensException alone = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(few,
+			s.sizes, s.offsets, "T0", new FitOptions()));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(
+			fewJittered, s.sizes, s.offsets, "T0", new FitOptions()));
+		assertTrue(e.getMessage().startsWith(alone.getMessage().substring(0, 30)), e.getMessage() + " / " + alone
+			.getMessage());
+		assertTrue(e.getMessage().contains("found 8 distinct (792 exact repeats (or within 0.01 px) counted once)"), e
+			.getMessage());
+		// all 12: the same model and standard errors as the 12 alone, not 100 times the information
+		final LensFit once = LensEstimator.estimate(twelve, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit many = LensEstimator.estimate(jittered, s.sizes, s.offsets, "T0", new FitOptions());
+		assertEquals(once.modelValues[0], many.modelValues[0], 1e-6 * Math.abs(once.modelValues[0]));
+		assertEquals(once.modelStandardErrors[0], many.modelStandardErrors[0], 1e-6 * once.modelStandardErrors[0]);
+		// matches 0.05 px apart are distinct measurements
+		final List<PointMatch> apart = new java.util.ArrayList<>(twelve);
+		for (final PointMatch p : twelve) apart.add(new PointMatch(p.tileA, p.xa + 0.05, p.ya, p.tileB, p.xb, p.yb));
+		final List<String> notes = new java.util.ArrayList<>();
+		assertEquals(24, DegenerateMatches.distinct(apart, notes).size());
+		assertEquals(List.of(), notes);
 	}
 
 	@Test
