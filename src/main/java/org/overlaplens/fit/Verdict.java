@@ -88,6 +88,14 @@ public final class Verdict {
 			"px, half the correction))", UNCERTAINTY_LIMIT_PX));
 		final Decision d;
 		if (fewInliers || illConditioned || uncertain) d = Decision.INSUFFICIENT_DATA;
+		else if ((c < SIZE_FLOOR_PX || c < u3) && paperDegenerate(fit)) {
+			d = Decision.INSUFFICIENT_DATA;
+			reasons.add(sizes + ": the paper objective is degenerate here, not the lens absent: holding the offsets at " +
+				"the project's (eq. 3), " + (fit.after.rms >= fit.before.rms ? f("its fit did not reduce the raw-pixel " +
+					"residual (rms %.3f -> %.3f px)", fit.before.rms, fit.after.rms) : f("it leaves residual sigma %.3f px " +
+						"per coordinate, above %.0f x the SIFT noise", fit.residualSigma, MISFIT_FACTOR)) + ", so the offsets' " +
+				"errors, not the lens, decide it");
+		}
 		else if (c < SIZE_FLOOR_PX || c < u3) {
 			d = Decision.NO_DISTORTION;
 			reasons.add(sizes + (c < SIZE_FLOOR_PX ? f(": below %.1f px", SIZE_FLOOR_PX) : ": not significant"));
@@ -109,6 +117,8 @@ public final class Verdict {
 		final double u3)
 	{
 		if (d == Decision.APPLY) return "apply this result.json to the project (overlaplens apply)";
+		if (d == Decision.INSUFFICIENT_DATA && paperDegenerate(fit) && !fewInliers) return "fit with --objective " +
+			"reprojection (the default), which estimates the offsets with the lens";
 		// the measured size, not a bound on the true one: that is the size plus a few standard errors
 		if (d == Decision.NO_DISTORTION) return f("no correction needed: the measured distortion is %.3f px at most " +
 			"over the tile modulo affine, 3 x its uncertainty %.3f px; leave the project as it is", c, u3);
@@ -124,6 +134,17 @@ public final class Verdict {
 		return f("acquire a %dx%d montage (or larger) with >= %.0f%% overlap in x and y", PIN_TILES_PER_SIDE,
 			PIN_TILES_PER_SIDE, 100 * PIN_OVERLAP) + (fewInliers ? " and more matches" : "") +
 			(simpler == null ? "" : ", or " + simpler) + "; " + had;
+	}
+
+	/**
+	 * The method's objective (eq. 3, offsets held fixed) whose fit did not reduce the raw-pixel residual, or left
+	 * it well above the SIFT noise: the offsets' errors decide it (the hunt: K = -1.3e-11 for a true 2.88e-9,
+	 * rms 1.82 -> 1.91 px; synth's default 2x2 with offsets 4 px off: K = -1.8e-12, rms 0.649 -> 0.661 px, where
+	 * the default objective finds 1.27 px), so a small correction is no evidence that the lens is undistorted.
+	 */
+	private static boolean paperDegenerate(final LensFit fit) {
+		return Objective.PAPER.toString().equals(fit.objective) && (fit.after.rms >= fit.before.rms ||
+			fit.residualSigma > MISFIT_FACTOR * SIFT_NOISE_PX);
 	}
 
 	/** result.json's {@code verdict}. */

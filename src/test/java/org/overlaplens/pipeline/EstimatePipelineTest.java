@@ -343,4 +343,20 @@ class EstimatePipelineTest {
 		final String result = new String(Files.readAllBytes(lenient.outDir.resolve("result.json")), "UTF-8");
 		assertTrue(result.contains("tile 9999 ("), "the warning is in result.json");
 	}
+
+	@Test
+	void thePaperObjectiveHeldAtWrongOffsetsIsCalledDegenerateNotNoDistortion() throws Exception {
+		// the hunt: --objective paper gave K = -1.3e-11 +- 5.1e-11 for a true 2.88e-9 and "no_distortion - leave
+		// the project as it is"; here (offsets 4 px off) K = -1.8e-12 and rms 0.649 -> 0.661 px, where the
+		// default objective finds the distortion (recoversTheKnownDistortionAndOffsets)
+		final EstimateOptions o = options("paper-degenerate");
+		o.fit.objective = org.overlaplens.fit.Objective.PAPER;
+		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();
+		final org.overlaplens.fit.Verdict v = org.overlaplens.fit.Verdict.of(r.fit());
+		assertEquals(org.overlaplens.fit.Verdict.Decision.INSUFFICIENT_DATA, v.decision, v.summary());
+		assertTrue(v.summary().contains("the paper objective is degenerate here, not the lens absent"), v.summary());
+		assertTrue(v.nextStep.startsWith("fit with --objective reprojection"), v.nextStep);
+		final String json = new String(Files.readAllBytes(o.outDir.resolve("result.json")), "UTF-8");
+		assertTrue(json.contains("\"insufficient_data\"") && json.contains("degenerate here"), "result.json's verdict");
+	}
 }
