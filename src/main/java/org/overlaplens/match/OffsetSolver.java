@@ -41,8 +41,16 @@ public final class OffsetSolver {
 		public final List<TranslationEstimate> estimates;
 		/** Pairs whose chosen peak was replaced by one the rest of the layer agrees with. */
 		public final List<Integer> switched = new ArrayList<>();
-		/** Reliable pairs that still disagree with the solution by more than LOOP_TOLERANCE. */
+		/**
+		 * Reliable pairs that disagree with the solution by more than LOOP_TOLERANCE: those its loops outvoted
+		 * (left out of the solution) and those in {@link #unresolved}.
+		 */
 		public final List<Integer> inconsistent = new ArrayList<>();
+		/**
+		 * Disagreeing pairs that no single pair's leaving-out explains (loops that do not close, and no way to
+		 * tell which pair is wrong): an ambiguity the caller must refuse rather than place tiles by.
+		 */
+		public final List<Integer> unresolved = new ArrayList<>();
 
 		Solution(final double[][] shift, final List<TranslationEstimate> estimates) {
 			this.shift = shift;
@@ -82,20 +90,84 @@ public final class OffsetSolver {
 				switched.add(k);
 			}
 		}
-		final Solution s = new Solution(solve(tiles, fixed, a, b, est, minSupport, -1), est);
+		// loops must close: while reliable pairs disagree with the solution, leave out the one pair (in a loop,
+		// so no tile loses its place) whose leaving-out makes the most of the others agree - the one the rest of
+		// its loops outvote, whatever its support (the hunt: a corner pair with 76 votes a period off pulled a
+		// tile half a period away against two pairs of 389 and 305); a tie between such pairs is an ambiguity
+		// no single pair explains, and stays unresolved
+		final boolean[] off = new boolean[est.size()];
+		for (int round = 0; round < est.size(); round++) {
+			final double[][] sh = solve(tiles, fixed, a, b, est, minSupport, off);
+			final List<Integer> bad = disagreeing(sh, a, b, est, minSupport, off);
+			if (bad.isEmpty()) break;
+			final int placed = placed(sh);
+			int best = -1, bestBad = bad.size(), ties = 0;
+			double bestGap = -1;
+			for (final int k : bad) {
+				off[k] = true;
+				final double[][] sh2 = solve(tiles, fixed, a, b, est, minSupport, off);
+				final int nb = disagreeing(sh2, a, b, est, minSupport, off).size();
+				off[k] = false;
+				if (placed(sh2) < placed) continue; // no loop through it
+				// how far the rest places b from a, against this pair's own estimate
+				final double gap = Math.hypot(sh2[b[k]][0] - sh2[a[k]][0] - est.get(k).dx, sh2[b[k]][1] - sh2[a[k]][1] -
+					est.get(k).dy);
+				if (nb < bestBad || nb == bestBad && best >= 0 && gap > bestGap + LOOP_TOLERANCE) {
+					best = k;
+					bestBad = nb;
+					bestGap = gap;
+					ties = 0;
+				}
+				else if (best >= 0 && nb == bestBad && Math.abs(gap - bestGap) <= LOOP_TOLERANCE) ties++;
+			}
+			if (best < 0 || ties > 0) break;
+			off[best] = true;
+		}
+		final Solution s = new Solution(solve(tiles, fixed, a, b, est, minSupport, off), est);
 		s.switched.addAll(switched);
 		for (int k = 0; k < est.size(); k++) {
 			final TranslationEstimate ek = est.get(k);
 			if (!ek.isReliable(minSupport) || s.shift[a[k]] == null || s.shift[b[k]] == null) continue;
 			final double rx = s.shift[b[k]][0] - s.shift[a[k]][0] - ek.dx, ry = s.shift[b[k]][1] - s.shift[a[k]][1] - ek.dy;
-			if (Math.hypot(rx, ry) > LOOP_TOLERANCE) s.inconsistent.add(k);
+			if (Math.hypot(rx, ry) > LOOP_TOLERANCE) {
+				s.inconsistent.add(k);
+				if (!off[k]) s.unresolved.add(k);
+			}
 		}
 		return s;
+	}
+
+	/** Reliable pairs in use whose estimate disagrees with the shifts by more than LOOP_TOLERANCE. */
+	private static List<Integer> disagreeing(final double[][] sh, final int[] a, final int[] b,
+		final List<TranslationEstimate> est, final int minSupport, final boolean[] off)
+	{
+		final List<Integer> out = new ArrayList<>();
+		for (int k = 0; k < est.size(); k++) {
+			final TranslationEstimate ek = est.get(k);
+			if (off[k] || !ek.isReliable(minSupport) || sh[a[k]] == null || sh[b[k]] == null) continue;
+			if (Math.hypot(sh[b[k]][0] - sh[a[k]][0] - ek.dx, sh[b[k]][1] - sh[a[k]][1] - ek.dy) > LOOP_TOLERANCE) out.add(k);
+		}
+		return out;
+	}
+
+	private static int placed(final double[][] sh) {
+		int n = 0;
+		for (final double[] v : sh) if (v != null) n++;
+		return n;
 	}
 
 	/** As the public solve, leaving out pair {@code skip} (-1: none). */
 	private static double[][] solve(final int tiles, final int fixed, final int[] a, final int[] b,
 		final List<TranslationEstimate> e, final int minSupport, final int skip)
+	{
+		final boolean[] off = new boolean[a.length];
+		if (skip >= 0) off[skip] = true;
+		return solve(tiles, fixed, a, b, e, minSupport, off);
+	}
+
+	/** As the public solve, leaving out the pairs where {@code off} is true. */
+	private static double[][] solve(final int tiles, final int fixed, final int[] a, final int[] b,
+		final List<TranslationEstimate> e, final int minSupport, final boolean[] off)
 	{
 		if (a.length != b.length || a.length != e.size()) throw new IllegalArgumentException("pair lists differ");
 		// tiles reachable from the fixed one through reliable pairs
@@ -106,7 +178,7 @@ public final class OffsetSolver {
 		while (!queue.isEmpty()) {
 			final int t = queue.poll();
 			for (int k = 0; k < a.length; k++) {
-				if (k == skip || !e.get(k).isReliable(minSupport)) continue;
+				if (off[k] || !e.get(k).isReliable(minSupport)) continue;
 				final int o = a[k] == t ? b[k] : b[k] == t ? a[k] : -1;
 				if (o >= 0 && !reach[o]) {
 					reach[o] = true;
@@ -122,7 +194,7 @@ public final class OffsetSolver {
 		final double[][] rhs = new double[n][2];
 		for (int k = 0; k < a.length; k++) {
 			final TranslationEstimate est = e.get(k);
-			if (k == skip || !est.isReliable(minSupport) || !reach[a[k]] || !reach[b[k]]) continue;
+			if (off[k] || !est.isReliable(minSupport) || !reach[a[k]] || !reach[b[k]]) continue;
 			final double w = est.support;
 			final int i = var[a[k]], j = var[b[k]];
 			// residual c_b - c_a - e

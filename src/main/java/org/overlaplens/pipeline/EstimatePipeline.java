@@ -209,6 +209,8 @@ public final class EstimatePipeline {
 			pb, tiles.geometry(), o.offsetTolerance, o.norm), MIN_SUPPORT);
 		r.estimates = solution.estimates;
 		r.shift = solution.shift;
+		final String ambiguous = OffsetWarnings.unresolved(solution, r.overlaps, patches);
+		if (ambiguous != null) throw OverlapLensException.inFile(o.project, ambiguous);
 		r.layerWarnings.addAll(OffsetWarnings.of(solution, r.overlaps, patches));
 		for (final String w : r.layerWarnings) progress.warning(w);
 		for (int i = 0; i < patches.size(); i++) {

@@ -40,11 +40,36 @@ final class OffsetWarnings {
 			final int a = overlaps.get(k).index(0), b = overlaps.get(k).index(1);
 			final double rx = s.shift[b][0] - s.shift[a][0] - e.dx, ry = s.shift[b][1] - s.shift[a][1] - e.dy;
 			w.add(String.format(Locale.ROOT, "pair %s: its offset correction (%+.1f, %+.1f) px disagrees with the " +
-				"layer's by %.1f px (more than %.0f): a pair around its loop is probably a period of the specimen off, " +
-				"or its overlap is too small; check the project's offsets of these tiles", name(k, overlaps, patches),
-				e.dx, e.dy, Math.hypot(rx, ry), OffsetSolver.LOOP_TOLERANCE));
+				"layer's by %.1f px (more than %.0f): %s", name(k, overlaps, patches), e.dx, e.dy, Math.hypot(rx, ry),
+				OffsetSolver.LOOP_TOLERANCE, s.unresolved.contains(k) ? "a pair around its loop is probably a period of " +
+					"the specimen off, or its overlap is too small; check the project's offsets of these tiles" :
+					"the other pairs around its loops agree without it, so it was left out of the offsets (a period of " +
+					"the specimen off?)"));
 		}
 		return w;
+	}
+
+	/**
+	 * The refusal when loops of the tile graph do not close and no single pair explains it: an ambiguity (a
+	 * periodic specimen) the offsets cannot be resolved by; null when there is none.
+	 */
+	static String unresolved(final OffsetSolver.Solution s, final List<Overlap> overlaps,
+		final List<TrakEM2Patch> patches)
+	{
+		if (s.unresolved.isEmpty()) return null;
+		final List<String> pairs = new ArrayList<>();
+		double worst = 0;
+		for (final int k : s.unresolved) {
+			final TranslationEstimate e = s.estimates.get(k);
+			final int a = overlaps.get(k).index(0), b = overlaps.get(k).index(1);
+			worst = Math.max(worst, Math.hypot(s.shift[b][0] - s.shift[a][0] - e.dx, s.shift[b][1] - s.shift[a][1] - e.dy));
+			pairs.add(name(k, overlaps, patches));
+		}
+		return String.format(Locale.ROOT, "the offsets are ambiguous: the corrections of pairs %s disagree around " +
+			"their loops by up to %.1f px (more than %.0f) and no one pair explains it (a periodic specimen whose " +
+			"period the offset histogram cannot tell apart?); correct the project's offsets of these tiles to within " +
+			"half a period, or leave one of them out (--tiles)", String.join(", ", pairs), worst,
+			OffsetSolver.LOOP_TOLERANCE);
 	}
 
 	/**

@@ -91,4 +91,37 @@ class OffsetSolverTest {
 			.subList(0, 2), 20);
 		assertTrue(chain.inconsistent.isEmpty() && chain.switched.isEmpty());
 	}
+
+	@Test
+	void aWeakPairAPeriodOffIsOutvotedByItsLoopsNotAveraged() {
+		// the hunt: period 24 px, 512 px tiles at 20% overlap, offsets 3-8 px off: pair T0,T3 (76 matches) took a
+		// peak 41 px away (its true one not in its list) and T3 landed half a period off, overruling T1,T3 (389)
+		// and T2,T3 (305), which agreed on the right place
+		final double[][] truth = { { 0, 0 }, { 5, -3 }, { -4, 7 }, { 8, 6 } };
+		final int[] a = { 0, 0, 0, 1, 1, 2 }, b = { 1, 2, 3, 2, 3, 3 };
+		final int[] support = { 300, 280, 76, 90, 389, 305 };
+		final List<TranslationEstimate> e = new ArrayList<>();
+		for (int k = 0; k < a.length; k++)
+			e.add(new TranslationEstimate(truth[b[k]][0] - truth[a[k]][0], truth[b[k]][1] - truth[a[k]][1], 2 *
+				support[k], support[k], 0.3));
+		e.set(2, new TranslationEstimate(e.get(2).dx + 41, e.get(2).dy - 2, 300, 76, 0.4));
+		final double[][] plain = OffsetSolver.solve(4, 0, a, b, e, 12);
+		assertTrue(Math.abs(plain[3][0] - truth[3][0]) > 5, "least squares alone is pulled off: " + Arrays.deepToString(
+			plain));
+		final OffsetSolver.Solution s = OffsetSolver.consistent(4, 0, a, b, e, 12);
+		for (int t = 0; t < 4; t++) {
+			assertEquals(truth[t][0], s.shift[t][0], 1e-9, "tile " + t);
+			assertEquals(truth[t][1], s.shift[t][1], 1e-9, "tile " + t);
+		}
+		assertEquals(Arrays.asList(2), s.inconsistent, "the outvoted pair is listed");
+		assertTrue(s.unresolved.isEmpty(), s.unresolved.toString());
+		// two loops that disagree with nothing to tell which pair is wrong: unresolved, for the caller to refuse
+		final List<TranslationEstimate> tri = new ArrayList<>();
+		tri.add(new TranslationEstimate(1, 0, 100, 90, 0.3));
+		tri.add(new TranslationEstimate(2, 0, 100, 90, 0.3));
+		tri.add(new TranslationEstimate(31, 0, 100, 90, 0.3));
+		final OffsetSolver.Solution u = OffsetSolver.consistent(3, 0, new int[] { 0, 0, 1 }, new int[] { 1, 2, 2 }, tri,
+			20);
+		assertEquals(Arrays.asList(0, 1, 2), u.unresolved);
+	}
 }
