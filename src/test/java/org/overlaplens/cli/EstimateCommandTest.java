@@ -240,7 +240,7 @@ class EstimateCommandTest {
 		flat.fill();
 		assertTrue(new FileSaver(new ImagePlus("flat", flat)).saveAsTiff(montage.resolve("flat.tif").toString()));
 		final String e = refusedNaming(variant("flat.xml", xml.replace("tile_r1_c1.tif", "flat.tif")), "votes");
-		assertTrue(e.contains("tile_r1_c1") && e.contains("needed"), e);
+		assertTrue(e.contains("tile_r1_c1") && e.contains("0 of 0 votes agree") && e.contains("a pair is reliable with at least"), e);
 	}
 
 	@Test
