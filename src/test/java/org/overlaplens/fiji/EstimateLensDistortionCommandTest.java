@@ -54,7 +54,10 @@ class EstimateLensDistortionCommandTest {
 	/** Command-line options that are no estimate option (the output folder is {@code out} in Fiji too). */
 	private static final Set<String> CLI_ONLY = new HashSet<>(Arrays.asList("--debug", "--help", "--version", "--list-tiles",
 		// --model smooth takes its weight from the spatial cross-validation in Fiji; the weight by hand is the CLI's
-		"--bending-lambda"));
+		"--bending-lambda",
+		// a stray tile is left out with a warning in Fiji; the refusal instead is the CLI's (the Fiji command, its
+		// macro line and the headless scripts would all have to carry it)
+		"--strict"));
 
 	private Context context;
 
