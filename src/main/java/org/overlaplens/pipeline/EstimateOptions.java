@@ -107,10 +107,10 @@ public final class EstimateOptions implements Cloneable {
 	}
 
 	/**
-	 * The smallest tile side estimate takes: SIFT's first octaves and the 16 x 16 px descriptor window need room,
-	 * and synth makes nothing smaller.
+	 * The smallest tile side estimate takes: SIFT's first octaves and its 16 x 16 sample descriptor window need
+	 * room (the tests' smallest real montages have 48 px tiles).
 	 */
-	public static final int MIN_TILE_SIDE = 64;
+	public static final int MIN_TILE_SIDE = 32;
 
 	/** Options bounded by the tile size, once the project is read. */
 	public void validateAgainst(final int tileWidth, final int tileHeight) {

@@ -247,7 +247,7 @@ class EstimatePipelineTest {
 			final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
 				() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
 			assertTrue(m.matches(".*tiny\\.xml: patch \\S+ is " + size[0] + " x " + size[1] + " px; SIFT needs tiles of " +
-				"at least 64 px a side"), m);
+				"at least 32 px a side"), m);
 		}
 		// an option the user gave is named; the default is said to be one
 		final EstimateOptions small = options("small");
