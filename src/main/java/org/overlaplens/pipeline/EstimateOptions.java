@@ -57,6 +57,8 @@ public final class EstimateOptions implements Cloneable {
 	public double analysisWindow = 59;
 	/** Largest error of the project's offsets that the translation pre-estimate must tolerate, px. */
 	public double offsetTolerance = 50;
+	/** Refuse a tile that overlaps no other instead of leaving it out with a warning. */
+	public boolean strict = false;
 	/** Model, objective, regulariser, lambda, tile model, degree, folds, seed. */
 	public FitOptions fit = new FitOptions();
 	public SiftParameters sift = new SiftParameters();
@@ -107,12 +109,21 @@ public final class EstimateOptions implements Cloneable {
 		if (sift.features == FeatureSource.MPICBG) MpicbgSift.require();
 	}
 
+	/**
+	 * The smallest tile side estimate takes: SIFT's first octaves and its 16 x 16 sample descriptor window need
+	 * room (the tests' smallest real montages have 48 px tiles).
+	 */
+	public static final int MIN_TILE_SIDE = 32;
+
 	/** Options bounded by the tile size, once the project is read. */
 	public void validateAgainst(final int tileWidth, final int tileHeight) {
 		final double half = 0.5 * Math.min(tileWidth, tileHeight);
+		// the default is not the user's choice: say so rather than blame an option never given
+		final boolean byDefault = offsetTolerance == new EstimateOptions().offsetTolerance;
 		if (offsetTolerance > half) throw new OverlapLensException(String.format(Locale.ROOT,
-			"--offset-tolerance %s px is more than half the %d x %d px tile; at most %s", EstimateReport.fmt(
-				offsetTolerance), tileWidth, tileHeight, EstimateReport.fmt(Math.floor(half))));
+			"--offset-tolerance %s px%s is more than half the %d x %d px tile; give --offset-tolerance %s or less",
+			EstimateReport.fmt(offsetTolerance), byDefault ? " (the default)" : "", tileWidth, tileHeight,
+			EstimateReport.fmt(Math.floor(half))));
 		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimateReport.fmt(Math.max(
 				window, analysisWindow)), tileWidth, tileHeight));

@@ -88,18 +88,36 @@ public final class EstimatePipeline {
 		timer.start("read");
 		final MontageInput input = MontageInput.read(o.project); // TrakEM2 XML or render specs
 		final TrakEM2Project project = input.project;
-		final TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
-		final List<TrakEM2Patch> patches = sel.patches;
+		TileSelection sel = TileSelection.choose(project, o.layer, o.tiles, o.tileNames, o.project);
+		List<TrakEM2Patch> patches = sel.patches;
 		for (final TrakEM2Patch p : patches) folder.refuseInput(p.imagePath, "image of patch " + p.oid);
 		sel.refuseSharedImages(o.project);
+		for (final TrakEM2Patch p : patches) if (Math.min(p.oWidth, p.oHeight) < EstimateOptions.MIN_TILE_SIDE)
+			throw OverlapLensException.inFile(o.project, "patch " + p.oid + " is " + p.oWidth + " x " + p.oHeight +
+				" px; SIFT needs tiles of at least " + EstimateOptions.MIN_TILE_SIDE + " px a side");
 		o.validateAgainst(patches.get(0).oWidth, patches.get(0).oHeight);
 		folder.removeEarlierOutputs();
 		progress.stage("read", String.format(Locale.ROOT, "%s: layer z=%s, %d tiles (%s), fixed tile %s", o.project
 			.getFileName(), TileSelection.zText(sel.layer.z), patches.size(), sel.describe(), TileName.of(patches.get(0))));
-		final List<TileGeometry> geometry = new ArrayList<>();
-		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
-		final TileSet tiles = TileSet.placed(geometry);
-		final List<Overlap> overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+		TileSet tiles = placed(patches);
+		List<Overlap> overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+		// a stray tile (no overlap with any other) is left out with a warning, unless --strict
+		final List<String> strays = strays(patches, overlaps, sel);
+		if (!strays.isEmpty()) {
+			final java.util.Set<Integer> out = new java.util.TreeSet<>();
+			for (int i = 0; i < patches.size(); i++) out.add(i);
+			for (final Overlap ov : overlaps) {
+				out.remove(ov.index(0));
+				out.remove(ov.index(1));
+			}
+			sel = sel.without(out);
+			patches = sel.patches;
+			tiles = placed(patches);
+			overlaps = OverlapFinder.pairs(tiles.geometry(), 16 * 16);
+			for (final String w : strays) progress.warning(w);
+		}
+		// wrong o_width/o_height on every patch also leaves no overlap: the size mismatch is the cause to name
+		if (overlaps.isEmpty()) for (final TrakEM2Patch p : patches) TileFeatures.checkImage(p);
 		if (overlaps.isEmpty()) throw OverlapLensException.inFile(o.project, "the chosen tiles (" + sel.describe() +
 			") of layer z=" + TileSelection.zText(sel.layer.z) + " do not overlap; pick tiles that share an overlap with --tiles");
 		timer.stop();
@@ -109,11 +127,40 @@ public final class EstimatePipeline {
 		// a distributed backend hashes the images where it reads them
 		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1 && backend == null)) {
 			final LayerEstimate layer = estimateLayer(patches, tiles, overlaps);
+			layer.layerWarnings.addAll(0, strays);
 			if (layer.imageChecksums != null) for (int i = 0; i < patches.size(); i++) checksums.known(patches.get(i)
 				.imagePath, layer.imageChecksums[i]);
 			if (backend != null) timer.backend(backend.runInfo());
 			return EstimateOutputs.write(folder, o, input, sel, layer, checksums, timer, progress);
 		}
+	}
+
+	private static TileSet placed(final List<TrakEM2Patch> patches) {
+		final List<TileGeometry> geometry = new ArrayList<>();
+		for (final TrakEM2Patch p : patches) geometry.add(new TileGeometry(p.oid, p.oWidth, p.oHeight, p.affine()));
+		return TileSet.placed(geometry);
+	}
+
+	/**
+	 * One warning per tile that overlaps no other (a stray tile of the montage), which estimate leaves out;
+	 * none when no two tiles overlap at all (the caller refuses that) or when fewer than 2 tiles would remain.
+	 * With --strict such a tile is refused instead.
+	 */
+	private List<String> strays(final List<TrakEM2Patch> patches, final List<Overlap> overlaps, final TileSelection sel) {
+		final List<String> w = new ArrayList<>();
+		if (overlaps.isEmpty()) return w;
+		final boolean[] has = new boolean[patches.size()];
+		for (final Overlap ov : overlaps) has[ov.index(0)] = has[ov.index(1)] = true;
+		for (int i = 0; i < has.length; i++) {
+			if (has[i]) continue;
+			final TrakEM2Patch p = patches.get(i);
+			if (o.strict) throw OverlapLensException.inFile(o.project, "tile " + p.oid + " (" + p.title + ", index " +
+				sel.indices[i] + ") of layer z=" + TileSelection.zText(sel.layer.z) + " overlaps no other tile; check its " +
+				"offset, or leave it out (--tiles, or without --strict)");
+			w.add("tile " + p.oid + " (" + p.title + ", index " + sel.indices[i] + ") overlaps no other tile: left out " +
+				"of the estimate (check its offset; --strict refuses such a tile)");
+		}
+		return w;
 	}
 
 	/**
@@ -165,13 +212,13 @@ public final class EstimatePipeline {
 			pb, tiles.geometry(), o.offsetTolerance, o.norm), MIN_SUPPORT);
 		r.estimates = solution.estimates;
 		r.shift = solution.shift;
+		final String ambiguous = OffsetWarnings.unresolved(solution, r.overlaps, patches);
+		if (ambiguous != null) throw OverlapLensException.inFile(o.project, ambiguous);
 		r.layerWarnings.addAll(OffsetWarnings.of(solution, r.overlaps, patches));
 		for (final String w : r.layerWarnings) progress.warning(w);
 		for (int i = 0; i < patches.size(); i++) {
 			if (r.shift[i] == null) throw OverlapLensException.inFile(o.project, "tile " + TileName.of(patches.get(i)) +
-				": no overlap with reliable matches connects it to the fixed tile " + TileName.of(patches.get(0)) + " (" +
-				supportOf(i, pa, pb, r.estimates, patches) + "); check its offset (more than " +
-				EstimateReport.fmt(o.offsetTolerance) + " px off? raise --offset-tolerance) or the images");
+				": " + unconnected(i, pa, pb, r.estimates, r.overlaps, TileName.all(patches)));
 			if (i > 0) progress.stage("offsets", String.format(Locale.ROOT, "tile %s: offset corrected by (%+.2f, %+.2f)" +
 				" px", TileName.of(patches.get(i)), r.shift[i][0], r.shift[i][1]));
 		}
@@ -300,14 +347,37 @@ public final class EstimatePipeline {
 		return w;
 	}
 
-	private static String supportOf(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e,
-		final List<TrakEM2Patch> patches)
+	/**
+	 * Overlaps narrower than this (px, their short side) hold too few SIFT features to place a tile: the
+	 * descriptor window (16 x 16 samples at the feature's scale) and the first octaves' borders eat most of them.
+	 * Measured on synth's 2048 px tiles with exact offsets (2x2): 2% (41 px) and more placed every tile, 1% (20 px)
+	 * none (0 votes).
+	 */
+	static final double MIN_OVERLAP_PX = 32;
+
+	/**
+	 * Why no chain of reliable pairs reaches tile {@code tile}: overlaps too narrow for SIFT (no option helps), or
+	 * each pair's votes, with what a reliable one needs (at least MIN_SUPPORT agreeing and a fifth of all votes).
+	 */
+	static String unconnected(final int tile, final int[] pa, final int[] pb, final List<TranslationEstimate> e,
+		final List<Overlap> overlaps, final List<String> names)
 	{
 		final List<String> s = new ArrayList<>();
-		for (int k = 0; k < pa.length; k++)
-			if (pa[k] == tile || pb[k] == tile) s.add("with " + TileName.of(patches.get(pa[k] == tile ? pb[k] : pa[k])) +
-				": " + e.get(k).support + " votes");
-		return s.isEmpty() ? "no overlaps" : String.join(", ", s) + ", " + MIN_SUPPORT + " needed";
+		double widest = 0;
+		for (int k = 0; k < pa.length; k++) {
+			if (pa[k] != tile && pb[k] != tile) continue;
+			final TranslationEstimate ek = e.get(k);
+			s.add("with " + names.get(pa[k] == tile ? pb[k] : pa[k]) + ": " + ek.support + " of " + ek.votes + " votes agree");
+			final Rect rect = overlaps.get(k).rect(0);
+			widest = Math.max(widest, Math.min(rect.width(), rect.height()));
+		}
+		if (s.isEmpty()) return "it overlaps no other tile; check its offset or leave it out (--tiles)";
+		if (widest < MIN_OVERLAP_PX) return String.format(Locale.ROOT, "its overlaps are at most %.0f px wide, too " +
+			"narrow for SIFT to find features to match (about %.0f px or more needed; %s); no option helps: acquire " +
+			"the montage with more overlap (10%% of the tile is usual)", widest, MIN_OVERLAP_PX, String.join(", ", s));
+		return "no overlap with reliable matches connects it to the fixed tile " + names.get(0) + " (" + String.join(", ", s) +
+			"; a pair is reliable with at least " + MIN_SUPPORT + " agreeing and a fifth of all its votes); check its " +
+			"offset (more than the --offset-tolerance off?) or the images";
 	}
 
 	/** Files of DIR that a run replaces or deletes (a failed one too). */

@@ -20,6 +20,13 @@ final class TileName {
 		return title + " (oid " + p.oid + ")";
 	}
 
+	/** Each patch's name, in the patches' order. */
+	static List<String> all(final List<TrakEM2Patch> patches) {
+		final List<String> names = new java.util.ArrayList<>();
+		for (final TrakEM2Patch p : patches) names.add(of(p));
+		return names;
+	}
+
 	/** The two tiles of an overlap, fixed-side first. */
 	static String pair(final Overlap o, final List<TrakEM2Patch> patches) {
 		return pair(patches.get(o.index(0)), patches.get(o.index(1)));

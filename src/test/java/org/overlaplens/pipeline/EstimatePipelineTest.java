@@ -258,4 +258,137 @@ class EstimatePipelineTest {
 			.OverlapLensException("too few matches to place tile 'converge-2'"), project, overlaps);
 		assertEquals("p.xml: too few matches to place tile 'converge-2'", few.getMessage());
 	}
+
+	/** The montage's project with every patch's o_width/o_height (and width/height) set to {@code w} x {@code h}. */
+	private static Path resized(final String name, final int w, final int h) throws Exception {
+		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8").replaceAll("o_width=\"\\d+\"",
+			"o_width=\"" + w + "\"").replaceAll("o_height=\"\\d+\"", "o_height=\"" + h + "\"").replaceAll(
+				"(\\s)width=\"[0-9.]+\"", "$1width=\"" + w + ".0\"").replaceAll("(\\s)height=\"[0-9.]+\"", "$1height=\"" + h +
+					".0\"");
+		final Path p = montage.folder.resolve(name);
+		Files.write(p, xml.getBytes("UTF-8"));
+		return p;
+	}
+
+	@Test
+	void tinyTilesAreRefusedAsTooSmallForSiftNotBlamedOnAnOptionNeverGiven() throws Exception {
+		// the hunt: 1 x 1 and 65535 x 1 px tiles were told "--offset-tolerance 50 px is more than half the tile"
+		for (final int[] size : new int[][] { { 1, 1 }, { 65535, 1 } }) {
+			final EstimateOptions o = options("tiny");
+			o.project = resized("tiny.xml", size[0], size[1]);
+			final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+				() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+			assertTrue(m.matches(".*tiny\\.xml: patch \\S+ is " + size[0] + " x " + size[1] + " px; SIFT needs tiles of " +
+				"at least 32 px a side"), m);
+		}
+		// an option the user gave is named; the default is said to be one
+		final EstimateOptions small = options("small");
+		small.project = resized("small.xml", 80, 80);
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(small, Progress.NONE).run()).getMessage();
+		assertTrue(m.startsWith("--offset-tolerance 50 px (the default) is more than half the 80 x 80 px tile; give " +
+			"--offset-tolerance 40 or less"), m);
+	}
+
+	@Test
+	void wrongSizesOnEveryPatchAreNamedAsSuchNotAsTilesThatDoNotOverlap() throws Exception {
+		// the hunt: o_width/o_height wrong on every patch gave "the chosen tiles do not overlap"
+		final EstimateOptions o = options("wrongsize");
+		o.project = resized("wrongsize.xml", 1000, 1000);
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+		assertTrue(m.contains("is 2048 x 2048 px but the project says o_width x o_height = 1000 x 1000"), m);
+	}
+
+	@Test
+	void aFoldingSmoothFieldOnTwoTilesIsNamedAndSaysWhy() {
+		// the hunt: --model smooth on 2 tiles said "refusing the fitted model: polynomial model folds", nothing of why
+		final SynthPipeline.Options s = new SynthPipeline.Options();
+		s.out = dir.resolve("two");
+		s.tile = 1024;
+		s.columns = 2;
+		s.rows = 1;
+		s.seed = 3;
+		final Path two = SynthPipeline.run(s).project;
+		for (final org.overlaplens.fit.ModelChoice c : new org.overlaplens.fit.ModelChoice[] {
+			org.overlaplens.fit.ModelChoice.SMOOTH, org.overlaplens.fit.ModelChoice.POLYNOMIAL }) {
+			final EstimateOptions o = options("two-" + c);
+			o.project = two;
+			o.fit.model = c;
+			final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+				() -> new EstimatePipeline(o, Progress.NONE).run()).getMessage();
+			assertTrue(m.contains("refusing the fitted " + (c == org.overlaplens.fit.ModelChoice.SMOOTH ? "smooth field" :
+				"polynomial model") + ": it folds inside the tile"), m);
+			assertTrue(m.contains("here on 2 of the tile's 4 sides") && m.contains("--model division or auto"), m);
+		}
+	}
+
+	@Test
+	void anUnplacedTileIsExplainedWithoutContradictionOrUselessAdvice() {
+		final org.overlaplens.match.TileGeometry a = org.overlaplens.match.TileGeometry.translated("a", 2048, 2048, 0, 0);
+		// the hunt: 1% overlap and exact offsets were told to "raise --offset-tolerance"
+		final List<org.overlaplens.match.Overlap> narrow = org.overlaplens.match.OverlapFinder.pairs(java.util.Arrays
+			.asList(a, org.overlaplens.match.TileGeometry.translated("b", 2048, 2048, 2028, 0)), 16);
+		final List<org.overlaplens.match.TranslationEstimate> none = java.util.Collections.singletonList(
+			new org.overlaplens.match.TranslationEstimate(0, 0, 0, 0, Double.NaN));
+		final String n = EstimatePipeline.unconnected(1, new int[] { 0 }, new int[] { 1 }, none, narrow, java.util.Arrays.asList("a", "b"));
+		assertTrue(n.startsWith("its overlaps are at most 20 px wide, too narrow for SIFT"), n);
+		assertFalse(n.contains("--offset-tolerance"), n);
+		// the hunt: a grating's "46 votes, ... 12 needed" beside "no overlap with reliable matches": 46 agreeing
+		// votes of 300 are fewer than a fifth
+		final List<org.overlaplens.match.Overlap> wide = org.overlaplens.match.OverlapFinder.pairs(java.util.Arrays
+			.asList(a, org.overlaplens.match.TileGeometry.translated("b", 2048, 2048, 1843, 0)), 16);
+		final String g = EstimatePipeline.unconnected(1, new int[] { 0 }, new int[] { 1 }, java.util.Collections
+			.singletonList(new org.overlaplens.match.TranslationEstimate(3, 1, 300, 46, 1)), wide, java.util.Arrays.asList("a", "b"));
+		assertTrue(g.contains("with b: 46 of 300 votes agree; a pair is reliable with at least 12 agreeing and a fifth of " +
+			"all its votes"), g);
+	}
+
+	@Test
+	void aStrayTileIsLeftOutWithAWarningAndRefusedUnderStrict() throws Exception {
+		// the hunt: one tile with no overlap aborted the whole run
+		final String xml = new String(Files.readAllBytes(montage.project), "UTF-8");
+		final String first = montage.tiles.get(0).getFileName().toString();
+		Files.copy(montage.tiles.get(0), montage.folder.resolve("stray.tif"));
+		final int p0 = xml.lastIndexOf("<t2_patch", xml.indexOf("file_path=\"" + first + "\""));
+		final int end = xml.indexOf("</t2_patch>", p0) + "</t2_patch>".length();
+		final String stray = xml.substring(p0, end).replaceFirst("oid=\"\\d+\"", "oid=\"9999\"").replaceFirst(
+			"transform=\"[^\"]*\"", "transform=\"matrix(1.0,0.0,0.0,1.0,50000.0,50000.0)\"").replace("file_path=\"" +
+				first + "\"", "file_path=\"stray.tif\"");
+		final Path p = montage.folder.resolve("stray.xml");
+		Files.write(p, (xml.substring(0, end) + "\n" + stray + xml.substring(end)).getBytes("UTF-8"));
+		final EstimateOptions strict = options("stray-strict");
+		strict.project = p;
+		strict.strict = true;
+		final String m = org.junit.jupiter.api.Assertions.assertThrows(org.overlaplens.OverlapLensException.class,
+			() -> new EstimatePipeline(strict, Progress.NONE).run()).getMessage();
+		assertTrue(m.matches(".*stray\\.xml: tile 9999 \\(.*, index 1\\) of layer z=0 overlaps no other tile; .*"), m);
+		final EstimateOptions lenient = options("stray");
+		lenient.project = p;
+		final List<String> warnings = new java.util.ArrayList<>();
+		final EstimateResult r = new EstimatePipeline(lenient, (stage, message) -> {
+			if (stage.equals("warning")) warnings.add(message);
+		}).run();
+		assertEquals(4, r.fit().tiles.size(), r.fit().tiles.toString());
+		assertTrue(warnings.get(0).startsWith("tile 9999 (") && warnings.get(0).contains("overlaps no other tile: left " +
+			"out of the estimate"), warnings.toString());
+		final String result = new String(Files.readAllBytes(lenient.outDir.resolve("result.json")), "UTF-8");
+		assertTrue(result.contains("tile 9999 ("), "the warning is in result.json");
+	}
+
+	@Test
+	void thePaperObjectiveHeldAtWrongOffsetsIsCalledDegenerateNotNoDistortion() throws Exception {
+		// the hunt: --objective paper gave K = -1.3e-11 +- 5.1e-11 for a true 2.88e-9 and "no_distortion - leave
+		// the project as it is"; here (offsets 4 px off) K = -1.8e-12 and rms 0.649 -> 0.661 px, where the
+		// default objective finds the distortion (recoversTheKnownDistortionAndOffsets)
+		final EstimateOptions o = options("paper-degenerate");
+		o.fit.objective = org.overlaplens.fit.Objective.PAPER;
+		final EstimateResult r = new EstimatePipeline(o, Progress.NONE).run();
+		final org.overlaplens.fit.Verdict v = org.overlaplens.fit.Verdict.of(r.fit());
+		assertEquals(org.overlaplens.fit.Verdict.Decision.INSUFFICIENT_DATA, v.decision, v.summary());
+		assertTrue(v.summary().contains("the paper objective is degenerate here, not the lens absent"), v.summary());
+		assertTrue(v.nextStep.startsWith("fit with --objective reprojection"), v.nextStep);
+		final String json = new String(Files.readAllBytes(o.outDir.resolve("result.json")), "UTF-8");
+		assertTrue(json.contains("\"insufficient_data\"") && json.contains("degenerate here"), "result.json's verdict");
+	}
 }
