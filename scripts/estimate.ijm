@@ -2,7 +2,7 @@
 // Run it from Fiji's script editor (language: IJ1 Macro), or headless:
 //   ImageJ-linux64 --headless -macro estimate.ijm "/data/project.xml,/data/lens-out"
 // Every parameter is given (the command line's defaults), so the result never depends on values last
-// typed into the dialog; change them here. A failed run leaves no result.json in the output folder
+// typed into the dialog; change them here (the method report's own path: model=division tilemodel=translation). A failed run leaves no result.json in the output folder
 // (error.txt says why): this macro checks for a result.json written by this run and stops with the reason.
 args = split(getArgument(), ",");
 if (args.length < 2) {
@@ -15,7 +15,7 @@ if (args.length < 2) {
 if (!endsWith(out, File.separator)) out = out + File.separator;
 started = getTime();
 run("Estimate Lens Distortion...", "project=[" + project + "] out=[" + out + "]" +
-	" tiles=[] layer=[] model=division threads=0 offsettolerance=50 tilemodel=translation" +
+	" tiles=[] layer=[] model=auto threads=0 offsettolerance=50 tilemodel=auto" +
 	" contrastthreshold=0.04 norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
 	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1");
 // File.lastModified is in ms, getTime too; a second of slack for file systems with coarse times

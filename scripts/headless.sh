@@ -23,7 +23,7 @@ abs() { case $1 in /*) printf '%s' "$1" ;; *) printf '%s/%s' "$PWD" "$1" ;; esac
 project=$(abs "$project") out=$(abs "$out") corrected=$(abs "$corrected")
 
 # the command line's defaults (EstimateLensDistortionCommandTest checks this list against EstimateOptions)
-declare -A p=([tiles]="" [layer]="" [model]=division [threads]=0 [offsetTolerance]=50 [tileModel]=translation
+declare -A p=([tiles]="" [layer]="" [model]=auto [threads]=0 [offsetTolerance]=50 [tileModel]=auto
 	[upsample]=false [contrastThreshold]=0.04 [norm]=200 [window]=10 [degree]=5 [objective]=reprojection
 	[regularizer]=none [lambda]=1 [analysisWindow]=59 [sweepDx]="" [sweepDy]="" [folds]=5 [seed]=1)
 for kv in "$@"; do

@@ -46,14 +46,14 @@ class OverlapLensExceptionTest {
 		sizes.put("B", new int[] { 1000, 1000 });
 		offsets.put("A", new double[] { 0, 0 });
 		offsets.put("B", new double[] { 900, -2 });
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = org.overlaplens.fit.ModelChoice.AUTO;
 		o.objective = org.overlaplens.fit.Objective.PAPER;
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, sizes,
 			offsets, "A", o));
 		assertEquals(OverlapLensException.Kind.BAD_OPTION, e.kind(), e.getMessage());
 		// and a data problem as one of the input
-		final FitOptions d = new FitOptions();
+		final FitOptions d = FitOptions.reportMethod();
 		final OverlapLensException few = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m
 			.subList(0, 3), sizes, offsets, "A", d));
 		assertEquals(OverlapLensException.Kind.BAD_INPUT, few.kind(), few.getMessage());

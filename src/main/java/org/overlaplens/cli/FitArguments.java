@@ -16,7 +16,8 @@ public final class FitArguments {
 	@Option(names = "--model", paramLabel = "M", description = "division|division2|brown|polynomial|smooth|auto " +
 		"(smooth: the polynomial of --degree with a bending-energy penalty over the whole tile; auto: chosen by " +
 		"spatial cross-validation over tile blocks plus each correction's uncertainty over the tile, the simplest " +
-		"within noise of the best, polynomial degree 2..--degree; default: ${DEFAULT-VALUE}).")
+		"within noise of the best, polynomial degree 2..--degree; default: ${DEFAULT-VALUE}). The method report's own " +
+		"path: --model division --tile-model translation.")
 	String model = DEFAULTS.model.toString();
 
 	@Option(names = "--objective", paramLabel = "O", description = "reprojection (raw-pixel residuals, offsets " +
@@ -31,8 +32,8 @@ public final class FitArguments {
 	double lambda = DEFAULTS.lambda;
 
 	@Option(names = "--tile-model", paramLabel = "T", description = "translation|rigid|similarity|affine|auto placement " +
-		"per tile (auto: chosen as --model auto chooses; default: ${DEFAULT-VALUE}).")
-	String tileModel = DEFAULTS.tileModel.toString();
+		"per tile (auto: chosen as --model auto chooses; default: ${DEFAULT-VALUE}; the method's: translation).")
+	String tileModel = DEFAULTS.tileModelLabel();
 
 	@Option(names = "--bending-lambda", paramLabel = "L", description = "Weight of --model smooth's bending " +
 		"penalty relative to the data (1: as strong as all matches together; default: chosen by spatial " +

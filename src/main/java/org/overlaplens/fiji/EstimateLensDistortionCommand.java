@@ -53,7 +53,8 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 
 	// choices must be constants in an annotation: EstimateLensDistortionCommandTest checks them against the enums
 	@Parameter(label = "Lens model", choices = { "division", "division2", "brown", "polynomial", "smooth", "auto" },
-		description = "division: the method's one-parameter radial model; smooth: the polynomial of the degree with " +
+		description = "auto (default): chosen by spatial cross-validation, see below; division with tile model " +
+			"translation: the method's own path, its one-parameter radial model; smooth: the polynomial of the degree with " +
 			"a bending penalty over the whole tile, its weight by cross-validation; auto: chosen by spatial " +
 			"cross-validation over blocks of the tile plus each correction's uncertainty over the tile (the simplest " +
 			"within one standard error of the best, its uncertainty bounded).")
@@ -74,10 +75,10 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	private double offsetTolerance = DEFAULTS.offsetTolerance;
 
 	@Parameter(label = "Tile model", choices = { "translation", "rigid", "similarity", "affine", "auto" },
-		description = "How each tile may be placed: translation for tiles as the microscope took them; rigid, " +
-			"similarity or affine after a montage alignment rotated or scaled them; auto: chosen by spatial " +
-			"cross-validation over blocks of the tile.")
-	private String tileModel = DEFAULTS.fit.tileModel.toString();
+		description = "How each tile may be placed: auto (default): chosen by spatial cross-validation over " +
+			"blocks of the tile; translation for tiles as the microscope took them (the method's); rigid, " +
+			"similarity or affine after a montage alignment rotated or scaled them.")
+	private String tileModel = DEFAULTS.fit.tileModelLabel();
 
 	@Parameter(label = "Upsample (small, low-contrast tiles; slower)", description = "Double each overlap before " +
 		"SIFT (as OpenCV does by default): about 4x the features on tiles up to about 2048 px, about 4x the SIFT time.")

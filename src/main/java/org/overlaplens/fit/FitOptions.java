@@ -6,20 +6,23 @@ import org.overlaplens.util.Choices;
 
 /**
  * Options of {@link LensEstimator}: public fields whose initial values are the defaults of {@code estimate},
- * {@code fit}, the Fiji command and the Spark job (all of them read them from here).
+ * {@code fit}, the Fiji command and the Spark job (all of them read them from here). The defaults are the path
+ * that measured best over the whole tile on real lens fields (issue 25): {@code --model auto --tile-model auto};
+ * the method's own path, {@code --model division --tile-model translation}, is {@link #reportMethod()}.
  */
 public final class FitOptions implements Cloneable {
 
-	/** One family, or auto (chosen by spatial cross-validation, {@link ModelSelection}). */
-	public ModelChoice model = ModelChoice.DIVISION;
+	/** One family, or auto (chosen by spatial cross-validation, {@link ModelSelection}; the default). */
+	public ModelChoice model = ModelChoice.AUTO;
 	/** reprojection (default) or paper (the report's D, eq. 3-6, Nelder-Mead, offsets fixed). */
 	public Objective objective = Objective.REPROJECTION;
 	/** eq. 4-6; the paper objective and the offset sweep only. */
 	public Regularizer regularizer = Regularizer.NONE;
 	public double lambda = 1;
+	/** The placement when {@link #tileModelAuto} is false (and the reference one while it is chosen). */
 	public TilePlacement tileModel = TilePlacement.TRANSLATION;
-	/** {@code --tile-model auto}: the placement is chosen as the model is ({@link ModelSelection}). */
-	public boolean tileModelAuto = false;
+	/** {@code --tile-model auto} (the default): the placement is chosen as the model is ({@link ModelSelection}). */
+	public boolean tileModelAuto = true;
 	/**
 	 * --model smooth: the bending-energy weight relative to the data ({@link BendingPenalty}); NaN: chosen by
 	 * spatial cross-validation.
@@ -38,6 +41,18 @@ public final class FitOptions implements Cloneable {
 	/** Threads for the estimator's passes over the matches; the result does not depend on it. */
 	public int threads = 1;
 
+	/**
+	 * The method report's own path: its one-parameter division model (eq. 1) with translated tiles, as
+	 * {@code --model division --tile-model translation} gives it; every other option at its default.
+	 */
+	public static FitOptions reportMethod() {
+		final FitOptions o = new FitOptions();
+		o.model = ModelChoice.DIVISION;
+		o.tileModel = TilePlacement.TRANSLATION;
+		o.tileModelAuto = false;
+		return o;
+	}
+
 	/** Most folds of the held-out validation; each fold is a full fit. */
 	public static final int MAX_FOLDS = 100;
 
@@ -52,6 +67,12 @@ public final class FitOptions implements Cloneable {
 		if (tileModel == null) throw OverlapLensException.badOption("--tile-model is missing");
 		if (!(lambda >= 0) || !Double.isFinite(lambda))
 			throw OverlapLensException.badOption("--lambda must be a finite number >= 0, not " + lambda);
+		// the choice scores raw-pixel residuals: the paper's D fits one named model with the offsets fixed (its
+		// path: --model division --tile-model translation); refused here, before SIFT, not after it
+		if (objective == Objective.PAPER && (model == ModelChoice.AUTO || tileModelAuto)) throw OverlapLensException
+			.badOption("--objective paper fits one named model with the offsets fixed: add --model division " +
+				"--tile-model translation (the method's own path); " + (model == ModelChoice.AUTO ? "--model auto" :
+					"--tile-model auto") + " chooses with the reprojection objective only");
 		if (model == ModelChoice.SMOOTH && tileModelAuto) throw OverlapLensException.badOption("--tile-model auto " +
 			"chooses the placement with --model auto or a family; with --model smooth name the placement");
 		if (!Double.isNaN(bendingLambda) && !(bendingLambda >= 0 && Double.isFinite(bendingLambda)))

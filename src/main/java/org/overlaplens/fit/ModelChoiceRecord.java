@@ -6,6 +6,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.overlaplens.model.FieldError;
+import org.overlaplens.model.LensModel;
+
 /**
  * What {@code --model auto} and {@code --tile-model auto} tried and why they chose what they did
  * ({@link ModelSelection}): result.json's {@code model_choice}. No timings, nothing random.
@@ -47,6 +50,22 @@ public final class ModelChoiceRecord {
 			this.refused = refused;
 		}
 
+		/** The fit's residual sigma per coordinate (px); NaN when not fitted. */
+		public double sigmaPx = Double.NaN;
+		/** Rms and largest difference over the tile, modulo affine, of its correction from the chosen one (px). */
+		public double differsRmsPx = Double.NaN, differsMaxPx = Double.NaN;
+		/** Whether its spatial-CV score is within one standard error of the best one: it fits the overlaps as well. */
+		public boolean fitsOverlapsEqually;
+
+		/** The figures that compare it with the chosen candidate (issue 25 item 3). */
+		void compare(final double sigma, final LensModel model, final LensModel chosen, final boolean equally) {
+			sigmaPx = sigma;
+			final FieldError d = FieldError.of(model, chosen, model.width, model.height, CorrectionUncertainty.GRID);
+			differsRmsPx = d.rms;
+			differsMaxPx = d.max;
+			fitsOverlapsEqually = equally;
+		}
+
 		/** "division", "polynomial d=3" (as the reason and the report spell it). */
 		public String label() {
 			return degree > 0 ? model + " d=" + degree : model;
@@ -63,6 +82,12 @@ public final class ModelChoiceRecord {
 			m.put("correction_rms_px", correctionRmsPx);
 			m.put("tile_score_px", tileScorePx);
 			m.put("within_noise", withinNoise);
+			if (!Double.isNaN(sigmaPx)) {
+				m.put("sigma_px", sigmaPx);
+				m.put("differs_from_chosen_rms_px", differsRmsPx);
+				m.put("differs_from_chosen_max_px", differsMaxPx);
+				m.put("fits_overlaps_equally", fitsOverlapsEqually);
+			}
 			m.put("chosen", chosen);
 			if (refused != null) m.put("refused", refused);
 			return m;
@@ -87,6 +112,31 @@ public final class ModelChoiceRecord {
 
 		public Entry chosen() {
 			return candidates.get(chosen);
+		}
+
+		/**
+		 * Of the other eligible candidates (not refused) that fit the overlaps about equally, the one whose correction
+		 * differs most from the chosen one over the tile (rms modulo affine); null when there is none. Its difference
+		 * is a floor for the uncertainty of the chosen correction: the overlaps cannot tell the two apart. (A refused
+		 * candidate is left out: its own correction is not determined by the data, so its difference says little
+		 * about the chosen one.)
+		 */
+		public Entry widestEqual() {
+			Entry w = null;
+			for (int i = 0; i < candidates.size(); i++) {
+				final Entry e = candidates.get(i);
+				if (i != chosen && e.refused == null && e.fitsOverlapsEqually && (w == null || e.differsRmsPx > w
+					.differsRmsPx))
+					w = e;
+			}
+			return w;
+		}
+
+		/** The fitted candidate with the lowest residual sigma: the noise floor these matches allow; null if none. */
+		public Entry closest() {
+			Entry c = null;
+			for (final Entry e : candidates) if (!Double.isNaN(e.sigmaPx) && (c == null || e.sigmaPx < c.sigmaPx)) c = e;
+			return c;
 		}
 
 		List<Object> candidatesJson() {
@@ -139,6 +189,14 @@ public final class ModelChoiceRecord {
 		ch.put("tile_model", c.tileModel);
 		m.put("chosen", ch);
 		m.put("reason", last().reason);
+		final Entry w = last().widestEqual();
+		if (w != null) {
+			final Map<String, Object> sp = new LinkedHashMap<>();
+			sp.put("against", w.label() + " with " + w.tileModel + " tiles");
+			sp.put("rms_px", w.differsRmsPx);
+			sp.put("max_px", w.differsMaxPx);
+			m.put("choice_spread", sp);
+		}
 		return m;
 	}
 }

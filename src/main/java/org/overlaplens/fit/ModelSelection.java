@@ -223,14 +223,21 @@ final class ModelSelection {
 		}
 		final boolean fallback = pick == null;
 		if (fallback) pick = pinned;
+		// the candidates that fit the overlaps about equally (CV within one standard error of the best CV): how far
+		// apart their corrections are over the tile is what the overlaps cannot decide (Verdict's uncertainty floor)
+		Trial bestCv = null;
+		for (final Trial t : pool) if (bestCv == null || t.score < bestCv.score) bestCv = t;
+		final double seCv = foldError(bestCv);
 		final List<ModelChoiceRecord.Entry> entries = new ArrayList<>();
 		for (int i = 0; i < ts.size(); i++) {
 			final Trial t = ts.get(i);
 			final boolean fitted = t.fit != null, scored = pool.contains(t);
-			entries.add(new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
+			final ModelChoiceRecord.Entry e = new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
 				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? t.fit
 					.correctionUncertainty.rms : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
-						Double.NaN, scored ? Math.sqrt(t.tileScore) : Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]));
+						Double.NaN, scored ? Math.sqrt(t.tileScore) : Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]);
+			if (fitted) e.compare(t.fit.residualSigma, t.fit.model, pick.fit.model, scored && t.score - bestCv.score <= seCv);
+			entries.add(e);
 		}
 		return new ModelChoiceRecord.Stage(entries, ts.indexOf(pick), cap, reason(pick, best, se, fallback, ts.get(0)
 			.placement != ts.get(ts.size() - 1).placement));

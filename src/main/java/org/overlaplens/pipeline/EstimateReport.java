@@ -269,6 +269,10 @@ final class EstimateReport {
 			case "insufficient_data":
 				headline = "these overlaps cannot tell this correction from a wrong one: do not apply it.";
 				break;
+			case "misfit":
+				headline = "this model does not fit the matches (another fits them much closer, or the residuals are far " +
+					"above the noise): its correction is biased, do not apply it.";
+				break;
 			default:
 				headline = "unknown decision";
 		}
@@ -287,6 +291,9 @@ final class EstimateReport {
 			case "insufficient_data":
 				return "corrected.xml was written all the same, but do not use it: its correction is not supported by " +
 					"these data (see the verdict's next step).";
+			case "misfit":
+				return "corrected.xml was written all the same, but do not use it: its correction is biased (see the " +
+					"verdict's next step for the model that fits).";
 			default:
 				return "This result.json has no verdict: judge the correction by its uncertainty below before using " +
 					"corrected.xml.";

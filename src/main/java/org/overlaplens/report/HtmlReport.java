@@ -131,7 +131,7 @@ public final class HtmlReport {
 			.append(".verdict{border:2px solid #888;border-radius:6px;padding:0.3em 1em;margin:1em 0}")
 			.append(".verdict .decision{font-size:125%}.apply{border-color:#2a7;background:#efe}")
 			.append(".no_distortion{border-color:#48c;background:#eef4ff}.insufficient_data{border-color:#c70;")
-			.append("background:#fff4e6}\ntr.high td{background:#fde2e2}footer{margin-top:3em;font-size:85%;color:#666}\n")
+			.append("background:#fff4e6}.misfit{border-color:#c33;background:#fdecec}\ntr.high td{background:#fde2e2}footer{margin-top:3em;font-size:85%;color:#666}\n")
 			.append("</style></head><body>\n<h1>").append(escape(title)).append("</h1>\n").append(top).append("<ol>\n");
 		for (final String t : toc) sb.append(t).append('\n');
 		sb.append("</ol>\n").append(body);

@@ -25,7 +25,7 @@ public final class BenchCrb {
 		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, k, 0.5 * w, 0.5 * w);
 		final List<PointMatch> exact = g.matches(truth, density, 0, 0, 1);
 		final double[] bound = CramerRao.modelBound(exact, g.sizes, g.offsets, "T0", truth, sigma);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.folds = 0;
 		final double[][] est = new double[seeds][];
 		long t0 = System.nanoTime();

@@ -45,7 +45,7 @@ public final class BenchPooledFit {
 			}
 			if (z > 0) alsoFixed.add(prefix + one.ids.get(0));
 		}
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.threads = threads;
 		o.folds = folds;
 		final double matchesMb = usedMb();

@@ -30,7 +30,7 @@ public final class BenchSweep {
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
 		System.out.println(m.size() + " matches; truth K 3e-9, centre (1060, 990); T1 offset error (+5, -3)");
 		for (final Regularizer reg : Regularizer.values()) {
-			final FitOptions o = new FitOptions();
+			final FitOptions o = FitOptions.reportMethod();
 			o.regularizer = reg;
 			final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 			OffsetSweep.run(f, 1, dxs, dys); // warm-up (JIT)

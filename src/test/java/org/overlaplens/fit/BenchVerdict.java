@@ -38,7 +38,7 @@ public final class BenchVerdict {
 				for (int i = 0; i < seeds; i++) {
 					final SyntheticMatches s = g.getValue();
 					final List<PointMatch> m = s.matches(truth, density, 0.3, 0.03, 100 + 7 * i);
-					final FitOptions o = new FitOptions();
+					final FitOptions o = FitOptions.reportMethod();
 					o.model = (ModelChoice) fam[0];
 					o.degree = (Integer) fam[1];
 					o.folds = 0;

@@ -29,7 +29,7 @@ class CorrectionUncertaintyTest {
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.2e-8, 530, 495);
 		final List<PointMatch> m = s.matches(truth, density, 0.3, 0.03, seed);
 		final Map<String, double[]> xml = s.perturbedOffsets(3, seed + 1000);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = family;
 		o.degree = degree;
 		o.folds = 0; // no held-out residual: not what this measures, and 6x the time

@@ -21,7 +21,7 @@ class CramerRaoTest {
 		final double[] b1 = CramerRao.modelBound(exact, s.sizes, s.offsets, "T0", truth, 0.3);
 		final double[] b2 = CramerRao.modelBound(exact, s.sizes, s.offsets, "T0", truth, 0.6);
 		assertEquals(2 * b1[0], b2[0], 1e-9 * b2[0]);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.folds = 0;
 		final int seeds = 12;
 		double sum = 0, sum2 = 0;

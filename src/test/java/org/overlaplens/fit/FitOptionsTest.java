@@ -103,6 +103,30 @@ class FitOptionsTest {
 			"--bending-lambda weighs --model smooth's penalty"));
 	}
 
+	/** Issue 25: the defaults are the measured best path, the method's own is one call (one option pair) away. */
+	@Test
+	void theDefaultsChooseModelAndPlacementAndTheReportMethodIsDivisionWithTranslation() {
+		final FitOptions d = new FitOptions();
+		assertSame(ModelChoice.AUTO, d.model);
+		assertTrue(d.tileModelAuto);
+		assertEquals("auto", d.tileModelLabel());
+		d.validate();
+		final FitOptions r = FitOptions.reportMethod();
+		assertSame(ModelChoice.DIVISION, r.model);
+		assertFalse(r.tileModelAuto);
+		assertSame(TilePlacement.TRANSLATION, r.tileModel);
+		r.objective = Objective.PAPER;
+		r.validate();
+		// the paper objective with the defaults' choice: refused before any work, naming the option and the way out
+		d.objective = Objective.PAPER;
+		final String m = assertThrows(OverlapLensException.class, d::validate).getMessage();
+		assertTrue(m.startsWith("--objective paper") && m.contains("--model division --tile-model translation"), m);
+		final FitOptions t = FitOptions.reportMethod();
+		t.objective = Objective.PAPER;
+		t.tileModelAuto = true;
+		assertTrue(assertThrows(OverlapLensException.class, t::validate).getMessage().contains("--tile-model auto"));
+	}
+
 	@Test
 	void copyIsIndependent() {
 		final FitOptions o = new FitOptions();

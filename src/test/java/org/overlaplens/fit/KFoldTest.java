@@ -76,7 +76,7 @@ class KFoldTest {
 		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0.05, 8);
 		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(2, 4), "T0");
 		final ReprojectionProblem pr = new ReprojectionProblem(d, truth.identity(), TilePlacement.TRANSLATION);
-		final Estimator e = new ReprojectionEstimator(d, pr, new FitOptions(), null, "division", null);
+		final Estimator e = new ReprojectionEstimator(d, pr, FitOptions.reportMethod(), null, "division", null);
 		final Solution first = e.fit();
 		final ResidualStats held = KFold.heldout(e, pr, first, 5, 1);
 		final Solution again = e.fit();

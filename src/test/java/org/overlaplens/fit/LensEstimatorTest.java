@@ -26,7 +26,7 @@ class LensEstimatorTest {
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, k, xc, yc);
 		final List<PointMatch> m = s.matches(truth, 2000, 0.3, 0.03, 11);
 		final Map<String, double[]> xml = s.perturbedOffsets(4, 12);
-		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, "T0", new FitOptions());
+		final LensFit f = LensEstimator.estimate(m, s.sizes, xml, "T0", FitOptions.reportMethod());
 		assertEquals("division", f.model.type());
 		assertEquals(k, f.modelValues[0], 0.01 * k, "K");
 		assertEquals(xc, f.modelValues[1], 0.005 * W, "xc");
@@ -62,11 +62,11 @@ class LensEstimatorTest {
 		}
 		// one fixed tile cannot place the other layer's tiles ...
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(m, sizes,
-			xml, "T0", new FitOptions()));
+			xml, "T0", FitOptions.reportMethod()));
 		assertTrue(e.getMessage().contains("too few matches to place tile '1/"), e.getMessage());
 		// ... one per layer can, and both layers' matches pin the one model
 		final LensFit f = LensEstimator.estimate(m, sizes, xml, "T0", java.util.Collections.singletonList("1/T0"),
-			new FitOptions());
+			FitOptions.reportMethod());
 		assertEquals(k, f.modelValues[0], 4 * f.modelStandardErrors[0], "K");
 		assertEquals(k, f.modelValues[0], 0.02 * k, "K");
 		assertEquals(xml.get("1/T0")[0], f.offsets.get("1/T0")[0], 1e-9, "the second fixed tile stays");
@@ -76,7 +76,7 @@ class LensEstimatorTest {
 				id)[0], 0.3, "1/" + id + " x");
 		}
 		final LensFit one = LensEstimator.estimate(m.subList(0, s.matches(truth, 1000, 0.3, 0.0, 11).size()), s.sizes,
-			s.perturbedOffsets(4, 12), "T0", new FitOptions());
+			s.perturbedOffsets(4, 12), "T0", FitOptions.reportMethod());
 		assertTrue(f.modelStandardErrors[0] < 0.8 * one.modelStandardErrors[0], f.modelStandardErrors[0] + " vs " +
 			one.modelStandardErrors[0]);
 	}
@@ -99,7 +99,7 @@ class LensEstimatorTest {
 		final PolynomialModel truth = nonRadialTruth(w);
 		final List<PointMatch> m = s.matches(truth, 600, 0.3, 0.02, 21);
 		final Map<String, double[]> xml = s.perturbedOffsets(3, 22);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.degree = 3;
 		o.model = ModelChoice.AUTO;
 		o.folds = 3;
@@ -125,7 +125,7 @@ class LensEstimatorTest {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1030, 1010);
 		final List<PointMatch> m = s.matches(truth, 1500, 0.3, 0.02, 31);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.tileModel = org.overlaplens.model.TilePlacement.SIMILARITY;
 		o.folds = 0;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(3, 32), "T0", o);
@@ -141,7 +141,7 @@ class LensEstimatorTest {
 		final SyntheticMatches s = SyntheticMatches.report(1024);
 		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 1.2e-8, 515, 505);
 		final List<PointMatch> m = s.matches(truth, 2500, 0.3, 0, 33);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.tileModel = org.overlaplens.model.TilePlacement.AFFINE;
 		o.folds = 0;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 34), "T0", o);
@@ -154,7 +154,7 @@ class LensEstimatorTest {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final List<PointMatch> m = s.matches(truth, 800, 0.3, 0, 51);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.objective = Objective.PAPER;
 		o.regularizer = Regularizer.R2;
 		o.folds = 2;
@@ -180,7 +180,7 @@ class LensEstimatorTest {
 		final boolean[] all = new boolean[pr.n];
 		java.util.Arrays.fill(all, true);
 		final Solution folded = new Solution(theta, all, new double[pr.n], true, Double.NaN, new java.util.ArrayList<>());
-		final Estimator e0 = new ReprojectionEstimator(d, pr, new FitOptions(), null, "division", null);
+		final Estimator e0 = new ReprojectionEstimator(d, pr, FitOptions.reportMethod(), null, "division", null);
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FitSummary.of(d, pr, e0, folded,
 			0, 1));
 		assertTrue(e.getMessage().startsWith("refusing the fitted model: division model folds"), e.getMessage());
@@ -192,7 +192,7 @@ class LensEstimatorTest {
 		final LensModel truth = RadialDivisionModel.division(W, W, 3e-9, 1024, 1024);
 		final List<PointMatch> m = s.matches(truth, 4, 0.3, 0, 41);
 		final OverlapLensException e = assertThrows(OverlapLensException.class,
-			() -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions()));
+			() -> LensEstimator.estimate(m, s.sizes, s.offsets, "T0", FitOptions.reportMethod()));
 		assertTrue(e.getMessage().contains("too few matches"), e.getMessage());
 		assertTrue(e.getMessage().matches(".*(found \\d+, need at least \\d+|has \\d+).*"), e.getMessage());
 	}
@@ -206,8 +206,8 @@ class LensEstimatorTest {
 		final List<PointMatch> tenfold = new java.util.ArrayList<>();
 		for (int c = 0; c < 10; c++) for (final PointMatch p : m)
 			tenfold.add(c % 2 == 0 ? p : new PointMatch(p.tileB, p.xb, p.yb, p.tileA, p.xa, p.ya));
-		final LensFit once = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions());
-		final LensFit ten = LensEstimator.estimate(tenfold, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit once = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
+		final LensFit ten = LensEstimator.estimate(tenfold, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		assertEquals(once.modelValues[0], ten.modelValues[0], 1e-6 * once.modelValues[0]);
 		assertEquals(once.modelStandardErrors[0], ten.modelStandardErrors[0], 1e-6 * once.modelStandardErrors[0]);
 		assertEquals(once.total, ten.total);
@@ -225,7 +225,7 @@ class LensEstimatorTest {
 		sizes.put(one.tileA, s.sizes.get(one.tileA));
 		sizes.put(one.tileB, s.sizes.get(one.tileB));
 		final OverlapLensException e = assertThrows(OverlapLensException.class,
-			() -> LensEstimator.estimate(m, sizes, s.offsets, one.tileA, new FitOptions()));
+			() -> LensEstimator.estimate(m, sizes, s.offsets, one.tileA, FitOptions.reportMethod()));
 		assertTrue(e.getMessage().contains("has 1;") && e.getMessage().endsWith("(499 of the 500 matches are exact " +
 			"repeats, counted once)"), e.getMessage());
 	}
@@ -247,7 +247,7 @@ class LensEstimatorTest {
 			m.add(new PointMatch("T0", x, y, "T0copy", x, y));
 		}
 		final OverlapLensException e = assertThrows(OverlapLensException.class,
-			() -> LensEstimator.estimate(m, sizes, offsets, "T0", new FitOptions()));
+			() -> LensEstimator.estimate(m, sizes, offsets, "T0", FitOptions.reportMethod()));
 		assertTrue(e.getMessage().startsWith("tiles 'T0' and 'T0copy' show bit-identical pixels: all 300 of their " +
 			"matches have the same displacement (0.0, 0.0) px"), e.getMessage());
 	}
@@ -261,7 +261,7 @@ class LensEstimatorTest {
 		final List<PointMatch> m = new java.util.ArrayList<>(s.matches(truth, 1000, 0, 0, 55));
 		final int exact = m.size();
 		m.addAll(s.matches(truth, 500, 0.03, 0, 56));
-		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		assertEquals(f.total, f.inliers, "of " + exact + " exact and " + (m.size() - exact) + " noisy");
 		assertTrue(f.residualSigma >= ReprojectionEstimator.NOISE_FLOOR, "sigma " + f.residualSigma);
 		assertEquals(ReprojectionEstimator.NOISE_FLOOR, ReprojectionEstimator.robustSigma(new double[] { 0, 0, 0, 1 }));
@@ -279,7 +279,7 @@ class LensEstimatorTest {
 		assertTrue(m.size() >= 2 * NormalEquations.CHUNK, m.size() + " matches: too few for several chunks");
 		LensFit first = null;
 		for (final int threads : new int[] { 1, 3 }) {
-			final FitOptions o = new FitOptions();
+			final FitOptions o = FitOptions.reportMethod();
 			o.folds = 2;
 			o.threads = threads;
 			final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 1), "T0", o);

@@ -34,7 +34,7 @@ class MatchResidualsTest {
 		final PointMatch first = m.get(3);
 		final PointMatch repeat = new PointMatch(first.tileB, first.xb, first.yb, first.tileA, first.xa, first.ya);
 		m.add(repeat);
-		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 3), "T0", new FitOptions());
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 3), "T0", FitOptions.reportMethod());
 		final MatchResiduals r = f.matchResiduals();
 		int inliers = 0;
 		final List<Double> kept = new ArrayList<>();
@@ -61,7 +61,7 @@ class MatchResidualsTest {
 	void autoKeepsTheChosenFamilysResiduals() {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final List<PointMatch> m = s.matches(RadialDivisionModel.division(W, W, 1.2e-8, 530, 500), 800, 0.3, 0.02, 9);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.folds = 3;
 		final LensFit f = LensEstimator.estimate(m, s.sizes, s.offsets, "T0", o);

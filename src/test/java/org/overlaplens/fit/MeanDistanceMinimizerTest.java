@@ -23,7 +23,7 @@ class MeanDistanceMinimizerTest {
 		final List<PointMatch> m = s.matches(truth, 2000, 0.3, 0, 1);
 		final Map<String, double[]> off = new LinkedHashMap<>(s.offsets);
 		off.put("T1", new double[] { s.offsets.get("T1")[0] + 5, s.offsets.get("T1")[1] - 3 });
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.regularizer = org.overlaplens.util.Choices.parse("--regularizer", regularizer, Regularizer.values());
 		return SweepObjective.of(m, s.sizes, off, "T0", o);
 	}
@@ -52,7 +52,7 @@ class MeanDistanceMinimizerTest {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 3e-9, 1060, 990);
 		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 2);
-		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", new FitOptions());
+		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		final MeanDistanceMinimizer.Result r = MeanDistanceMinimizer.minimise(f, MeanDistanceMinimizer.defaultStarts());
 		assertEquals(3e-9, r.k / (0.25 * W * W), 0.03 * 3e-9);
 		assertEquals(1060, W / 2 * (1 + r.cx), 0.01 * W);

@@ -24,7 +24,7 @@ class ModelSelectionTest {
 	}
 
 	static FitOptions autoOptions() {
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.folds = 0;
 		return o;
@@ -90,7 +90,7 @@ class ModelSelectionTest {
 		final SyntheticMatches s = SyntheticMatches.grid(W, 3, 3, 0.25);
 		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.5e-8, 400, 370);
 		final List<PointMatch> m = s.matches(truth, 400, 0.3, 0.02, 45);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.parseChoices("division", "reprojection", "none", "auto");
 		o.folds = 0;
 		final LensFit f = auto(s, m, o);

@@ -35,7 +35,7 @@ class OffsetSweepTest {
 		// the "XML" offset of T1 is 10 px too far left and 5 px too high: the sweep should undo it
 		final java.util.Map<String, double[]> off = new java.util.LinkedHashMap<>(s.offsets);
 		off.put("T1", new double[] { s.offsets.get("T1")[0] - 10, s.offsets.get("T1")[1] - 5 });
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.regularizer = Regularizer.R2;
 		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, off, "T0", o);
 		final double[] dxs = OffsetSweep.range("-50:50:5"), dys = OffsetSweep.range("-10:10:5");
@@ -85,7 +85,7 @@ class OffsetSweepTest {
 		final SyntheticMatches s = new SyntheticMatches(w, w).tile("T0", 0, 0).tile("T1", 11081.8 / 12, -10.1 / 12);
 		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 495);
 		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 4);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.regularizer = Regularizer.R2;
 		final MeanDistanceObjective f = SweepObjective.of(m, s.sizes, s.offsets, "T0", o);
 		final double[] dxs = { -4, 0, 4 }, dys = { -2, 2 };

@@ -21,7 +21,7 @@ class ResultJsonTest {
 		final SyntheticMatches s = SyntheticMatches.report(1024);
 		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 1e-8, 520, 500);
 		final List<PointMatch> m = s.matches(truth, 1500, 0.3, 0.02, 3);
-		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 4), "T0", new FitOptions());
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(2, 4), "T0", FitOptions.reportMethod());
 		final Map<String, Object> nl = new LinkedHashMap<>();
 		nl.put("class", "lenscorrection.NonLinearTransform");
 		nl.put("data", "5 5 ...");

@@ -33,7 +33,7 @@ class SmoothFieldTest {
 	static final List<PointMatch> MATCHES = MONTAGE.matches(truth(), 500, 0.3, 0.02, 51);
 
 	static LensFit fit(final ModelChoice model, final int degree, final double lambda, final int threads) {
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = model;
 		o.degree = degree;
 		o.bendingLambda = lambda;

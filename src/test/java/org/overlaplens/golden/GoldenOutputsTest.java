@@ -46,7 +46,7 @@ class GoldenOutputsTest {
 	@Test
 	void twoByTwoMeanDistanceObjectiveWithRegulariser() throws IOException {
 		final Path project = synth("m", "--tile", "768", "--layout", "2x2", "--offset-error", "3", "--seed", "3");
-		estimate("2x2-paper-r2", project, "--objective", "paper", "--regularizer", "r2", "--lambda", "0.5");
+		estimate("2x2-paper-r2", project, "--model", "division", "--tile-model", "translation", "--objective", "paper", "--regularizer", "r2", "--lambda", "0.5");
 	}
 
 	@Test

@@ -55,7 +55,7 @@ class AnalysisCsvTest {
 	void sweepRowsKeepEveryDigit(@TempDir final Path dir) throws Exception {
 		final SyntheticMatches s = new SyntheticMatches(1024, 1024).tile("T0", 0, 0).tile("T1", 920, -2);
 		final List<PointMatch> m = s.matches(RadialDivisionModel.division(1024, 1024, 1e-8, 530, 500), 2000, 0.2, 0, 3);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.regularizer = org.overlaplens.fit.Regularizer.R2;
 		final List<OffsetSweep.Row> rows = OffsetSweep.run(SweepObjective.of(m, s.sizes, s.offsets, "T0", o), 1,
 			new double[] { -2, 0, 2.5 }, new double[] { 0 });

@@ -41,7 +41,7 @@ class MatchesCsvTest {
 			530, 500), 400, 0.3, 0, 5));
 		final PointMatch g = in.get(0);
 		in.add(new PointMatch(g.tileA, g.xa, g.ya, g.tileB, g.xb + 40, g.yb)); // an outlier
-		final LensFit fit = LensEstimator.estimate(in, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit fit = LensEstimator.estimate(in, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		final Path f = dir.resolve("matches.csv");
 		MatchesCsv.write(f, in, fit.matchResiduals());
 		final List<String> lines = Files.readAllLines(f);

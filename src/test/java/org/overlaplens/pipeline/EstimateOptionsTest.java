@@ -92,13 +92,14 @@ class EstimateOptionsTest {
 	@Test
 	void defaultMapSpellsTheOptionsAsTheCommandLine() {
 		assertEquals("{tiles=all, layer=first with two or more patches, norm=200.0, window=10.0, analysis_window=59.0, " +
-			"offset_tolerance=50.0, model=division, objective=reprojection, regularizer=none, lambda=1.0, " +
-			"tile_model=translation, degree=5, folds=5, seed=1, sweep_dx=null, sweep_dy=null, upsample=false, " +
+			"offset_tolerance=50.0, model=auto, objective=reprojection, regularizer=none, lambda=1.0, " +
+			"tile_model=auto, degree=5, folds=5, seed=1, sweep_dx=null, sweep_dy=null, upsample=false, " +
 			"contrast_threshold=0.04}", new EstimateOptions()
 				.toMap().toString());
 		final EstimateOptions o = new EstimateOptions();
-		o.fit.model = ModelChoice.AUTO;
-		assertEquals("auto", o.toMap().get("model"));
+		o.fit = org.overlaplens.fit.FitOptions.reportMethod();
+		assertEquals("division", o.toMap().get("model"));
+		assertEquals("translation", o.toMap().get("tile_model"));
 	}
 
 	@Test

@@ -40,6 +40,8 @@ class EstimatePipelineTest {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = montage.project;
 		o.outDir = dir.resolve(out);
+		// these tests measure the division fit against a division truth: the method's path, not the defaults' choice
+		o.fit = org.overlaplens.fit.FitOptions.reportMethod();
 		return o;
 	}
 
@@ -107,6 +109,7 @@ class EstimatePipelineTest {
 		final EstimateOptions o = new EstimateOptions();
 		o.project = m.project;
 		o.outDir = dir.resolve("textured-estimate");
+		o.fit = org.overlaplens.fit.FitOptions.reportMethod();
 		final LensFit fit = new EstimatePipeline(o, Progress.NONE).run().fit();
 		final double seK = fit.modelStandardErrors[0];
 		assertEquals(m.truth.k, fit.modelValues[0], Math.min(3 * seK, 0.03 * m.truth.k), "K from real EM texture");

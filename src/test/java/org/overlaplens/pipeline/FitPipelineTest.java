@@ -56,7 +56,7 @@ class FitPipelineTest {
 		final List<PointMatch> m = s.matches(RadialDivisionModel.division(w, w, 1.5e-8, 400, 370), 300, 0.3, 0.02, 7);
 		final Path csv = dir.resolve("matches.csv");
 		MatchesCsv.write(csv, m);
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.degree = 3;
 		o.folds = 2;
@@ -96,7 +96,7 @@ class FitPipelineTest {
 		{
 			Files.copy(in, csv);
 		}
-		final FitOptions o = new FitOptions();
+		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.folds = 2;
 		final LensFit fit = FitPipeline.run(csv, 1280, 1080, dir.resolve("out"), o, null, null);

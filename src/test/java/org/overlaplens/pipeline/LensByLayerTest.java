@@ -44,7 +44,7 @@ class LensByLayerTest {
 
 	private LensByLayer run(final int changed, final Path out, final int layers) throws Exception {
 		final SyntheticMatches s = SyntheticMatches.report(W);
-		final FitOptions fo = new FitOptions();
+		final FitOptions fo = FitOptions.reportMethod();
 		fo.folds = 0;
 		final EstimateOptions o = new EstimateOptions();
 		o.project = dir.resolve("project.xml");

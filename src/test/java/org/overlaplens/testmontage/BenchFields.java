@@ -30,7 +30,8 @@ import org.overlaplens.util.Json;
 /**
  * Benchmark (not a unit test), run by scripts/bench-fields.sh (issue 15 item 1): montages rendered by synth
  * through real lens calibrations' fields (synth --distortion, their best-fit affine removed), in three
- * geometries, estimated by the real {@code estimate --model auto}; the written correction (result.json's
+ * geometries, estimated by the real {@code estimate} with its defaults (or the options of {@code -Dbench.args},
+ * e.g. the method's own path {@code --model division --tile-model translation}); the written correction (result.json's
  * nonlinear_transform, what corrected.xml gets) is judged against the true field over the whole tile
  * ({@link FieldError}: 41 x 41 grid, modulo the least-squares affine), next to no correction at all.
  * <p>
@@ -68,9 +69,17 @@ public final class BenchFields {
 		final String id;
 		final FieldError none, corrected;
 		final String model, failure;
+		/** result.json's verdict decision (null when estimate failed). */
+		final String decision;
 
 		Outcome(final int index, final String id, final FieldError none, final FieldError corrected, final String model,
 			final String failure)
+		{
+			this(index, id, none, corrected, model, failure, null);
+		}
+
+		Outcome(final int index, final String id, final FieldError none, final FieldError corrected, final String model,
+			final String failure, final String decision)
 		{
 			this.index = index;
 			this.id = id;
@@ -78,10 +87,16 @@ public final class BenchFields {
 			this.corrected = corrected;
 			this.model = model;
 			this.failure = failure;
+			this.decision = decision;
 		}
 
 		boolean worse() {
 			return corrected != null && corrected.rms > none.rms;
+		}
+
+		/** The verdict said "apply" to a correction worse than none over the tile: what issue 25 forbids. */
+		boolean appliedWorse() {
+			return worse() && "apply".equals(decision);
 		}
 	}
 
@@ -90,6 +105,10 @@ public final class BenchFields {
 	 * of {@code synth --distortion}; the field and the judging are the same.
 	 */
 	static final boolean SECOND_RENDERER = "testmontage".equals(System.getProperty("bench.renderer"));
+
+	/** {@code -Dbench.args}: estimate's options, space-separated (empty: its defaults). */
+	static final String[] ESTIMATE_ARGS = System.getProperty("bench.args", "").trim().isEmpty() ? new String[0] : System
+		.getProperty("bench.args").trim().split("\\s+");
 
 	private BenchFields() {}
 
@@ -111,12 +130,13 @@ public final class BenchFields {
 		final List<LensCalibrationFile.Calibration> used = all.subList(0, count);
 		System.out.printf(Locale.ROOT, "# %s: %d distinct fields, using %d; %dx%d px tiles (the 2560x2160 frame scaled by " +
 			"1/%.4g, centred); " + (SECOND_RENDERER ? "the tests' MontageRenderer, offset error 4, seed 1;" :
-				"synth --offset-error 4 --seed 1;") + " estimate --model auto --threads 1, %d at a time%n", file,
-			all.size(), count, width, height, Math.min(2560.0 / width, 2160.0 / height), jobs);
+				"synth --offset-error 4 --seed 1;") + " estimate %s--threads 1, %d at a time%n", file,
+			all.size(), count, width, height, Math.min(2560.0 / width, 2160.0 / height), ESTIMATE_ARGS.length == 0 ?
+				"(defaults) " : String.join(" ", ESTIMATE_ARGS) + " ", jobs);
 		final Path work = Files.createTempDirectory("bench-fields");
 		final ExecutorService pool = Executors.newFixedThreadPool(jobs);
 		try {
-			System.out.println("geometry,calibration,id,none_rms_px,none_max_px,auto_rms_px,auto_max_px,auto_model,failure");
+			System.out.println("geometry,calibration,id,none_rms_px,none_max_px,rms_px,max_px,model,failure");
 			final List<List<Future<Outcome>>> futures = new ArrayList<>();
 			for (final Geometry g : geometries) {
 				final List<Future<Outcome>> runs = new ArrayList<>();
@@ -136,9 +156,9 @@ public final class BenchFields {
 				table.add(summary(geometries.get(i), outcomes));
 			}
 			System.out.println();
-			System.out.println("| geometry | n | no correction: median / max rms px | auto: median / max rms px | auto: median / max " +
-				"of max px | auto worse than none | failed |");
-			System.out.println("|---|---|---|---|---|---|---|");
+			System.out.println("| geometry | n | no correction: median / max rms px | corrected: median / max rms px | " +
+				"corrected: median / max of max px | worse than none | failed | \"apply\" while worse than none |");
+			System.out.println("|---|---|---|---|---|---|---|---|");
 			for (final String row : table) System.out.println(row);
 		}
 		finally {
@@ -157,16 +177,23 @@ public final class BenchFields {
 
 	/**
 	 * synth --distortion FILE#index (or {@link MontageRenderer}, see {@link #SECOND_RENDERER}), then estimate
-	 * --model auto, both in dir (deleted afterwards).
+	 * with {@link #ESTIMATE_ARGS}, both in dir (deleted afterwards).
 	 */
 	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
 		final int height, final long seed, final Path dir) throws IOException
 	{
-		return run(file, c, g, width, height, seed, dir, SECOND_RENDERER);
+		return run(file, c, g, width, height, seed, dir, SECOND_RENDERER, ESTIMATE_ARGS);
 	}
 
 	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
 		final int height, final long seed, final Path dir, final boolean secondRenderer) throws IOException
+	{
+		return run(file, c, g, width, height, seed, dir, secondRenderer, ESTIMATE_ARGS);
+	}
+
+	static Outcome run(final Path file, final LensCalibrationFile.Calibration c, final Geometry g, final int width,
+		final int height, final long seed, final Path dir, final boolean secondRenderer, final String... estimateArgs)
+		throws IOException
 	{
 		try {
 			final Path project;
@@ -205,7 +232,7 @@ public final class BenchFields {
 			}
 			final FieldError none = FieldError.of(identity(), field, width, height);
 			final Path out = dir.resolve("estimate");
-			final Accuracy.Run run = Accuracy.estimate(project, out, 1, "--model", "auto");
+			final Accuracy.Run run = Accuracy.estimate(project, out, 1, estimateArgs);
 			if (run.rc != 0) return new Outcome(c.index, c.id, none, null, null, run.err.trim().replace('\n', ' '));
 			final Map<?, ?> result = readJson(out.resolve("result.json"));
 			final Map<?, ?> nlt = (Map<?, ?>) result.get("nonlinear_transform");
@@ -216,7 +243,7 @@ public final class BenchFields {
 			final Object verdict = ((Map<?, ?>) result.get("verdict")).get("decision");
 			final String model = m.get("type") + (degree instanceof Number ? " d=" + ((Number) degree).intValue() : "") +
 				String.format(Locale.ROOT, " (overlap residual %.3f px; verdict %s)", ((Number) after).doubleValue(), verdict);
-			return new Outcome(c.index, c.id, none, FieldError.of(written, field, width, height), model, null);
+			return new Outcome(c.index, c.id, none, FieldError.of(written, field, width, height), model, null, (String) verdict);
 		}
 		finally {
 			delete(dir);
@@ -249,7 +276,7 @@ public final class BenchFields {
 	/** The table row of one geometry: medians and maxima over calibrations, and how often auto made it worse. */
 	static String summary(final Geometry g, final List<Outcome> outcomes) {
 		final List<Double> none = new ArrayList<>(), rms = new ArrayList<>(), max = new ArrayList<>();
-		int worse = 0, failed = 0;
+		int worse = 0, failed = 0, applied = 0;
 		for (final Outcome o : outcomes) {
 			none.add(o.none.rms);
 			if (o.corrected == null) {
@@ -259,9 +286,10 @@ public final class BenchFields {
 			rms.add(o.corrected.rms);
 			max.add(o.corrected.max);
 			if (o.worse()) worse++;
+			if (o.appliedWorse()) applied++;
 		}
-		return String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %d of %d | %d |", g.label, outcomes.size(), pair(none), pair(
-			rms), pair(max), worse, outcomes.size() - failed, failed);
+		return String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %d of %d | %d | %d |", g.label, outcomes.size(), pair(none),
+			pair(rms), pair(max), worse, outcomes.size() - failed, failed, applied);
 	}
 
 	private static String pair(final List<Double> v) {

@@ -66,7 +66,7 @@ class BenchFieldsTest {
 		}
 		final String row = BenchFields.summary(BenchFields.Geometry.GRID_3X3_50, outcomes);
 		assertTrue(row.startsWith("| 3x3-50 | 2 | "), row);
-		assertTrue(row.endsWith(" of 2 | 0 |"), row);
+		assertTrue(row.matches(".* of 2 \\| 0 \\| [0-2] \\|"), row);
 		assertTrue(Files.notExists(dir.resolve("run-0")), "each run cleans up after itself");
 	}
 
