@@ -109,6 +109,27 @@ final class IndexedMatches {
 		return d;
 	}
 
+	/** The same tiles, offsets and anchors with only the given rows of the matches ({@link MatchSubsample}). */
+	IndexedMatches subset(final int[] rows) {
+		final int n = rows.length;
+		final int[] sa = new int[n], sb = new int[n];
+		final double[] sxa = new double[n], sya = new double[n], sxb = new double[n], syb = new double[n];
+		for (int k = 0; k < n; k++) {
+			final int i = rows[k];
+			sa[k] = ta[i];
+			sb[k] = tb[i];
+			sxa[k] = xa[i];
+			sya[k] = ya[i];
+			sxb[k] = xb[i];
+			syb[k] = yb[i];
+		}
+		final IndexedMatches d = new IndexedMatches(ids, width, height, offsets, sa, sxa, sya, sb, sxb, syb);
+		System.arraycopy(anchor, 0, d.anchor, 0, anchor.length);
+		d.repeats = repeats;
+		d.checkConnected();
+		return d;
+	}
+
 	/** Every tile must reach a fixed tile through matched pairs with at least 3 matches each. */
 	private void checkConnected() {
 		final int nt = ids.size();

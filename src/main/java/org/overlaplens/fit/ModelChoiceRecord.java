@@ -151,6 +151,12 @@ public final class ModelChoiceRecord {
 	/** The placement's stage (null unless --tile-model auto) and the lens model's (null unless --model auto). */
 	public final Stage placement, model;
 
+	/**
+	 * Matches the choice was made on and matches in all ({@link MatchSubsample}: a stratified subsample when there
+	 * are many; the chosen candidate is then fitted on all); 0 when not recorded.
+	 */
+	public int matchesUsed, matchesTotal;
+
 	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model) {
 		this.blocks = blocks;
 		this.folds = folds;
@@ -173,6 +179,15 @@ public final class ModelChoiceRecord {
 			"are refused");
 		m.put("blocks", java.util.Arrays.<Object> asList(blocks, blocks));
 		m.put("folds", folds);
+		if (matchesTotal > 0 && matchesUsed < matchesTotal) {
+			final Map<String, Object> sub = new LinkedHashMap<>();
+			sub.put("matches", matchesUsed);
+			sub.put("of", matchesTotal);
+			sub.put("how", "each tile pair and each block of its first tile keeps its share (at least " + MatchSubsample
+				.MIN_PER_STRATUM + " matches), the matches of lowest seeded hash; the chosen candidate is then fitted " +
+				"on all matches, started from its optimum on the subsample");
+			m.put("choice_subsample", sub);
+		}
 		if (placement != null) {
 			m.put("tile_model_candidates", placement.candidatesJson());
 			m.put("tile_model_loss_cap_px", placement.capPx);

@@ -43,8 +43,8 @@ import org.overlaplens.util.Parallel;
  * with 20% overlap, it was chosen where the cubic was better (0.111 against 0.072 px rms over the tile) and
  * doubled the cost of the choice (its weight needs about 70 more refits). Under
  * --tile-model auto the placement (translation, rigid, similarity, affine) is chosen first the same way, with
- * the asked family (under --model auto: the polynomial of degree min(3, --degree)), then the model with that
- * placement.
+ * the asked family (under --model auto: the polynomial of degree min(3, --degree), or division where no
+ * placement carries that polynomial, e.g. on two tiles), then the model with that placement.
  */
 final class ModelSelection {
 
@@ -66,7 +66,17 @@ final class ModelSelection {
 	/** Trials by label and placement: division2 starts from division's optimum, and no candidate runs twice. */
 	private final Map<String, Trial> tried = new LinkedHashMap<>();
 
-	private ModelSelection(final IndexedMatches data, final FitOptions options, final Parallel parallel) {
+	/**
+	 * sqrt(subsample / all matches): a candidate's uncertainty over the tile as its fit on all matches will have it
+	 * (the covariance scales as 1 / n for matches spread as the stratified subsample keeps them), so that the tile
+	 * score and the refusals judge what will be written; 1 without a subsample.
+	 */
+	private final double uncertaintyScale;
+
+	private ModelSelection(final IndexedMatches data, final FitOptions options, final Parallel parallel,
+		final int allMatches)
+	{
+		this.uncertaintyScale = Math.sqrt((double) data.ta.length / allMatches);
 		this.data = data;
 		this.options = options;
 		this.parallel = parallel;
@@ -109,7 +119,9 @@ final class ModelSelection {
 	static LensFit choose(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
 		if (o.objective != Objective.REPROJECTION) throw OverlapLensException.badOption((o.model == ModelChoice.AUTO ?
 			"--model auto" : "--tile-model auto") + " needs the reprojection objective");
-		final ModelSelection m = new ModelSelection(data, o, parallel);
+		// many matches: choose on a stratified subsample, then fit the chosen candidate on all (MatchSubsample)
+		final int[] rows = MatchSubsample.rows(data, BLOCKS, o.seed);
+		final ModelSelection m = new ModelSelection(rows == null ? data : data.subset(rows), o, parallel, data.ta.length);
 		if (m.folds.folds() < 2) throw new OverlapLensException("the matches fall in fewer than 2 of the " + BLOCKS +
 			" x " + BLOCKS + " blocks of the tile: no spatial cross-validation is possible; name a model (--model)");
 		ModelChoiceRecord.Stage placementStage = null, modelStage = null;
@@ -119,9 +131,19 @@ final class ModelSelection {
 			final boolean auto = o.model == ModelChoice.AUTO;
 			final LensFamily ref = auto ? LensFamily.POLYNOMIAL : o.model.family();
 			final int degree = auto ? Math.min(PLACEMENT_REFERENCE_DEGREE, o.degree) : o.degree;
-			final List<Trial> ts = new ArrayList<>();
+			List<Trial> ts = new ArrayList<>();
 			for (final TilePlacement p : TilePlacement.values()) ts.add(m.trial(ref, degree, p));
-			placementStage = m.decide(ts);
+			try {
+				placementStage = m.decide(ts);
+			}
+			catch (final OverlapLensException e) {
+				// under the defaults: few tiles (e.g. two) may not carry the cubic with any placement; the simplest
+				// family chooses the placement then (a named family's failure stays the user's answer)
+				if (!auto) throw e;
+				ts = new ArrayList<>();
+				for (final TilePlacement p : TilePlacement.values()) ts.add(m.trial(LensFamily.DIVISION, o.degree, p));
+				placementStage = m.decide(ts);
+			}
 			chosen = ts.get(placementStage.chosen);
 			placement = chosen.placement;
 		}
@@ -134,11 +156,29 @@ final class ModelSelection {
 			modelStage = m.decide(ts);
 			chosen = ts.get(modelStage.chosen);
 		}
+		if (rows != null) chosen = m.refitOnAll(chosen, data);
 		final LensFit fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution,
-			o.folds, o.seed) : chosen.fit;
+			o.folds, o.seed) : rows == null ? chosen.fit : FitSummary.of(data, chosen.problem, chosen.estimator, chosen
+				.solution, 0, o.seed);
 		fit.matchResiduals = MatchResiduals.at(chosen.problem, chosen.solution);
 		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage);
+		record.matchesUsed = m.data.ta.length;
+		record.matchesTotal = data.ta.length;
 		return fit.withChoice(modelStage == null ? fit.candidates : m.candidates(modelStage), record);
+	}
+
+	/**
+	 * The chosen candidate fitted on all matches, started from its optimum on the subsample (a few iterations
+	 * instead of a fit from the identity).
+	 */
+	private Trial refitOnAll(final Trial chosen, final IndexedMatches all) {
+		final Trial t = new Trial(chosen.family, chosen.degree, chosen.placement);
+		t.problem = new ReprojectionProblem(all, LensEstimator.template(t.family, all.width, all.height, t.degree),
+			t.placement);
+		t.parameters = t.problem.parameterCount();
+		t.estimator = LensEstimator.estimator(all, t.problem, options, chosen.fit.model.parameters(), t.family, parallel);
+		t.solution = t.estimator.fit();
+		return t;
 	}
 
 	/** The fit of one candidate on all matches (its cross-validation comes in {@link #decide}). */
@@ -215,7 +255,7 @@ final class ModelSelection {
 			t.withinNoise = t.tileScore - best.tileScore <= se;
 			uncertain[ts.indexOf(t)] = uncertainty(t);
 			if (!t.withinNoise) continue;
-			if (pinned == null || t.fit.correctionUncertainty.rms < pinned.fit.correctionUncertainty.rms) pinned = t;
+			if (pinned == null || u(t) < u(pinned)) pinned = t;
 			if (uncertain[ts.indexOf(t)] != null) continue;
 			if (pick == null || t.parameters < pick.parameters || t.parameters == pick.parameters && t.tileScore < pick
 				.tileScore)
@@ -233,8 +273,7 @@ final class ModelSelection {
 			final Trial t = ts.get(i);
 			final boolean fitted = t.fit != null, scored = pool.contains(t);
 			final ModelChoiceRecord.Entry e = new ModelChoiceRecord.Entry(t.family.toString(), t.family == LensFamily.POLYNOMIAL ? t.degree : 0,
-				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? t.fit
-					.correctionUncertainty.rms : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
+				t.placement.label(), t.parameters, scored ? Math.sqrt(t.score) : Double.NaN, fitted ? u(t) : Double.NaN, fitted ? CorrectionUncertainty.affineFreeSize(t.fit.model)[0] :
 						Double.NaN, scored ? Math.sqrt(t.tileScore) : Double.NaN, scored && t.withinNoise, t.refused != null ? t.refused : t == pick ? null : uncertain[i]);
 			if (fitted) e.compare(t.fit.residualSigma, t.fit.model, pick.fit.model, scored && t.score - bestCv.score <= seCv);
 			entries.add(e);
@@ -243,11 +282,16 @@ final class ModelSelection {
 			.placement != ts.get(ts.size() - 1).placement));
 	}
 
+	/** A candidate's rms uncertainty over the tile, as its fit on all matches will have it. */
+	private double u(final Trial t) {
+		return uncertaintyScale * t.fit.correctionUncertainty.rms;
+	}
+
 	/** The capped held-out mean squared residual per fold, their mean, and the tile score. */
-	private static void score(final Trial t, final double cap) {
+	private void score(final Trial t, final double cap) {
 		t.foldScores = SpatialFolds.cappedMeanSquares(t.held, cap);
 		t.score = SpatialFolds.mean(t.foldScores);
-		final double u = t.fit.correctionUncertainty.rms;
+		final double u = u(t);
 		t.tileScore = t.score + TILE_VARIANCE_WEIGHT * u * u;
 	}
 
@@ -257,8 +301,8 @@ final class ModelSelection {
 	}
 
 	/** Null when the correction is well above its uncertainty over the whole tile, else why not. */
-	private static String uncertainty(final Trial t) {
-		final double u = t.fit.correctionUncertainty.rms, size = CorrectionUncertainty.affineFreeSize(t.fit.model)[0];
+	private String uncertainty(final Trial t) {
+		final double u = u(t), size = CorrectionUncertainty.affineFreeSize(t.fit.model)[0];
 		if (u > UNCERTAINTY_LIMIT_PX) return String.format(Locale.ROOT, "its uncertainty over the tile, %.3f px rms, " +
 			"is above %.1f px", u, UNCERTAINTY_LIMIT_PX);
 		if (u > UNCERTAINTY_FRACTION * size) return String.format(Locale.ROOT, "its uncertainty over the tile, %.3f " +
@@ -273,11 +317,11 @@ final class ModelSelection {
 		final String bestWhat = placements ? best.label() + " with " + best.placement + " tiles" : best.label();
 		final String cv = String.format(Locale.ROOT, "tile score %.3f px (spatial-CV rms %.3f px, uncertainty over the " +
 			"tile %.3f px rms; best: %s, %.3f px; %d blocks of %d x %d; one standard error of the best's mean squared " +
-			"residual %.3g px^2)", Math.sqrt(pick.tileScore), Math.sqrt(pick.score), pick.fit.correctionUncertainty.rms,
+			"residual %.3g px^2)", Math.sqrt(pick.tileScore), Math.sqrt(pick.score), u(pick),
 			bestWhat, Math.sqrt(best.tileScore), folds.folds(), BLOCKS, BLOCKS, se);
 		if (fallback) return String.format(Locale.ROOT, "every candidate within one standard error of the best is " +
 			"uncertain over the tile (rms above %.1f px or above a third of its correction): %s is the best pinned of " +
-			"them (uncertainty %.3f px rms); %s", UNCERTAINTY_LIMIT_PX, what, pick.fit.correctionUncertainty.rms, cv);
+			"them (uncertainty %.3f px rms); %s", UNCERTAINTY_LIMIT_PX, what, u(pick), cv);
 		if (pick == best) return what + " has the lowest " + cv + ", and nothing simpler is within one standard error";
 		return String.format(Locale.ROOT, "%s has the fewest parameters (%d) of the candidates within one standard " +
 			"error of the best whose correction is well above its uncertainty over the tile: %s", what, pick.parameters,
