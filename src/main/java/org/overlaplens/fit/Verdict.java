@@ -21,9 +21,10 @@ import java.util.Map;
  * <li>insufficient_data: fewer than {@link #MIN_INLIERS} inliers, or 5 per model parameter; or a condition
  * number above {@link #CONDITION_LIMIT} (directions the pseudo-inverse drops are missing from the
  * uncertainty, so it cannot be trusted).</li>
- * <li>misfit: the family is biased by the result's own evidence. Its residual sigma per coordinate is above
- * {@link #MISFIT_FACTOR} x the SIFT noise floor ({@link #SIFT_NOISE_PX}), and, when other candidates were fitted
- * (auto), one of them fits at least {@link #MISFIT_RATIO} x closer (the noise floor of these matches). The
+ * <li>misfit: the family is biased by the result's own evidence. When other candidates were fitted (auto), one
+ * of them fits at least {@link #MISFIT_RATIO} x closer (residual sigma) and at the noise floor (at most
+ * {@link #MISFIT_FACTOR} x the SIFT noise, {@link #SIFT_NOISE_PX}); for a named model, its residual sigma per
+ * coordinate is above {@link #MISFIT_FACTOR} x the SIFT noise. The
  * uncertainty, a variance, does not see bias: such a correction is never applied; the next step names the model
  * that fits.</li>
  * <li>insufficient_data: 3 x the uncertainty max at least max(correction max / 2, {@link #UNCERTAINTY_LIMIT_PX}):
@@ -98,8 +99,10 @@ public final class Verdict {
 		final boolean uncertain = !(u3 < Math.max(c / 2, UNCERTAINTY_LIMIT_PX));
 		final ModelChoiceRecord.Entry closest = stage == null ? null : stage.closest();
 		final boolean high = fit.residualSigma > MISFIT_FACTOR * SIFT_NOISE_PX;
-		final boolean closer = closest != null && closest.sigmaPx * MISFIT_RATIO < fit.residualSigma;
-		final boolean misfit = high && (stage == null || closer);
+		// under auto the noise floor is the closest candidate's, when that one fits at the SIFT noise level
+		final boolean closer = closest != null && closest.sigmaPx * MISFIT_RATIO < fit.residualSigma &&
+			closest.sigmaPx <= MISFIT_FACTOR * SIFT_NOISE_PX;
+		final boolean misfit = stage == null ? high : closer;
 		final String uncertainty = f("its uncertainty %.3f px max", u) + (choiceDominates ? f(" (the model choice: %s " +
 			"with %s tiles fits the overlaps as well and differs by %.3f px max, %.3f px rms; the fit's own %.3f px)", other
 				.label(), other.tileModel, other.differsMaxPx, other.differsRmsPx, fit.correctionUncertainty.max) : "");
@@ -111,11 +114,11 @@ public final class Verdict {
 		if (fewInliers || illConditioned) d = Decision.INSUFFICIENT_DATA;
 		else if (misfit) {
 			d = Decision.MISFIT;
-			reasons.add(f("residual sigma %.3f px per coordinate, above %.0f x the SIFT noise (%.1f px)", fit
-				.residualSigma, MISFIT_FACTOR, SIFT_NOISE_PX) + (closer ? f(", while %s with %s tiles fits to %.3f px: the " +
-					"%s correction is biased and would make the tile worse where no match sees it", closest.label(),
-					closest.tileModel, closest.sigmaPx, fit.model.type()) : f(": the %s family is biased on these data",
-						fit.model.type())));
+			reasons.add(closer ? f("residual sigma %.3f px per coordinate, while %s with %s tiles fits to %.3f px (%.1f x " +
+				"closer): the %s correction is biased and would make the tile worse where no match sees it", fit
+					.residualSigma, closest.label(), closest.tileModel, closest.sigmaPx, fit.residualSigma / closest.sigmaPx,
+				fit.model.type()) : f("residual sigma %.3f px per coordinate, above %.0f x the SIFT noise (%.1f px): the %s " +
+					"family is biased on these data", fit.residualSigma, MISFIT_FACTOR, SIFT_NOISE_PX, fit.model.type()));
 			reasons.add(sizes);
 		}
 		else if (uncertain) {

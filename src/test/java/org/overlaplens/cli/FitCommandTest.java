@@ -42,9 +42,11 @@ class FitCommandTest {
 			"--sweep-dx", "-10:10:5", "--sweep-dy", "-5:5:5");
 		assertEquals("0", r[0], r[2]);
 		assertTrue(r[1].contains("division model"), r[1]);
-		// issue 15: the verdict last, decision first (a 2.7 px division field on the report's geometry: apply)
-		assertTrue(r[1].trim().substring(r[1].trim().lastIndexOf('\n') + 1).startsWith("verdict: apply (correction "),
-			r[1]);
+		// issue 15: the verdict last, decision first (a 2.7 px division field on the report's geometry: apply), then
+		// the next step (issue 25: for apply too, naming what exists)
+		final String[] printed = r[1].trim().split("\n");
+		assertTrue(printed[printed.length - 2].startsWith("verdict: apply (correction "), r[1]);
+		assertTrue(printed[printed.length - 1].startsWith("  next step: use the correction: open corrected.xml"), r[1]);
 		final Map<String, Object> root = (Map<String, Object>) Json.parse(new String(Files.readAllBytes(out.resolve(
 			"result.json")), java.nio.charset.StandardCharsets.UTF_8));
 		final Map<String, Object> model = (Map<String, Object>) root.get("model");

@@ -122,6 +122,8 @@ class VerdictTest {
 		assertTrue(f.residualSigma > Verdict.MISFIT_FACTOR * Verdict.SIFT_NOISE_PX, "sigma " + f.residualSigma);
 		assertEquals(Verdict.Decision.MISFIT, v.decision, v.summary());
 		assertTrue(v.reasons.get(0).contains("the division family is biased"), v.reasons.toString());
+		// (under auto the rule is relative, see underAutoAMisfitNamesTheCandidateThatFitsAndNeverSaysTryAuto and
+		// BenchFieldsTest on real fields)
 		// a named model: the next step is the defaults, which compare the families
 		assertTrue(v.nextStep.contains("--model auto --tile-model auto"), v.nextStep);
 	}
@@ -151,7 +153,7 @@ class VerdictTest {
 			1, 0.3, false, null);
 		final Verdict v = verdict(chosenWith(f, poly, 0.3, 0.1, false), "auto chose division, polynomial d=2 fits");
 		assertEquals(Verdict.Decision.MISFIT, v.decision, v.summary());
-		assertTrue(v.reasons.get(0).contains("polynomial d=2 with translation tiles fits to 0.300 px"), v.reasons
+		assertTrue(v.reasons.get(0).contains("polynomial d=2 with translation tiles fits to 0.300 px (2.7 x closer)"), v.reasons
 			.toString());
 		assertTrue(v.nextStep.contains("--model polynomial --degree 2 --tile-model translation"), v.nextStep);
 		assertTrue(!v.summary().contains("try --model auto") && !v.summary().contains("--model auto --tile-model"),

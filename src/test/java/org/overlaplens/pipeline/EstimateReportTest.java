@@ -41,8 +41,9 @@ class EstimateReportTest {
 
 	@Test
 	void eachDecisionGetsTextThatFollowsIt() {
-		for (final String d : new String[] { "apply", "no_distortion", "insufficient_data" }) {
+		for (final String d : new String[] { "apply", "no_distortion", "insufficient_data", "misfit" }) {
 			final String html = page(d);
+			assertTrue(!html.contains("unknown decision"), d + " has its own headline");
 			assertTrue(html.contains("class=\"verdict " + d + "\""), d);
 			assertTrue(html.contains("reason of " + d) && html.contains("next step of " + d), d);
 			assertTrue(html.indexOf("id=\"verdict\"") < html.indexOf("<ol>"), "the verdict comes before the contents");

@@ -1,6 +1,7 @@
 package org.overlaplens.testmontage;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -88,5 +89,33 @@ class BenchFieldsTest {
 		assertEquals(none.rms, o.none.rms, 1e-12, "the renderer drew the calibration's field");
 		assertTrue(o.corrected.rms < 0.5 * o.none.rms, c.id + ": corrected " + o.corrected.rms + " px rms vs none " +
 			o.none.rms + " (" + o.model + ")");
+	}
+
+	/**
+	 * Issue 25 item 3 on real fields: through the method's 2x2 @ 10% and 3x3 @ 20% montages of a real TEMCA
+	 * calibration, neither the defaults nor the method's own path (division, translated tiles, which makes these
+	 * tiles worse than no correction) says "apply" to a correction worse than none over the tile.
+	 */
+	@Test
+	void noRunSaysApplyToACorrectionWorseThanNone(@TempDir final Path dir) throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(BenchFields.CALIBRATIONS), BenchFields.CALIBRATIONS +
+			" is absent (the real lens calibrations of ../shared); skipped");
+		final LensCalibrationFile.Calibration c = BenchFields.distinct(LensCalibrationFile.read(BenchFields.CALIBRATIONS))
+			.get(2);
+		int worse = 0;
+		for (final BenchFields.Geometry g : new BenchFields.Geometry[] { BenchFields.Geometry.REPORT_2X2,
+			BenchFields.Geometry.GRID_3X3_20 })
+			for (final String[] args : new String[][] { {}, { "--model", "division", "--tile-model", "translation" } }) {
+				final BenchFields.Outcome o = BenchFields.run(BenchFields.CALIBRATIONS, c, g, 640, 540, 1, dir.resolve(g.label +
+					args.length), false, args);
+				System.out.println("BenchFieldsTest " + g.label + " " + String.join(" ", args) + ": none " + o.none.rms +
+					", corrected " + (o.corrected == null ? o.failure : o.corrected.rms + " (" + o.model + ")"));
+				assertNull(o.failure, o.failure);
+				assertFalse(o.appliedWorse(), g.label + " " + String.join(" ", args) + ": " + o.model + ", " + o.corrected.rms +
+					" px rms against " + o.none.rms + " without correction");
+				if (o.worse()) worse++;
+				if (args.length == 0) assertTrue(o.corrected.rms < o.none.rms, "the defaults correct: " + o.model);
+			}
+		assertTrue(worse > 0, "the method's path makes some of these tiles worse (else this test could not fail)");
 	}
 }
