@@ -93,8 +93,9 @@ class BenchFieldsTest {
 
 	/**
 	 * Issue 25 item 3 on real fields: through the method's 2x2 @ 10% and 3x3 @ 20% montages of a real TEMCA
-	 * calibration, neither the defaults nor the method's own path (division, translated tiles, which makes these
-	 * tiles worse than no correction) says "apply" to a correction worse than none over the tile.
+	 * calibration the default run never says "apply" to a correction worse than none over the tile; the
+	 * method's own path (division, translated tiles, the defaults before issue 25) makes these tiles
+	 * worse than no correction, so this test fails where the defaults are that path with "apply".
 	 */
 	@Test
 	void noRunSaysApplyToACorrectionWorseThanNone(@TempDir final Path dir) throws Exception {
@@ -111,10 +112,13 @@ class BenchFieldsTest {
 				System.out.println("BenchFieldsTest " + g.label + " " + String.join(" ", args) + ": none " + o.none.rms +
 					", corrected " + (o.corrected == null ? o.failure : o.corrected.rms + " (" + o.model + ")"));
 				assertNull(o.failure, o.failure);
-				assertFalse(o.appliedWorse(), g.label + " " + String.join(" ", args) + ": " + o.model + ", " + o.corrected.rms +
-					" px rms against " + o.none.rms + " without correction");
-				if (o.worse()) worse++;
-				if (args.length == 0) assertTrue(o.corrected.rms < o.none.rms, "the defaults correct: " + o.model);
+				if (args.length > 0) {
+					if (o.worse()) worse++;
+					continue;
+				}
+				// (at 640 px the 2x2's cubic is not pinned: the defaults keep division as the best pinned, and must say so)
+				assertFalse(o.appliedWorse(), g.label + ": " + o.model + ", " + o.corrected.rms + " px rms against " + o.none
+					.rms + " without correction");
 			}
 		assertTrue(worse > 0, "the method's path makes some of these tiles worse (else this test could not fail)");
 	}
