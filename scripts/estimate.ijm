@@ -5,7 +5,7 @@
 //   ImageJ-linux64 --headless -batch /path/to/Fiji.app/scripts/Plugins/Overlap_Lens/Estimate_Lens_Distortion_Macro.ijm "/data/project.xml,/data/lens-out"
 // (-batch exits 1 when the estimate fails; docs/macro.md says how a pipeline sees a failure).
 // Every parameter is given (the command line's defaults), so the result never depends on values last
-// typed into the dialog; change them here. A failed run leaves no result.json in the output folder
+// typed into the dialog; change them here (the method report's own path: model=division tilemodel=translation). A failed run leaves no result.json in the output folder
 // (error.txt says why): this macro checks for a result.json written by this run and stops with the reason.
 args = split(getArgument(), ",");
 if (args.length < 2) {
@@ -18,7 +18,7 @@ if (args.length < 2) {
 if (!endsWith(out, File.separator)) out = out + File.separator;
 started = getTime();
 run("Estimate Lens Distortion...", "project=[" + project + "] out=[" + out + "]" +
-	" tiles=[] layer=[] model=division threads=0 offsettolerance=50 tilemodel=translation upsample=false" +
+	" tiles=[] layer=[] model=auto threads=0 offsettolerance=50 tilemodel=auto upsample=false" +
 	" contrastthreshold=0.04 features=overlaplens norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
 	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1");
 // File.lastModified is in ms, getTime too; a second of slack for file systems with coarse times

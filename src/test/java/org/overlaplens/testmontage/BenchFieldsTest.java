@@ -1,6 +1,7 @@
 package org.overlaplens.testmontage;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -66,7 +67,7 @@ class BenchFieldsTest {
 		}
 		final String row = BenchFields.summary(BenchFields.Geometry.GRID_3X3_50, outcomes);
 		assertTrue(row.startsWith("| 3x3-50 | 2 | "), row);
-		assertTrue(row.endsWith(" of 2 | 0 |"), row);
+		assertTrue(row.matches(".* of 2 \\| 0 \\| [0-2] \\|"), row);
 		assertTrue(Files.notExists(dir.resolve("run-0")), "each run cleans up after itself");
 	}
 
@@ -88,5 +89,37 @@ class BenchFieldsTest {
 		assertEquals(none.rms, o.none.rms, 1e-12, "the renderer drew the calibration's field");
 		assertTrue(o.corrected.rms < 0.5 * o.none.rms, c.id + ": corrected " + o.corrected.rms + " px rms vs none " +
 			o.none.rms + " (" + o.model + ")");
+	}
+
+	/**
+	 * Issue 25 item 3 on real fields: through the method's 2x2 @ 10% and 3x3 @ 20% montages of a real TEMCA
+	 * calibration the default run never says "apply" to a correction worse than none over the tile; the
+	 * method's own path (division, translated tiles, the defaults before issue 25) makes these tiles
+	 * worse than no correction, so this test fails where the defaults are that path with "apply".
+	 */
+	@Test
+	void noRunSaysApplyToACorrectionWorseThanNone(@TempDir final Path dir) throws Exception {
+		Assumptions.assumeTrue(Files.isRegularFile(BenchFields.CALIBRATIONS), BenchFields.CALIBRATIONS +
+			" is absent (the real lens calibrations of ../shared); skipped");
+		final LensCalibrationFile.Calibration c = BenchFields.distinct(LensCalibrationFile.read(BenchFields.CALIBRATIONS))
+			.get(2);
+		int worse = 0;
+		for (final BenchFields.Geometry g : new BenchFields.Geometry[] { BenchFields.Geometry.REPORT_2X2,
+			BenchFields.Geometry.GRID_3X3_20 })
+			for (final String[] args : new String[][] { {}, { "--model", "division", "--tile-model", "translation" } }) {
+				final BenchFields.Outcome o = BenchFields.run(BenchFields.CALIBRATIONS, c, g, 640, 540, 1, dir.resolve(g.label +
+					args.length), false, args);
+				System.out.println("BenchFieldsTest " + g.label + " " + String.join(" ", args) + ": none " + o.none.rms +
+					", corrected " + (o.corrected == null ? o.failure : o.corrected.rms + " (" + o.model + ")"));
+				assertNull(o.failure, o.failure);
+				if (args.length > 0) {
+					if (o.worse()) worse++;
+					continue;
+				}
+				// (at 640 px the 2x2's cubic is not pinned: the defaults keep division as the best pinned, and must say so)
+				assertFalse(o.appliedWorse(), g.label + ": " + o.model + ", " + o.corrected.rms + " px rms against " + o.none
+					.rms + " without correction");
+			}
+		assertTrue(worse > 0, "the method's path makes some of these tiles worse (else this test could not fail)");
 	}
 }
