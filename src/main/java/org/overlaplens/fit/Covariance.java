@@ -13,10 +13,28 @@ import org.apache.commons.math3.linear.RealMatrix;
  */
 final class Covariance {
 
-	/** (J^T J)^-1 for unit residual variance. */
+	/**
+	 * (J^T J)^-1 for unit residual variance: all of it (dense layout), or its model block only, the model's
+	 * parameters being the first (many tiles, {@link TileGraphNormal#covariance}: the inverse of the Schur
+	 * complement, exact; the placements' rows are never formed).
+	 */
 	final double[][] inverse;
+	/** The diagonal of (J^T J)^-1, every parameter. */
+	private final double[] variance;
 	/** sqrt(lambda_max / lambda_min) of the column-normalised J^T J (the condition number of J). */
 	final double condition;
+
+	/** The pieces of a sparse inverse: model block, diagonal, condition number (estimated). */
+	Covariance(final double[][] modelBlock, final double[] variance, final double condition) {
+		this.inverse = modelBlock;
+		this.variance = variance;
+		this.condition = condition;
+	}
+
+	/** (J^T J)^-1 at (j, j). */
+	double variance(final int j) {
+		return variance[j];
+	}
 
 	/** @param normal J^T J, p x p; only its upper triangle and diagonal are read (it is not changed) */
 	Covariance(final double[][] normal) {
@@ -28,6 +46,7 @@ final class Covariance {
 		final double[][] m = new double[p][p];
 		for (int a = 0; a < p; a++) for (int b = 0; b < p; b++) m[a][b] = jtj[a][b] * d[a] * d[b];
 		inverse = new double[p][p];
+		variance = new double[p];
 		if (p == 0) {
 			condition = 1;
 			return;
@@ -49,5 +68,6 @@ final class Covariance {
 			}
 		}
 		for (int a = 0; a < p; a++) for (int b = 0; b < p; b++) inverse[a][b] *= d[a] * d[b];
+		for (int a = 0; a < p; a++) variance[a] = inverse[a][a];
 	}
 }

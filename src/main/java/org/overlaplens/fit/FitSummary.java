@@ -51,11 +51,8 @@ final class FitSummary {
 		}
 		// Covariance: sigma^2 (J^T J)^-1, sigma^2 from 2 scalar residuals per inlier match; J^T J summed match by
 		// match (the Jacobian, 4 rows per match, is never held)
-		final double[][] jtj = new double[theta.length][theta.length];
-		new NormalEquations(pr, weight, null).at(theta, jtj, new double[theta.length]);
-		final double[][] nUse = s.placementsEstimated ? jtj : modelBlock(jtj, nm);
-		final Covariance cov = new Covariance(nUse);
-		final int dof = Math.max(1, 2 * nIn - nUse.length);
+		final Covariance cov = covariance(pr, weight, theta, s.placementsEstimated);
+		final int dof = Math.max(1, 2 * nIn - (s.placementsEstimated ? theta.length : nm));
 		// floored: duplicated or noise-free data must not make the errors vanish (see NOISE_FLOOR)
 		final double floor = ReprojectionEstimator.NOISE_FLOOR;
 		final double s2 = Math.max(ss / dof, floor * floor);
@@ -100,9 +97,32 @@ final class FitSummary {
 			offsets.put(id, g.clone());
 			final int b = pr.base(t);
 			offsetSe.put(id, b < 0 || !placementsEstimated ? new double[2] : new double[] {
-				Math.sqrt(Math.max(0, cov.inverse[b][b] * s2)), Math.sqrt(Math.max(0, cov.inverse[b + 1][b + 1] * s2)) });
+				Math.sqrt(Math.max(0, cov.variance(b) * s2)), Math.sqrt(Math.max(0, cov.variance(b + 1) * s2)) });
 		}
 		return new LensFit.TileEstimate(pr.placement, d.ids, d.ids.get(pr.fixed), placements, offsets, offsetSe);
+	}
+
+	/**
+	 * (J^T J)^-1 at theta over the matches of weight 1 (over the model's parameters alone when the placements were
+	 * not estimated). Many tiles: from the sparse layout, without the dense p x p inverse (its model block is the
+	 * inverse of the Schur complement, exactly; the condition number an estimate, {@link ConditionEstimate}); the
+	 * dense pseudo-inverse when that is not positive definite.
+	 */
+	static Covariance covariance(final ReprojectionProblem pr, final double[] weight, final double[] theta,
+		final boolean placementsEstimated)
+	{
+		final NormalEquations eq = new NormalEquations(pr, weight, null);
+		final int p = theta.length, nm = pr.modelCount();
+		if (pr.sparse()) {
+			final TileGraphNormal n = (TileGraphNormal) eq.matrix();
+			eq.at(theta, n, new double[p]);
+			if (!placementsEstimated) return new Covariance(n.modelBlock());
+			final Covariance c = n.covariance();
+			if (c != null) return c;
+		}
+		final double[][] jtj = new double[p][p];
+		eq.at(theta, jtj, new double[p]);
+		return new Covariance(placementsEstimated ? jtj : modelBlock(jtj, nm));
 	}
 
 	/** The model parameters' block of J^T J: the normal matrix of the model columns alone. */

@@ -10,7 +10,9 @@ import org.overlaplens.util.Cancellation;
  * column-wise passes over 6 x 10^5 rows per solve). Damping is Marquardt's diagonal scaling,
  * (J^T J + mu diag(J^T J)) delta = -J^T r, with Nielsen's update of mu from the gain ratio. The
  * problem's parameters are normalised (model) and in pixels (placements), so J^T J is well enough
- * conditioned for Cholesky; a factorisation that fails only raises the damping.
+ * conditioned for Cholesky; a factorisation that fails only raises the damping. With many tiles J^T J is sparse
+ * over the tile graph ({@link TileGraphNormal}: the placements eliminated first, the lens system their Schur
+ * complement), so an iteration costs about linearly in the tiles instead of cubically.
  */
 final class LevenbergMarquardt {
 
@@ -23,7 +25,8 @@ final class LevenbergMarquardt {
 	/** The minimiser of the weighted sum of squares of eq (its problem and weights) from theta0. */
 	static double[] minimize(final NormalEquations eq, final double[] theta0) {
 		final int p = theta0.length;
-		final double[][] a = new double[p][p], m = new double[p][p], na = new double[p][p];
+		// J^T J in the layout the problem's size calls for: dense, or sparse over the tile graph (many tiles)
+		NormalMatrix a = eq.matrix(), na = eq.matrix();
 		final double[] g = new double[p], delta = new double[p], d = new double[p], ng = new double[p];
 		double[] theta = theta0.clone();
 		double cost = eq.at(theta, a, g);
@@ -31,35 +34,28 @@ final class LevenbergMarquardt {
 		for (int iter = 0; iter < MAX_ITERATIONS; iter++) {
 			Cancellation.check(); // a user's stop between iterations (Fiji's cancel)
 			double maxDiag = 0;
-			for (int j = 0; j < p; j++) maxDiag = Math.max(maxDiag, a[j][j]);
+			for (int j = 0; j < p; j++) maxDiag = Math.max(maxDiag, a.diagonal(j));
 			if (!(cost > 0) || maxDiag == 0) return theta;
 			// scale of each parameter; a column the data do not touch gets a tiny one (and no step)
-			for (int j = 0; j < p; j++) d[j] = Math.max(a[j][j], 1e-30 * maxDiag);
+			for (int j = 0; j < p; j++) d[j] = Math.max(a.diagonal(j), 1e-30 * maxDiag);
 			double ortho = 0;
 			for (int j = 0; j < p; j++) ortho = Math.max(ortho, Math.abs(g[j]) / Math.sqrt(d[j] * cost));
 			if (ortho <= TOLERANCE) return theta;
 			while (true) {
-				for (int i = 0; i < p; i++) {
-					for (int j = i; j < p; j++) m[i][j] = a[i][j];
-					m[i][i] += mu * d[i];
-				}
-				if (!solveCholesky(m, g, delta)) {
+				if (!a.solveDamped(mu, d, g, delta)) {
 					mu *= nu;
 					nu *= 2;
 					if (mu > 1e100) return theta;
 					continue;
 				}
 				// predicted reduction of the linear model: -(2 delta.g + delta' A delta)
-				double dg = 0, dad = 0, step = 0, size = 0;
+				double dg = 0, step = 0, size = 0;
 				for (int i = 0; i < p; i++) {
 					dg += delta[i] * g[i];
-					double ad = a[i][i] * delta[i];
-					for (int j = 0; j < i; j++) ad += a[j][i] * delta[j];
-					for (int j = i + 1; j < p; j++) ad += a[i][j] * delta[j];
-					dad += delta[i] * ad;
 					step += d[i] * delta[i] * delta[i];
 					size += d[i] * theta[i] * theta[i];
 				}
+				final double dad = a.quadratic(delta);
 				final double predicted = -(2 * dg + dad);
 				final double[] next = new double[p];
 				for (int i = 0; i < p; i++) next[i] = theta[i] + delta[i];
@@ -73,10 +69,10 @@ final class LevenbergMarquardt {
 					theta = next;
 					final double before = cost;
 					cost = nextCost;
-					for (int i = 0; i < p; i++) {
-						System.arraycopy(na[i], 0, a[i], 0, p);
-						g[i] = ng[i];
-					}
+					final NormalMatrix swap = a;
+					a = na;
+					na = swap;
+					System.arraycopy(ng, 0, g, 0, p);
 					if (actual <= TOLERANCE * before && predicted <= TOLERANCE * before) return theta;
 					if (Math.sqrt(step) <= TOLERANCE * Math.sqrt(size)) return theta;
 					break;

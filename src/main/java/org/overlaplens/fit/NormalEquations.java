@@ -35,6 +35,43 @@ final class NormalEquations {
 	}
 
 	/**
+	 * Problems whose estimated placement parameters are more than this get the tile graph's sparse layout
+	 * ({@link TileGraphNormal}); up to it the dense one, whose bits every earlier release gave (the golden outputs'
+	 * montages have at most 48). Below a few hundred parameters the dense solve costs less than one pass over the
+	 * matches anyway.
+	 */
+	static final int DENSE_LIMIT = 240;
+
+	/** An empty J^T J in the layout the problem's size calls for ({@link #DENSE_LIMIT}). */
+	NormalMatrix matrix() {
+		return problem.sparse() ? new TileGraphNormal(problem.layout()) : new NormalMatrix.Dense(problem
+			.parameterCount());
+	}
+
+	/** The weighted cost at theta and, when jtj is not null, J^T J into it and J^T r into jtr (any layout). */
+	double at(final double[] theta, final NormalMatrix jtj, final double[] jtr) {
+		if (jtj == null || jtj instanceof NormalMatrix.Dense) return at(theta, jtj == null ? null
+			: ((NormalMatrix.Dense) jtj).a, jtr);
+		final TileGraphNormal sparse = (TileGraphNormal) jtj;
+		final LensModel model = problem.model(theta);
+		final double[][] q = problem.placements(theta);
+		sparse.a.setZero();
+		java.util.Arrays.fill(jtr, 0);
+		double cost = accumulate(model, q, 0, problem.n, null, sparse, jtr);
+		final double[][] pen = problem.penalty;
+		if (pen == null) return cost;
+		double e = 0;
+		for (int a = 0; a < pen.length; a++) {
+			double g = 0;
+			for (int b = 0; b < pen.length; b++) g += pen[a][b] * theta[b];
+			e += theta[a] * g;
+			jtr[a] += g;
+			for (int b = a; b < pen.length; b++) sparse.add(a, b, pen[a][b]);
+		}
+		return cost + e;
+	}
+
+	/**
 	 * The weighted sum of squared residuals at theta and, when jtj is not null, J^T J (upper triangle and
 	 * diagonal; the lower triangle is left alone) and J^T r. Matches with weight 0 are skipped (they add
 	 * exact zeros). The problem's penalty, when it has one, is added as pseudo-residual rows L theta_m with
@@ -46,12 +83,12 @@ final class NormalEquations {
 		final double[][] q = problem.placements(theta);
 		// Large p (many tiles) stays in one chunk: a p x p partial per chunk.
 		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
-		if (chunks == 1) return penalise(theta, accumulate(model, q, 0, n, p, jtj, jtr), jtj, jtr);
+		if (chunks == 1) return penalise(theta, accumulate(model, q, 0, n, jtj, null, jtr), jtj, jtr);
 		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
 		final double[][] pg = jtj == null ? null : new double[chunks][p];
 		// one task per chunk (mapChunks over the chunk indices), each writing only its own partial sums
 		final Parallel.RangeTask<Double> task = (k, end) -> accumulate(model, q, start(k, n, chunks), start(k + 1, n,
-			chunks), p, pj == null ? null : pj[k], pg == null ? null : pg[k]);
+			chunks), pj == null ? null : pj[k], null, pg == null ? null : pg[k]);
 		final List<Double> cost = parallel != null ? parallel.mapChunks(chunks, chunks, task) : serial(chunks, task);
 		double sum = 0;
 		for (int c = 0; c < chunks; c++) sum += cost.get(c);
@@ -96,43 +133,70 @@ final class NormalEquations {
 		return (int) ((long) n * k / chunks);
 	}
 
-	/** Cost and (when jtj is not null: zeroed first) normal equations of matches [from, to). */
-	private double accumulate(final LensModel model, final double[][] q, final int from, final int to, final int p,
-		final double[][] jtj, final double[] jtr)
+	/**
+	 * Cost and normal equations of matches [from, to): into jtj (dense, zeroed first) or into sparse (added to:
+	 * the caller zeroes it), or neither when both are null (cost only). Each match's Jacobian rows are compact
+	 * (model, tile A, tile B columns); the products are summed in the order of the dense columns either way.
+	 */
+	private double accumulate(final LensModel model, final double[][] q, final int from, final int to,
+		final double[][] jtj, final TileGraphNormal sparse, final double[] jtr)
 	{
 		final ReprojectionProblem pr = problem;
 		final int nm = pr.modelCount(), np = pr.placement.count;
 		final ReprojectionProblem.Scratch w = pr.scratch();
 		final double[] r = new double[4];
-		final double[][] jac = jtj == null ? null : new double[4][p];
-		final int[] cols = new int[nm + 2 * np];
+		final boolean normal = jtj != null || sparse != null;
+		final double[][] jac = normal ? new double[4][nm + 2 * np] : null;
+		// per non-zero column: its problem index, its column in the compact rows, and (sparse) its envelope row
+		final int[] cols = new int[nm + 2 * np], compact = new int[nm + 2 * np], env = new int[nm + 2 * np];
 		if (jtj != null) {
 			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
 			java.util.Arrays.fill(jtr, 0);
 		}
+		final int[] pos = sparse == null ? null : sparse.layout.pos;
+		final double[] sv = sparse == null ? null : sparse.a.values;
 		double cost = 0;
 		for (int i = from; i < to; i++) {
 			if (weight[i] == 0) continue;
-			pr.rows(model, q, i, weight[i], p, w, r, 0, jac);
+			final int ba = pr.base(pr.ta[i]), bb = pr.base(pr.tb[i]);
+			pr.rows(model, q, i, weight[i], w, r, 0, jac, ba < 0 ? -1 : nm, bb < 0 ? -1 : nm + np);
 			cost += r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
-			if (jtj == null) continue;
+			if (!normal) continue;
 			// the row's non-zero columns, ascending: the model's, then the two tiles' blocks by position
 			int nc = 0;
-			for (int j = 0; j < nm; j++) cols[nc++] = j;
-			final int ba = pr.base(pr.ta[i]), bb = pr.base(pr.tb[i]);
+			for (int j = 0; j < nm; j++) {
+				compact[nc] = j;
+				cols[nc++] = j;
+			}
 			final int b1 = Math.min(ba, bb), b2 = Math.max(ba, bb);
-			if (b1 >= 0) for (int j = 0; j < np; j++) cols[nc++] = b1 + j;
-			if (b2 >= 0 && b2 != b1) for (int j = 0; j < np; j++) cols[nc++] = b2 + j;
+			final int c1 = b1 == ba ? nm : nm + np, c2 = b2 == ba ? nm : nm + np;
+			if (b1 >= 0) for (int j = 0; j < np; j++) {
+				compact[nc] = c1 + j;
+				cols[nc++] = b1 + j;
+			}
+			if (b2 >= 0 && b2 != b1) for (int j = 0; j < np; j++) {
+				compact[nc] = c2 + j;
+				cols[nc++] = b2 + j;
+			}
+			if (sparse != null) for (int u = 0; u < nc; u++) env[u] = pos[cols[u]];
 			for (int k = 0; k < 4; k++) {
 				final double[] row = jac[k];
 				final double rk = r[k];
 				for (int u = 0; u < nc; u++) {
-					final int a = cols[u];
-					final double ja = row[a];
+					final double ja = row[compact[u]];
 					if (ja == 0) continue;
-					jtr[a] += ja * rk;
-					final double[] out = jtj[a];
-					for (int v = u; v < nc; v++) out[cols[v]] += ja * row[cols[v]];
+					jtr[cols[u]] += ja * rk;
+					if (jtj != null) {
+						final double[] out = jtj[cols[u]];
+						for (int v = u; v < nc; v++) out[cols[v]] += ja * row[compact[v]];
+					}
+					else {
+						final int eu = env[u];
+						for (int v = u; v < nc; v++) {
+							final int ev = env[v];
+							sv[eu >= ev ? sparse.a.index(eu, ev) : sparse.a.index(ev, eu)] += ja * row[compact[v]];
+						}
+					}
 				}
 			}
 		}

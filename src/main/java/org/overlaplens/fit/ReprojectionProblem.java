@@ -39,6 +39,10 @@ public final class ReprojectionProblem {
 	final double[][] penalty;
 	/** What the penalty is and how its weight was chosen (result.json), or null. */
 	final BendingPenalty bending;
+	/** Above this many estimated placement parameters the normal equations are sparse ({@link NormalMatrix}). */
+	private final int denseLimit;
+	/** The sparse layout, made on first use (one per problem: the tile graph's ordering). */
+	private TileGraphNormal.Layout layout;
 
 	private static final double HALF = Math.sqrt(0.5);
 	/** Residual given to a point whose inverse does not exist (folded model): large but finite. */
@@ -75,10 +79,13 @@ public final class ReprojectionProblem {
 		this.yb = m.yb;
 		this.penalty = null;
 		this.bending = null;
+		this.denseLimit = NormalEquations.DENSE_LIMIT;
 	}
 
 	/** The same problem with a penalty lambda B on the model's parameters (null: none). */
-	private ReprojectionProblem(final ReprojectionProblem o, final double[][] penalty, final BendingPenalty bending) {
+	private ReprojectionProblem(final ReprojectionProblem o, final double[][] penalty, final BendingPenalty bending,
+		final int denseLimit)
+	{
 		template = o.template;
 		placement = o.placement;
 		tiles = o.tiles;
@@ -95,13 +102,33 @@ public final class ReprojectionProblem {
 		yb = o.yb;
 		this.penalty = penalty;
 		this.bending = bending;
+		this.denseLimit = denseLimit;
+	}
+
+	/**
+	 * The same problem solved in the sparse layout above limit estimated placement parameters (tests compare the
+	 * layouts on one small montage with 0 and {@link Integer#MAX_VALUE}).
+	 */
+	ReprojectionProblem withDenseLimit(final int limit) {
+		return new ReprojectionProblem(this, penalty, bending, limit);
+	}
+
+	/** Whether its normal equations take the tile graph's sparse layout ({@link TileGraphNormal}). */
+	boolean sparse() {
+		return estimated * placement.count > denseLimit;
+	}
+
+	/** The sparse layout (the tile graph's ordering), made once. */
+	synchronized TileGraphNormal.Layout layout() {
+		if (layout == null) layout = new TileGraphNormal.Layout(this);
+		return layout;
 	}
 
 	/** This problem (unpenalised) with the penalty lambda B (modelCount() square) on the model's parameters. */
 	ReprojectionProblem penalised(final double[][] lambdaB, final BendingPenalty bending) {
 		if (lambdaB.length != modelCount()) throw new IllegalArgumentException(lambdaB.length + " x " + lambdaB.length +
 			" penalty for " + modelCount() + " model parameters");
-		return new ReprojectionProblem(this, lambdaB, bending);
+		return new ReprojectionProblem(this, lambdaB, bending, denseLimit);
 	}
 
 	int modelCount() {
@@ -161,21 +188,25 @@ public final class ReprojectionProblem {
 		final double[][] q = placements(theta);
 		final Scratch w = scratch();
 		for (int i = 0; i < n; i++) {
-			final double e = rows(model, q, i, weight[i], theta.length, w, r, 4 * i, jac);
+			final double e = rows(model, q, i, weight[i], w, r, 4 * i, jac, base(ta[i]), base(tb[i]));
 			if (rho != null) rho[i] = Math.sqrt(0.5 * e);
 		}
 	}
 
 	/**
 	 * The 4 residual rows of match i, scaled by sqrt(weight / 2), into r[row..row+3] and (when jac is not null)
-	 * jac[row..row+3] over pc columns; returns the unweighted |r_ab|^2 + |r_ba|^2.
+	 * jac[row..row+3]: the model's columns first, tile A's placement columns from colA and tile B's from colB (-1:
+	 * that tile is fixed). With colA = base(A), colB = base(B) the rows are the whole Jacobian's; NormalEquations
+	 * gives compact rows (model, A, B: nm + 2 np columns), so that a pass does not cost O(parameters) per match.
+	 * Returns the unweighted |r_ab|^2 + |r_ba|^2.
 	 */
-	double rows(final LensModel model, final double[][] q, final int i, final double weight, final int pc,
-		final Scratch w, final double[] r, final int row, final double[][] jac)
+	double rows(final LensModel model, final double[][] q, final int i, final double weight, final Scratch w,
+		final double[] r, final int row, final double[][] jac, final int colA, final int colB)
 	{
 		final double s = Math.sqrt(weight) * HALF;
-		final double e1 = direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], pc, w, r, row, jac, s);
-		final double e2 = direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], pc, w, r, row + 2, jac, s);
+		final double e1 = direction(model, q, tb[i], xb[i], yb[i], ta[i], xa[i], ya[i], colB, colA, w, r, row, jac, s);
+		final double e2 = direction(model, q, ta[i], xa[i], ya[i], tb[i], xb[i], yb[i], colA, colB, w, r, row + 2, jac,
+			s);
 		return e1 + e2;
 	}
 
@@ -206,8 +237,8 @@ public final class ReprojectionProblem {
 	 * dq = J_C(q)^-1 (dy - dC/dtheta(q) dtheta).
 	 */
 	private double direction(final LensModel model, final double[][] q, final int s, final double xs,
-		final double ys, final int d, final double xd, final double yd, final int pc, final Scratch w, final double[] r,
-		final int row, final double[][] jac, final double scale)
+		final double ys, final int d, final double xd, final double yd, final int bs, final int bd, final Scratch w,
+		final double[] r, final int row, final double[][] jac, final double scale)
 	{
 		final double mx = 0.5 * template.width, my = 0.5 * template.height, rad = 0.5 * template.width;
 		model.apply(xs, ys, w.c);
@@ -260,7 +291,6 @@ public final class ReprojectionProblem {
 		}
 		final int np = placement.count;
 		// source placement: dg = dt + dA (c - m)
-		final int bs = base(s);
 		if (bs >= 0) {
 			jx[bs] = m0 * scale;
 			jy[bs] = m2 * scale;
@@ -277,7 +307,6 @@ public final class ReprojectionProblem {
 			}
 		}
 		// destination placement: P_d(y) = g, so dy = -A_d^-1 dP_d(y): dq = -M dP_d(y)
-		final int bd = base(d);
 		if (bd >= 0) {
 			jx[bd] = -m0 * scale;
 			jy[bd] = -m2 * scale;
