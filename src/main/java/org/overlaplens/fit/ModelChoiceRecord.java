@@ -101,11 +101,24 @@ public final class ModelChoiceRecord {
 	/** The placement's stage (null unless --tile-model auto) and the lens model's (null unless --model auto). */
 	public final Stage placement, model;
 
+	/**
+	 * What the choice ran on when that was a representative set of the tiles ({@link RepresentativeTiles}), for
+	 * result.json's model_choice.tiles; null (no key) when it ran on all tiles.
+	 */
+	private final Map<String, Object> tiles;
+
 	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model) {
+		this(blocks, folds, placement, model, null);
+	}
+
+	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model,
+		final Map<String, Object> tiles)
+	{
 		this.blocks = blocks;
 		this.folds = folds;
 		this.placement = placement;
 		this.model = model;
+		this.tiles = tiles;
 	}
 
 	/** The stage that made the final choice. */
@@ -123,6 +136,7 @@ public final class ModelChoiceRecord {
 			"are refused");
 		m.put("blocks", java.util.Arrays.<Object> asList(blocks, blocks));
 		m.put("folds", folds);
+		if (tiles != null) m.put("tiles", tiles);
 		if (placement != null) {
 			m.put("tile_model_candidates", placement.candidatesJson());
 			m.put("tile_model_loss_cap_px", placement.capPx);

@@ -106,9 +106,12 @@ final class ModelSelection {
 	}
 
 	/** The chosen fit, with result.json's model_choice and the candidates' figures. */
-	static LensFit choose(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
+	static LensFit choose(final IndexedMatches all, final FitOptions o, final Parallel parallel) {
 		if (o.objective != Objective.REPROJECTION) throw OverlapLensException.badOption((o.model == ModelChoice.AUTO ?
 			"--model auto" : "--tile-model auto") + " needs the reprojection objective");
+		// many tiles: choose on blocks spread over the layer, then fit the choice to all tiles (issue 32)
+		final RepresentativeTiles sample = RepresentativeTiles.of(all);
+		final IndexedMatches data = sample.matches;
 		final ModelSelection m = new ModelSelection(data, o, parallel);
 		if (m.folds.folds() < 2) throw new OverlapLensException("the matches fall in fewer than 2 of the " + BLOCKS +
 			" x " + BLOCKS + " blocks of the tile: no spatial cross-validation is possible; name a model (--model)");
@@ -134,10 +137,20 @@ final class ModelSelection {
 			modelStage = m.decide(ts);
 			chosen = ts.get(modelStage.chosen);
 		}
-		final LensFit fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution,
-			o.folds, o.seed) : chosen.fit;
-		fit.matchResiduals = MatchResiduals.at(chosen.problem, chosen.solution);
-		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage);
+		final LensFit fit;
+		if (sample.all()) {
+			fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution, o.folds, o.seed)
+				: chosen.fit;
+			fit.matchResiduals = MatchResiduals.at(chosen.problem, chosen.solution);
+		}
+		else {
+			final FitOptions named = o.copy();
+			named.tileModel = chosen.placement;
+			named.degree = chosen.degree;
+			fit = LensEstimator.fitFamily(all, named, chosen.family, null, o.folds, parallel);
+		}
+		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage,
+			sample.all() ? null : sample.toJson());
 		return fit.withChoice(modelStage == null ? fit.candidates : m.candidates(modelStage), record);
 	}
 

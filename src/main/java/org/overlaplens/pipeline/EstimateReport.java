@@ -147,7 +147,8 @@ final class EstimateReport {
 				.toString(), String.format(Locale.ROOT, "(%.1f, %.1f)", a[4], a[5]), p.oWidth + " x " + p.oHeight, String
 					.valueOf(ts.get(i).get("features"))));
 		}
-		r.table(Arrays.asList("index", "oid", "title", "file", "position (px)", "size (px)", "features"), tiles);
+		r.table(Arrays.asList("index", "oid", "title", "file", "position (px)", "size (px)", "features"), tiles,
+			java.util.Collections.<Integer> emptySet(), FOLD_ROWS, (tiles.size() - FOLD_ROWS) + " more tiles");
 		residualTables(r, patches, figures);
 
 		for (final Map.Entry<String, List<List<String>>> t : tables.entrySet()) {
@@ -160,7 +161,9 @@ final class EstimateReport {
 				if (byTile) for (final TrakEM2Patch p : patches) if (p.oid.equals(row.get(0))) named.set(0, name(p));
 				rows.add(named);
 			}
-			r.table(t.getValue().get(0), rows);
+			if (byTile) r.table(t.getValue().get(0), rows, java.util.Collections.<Integer> emptySet(), FOLD_ROWS, (rows
+				.size() - FOLD_ROWS) + " more tiles");
+			else r.table(t.getValue().get(0), rows);
 		}
 		r.subsection("Correlation of the model parameters");
 		final List<String> head = new ArrayList<>();
@@ -342,20 +345,56 @@ final class EstimateReport {
 			if (residualRow(t, names.getOrDefault(e.getKey(), e.getKey()), e.getValue(), figures, all))
 				highTiles.add(t.size() - 1);
 		}
+		worstFirst(t, highTiles);
 		final List<String> head = Arrays.asList("", "matches", "before median", "before p95", "after median",
 			"after p95");
 		final List<String> tileHead = new ArrayList<>(head);
 		tileHead.set(0, "tile");
-		r.table(tileHead, t, highTiles);
+		r.table(tileHead, t, highTiles, FOLD_ROWS, (t.size() - FOLD_ROWS) + " more tiles, by after median");
 		final List<List<String>> p = new ArrayList<>();
 		for (final Map.Entry<String, List<Integer>> e : byPair.entrySet()) {
 			final String[] ab = e.getKey().split("\t");
 			if (residualRow(p, names.getOrDefault(ab[0], ab[0]) + " - " + names.getOrDefault(ab[1], ab[1]), e.getValue(),
 				figures, all)) highPairs.add(p.size() - 1);
 		}
+		worstFirst(p, highPairs);
 		final List<String> pairHead = new ArrayList<>(head);
 		pairHead.set(0, "pair");
-		r.table(pairHead, p, highPairs);
+		r.table(pairHead, p, highPairs, FOLD_ROWS, (p.size() - FOLD_ROWS) + " more pairs, by after median");
+	}
+
+	/** Rows of a per-tile or per-pair table shown open; past this many, sorted worst first and the rest folded. */
+	static final int FOLD_ROWS = 20;
+
+	/**
+	 * A table longer than {@link #FOLD_ROWS}: its rows sorted by after median (column 4), worst first (ties and
+	 * tiles without matches in their order), the highlighted indices following their rows. Shorter ones keep the
+	 * project's order.
+	 */
+	static void worstFirst(final List<List<String>> rows, final java.util.Set<Integer> high) {
+		if (rows.size() <= FOLD_ROWS) return;
+		final List<Integer> order = new ArrayList<>();
+		for (int i = 0; i < rows.size(); i++) order.add(i);
+		final java.util.function.ToDoubleFunction<Integer> key = i -> {
+			try {
+				final double v = Double.parseDouble(rows.get(i).get(4));
+				return Double.isNaN(v) ? Double.NEGATIVE_INFINITY : v;
+			}
+			catch (final NumberFormatException e) {
+				return Double.NEGATIVE_INFINITY;
+			}
+		};
+		order.sort((a, b) -> Double.compare(key.applyAsDouble(b), key.applyAsDouble(a)));
+		final List<List<String>> sorted = new ArrayList<>();
+		final java.util.Set<Integer> moved = new java.util.HashSet<>();
+		for (int k = 0; k < order.size(); k++) {
+			sorted.add(rows.get(order.get(k)));
+			if (high.contains(order.get(k))) moved.add(k);
+		}
+		rows.clear();
+		rows.addAll(sorted);
+		high.clear();
+		high.addAll(moved);
 	}
 
 	/** Adds the row; true when its after-median stands out (twice the layer's). */

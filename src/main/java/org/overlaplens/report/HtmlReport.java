@@ -106,6 +106,23 @@ public final class HtmlReport {
 		return this;
 	}
 
+	/**
+	 * As {@link #table(List, List, java.util.Set)}, but only the first {@code shown} rows open; the rest in a folded
+	 * {@code <details>} with the summary line (a table of hundreds of tiles stays readable).
+	 */
+	public HtmlReport table(final List<String> header, final List<List<String>> rows,
+		final java.util.Set<Integer> highlighted, final int shown, final String summary)
+	{
+		if (rows.size() <= shown) return table(header, rows, highlighted);
+		final java.util.Set<Integer> rest = new java.util.HashSet<>();
+		for (final int i : highlighted) if (i >= shown) rest.add(i - shown);
+		table(header, rows.subList(0, shown), highlighted);
+		body.append("<details><summary>").append(escape(summary)).append("</summary>\n");
+		table(header, rows.subList(shown, rows.size()), rest);
+		body.append("</details>\n");
+		return this;
+	}
+
 	public HtmlReport figure(final BufferedImage image, final String caption) {
 		return figure(Png.encode(image), caption);
 	}

@@ -47,4 +47,19 @@ class HtmlReportTest {
 			"0.2"), Arrays.asList("b", "3.1")), Collections.singleton(1)).toHtml();
 		assertTrue(html.contains("<tr><td>a</td>") && html.contains("<tr class=\"high\"><td>b</td>"), html);
 	}
+
+	@Test
+	void aLongTableShowsItsFirstRowsAndFoldsTheRest() {
+		final java.util.List<java.util.List<String>> rows = new java.util.ArrayList<>();
+		for (int i = 0; i < 30; i++) rows.add(Arrays.asList("t" + i, "0." + i));
+		final String html = new HtmlReport("t").table(Arrays.asList("tile", "after"), rows, new java.util.HashSet<>(Arrays
+			.asList(2, 25)), 20, "10 more tiles").toHtml();
+		final int fold = html.indexOf("<details><summary>10 more tiles</summary>");
+		assertTrue(fold > html.indexOf("<td>t19</td>") && fold < html.indexOf("<td>t20</td>"), html);
+		assertTrue(html.contains("<tr class=\"high\"><td>t2</td>") && html.contains("<tr class=\"high\"><td>t25</td>"));
+		assertTrue(html.indexOf("</details>") > html.indexOf("<td>t29</td>"));
+		final String short_ = new HtmlReport("t").table(Arrays.asList("tile"), rows.subList(0, 20), Collections
+			.<Integer> emptySet(), 20, "none").toHtml();
+		assertFalse(short_.contains("<details>"));
+	}
 }
