@@ -55,6 +55,11 @@ final class EnvelopeMatrix {
 		return j < first[i] ? -1 : start[i] + j - first[i];
 	}
 
+	/** values[rowBase(i) + j] is entry (i, j) for first(i) <= j <= i (the loops' way to {@link #index}). */
+	int rowBase(final int i) {
+		return start[i] - first[i];
+	}
+
 	/** Entry (i, j) (either triangle); 0 outside the envelope. */
 	double get(final int i, final int j) {
 		final int k = i >= j ? index(i, j) : index(j, i);

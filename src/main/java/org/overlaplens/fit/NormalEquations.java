@@ -37,10 +37,10 @@ final class NormalEquations {
 	/**
 	 * Problems whose estimated placement parameters are more than this get the tile graph's sparse layout
 	 * ({@link TileGraphNormal}); up to it the dense one, whose bits every earlier release gave (the golden outputs'
-	 * montages have at most 48). Below a few hundred parameters the dense solve costs less than one pass over the
-	 * matches anyway.
+	 * montages have at most 48). Measured on --model auto's representative tiles (45 tiles in 5 blocks, 80 to 240
+	 * placement parameters): the dense Cholesky was half of the choice's time.
 	 */
-	static final int DENSE_LIMIT = 240;
+	static final int DENSE_LIMIT = 64;
 
 	/** An empty J^T J in the layout the problem's size calls for ({@link #DENSE_LIMIT}). */
 	NormalMatrix matrix() {
@@ -148,7 +148,8 @@ final class NormalEquations {
 		final boolean normal = jtj != null || sparse != null;
 		final double[][] jac = normal ? new double[4][nm + 2 * np] : null;
 		// per non-zero column: its problem index, its column in the compact rows, and (sparse) its envelope row
-		final int[] cols = new int[nm + 2 * np], compact = new int[nm + 2 * np], env = new int[nm + 2 * np];
+		final int[] cols = new int[nm + 2 * np], compact = new int[nm + 2 * np], env = new int[nm + 2 * np],
+			rowBase = new int[nm + 2 * np];
 		if (jtj != null) {
 			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
 			java.util.Arrays.fill(jtr, 0);
@@ -178,7 +179,10 @@ final class NormalEquations {
 				compact[nc] = c2 + j;
 				cols[nc++] = b2 + j;
 			}
-			if (sparse != null) for (int u = 0; u < nc; u++) env[u] = pos[cols[u]];
+			if (sparse != null) for (int u = 0; u < nc; u++) {
+				env[u] = pos[cols[u]];
+				rowBase[u] = sparse.a.rowBase(env[u]);
+			}
 			for (int k = 0; k < 4; k++) {
 				final double[] row = jac[k];
 				final double rk = r[k];
@@ -191,10 +195,10 @@ final class NormalEquations {
 						for (int v = u; v < nc; v++) out[cols[v]] += ja * row[compact[v]];
 					}
 					else {
-						final int eu = env[u];
+						final int eu = env[u], bu = rowBase[u];
 						for (int v = u; v < nc; v++) {
 							final int ev = env[v];
-							sv[eu >= ev ? sparse.a.index(eu, ev) : sparse.a.index(ev, eu)] += ja * row[compact[v]];
+							sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];
 						}
 					}
 				}
