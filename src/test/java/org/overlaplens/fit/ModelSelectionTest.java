@@ -100,4 +100,41 @@ class ModelSelectionTest {
 		final Map<String, Object> mc = ResultJson.build(f, null);
 		assertEquals("translation", ((Map<?, ?>) ((Map<?, ?>) mc.get("model_choice")).get("chosen")).get("tile_model"));
 	}
+
+	/**
+	 * Many tiles (9 x 9 > RepresentativeTiles.MAX_TILES): the choice runs on 45 representative tiles, the chosen
+	 * model is then fitted to all 81, and model_choice.tiles says so.
+	 */
+	@Test
+	void manyTilesAreChosenOnARepresentativeSetAndFittedOnAll() {
+		final int w = 256;
+		final SyntheticMatches s = RepresentativeTilesTest.grid(9, 9, 0);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-6, 0.52 * w, 0.47 * w);
+		final List<PointMatch> m = s.matches(truth, 3000, 0.2, 0.01, 17);
+		final FitOptions o = autoOptions();
+		o.degree = 3;
+		final LensFit f = auto(s, m, o);
+		assertEquals(81, f.tiles.size(), "the final fit places every tile");
+		assertEquals(81, f.offsets.size());
+		assertEquals("division", f.model.type(), f.modelChoice.model.reason);
+		assertEquals(truth.parameters()[0], f.model.parameters()[0], 0.05 * truth.parameters()[0], "K");
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> mc = (Map<String, Object>) ResultJson.build(f, null).get("model_choice");
+		@SuppressWarnings("unchecked")
+		final Map<String, Object> tiles = (Map<String, Object>) mc.get("tiles");
+		assertNotNull(tiles, "model_choice.tiles");
+		assertEquals("representative tiles", tiles.get("chosen_on"));
+		assertEquals(45, tiles.get("tiles"));
+		assertEquals(81, tiles.get("of"));
+		// the same fit as naming the choice
+		final FitOptions named = new FitOptions();
+		named.folds = 0;
+		final LensFit direct = auto(s, m, named);
+		assertEquals(direct.model.parameters()[0], f.model.parameters()[0], 0, "K as --model division gives it");
+		// few tiles: no key
+		final SyntheticMatches small = SyntheticMatches.grid(W, 3, 3, 0.25);
+		final LensFit g = auto(small, small.matches(RadialDivisionModel.division(W, W, 1.5e-8, 400, 370), 400, 0.3,
+			0.02, 41), autoOptions());
+		assertFalse(((Map<?, ?>) ResultJson.build(g, null).get("model_choice")).containsKey("tiles"));
+	}
 }
