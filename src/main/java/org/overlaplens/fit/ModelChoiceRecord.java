@@ -156,12 +156,24 @@ public final class ModelChoiceRecord {
 	 * are many; the chosen candidate is then fitted on all); 0 when not recorded.
 	 */
 	public int matchesUsed, matchesTotal;
+	/**
+	 * What the choice ran on when that was a representative set of the tiles ({@link RepresentativeTiles}), for
+	 * result.json's model_choice.tiles; null (no key) when it ran on all tiles.
+	 */
+	private final Map<String, Object> tiles;
 
 	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model) {
+		this(blocks, folds, placement, model, null);
+	}
+
+	ModelChoiceRecord(final int blocks, final int folds, final Stage placement, final Stage model,
+		final Map<String, Object> tiles)
+	{
 		this.blocks = blocks;
 		this.folds = folds;
 		this.placement = placement;
 		this.model = model;
+		this.tiles = tiles;
 	}
 
 	/** The stage that made the final choice. */
@@ -179,6 +191,7 @@ public final class ModelChoiceRecord {
 			"are refused");
 		m.put("blocks", java.util.Arrays.<Object> asList(blocks, blocks));
 		m.put("folds", folds);
+		if (tiles != null) m.put("tiles", tiles);
 		if (matchesTotal > 0 && matchesUsed < matchesTotal) {
 			final Map<String, Object> sub = new LinkedHashMap<>();
 			sub.put("matches", matchesUsed);

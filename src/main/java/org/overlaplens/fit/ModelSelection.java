@@ -116,9 +116,12 @@ final class ModelSelection {
 	}
 
 	/** The chosen fit, with result.json's model_choice and the candidates' figures. */
-	static LensFit choose(final IndexedMatches data, final FitOptions o, final Parallel parallel) {
+	static LensFit choose(final IndexedMatches all, final FitOptions o, final Parallel parallel) {
 		if (o.objective != Objective.REPROJECTION) throw OverlapLensException.badOption((o.model == ModelChoice.AUTO ?
 			"--model auto" : "--tile-model auto") + " needs the reprojection objective");
+		// many tiles: choose on blocks spread over the layer, then fit the choice to all tiles (issue 32)
+		final RepresentativeTiles sample = RepresentativeTiles.of(all);
+		final IndexedMatches data = sample.matches;
 		// many matches: choose on a stratified subsample, then fit the chosen candidate on all (MatchSubsample)
 		final int[] rows = MatchSubsample.rows(data, BLOCKS, o.seed);
 		final ModelSelection m = new ModelSelection(rows == null ? data : data.subset(rows), o, parallel, data.ta.length);
@@ -156,12 +159,21 @@ final class ModelSelection {
 			modelStage = m.decide(ts);
 			chosen = ts.get(modelStage.chosen);
 		}
-		if (rows != null) chosen = m.refitOnAll(chosen, data);
-		final LensFit fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution,
-			o.folds, o.seed) : rows == null ? chosen.fit : FitSummary.of(data, chosen.problem, chosen.estimator, chosen
-				.solution, 0, o.seed);
-		fit.matchResiduals = MatchResiduals.at(chosen.problem, chosen.solution);
-		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage);
+		final LensFit fit;
+		if (sample.all()) {
+			if (rows != null) chosen = m.refitOnAll(chosen, data);
+			fit = o.folds >= 2 ? FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution, o.folds, o.seed) :
+				rows == null ? chosen.fit : FitSummary.of(data, chosen.problem, chosen.estimator, chosen.solution, 0, o.seed);
+			fit.matchResiduals = MatchResiduals.at(chosen.problem, chosen.solution);
+		}
+		else {
+			final FitOptions named = o.copy();
+			named.tileModel = chosen.placement;
+			named.degree = chosen.degree;
+			fit = LensEstimator.fitFamily(all, named, chosen.family, null, o.folds, parallel);
+		}
+		final ModelChoiceRecord record = new ModelChoiceRecord(BLOCKS, m.folds.folds(), placementStage, modelStage,
+			sample.all() ? null : sample.toJson());
 		record.matchesUsed = m.data.ta.length;
 		record.matchesTotal = data.ta.length;
 		return fit.withChoice(modelStage == null ? fit.candidates : m.candidates(modelStage), record);
