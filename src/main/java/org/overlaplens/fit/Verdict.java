@@ -167,7 +167,7 @@ public final class Verdict {
 		final double u3, final ModelChoiceRecord.Stage stage, final ModelChoiceRecord.Entry closest)
 	{
 		if (d == Decision.APPLY) return "use the correction: open corrected.xml in TrakEM2 (estimate writes it beside " +
-			"this result.json); to put it into another project of this camera: java -jar overlap-lens.jar apply " +
+			"this result.json); to put it into another project of this camera: java -jar target/overlap-lens.jar apply " +
 			"PROJECT.xml --model result.json --out CORRECTED.xml, or in Fiji: Plugins > Transform > Overlap Lens > " +
 			"Apply Lens Correction to TrakEM2 Project...";
 		if (d == Decision.INSUFFICIENT_DATA && paperDegenerate(fit) && !fewInliers) return "fit with --objective " +

@@ -248,16 +248,16 @@ class LensEstimatorTest {
 		for (final PointMatch p : jittered) if (fewJittered.size() < 800 && few.stream().anyMatch(q -> Math.abs(q.xa -
 			p.xa) < 1e-3 && Math.abs(q.ya - p.ya) < 1e-3)) fewJittered.add(p);
 		final OverlapLensException alone = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(few,
-			s.sizes, s.offsets, "T0", new FitOptions()));
+			s.sizes, s.offsets, "T0", FitOptions.reportMethod()));
 		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> LensEstimator.estimate(
-			fewJittered, s.sizes, s.offsets, "T0", new FitOptions()));
+			fewJittered, s.sizes, s.offsets, "T0", FitOptions.reportMethod()));
 		assertTrue(e.getMessage().startsWith(alone.getMessage().substring(0, 30)), e.getMessage() + " / " + alone
 			.getMessage());
 		assertTrue(e.getMessage().contains("found 8 distinct (792 exact repeats (or within 0.01 px) counted once)"), e
 			.getMessage());
 		// all 12: the same model and standard errors as the 12 alone, not 100 times the information
-		final LensFit once = LensEstimator.estimate(twelve, s.sizes, s.offsets, "T0", new FitOptions());
-		final LensFit many = LensEstimator.estimate(jittered, s.sizes, s.offsets, "T0", new FitOptions());
+		final LensFit once = LensEstimator.estimate(twelve, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
+		final LensFit many = LensEstimator.estimate(jittered, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		assertEquals(once.modelValues[0], many.modelValues[0], 1e-6 * Math.abs(once.modelValues[0]));
 		assertEquals(once.modelStandardErrors[0], many.modelStandardErrors[0], 1e-6 * once.modelStandardErrors[0]);
 		// matches 0.05 px apart are distinct measurements

@@ -52,7 +52,7 @@ class VerdictTest {
 				f.correctionUncertainty.max)) && last.endsWith("significant (3 x or more)"), last);
 			// the next step names what exists: the written file and the real command, never an "overlaplens" command
 			assertTrue(v.nextStep.contains("open corrected.xml in TrakEM2") && v.nextStep.contains(
-				"java -jar overlap-lens.jar apply PROJECT.xml --model result.json --out CORRECTED.xml") && !v.nextStep
+				"java -jar target/overlap-lens.jar apply PROJECT.xml --model result.json --out CORRECTED.xml") && !v.nextStep
 					.contains("overlaplens apply"), v.nextStep);
 		}
 	}

@@ -96,12 +96,17 @@ class ApplyUndistortPropertyTest {
 				});
 			assertEquals(applyWarnings, undistortWarnings, label + ": the same words");
 			assertEquals(n, u.images.size(), label);
-			for (final Path img : u.images.values()) {
-				final ij.ImagePlus imp = ij.IJ.openImage(img.toString());
-				assertEquals(w, imp.getWidth(), label);
-				assertEquals(h, imp.getHeight(), label);
+			// each image at the size its relinked patch says: the canvas that holds every raw pixel (a few px
+			// more or less than the raw tile where the correction stretches or shrinks it)
+			final TrakEM2Project up = TrakEM2ProjectReader.read(u.project);
+			for (final org.overlaplens.trakem2.TrakEM2Patch p : up.patches()) {
+				final ij.ImagePlus imp = ij.IJ.openImage(u.images.get(p.oid).toString());
+				assertEquals(p.oWidth, imp.getWidth(), label);
+				assertEquals(p.oHeight, imp.getHeight(), label);
+				assertTrue(Math.abs(imp.getWidth() - w) <= Math.max(2, w / 4) && Math.abs(imp.getHeight() - h) <= Math
+					.max(2, h / 4), label + ": " + imp.getWidth() + " x " + imp.getHeight() + " for a " + w + " x " + h + " tile");
 			}
-			assertNotEquals(in.unuid, TrakEM2ProjectReader.read(u.project).unuid, label);
+			assertNotEquals(in.unuid, up.unuid, label);
 			// inputs untouched
 			assertArrayEquals(projectBefore, Files.readAllBytes(project), label);
 			assertArrayEquals(resultBefore, Files.readAllBytes(result), label);

@@ -343,7 +343,7 @@ class EstimatePipelineTest {
 			.asList(a, org.overlaplens.match.TileGeometry.translated("b", 2048, 2048, 1843, 0)), 16);
 		final String g = EstimatePipeline.unconnected(1, new int[] { 0 }, new int[] { 1 }, java.util.Collections
 			.singletonList(new org.overlaplens.match.TranslationEstimate(3, 1, 300, 46, 1)), wide, java.util.Arrays.asList("a", "b"));
-		assertTrue(g.contains("with b: 46 of 300 votes agree; a pair is reliable with at least 12 agreeing and a fifth of " +
+		assertTrue(g.contains("with a: 46 of 300 votes agree; a pair is reliable with at least 12 agreeing and a fifth of " +
 			"all its votes"), g);
 	}
 
