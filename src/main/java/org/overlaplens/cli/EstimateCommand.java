@@ -123,7 +123,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.commandLine = commandLine();
 		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
-		spec.commandLine().getOut().println(Verdict.of(r.fit()).summary());
+		spec.commandLine().getOut().println(org.overlaplens.fit.PriorVerdict.summary(r.fit()));
 		return 0;
 	}
 

@@ -52,6 +52,12 @@ public final class FitArguments {
 		"${DEFAULT-VALUE}).")
 	long seed = DEFAULTS.seed;
 
+	@Option(names = "--prior", paramLabel = "FILE", description = "An earlier calibration of this camera to update " +
+		"rather than fit afresh: a render lens transform spec (NonLinearCoordinateTransform, alone or with its " +
+		"AffineModel2D; FILE.json#N picks the N-th of a collection), a TrakEM2 NonLinearTransform data string file, or " +
+		"an earlier result.json. The verdict says prior_holds, drifted or prior_contradicted (docs/cli.md).")
+	String prior;
+
 	/** The parsed values into {@code f}; unknown words are refused here, bounds by {@link FitOptions#validate()}. */
 	void into(final FitOptions f) {
 		f.parseChoices(model, objective, regularizer, tileModel);
@@ -63,5 +69,6 @@ public final class FitArguments {
 		f.bendingLambda = bendingLambda == null ? Double.NaN : bendingLambda;
 		f.folds = folds;
 		f.seed = seed;
+		if (prior != null) f.prior = org.overlaplens.pipeline.PriorFile.read(prior);
 	}
 }

@@ -71,7 +71,7 @@ public final class FitCommand implements Callable<Integer> {
 			fit.before.rms, fit.after.rms, fit.heldout == null ? "n/a" : String.format(java.util.Locale.ROOT, "%.3f px",
 				fit.heldout.rms), fit.inliers, fit.total, out.resolve("result.json")));
 		for (final String warn : fit.warnings) spec.commandLine().getErr().println("warning: " + warn);
-		spec.commandLine().getOut().println(Verdict.of(fit).summary());
+		spec.commandLine().getOut().println(org.overlaplens.fit.PriorVerdict.summary(fit));
 		return 0;
 	}
 }

@@ -38,6 +38,11 @@ public final class FitOptions implements Cloneable {
 	/** Huber threshold in robust sigmas. */
 	public double huberSigma = 2;
 	public int maxRobustRounds = 8;
+	/**
+	 * --prior FILE: an earlier calibration the fit updates ({@link PriorFit}); null: none. Read by the pipeline
+	 * (pipeline.PriorFile), mapped onto the tiles by the fit.
+	 */
+	public org.overlaplens.model.LensPrior prior;
 	/** Threads for the estimator's passes over the matches; the result does not depend on it. */
 	public int threads = 1;
 
@@ -90,6 +95,8 @@ public final class FitOptions implements Cloneable {
 				" needs the reprojection objective");
 		if (objective == Objective.PAPER && model != ModelChoice.DIVISION) throw OverlapLensException.badOption(
 			"--objective paper fits the division model only (eq. 1-2), not --model " + model);
+		if (prior != null && objective != Objective.REPROJECTION) throw OverlapLensException.badOption("--prior " +
+			"updates the prior by the reprojection objective; it means nothing with --objective " + objective);
 		if (folds < 2 || folds > MAX_FOLDS)
 			throw OverlapLensException.badOption("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}

@@ -67,7 +67,7 @@ public final class LensEstimator {
 		data.repeats = matches.size() - distinct.size();
 		data.notes.addAll(notes);
 		try (Parallel parallel = new Parallel(options.threads)) {
-			final LensFit fit = options.model == ModelChoice.AUTO || options.tileModelAuto ? ModelSelection.choose(data,
+			final LensFit fit = options.prior != null ? PriorFit.fit(data, options, parallel) : options.model == ModelChoice.AUTO || options.tileModelAuto ? ModelSelection.choose(data,
 				options, parallel) : options.model == ModelChoice.SMOOTH ? fitSmooth(data, options, parallel) : fitFamily(
 					data, options, options.model.family(), null, options.folds, parallel);
 			// per match, for matches.csv: looked up by the caller's match objects (repeats included)

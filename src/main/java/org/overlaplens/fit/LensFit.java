@@ -40,6 +40,13 @@ public final class LensFit {
 	public final List<Candidate> candidates;
 	/** The smooth field's bending-energy penalty (--model smooth); null otherwise. */
 	BendingPenalty bending;
+	/** --prior: what the fit found against the prior ({@link PriorFit}); null otherwise. */
+	PriorFit.Record prior;
+
+	/** --prior's record (result.json "prior"), or null without a prior. */
+	public PriorFit.Record prior() {
+		return prior;
+	}
 	/** Each match's residual and inlier flag after the fit (set by LensEstimator once the fit is chosen). */
 	MatchResiduals matchResiduals;
 
@@ -186,6 +193,7 @@ public final class LensFit {
 			record);
 		f.matchResiduals = matchResiduals;
 		f.bending = bending;
+		f.prior = prior;
 		return f;
 	}
 }

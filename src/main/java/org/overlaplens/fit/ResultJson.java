@@ -88,7 +88,8 @@ public final class ResultJson {
 		}
 		putModelChoice(root, fit);
 		root.put("warnings", new ArrayList<Object>(fit.warnings));
-		root.put("verdict", Verdict.of(fit).toJson());
+		if (fit.prior != null) root.put("prior", fit.prior.toJson());
+		root.put("verdict", PriorVerdict.json(fit));
 		if (nonlinearTransformOrNull != null) root.put("nonlinear_transform", nonlinearTransformOrNull);
 		addSoftware(root);
 		return root;

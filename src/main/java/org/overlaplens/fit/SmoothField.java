@@ -133,7 +133,7 @@ final class SmoothField {
 	}
 
 	/** lambda's unit: trace of J^T J's model block at the start (identity, initial placements) over trace(B). */
-	private static double unit(final IndexedMatches data, final ReprojectionProblem base, final double[][] b,
+	static double unit(final IndexedMatches data, final ReprojectionProblem base, final double[][] b,
 		final Parallel parallel)
 	{
 		final int p = base.parameterCount();
@@ -149,7 +149,7 @@ final class SmoothField {
 	}
 
 	/** The residual noise per coordinate on the inliers (as FitSummary's, floored). */
-	private static double sigma(final ReprojectionProblem pr, final Solution s) {
+	static double sigma(final ReprojectionProblem pr, final Solution s) {
 		final double[] rho = new double[pr.n];
 		pr.evaluate(s.theta, pr.unitWeights(), new double[4 * pr.n], null, rho);
 		double ss = 0;
@@ -168,7 +168,7 @@ final class SmoothField {
 		return new double[] { SpatialFolds.mean(f), SpatialFolds.standardError(f) };
 	}
 
-	private static double[][] scaled(final double[][] b, final double lambda) {
+	static double[][] scaled(final double[][] b, final double lambda) {
 		final double[][] out = new double[b.length][b.length];
 		for (int i = 0; i < b.length; i++) for (int j = 0; j < b.length; j++) out[i][j] = lambda * b[i][j];
 		return out;
