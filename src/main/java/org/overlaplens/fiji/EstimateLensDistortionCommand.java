@@ -148,6 +148,13 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 	@Parameter(label = "Seed", description = "Seed of every random choice (the same seed gives the same result).")
 	private long seed = DEFAULTS.fit.seed;
 
+	// a file like project and out: not remembered, so a macro or headless run names it or has none
+	@Parameter(label = "Prior calibration (empty = none)", style = FileWidget.OPEN_STYLE, persist = false, required =
+		false, description = "An earlier calibration of this camera to update and check (--prior): a render lens " +
+			"transform spec, a TrakEM2 NonLinearTransform data string file or an earlier result.json. The verdict says " +
+			"prior_holds, drifted or prior_contradicted.")
+	private File prior;
+
 	@Override
 	protected String title() {
 		return "Estimate Lens Distortion";
@@ -190,6 +197,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 		o.fit.degree = degree;
 		o.fit.folds = folds;
 		o.fit.seed = seed;
+		if (!DefaultOutput.unset(prior)) o.fit.prior = org.overlaplens.pipeline.PriorFile.read(prior.getPath());
 		o.sift.upsample = upsample;
 		o.sift.contrastThreshold = contrastThreshold;
 		o.sift.features = Choices.parse("features", features, FeatureSource.values());
@@ -218,7 +226,8 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " features=" + features + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
 			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + NumberText.integerOrShortest(lambda) +
 			" analysiswindow=" + NumberText.integerOrShortest(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
-			"] folds=" + folds + " seed=" + seed + "\");";
+			"] folds=" + folds + " seed=" + seed + (DefaultOutput.unset(prior) ? "" : " prior=[" + absolute(prior) + "]") +
+			"\");";
 	}
 
 	private static String absolute(final File f) {

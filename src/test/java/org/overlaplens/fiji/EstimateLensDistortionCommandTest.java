@@ -317,7 +317,7 @@ class EstimateLensDistortionCommandTest {
 		final Map<String, String> defaults = new java.util.TreeMap<>();
 		for (final ModuleItem<?> in : info().inputs()) {
 			final String n = in.getName();
-			if (in.getVisibility() == ItemVisibility.MESSAGE || n.matches("context|status|log|ui|tasks|project|out"))
+			if (in.getVisibility() == ItemVisibility.MESSAGE || n.matches("context|status|log|ui|tasks|project|out|prior"))
 				continue;
 			defaults.put(n, String.valueOf(module.getInput(n)));
 		}
