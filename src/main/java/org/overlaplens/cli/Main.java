@@ -20,7 +20,7 @@ import picocli.CommandLine.Spec;
 	description = "Measures the lens distortion of TEM camera tiles from their overlaps and writes the " +
 		"correction into TrakEM2 projects, render transform specs or corrected tile images.",
 	subcommands = { SynthCommand.class, FeaturesCommand.class, EstimateCommand.class, FitCommand.class,
-		ApplyCommand.class, UndistortCommand.class, DemoCommand.class, CommandLine.HelpCommand.class })
+		ApplyCommand.class, UndistortCommand.class, DemoCommand.class, PlanCommand.class, CommandLine.HelpCommand.class })
 public final class Main implements Callable<Integer> {
 
 	/** Exit status for bad input or a failed run (picocli uses 2 for bad usage). */

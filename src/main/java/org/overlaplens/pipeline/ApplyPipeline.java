@@ -340,7 +340,8 @@ public final class ApplyPipeline {
 		if (!(root.get("verdict") instanceof Map)) return;
 		final Map<?, ?> v = (Map<?, ?>) root.get("verdict");
 		final Object decision = v.get("decision");
-		if ("apply".equals(decision)) return;
+		// --prior's verdicts that vouch for the correction written (fit.PriorVerdict)
+		if ("apply".equals(decision) || "prior_holds".equals(decision) || "drifted".equals(decision)) return;
 		final Object next = v.get("next_step");
 		progress.warning(resultJson + "'s verdict is \"" + decision + "\", not \"apply\": the correction may do " +
 			"more harm than good" + (next == null ? "" : " (next step: " + next + ")"));

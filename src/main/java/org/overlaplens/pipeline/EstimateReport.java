@@ -340,6 +340,16 @@ final class EstimateReport {
 				headline = "this model does not fit the matches (another fits them much closer, or the residuals are far " +
 					"above the noise): its correction is biased, do not apply it.";
 				break;
+			case "prior_holds":
+				headline = "the prior calibration (--prior) still holds: these overlaps measure no change of the lens.";
+				break;
+			case "drifted":
+				headline = String.format(Locale.ROOT, "the lens drifted from the prior calibration (--prior): use the " +
+					"updated correction (%.3f px at most over the tile, modulo an affine).", max);
+				break;
+			case "prior_contradicted":
+				headline = "these overlaps contradict the prior calibration (--prior): another camera or a changed set-up?";
+				break;
 			default:
 				headline = "unknown decision";
 		}
@@ -380,6 +390,13 @@ final class EstimateReport {
 			case "misfit":
 				return "corrected.xml was written all the same, but do not use it: its correction is biased (see the " +
 					"verdict's next step for the model that fits).";
+			case "prior_holds":
+			case "drifted":
+				return "Use corrected.xml: it carries the " + ("drifted".equals(decision) ? "updated" : "prior's") +
+					" correction" + (fitsAsWritten == null ? "." : "; " + fitsAsWritten + ".");
+			case "prior_contradicted":
+				return "corrected.xml was written all the same, but do not use it before checking the prior (see the " +
+					"verdict's next step).";
 			default:
 				return "This result.json has no verdict: judge the correction by its uncertainty below before using " +
 					"corrected.xml.";

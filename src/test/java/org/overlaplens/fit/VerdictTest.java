@@ -75,6 +75,8 @@ class VerdictTest {
 		// it names what would pin the field, and the geometry the data had
 		assertTrue(v.nextStep.contains("3x3 montage") && v.nextStep.contains(">= 20% overlap"), v.nextStep);
 		assertTrue(v.nextStep.contains("2 x 1 tiles, overlap 20% in x"), v.nextStep);
+		// and the command that predicts other acquisitions (issue 30 item 4)
+		assertTrue(v.nextStep.contains("java -jar overlap-lens.jar plan --tile-size " + W + "," + W), v.nextStep);
 	}
 
 	@Test
@@ -86,7 +88,7 @@ class VerdictTest {
 		assertEquals(Verdict.Decision.INSUFFICIENT_DATA, v.decision, v.summary());
 		// the overlaps from the fitted offsets (a polynomial's own shift moves them a little)
 		assertTrue(v.nextStep.contains("3x3 montage") && v.nextStep.contains("--model division") &&
-			v.nextStep.matches(".*2 x 2 tiles, overlap 1\\d% in x and 1\\d% in y"), v.nextStep);
+			v.nextStep.matches(".*2 x 2 tiles, overlap 1\\d% in x and 1\\d% in y(; .*)?"), v.nextStep);
 	}
 
 	@Test

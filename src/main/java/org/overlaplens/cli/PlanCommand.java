@@ -1,0 +1,67 @@
+package org.overlaplens.cli;
+
+import java.util.concurrent.Callable;
+
+import org.overlaplens.OverlapLensException;
+import org.overlaplens.pipeline.AcquisitionPlan;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+@Command(name = "plan", mixinStandardHelpOptions = true,
+	description = { "Which acquisition pins the lens: for a few montages (2x2 @ 10% ... 4x4 @ 20%), the whole-tile " +
+		"uncertainty the verdict would read, predicted from matches synthesised on that geometry (SIFT noise 0.3 px) " +
+		"and fitted with estimate's options; also the verdict and the fit's actual error against the lens assumed.",
+		"The lens: --prior FILE (an earlier calibration, also fitted against) or the division model --k K." })
+public final class PlanCommand implements Callable<Integer> {
+
+	@Mixin
+	CommonOptions common;
+
+	@Spec
+	CommandSpec spec;
+
+	@Option(names = "--tile-size", required = true, paramLabel = "W,H", description = "Tile size in pixels.")
+	String tileSize;
+
+	@Option(names = "--k", paramLabel = "K", description = "Division model K in px^-2 (default: synth's, the report's " +
+		"relative distortion for the tile width).")
+	Double k;
+
+	@Option(names = "--density", paramLabel = "N", description = "Matches per Mpx^2 of overlap (default: " +
+		"${DEFAULT-VALUE}, synth's EM texture at 640x540 px).")
+	double density = new AcquisitionPlan.Options().density;
+
+	@Mixin
+	FitArguments fitArguments;
+
+	@Override
+	public Integer call() {
+		final AcquisitionPlan.Options o = new AcquisitionPlan.Options();
+		final String[] s = tileSize.split(",");
+		try {
+			if (s.length != 2) throw new NumberFormatException();
+			o.width = Integer.parseInt(s[0].trim());
+			o.height = Integer.parseInt(s[1].trim());
+		}
+		catch (final NumberFormatException e) {
+			throw OverlapLensException.badOption("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + tileSize + "')");
+		}
+		fitArguments.into(o.fit);
+		o.fit.validate();
+		o.prior = o.fit.prior;
+		if (k != null && o.prior != null) throw OverlapLensException.badOption("--k and --prior exclude each other (the " +
+			"prior is the lens)");
+		if (k != null) o.k = k;
+		o.density = density;
+		spec.commandLine().getOut().println(AcquisitionPlan.HEADER);
+		for (final AcquisitionPlan.Row r : AcquisitionPlan.run(o)) {
+			spec.commandLine().getOut().println(r);
+			spec.commandLine().getOut().flush();
+		}
+		return 0;
+	}
+}
