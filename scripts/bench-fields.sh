@@ -19,7 +19,8 @@ if [ -z "${CP:-}" ]; then
 	CP="target/classes:target/test-classes:$(mvn -B -o -q dependency:build-classpath -Dmdep.outputFile=/dev/stdout -Dmdep.includeScope=test)"
 fi
 # scripts/bench-fields.sh prior [calibrations=3] [tile=640x540] [geometries=2x2-10,3x3-20] [file]: estimate --prior
-# (issue 30): the same field, a 5% stronger one and another camera's as the prior (testmontage/BenchPrior)
+# (issue 30): the same field, a 5% stronger one and another camera's as the prior (testmontage/BenchPrior);
+# BENCH_PRIORS=none,same,drift5,drift25,other picks the priors
 MAIN=org.overlaplens.testmontage.BenchFields
 if [ "${1:-}" = prior ]; then MAIN=org.overlaplens.testmontage.BenchPrior; shift; fi
-exec java -Xmx3g -Djava.awt.headless=true -Dbench.renderer="${RENDERER:-synth}" -Dbench.args="${BENCH_ARGS:-}" -cp "$CP" "$MAIN" "$@"
+exec java -Xmx3g -Djava.awt.headless=true -Dbench.renderer="${RENDERER:-synth}" -Dbench.args="${BENCH_ARGS:-}" -Dbench.priors="${BENCH_PRIORS:-none,same,drift5,other}" -cp "$CP" "$MAIN" "$@"

@@ -15,7 +15,8 @@ import picocli.CommandLine.Model.CommandSpec;
 	description = { "Which acquisition pins the lens: for a few montages (2x2 @ 10% ... 4x4 @ 20%), the whole-tile " +
 		"uncertainty the verdict would read, predicted from matches synthesised on that geometry (SIFT noise 0.3 px) " +
 		"and fitted with estimate's options; also the verdict and the fit's actual error against the lens assumed.",
-		"The lens: --prior FILE (an earlier calibration, also fitted against) or the division model --k K." })
+		"The lens: --lens FILE (a calibration, read as --prior reads one), --prior FILE (also fitted against) or the " +
+			"division model --k K." })
 public final class PlanCommand implements Callable<Integer> {
 
 	@Mixin
@@ -30,6 +31,11 @@ public final class PlanCommand implements Callable<Integer> {
 	@Option(names = "--k", paramLabel = "K", description = "Division model K in px^-2 (default: synth's, the report's " +
 		"relative distortion for the tile width).")
 	Double k;
+
+	@Option(names = "--lens", paramLabel = "FILE", description = "The lens to synthesise the matches through, read as " +
+		"--prior reads a calibration (default: the prior's, else the division model of --k); the fit uses --prior only " +
+		"when given.")
+	String lens;
 
 	@Option(names = "--density", paramLabel = "N", description = "Matches per Mpx^2 of overlap (default: " +
 		"${DEFAULT-VALUE}, synth's EM texture at 640x540 px).")
@@ -53,8 +59,9 @@ public final class PlanCommand implements Callable<Integer> {
 		fitArguments.into(o.fit);
 		o.fit.validate();
 		o.prior = o.fit.prior;
-		if (k != null && o.prior != null) throw OverlapLensException.badOption("--k and --prior exclude each other (the " +
-			"prior is the lens)");
+		if (lens != null) o.lens = org.overlaplens.pipeline.PriorFile.read(lens);
+		if (k != null && (o.prior != null || o.lens != null)) throw OverlapLensException.badOption("--k and " + (lens !=
+			null ? "--lens" : "--prior") + " exclude each other (the calibration is the lens)");
 		if (k != null) o.k = k;
 		o.density = density;
 		spec.commandLine().getOut().println(AcquisitionPlan.HEADER);

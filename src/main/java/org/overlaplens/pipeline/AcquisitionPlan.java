@@ -38,8 +38,8 @@ public final class AcquisitionPlan {
 
 	public static final class Options {
 		public int width = 2048, height = 2048;
-		/** The lens: a prior's correction (also fitted against, as estimate --prior does), or a division K. */
-		public LensPrior prior;
+		/** The lens: a calibration (--lens), else the prior's correction (also fitted against), else a division K. */
+		public LensPrior lens, prior;
 		/** Division model K (px^-2) when there is no prior; NaN: synth's default for the tile width. */
 		public double k = Double.NaN;
 		/** Matches per Mpx^2 of overlap (synth's texture gives ~1300 at 640x540 px tiles). */
@@ -91,7 +91,8 @@ public final class AcquisitionPlan {
 		if (o.width < 32 || o.height < 32) throw OverlapLensException.badOption("--tile-size must be 32 px or more");
 		if (!(o.density > 0) || o.density > 1e6) throw OverlapLensException.badOption("--density must be 0..1e6 " +
 			"matches per Mpx^2");
-		final LensModel lens = o.prior != null ? o.prior.onTile(o.width, o.height).polynomial : RadialDivisionModel
+		final LensPrior given = o.lens != null ? o.lens : o.prior;
+		final LensModel lens = given != null ? given.onTile(o.width, o.height).polynomial : RadialDivisionModel
 			.exact(o.width, o.height, Double.isNaN(o.k) ? SynthPipeline.defaultK(o.width) : o.k, 0.5 * o.width, 0.5 *
 				o.height);
 		final List<Row> rows = new ArrayList<>();

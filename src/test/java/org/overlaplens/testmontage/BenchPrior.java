@@ -18,16 +18,25 @@ import org.overlaplens.trakem2.NonLinearTransform;
 /**
  * Benchmark of {@code estimate --prior} (issue 30 item 3), run by {@code scripts/bench-fields.sh prior ...}: a
  * montage rendered by synth through a real calibration's field (the truth), estimated with its defaults and with three
- * priors written as TrakEM2 data string files - the same calibration ("same"), the same with every coefficient 5%
- * larger ("drift5": modulo the affine the whole field, radial terms included, 5% stronger) and the next distinct
- * calibration of the file ("other": another camera). Whole-tile error of the written correction against the truth
+ * priors written as TrakEM2 data string files - the same calibration ("same"), the same with every coefficient NN%
+ * larger ("driftNN", e.g. drift5: modulo the affine the whole field, radial terms included, 5% stronger) and the next
+ * distinct calibration of the file ("other": another camera); {@code -Dbench.priors=none,same,drift5,other} (the
+ * default) picks them. Whole-tile error of the written correction against the truth
  * (41 x 41 grid, modulo affine), the prior alone's, and the verdict.
  * <p>
  * Args: [calibrations=3] [tile=640x540] [geometries=2x2-10,3x3-20] [file=CALIBRATIONS]
  */
 public final class BenchPrior {
 
-	static final String[] KINDS = { "none", "same", "drift5", "other" };
+	/** {@code -Dbench.priors}: which priors, of none, same, driftNN (every coefficient NN% larger), other. */
+	static final String[] KINDS = System.getProperty("bench.priors", "none,same,drift5,other").split(",");
+
+	/**
+	 * "Worse than the prior alone" beyond this (px): the written correction is corrected.xml's NonLinearTransform,
+	 * refitted to the correction modulo affine, which differs from the prior's exact polynomial by up to 0.003 px
+	 * where the prior is kept unchanged (measured: same prior, 2x2 and 3x3).
+	 */
+	static final double WORSE_TOLERANCE_PX = 0.005;
 
 	private BenchPrior() {}
 
@@ -60,8 +69,8 @@ public final class BenchPrior {
 					final List<String> extra = new ArrayList<>();
 					double alone = Double.NaN;
 					if (!kind.equals("none")) {
-						final NonLinearTransform t = kind.equals("other") ? other.transform : kind.equals("drift5") ? scaled(c
-							.transform, 1.05) : c.transform;
+						final NonLinearTransform t = kind.equals("other") ? other.transform : kind.startsWith("drift") ? scaled(
+							c.transform, 1 + Integer.parseInt(kind.substring(5)) / 100.0) : c.transform;
 						final Path prior = dir.resolve(kind + ".txt");
 						Files.write(prior, t.format().getBytes(StandardCharsets.UTF_8));
 						extra.add("--prior");
@@ -107,7 +116,7 @@ public final class BenchPrior {
 				rms.add(v[0]);
 				if (!Double.isNaN(v[1])) {
 					alone.add(v[1]);
-					if (v[0] > v[1] + 1e-3) worse++;
+					if (v[0] > v[1] + WORSE_TOLERANCE_PX) worse++;
 				}
 			}
 			System.out.printf(Locale.ROOT, "| %s | %d | %s | %s | %s | %s |%n", s.getKey(), rms.size(), pair(rms), pair(alone),
