@@ -237,7 +237,10 @@ public final class LensByLayer {
 		final StringBuilder h = new StringBuilder("z,model,matches,inliers");
 		for (final String name : pooled.model.reportNames()) h.append(',').append(name).append(',').append(name)
 			.append("_se");
-		return h.append(",corner_px,corner_px_se,chi2,dof,p_value,verdict").toString();
+		h.append(",corner_px,corner_px_se,chi2,dof,p_value,verdict");
+		// --prior: each layer's deviation from the prior, its verdict, and the first layer (z order) that drifted
+		if (pooled.prior() != null) h.append(",deviation_max_px,deviation_uncertainty_max_px,prior_verdict,first_drift");
+		return h.toString();
 	}
 
 	/**
@@ -247,16 +250,39 @@ public final class LensByLayer {
 	public void write(final Path file) {
 		final String[] names = pooled.model.reportNames();
 		CsvWriter.write(file, header(), csv -> {
+			final Double first = firstDrift();
 			for (final Row r : rows) {
 				csv.add(NumberText.integerOrShortest(r.z));
 				values(csv, r.fit, names.length, r.cornerPx, r.cornerSe);
-				csv.add(num(r.chi2)).add(r.dof).add(num(r.p)).add(r.verdict).endRow();
+				csv.add(num(r.chi2)).add(r.dof).add(num(r.p)).add(r.verdict);
+				if (pooled.prior() != null) prior(csv, r.fit).add(first != null && first == r.z ? "yes" : "");
+				csv.endRow();
 			}
 			final double[] c = corner(pooled);
 			csv.add("pooled");
 			values(csv, pooled, names.length, c[0], c[1]);
-			csv.add("").add("").add("").add("").endRow();
+			csv.add("").add("").add("").add("");
+			if (pooled.prior() != null) prior(csv, pooled).add("");
+			csv.endRow();
 		});
+	}
+
+	/**
+	 * --prior: the z of the first layer, in row order, whose fit against the prior is drifted or prior_contradicted
+	 * (null: none, or no prior).
+	 */
+	public Double firstDrift() {
+		if (pooled.prior() == null) return null;
+		for (final Row r : rows) if (r.fit.prior() != null && !org.overlaplens.fit.PriorVerdict.HOLDS.equals(org
+			.overlaplens.fit.PriorVerdict.of(r.fit).decision) && !org.overlaplens.fit.PriorVerdict.INSUFFICIENT.equals(org
+				.overlaplens.fit.PriorVerdict.of(r.fit).decision)) return r.z;
+		return null;
+	}
+
+	private static CsvWriter prior(final CsvWriter csv, final LensFit f) {
+		if (f.prior() == null) return csv.add("").add("").add("");
+		return csv.add(num(f.prior().deviation[1])).add(num(f.prior().uncertainty[1])).add(org.overlaplens.fit
+			.PriorVerdict.of(f).decision);
 	}
 
 	private void values(final CsvWriter csv, final LensFit f, final int n, final double corner, final double cornerSe) {

@@ -120,7 +120,7 @@ final class PooledLayers {
 				"apply --per-layer corrects them with their own (layer-Z/result.json)");
 		}
 		if (allDiffer) {
-			final Map<String, Object> v = Verdict.of(pooled).toJson();
+			final Map<String, Object> v = org.overlaplens.fit.PriorVerdict.json(pooled);
 			v.put("decision", PER_LAYER);
 			final List<Object> reasons = new ArrayList<>();
 			reasons.add("every layer's model differs from the others' (lens_by_layer.csv): the pooled model stands for " +

@@ -37,6 +37,9 @@ class LensByLayerTest {
 	private static final RadialDivisionModel LENS = RadialDivisionModel.division(W, W, 3e-9, 530, 495),
 		OTHER = RadialDivisionModel.division(W, W, 6e-9, 580, 460);
 
+	/** --prior for every fit (null: none). */
+	private org.overlaplens.model.LensPrior prior;
+
 	/** Layers z = 0..4; the layer at {@code changed} (or none: -1) through the other lens. */
 	private LensByLayer run(final int changed, final Path out) throws Exception {
 		return run(changed, out, 5);
@@ -46,6 +49,7 @@ class LensByLayerTest {
 		final SyntheticMatches s = SyntheticMatches.report(W);
 		final FitOptions fo = FitOptions.reportMethod();
 		fo.folds = 0;
+		fo.prior = prior;
 		final EstimateOptions o = new EstimateOptions();
 		o.project = dir.resolve("project.xml");
 		o.fit = fo;
@@ -114,5 +118,20 @@ class LensByLayerTest {
 		final LensByLayer b = run(-1, dir.resolve("same"));
 		assertEquals(Collections.emptyList(), b.differing(), b.rows.toString());
 		for (final LensByLayer.Row r : b.rows) assertTrue(r.p > LensByLayer.P_DIFFERS, "z " + r.z + " p " + r.p);
+	}
+
+	/** --prior (issue 30): each layer's deviation from the prior, its verdict, and the first layer that drifted. */
+	@Test
+	void withAPriorTheFirstLayerThatDriftedIsFlagged() throws Exception {
+		prior = new org.overlaplens.model.LensPrior("lens.txt", "trakem2", LENS, W, W, 5);
+		final Path out = dir.resolve("prior");
+		final LensByLayer b = run(1, out, 2);
+		assertEquals(Double.valueOf(1), b.firstDrift(), b.rows.toString());
+		final List<String> lines = Files.readAllLines(out.resolve(PooledFit.LENS_BY_LAYER_CSV), StandardCharsets.UTF_8);
+		assertTrue(lines.get(0).endsWith(",verdict,deviation_max_px,deviation_uncertainty_max_px,prior_verdict,first_drift"),
+			lines.get(0));
+		assertTrue(lines.get(1).contains(",prior_holds,"), lines.get(1));
+		assertTrue(lines.get(2).endsWith(",yes") && !lines.get(2).contains("prior_holds"), lines.get(2));
+		for (final int i : new int[] { 1, 3 }) assertTrue(!lines.get(i).endsWith(",yes"), lines.get(i));
 	}
 }
