@@ -26,9 +26,18 @@ final class BendingPenalty {
 	final double effectiveParameters, effectiveModelParameters;
 	/** Per relative weight tried (empty when given): the CV rms (px) and one standard error of its mean square. */
 	final double[] grid, cvRmsPx, cvSePx2;
+	/** The penalty's bias at the final solution ({@link CorrectionUncertainty} folds it in), or null (weight 0). */
+	final PenaltyBias bias;
 
 	BendingPenalty(final double relative, final double lambda, final String chosenBy, final double effective,
 		final double effectiveModel, final double[] grid, final double[] cvRmsPx, final double[] cvSePx2)
+	{
+		this(relative, lambda, chosenBy, effective, effectiveModel, grid, cvRmsPx, cvSePx2, null);
+	}
+
+	private BendingPenalty(final double relative, final double lambda, final String chosenBy, final double effective,
+		final double effectiveModel, final double[] grid, final double[] cvRmsPx, final double[] cvSePx2,
+		final PenaltyBias bias)
 	{
 		this.relative = relative;
 		this.lambda = lambda;
@@ -38,11 +47,12 @@ final class BendingPenalty {
 		this.grid = grid;
 		this.cvRmsPx = cvRmsPx;
 		this.cvSePx2 = cvSePx2;
+		this.bias = bias;
 	}
 
-	/** The same penalty with its effective parameters at the final solution. */
-	BendingPenalty withEffective(final double effective, final double effectiveModel) {
-		return new BendingPenalty(relative, lambda, chosenBy, effective, effectiveModel, grid, cvRmsPx, cvSePx2);
+	/** The same penalty with its effective parameters and its bias at the final solution. */
+	BendingPenalty atSolution(final double effective, final double effectiveModel, final PenaltyBias bias) {
+		return new BendingPenalty(relative, lambda, chosenBy, effective, effectiveModel, grid, cvRmsPx, cvSePx2, bias);
 	}
 
 	Map<String, Object> toJson() {

@@ -13,6 +13,10 @@ import org.overlaplens.model.LensModel;
  * errors are small against the model's curvature (a standard error of a few px is a warning, not a number).
  * Directions the data do not constrain at all (dropped by {@link Covariance}'s pseudo-inverse) add nothing
  * here; the condition-number warning names them.
+ * <p>
+ * The smooth field's penalised fit is biased ({@link PenaltyBias}): for it the uncertainty is the root mean
+ * square error, sqrt(variance + |D(x) b|^2) at each grid point, b the estimated bias of the parameters, its
+ * displacement modulo the same affine; {@link #biasRms} and {@link #biasMax} are the bias's share.
  */
 public final class CorrectionUncertainty {
 
@@ -21,16 +25,28 @@ public final class CorrectionUncertainty {
 
 	/** Root mean square and largest standard error of the 2-D displacement over the grid (px). */
 	public final double rms, max;
+	/** Root mean square and largest estimated bias over the grid (px): 0 unless the fit was penalised. */
+	public final double biasRms, biasMax;
+	/** The standard error's rms and max alone (px): {@link #rms}, {@link #max} without the bias. */
+	public final double seRms, seMax;
+	/** Whether a penalty's bias is included (result.json names it only then). */
+	public final boolean includesBias;
 	/** Grid points across and down. */
 	public final int nx, ny;
 	/** The standard error at each grid point (px), row-major (iy * nx + ix), for the report's map. */
 	private final double[] perPoint;
 
-	private CorrectionUncertainty(final double rms, final double max, final int nx, final int ny,
+	private CorrectionUncertainty(final double rms, final double max, final double seRms, final double seMax,
+		final double biasRms, final double biasMax, final boolean includesBias, final int nx, final int ny,
 		final double[] perPoint)
 	{
+		this.seRms = seRms;
+		this.seMax = seMax;
 		this.rms = rms;
 		this.max = max;
+		this.biasRms = biasRms;
+		this.biasMax = biasMax;
+		this.includesBias = includesBias;
 		this.nx = nx;
 		this.ny = ny;
 		this.perPoint = perPoint;
@@ -48,6 +64,15 @@ public final class CorrectionUncertainty {
 	 * @param sigma2 the residual variance per coordinate that scales it into the covariance (px^2)
 	 */
 	public static CorrectionUncertainty of(final LensModel model, final double[][] inverse, final double sigma2) {
+		return of(model, inverse, sigma2, null);
+	}
+
+	/**
+	 * As {@link #of(LensModel, double[][], double)}, with a penalised fit's bias folded in (null: none).
+	 */
+	static CorrectionUncertainty of(final LensModel model, final double[][] inverse, final double sigma2,
+		final PenaltyBias bias)
+	{
 		final int p = model.parameterCount();
 		final double[] gx = axis(model.width, GRID), gy = axis(model.height, GRID);
 		final int g = gx.length * gy.length;
@@ -66,18 +91,33 @@ public final class CorrectionUncertainty {
 			basis.removeAffine(fx[j]);
 			basis.removeAffine(fy[j]);
 		}
-		double sum = 0, max = 0;
+		double sum = 0, max = 0, bSum = 0, bMax = 0, vSum = 0, vMax = 0;
 		final double[] each = new double[g];
 		for (int k = 0; k < g; k++) {
 			double v = 0;
 			for (int a = 0; a < p; a++) for (int b = 0; b < p; b++)
 				v += (fx[a][k] * fx[b][k] + fy[a][k] * fy[b][k]) * inverse[a][b];
 			v = Math.max(0, v * sigma2);
+			vSum += v;
+			vMax = Math.max(vMax, v);
+			if (bias != null) {
+				// the bias's displacement here (modulo the affine, as fx and fy are)
+				double bx = 0, by = 0;
+				for (int a = 0; a < p; a++) {
+					bx += fx[a][k] * bias.bias[a];
+					by += fy[a][k] * bias.bias[a];
+				}
+				final double b2 = bx * bx + by * by;
+				bSum += b2;
+				bMax = Math.max(bMax, b2);
+				v += b2;
+			}
 			sum += v;
 			max = Math.max(max, v);
 			each[k] = Math.sqrt(v);
 		}
-		return new CorrectionUncertainty(Math.sqrt(sum / g), Math.sqrt(max), gx.length, gy.length, each);
+		return new CorrectionUncertainty(Math.sqrt(sum / g), Math.sqrt(max), Math.sqrt(vSum / g), Math.sqrt(vMax),
+			Math.sqrt(bSum / g), Math.sqrt(bMax), bias != null, gx.length, gy.length, each);
 	}
 
 	/**

@@ -106,9 +106,10 @@ final class FitSummary {
 		final List<LensFit.Candidate> c = new ArrayList<>();
 		c.add(new LensFit.Candidate(model.type(), nm, held == null ? Double.NaN : held.rms, res.after.rms, nIn, null));
 		final LensFit fit = new LensFit(new LensFit.ModelEstimate(model, model.reportValues(), se, corr, cov.condition,
-			CorrectionUncertainty.of(model, cov.inverse, s2)), tiles, res,
+			CorrectionUncertainty.of(model, cov.inverse, s2, pr.bending == null ? null : pr.bending.bias)), tiles, res,
 			estimator.objective(), s.meanDistance, warnings, c);
-		fit.bending = pr.bending; // a penalised problem's covariance above is (J^T J + lambda B)^-1 sigma^2
+		// a penalised problem's covariance above is (J^T J + lambda B)^-1 sigma^2, its uncertainty adds the bias
+		fit.bending = pr.bending;
 		return fit;
 	}
 

@@ -63,7 +63,14 @@ public final class ResultJson {
 		unc.put("max", cu.max);
 		unc.put("grid", Arrays.<Object> asList(cu.nx, cu.ny));
 		unc.put("definition", "standard error of the correction's 2-D displacement on the grid over the whole tile, " +
-			"modulo an affine; from the parameter covariance, linearised");
+			"modulo an affine; from the parameter covariance, linearised" + (cu.includesBias ? "; with the bending " +
+				"penalty's estimated bias: sqrt(standard error^2 + bias^2) per grid point" : ""));
+		if (cu.includesBias) {
+			unc.put("standard_error_rms", cu.seRms);
+			unc.put("standard_error_max", cu.seMax);
+			unc.put("penalty_bias_rms", cu.biasRms);
+			unc.put("penalty_bias_max", cu.biasMax);
+		}
 		root.put("correction_uncertainty_px", unc);
 		if (!Double.isNaN(fit.meanDistance)) root.put("paper_mean_D_px", fit.meanDistance);
 		final Map<String, Object> matches = new LinkedHashMap<>();

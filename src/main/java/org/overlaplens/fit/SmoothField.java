@@ -105,7 +105,7 @@ final class SmoothField {
 		return finish(data, pr, sol[pick], o, parallel);
 	}
 
-	/** The effective parameters at the solution, recorded in the problem's penalty. */
+	/** The effective parameters and the penalty's bias at the solution, recorded in the problem's penalty. */
 	private static SmoothField finish(final IndexedMatches data, final ReprojectionProblem pr, final Solution s,
 		final FitOptions o, final Parallel parallel)
 	{
@@ -128,7 +128,9 @@ final class SmoothField {
 			edf += t;
 			if (a < nm) edfModel += t;
 		}
-		final ReprojectionProblem out = pr.penalised(pr.penalty, pr.bending.withEffective(edf, edfModel));
+		// the penalty's bias, which the uncertainty includes (PenaltyBias); none at weight 0 (the free polynomial)
+		final PenaltyBias bias = pr.bending.relative > 0 ? PenaltyBias.at(inverse, pr.penalty, s.theta) : null;
+		final ReprojectionProblem out = pr.penalised(pr.penalty, pr.bending.atSolution(edf, edfModel, bias));
 		return new SmoothField(out, new ReprojectionEstimator(data, out, o, null, NAME, parallel), s);
 	}
 

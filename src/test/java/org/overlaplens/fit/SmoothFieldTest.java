@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.FieldError;
 import org.overlaplens.model.PolynomialModel;
+import org.overlaplens.model.RadialDivisionModel;
 
 class SmoothFieldTest {
 
@@ -98,5 +99,46 @@ class SmoothFieldTest {
 		assertArrayEquals(one.modelValues, two.modelValues, 0);
 		assertArrayEquals(one.bending.cvRmsPx, two.bending.cvRmsPx, 0);
 		assertEquals(one.bending.relative, two.bending.relative, 0);
+		assertEquals(one.correctionUncertainty.max, two.correctionUncertainty.max, 0);
+		assertEquals(one.correctionUncertainty.biasMax, two.correctionUncertainty.biasMax, 0);
+	}
+
+	/**
+	 * Issue 28: on a strong lens (K = 3e-8 px^-2 on 1536 px tiles, 18 px over the tile) seen by a 2x2 montage's 10%
+	 * strips, the penalty shrinks the lens's real cubic curvature; sigma^2 (J^T J + lambda B)^-1 alone stated 0.51 px
+	 * max where the true error is 6.2 px (12 x). With the penalty's bias the stated uncertainty covers it at the
+	 * verdict's 3 x.
+	 */
+	@Test
+	void theStatedUncertaintyCoversThePenaltysBiasOnAStrongLens() {
+		final int w = 1536;
+		final SyntheticMatches s = SyntheticMatches.grid(w, 2, 2, 0.1);
+		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 3e-8, 0.52 * w, 0.48 * w);
+		final List<PointMatch> m = s.matches(truth, 1000, 0.3, 0, 1);
+		final FitOptions o = FitOptions.reportMethod();
+		o.model = ModelChoice.SMOOTH;
+		o.folds = 0;
+		o.threads = 1;
+		final LensFit f = LensEstimator.estimate(m, s.sizes, s.perturbedOffsets(4, 1), s.ids.get(0), o);
+		final FieldError e = FieldError.of(f.model, truth, w, w, CorrectionUncertainty.GRID);
+		final CorrectionUncertainty u = f.correctionUncertainty;
+		System.out.printf("SmoothFieldTest strong 2x2: true error %.3f px max, %.3f rms; stated %.3f max (standard " +
+			"error %.3f, bias %.3f), %.3f rms; lambda %.0e%n", e.max, e.rms, u.max, u.seMax, u.biasMax, u.rms,
+			f.bending.relative);
+		assertTrue(e.max <= 3 * u.max, "true " + e.max + " px max vs 3 x the stated " + u.max);
+		assertTrue(e.rms <= 3 * u.rms, "true " + e.rms + " px rms vs 3 x the stated " + u.rms);
+		assertTrue(u.includesBias && u.biasMax > u.seMax, "the bias dominates here: " + u.biasMax + " vs " + u.seMax);
+		assertEquals(u.rms * u.rms, u.seRms * u.seRms + u.biasRms * u.biasRms, 1e-9 * u.rms * u.rms);
+		final Map<?, ?> json = (Map<?, ?>) ResultJson.build(f, null).get("correction_uncertainty_px");
+		assertEquals(u.max, json.get("max"));
+		assertEquals(u.biasMax, json.get("penalty_bias_max"));
+		assertEquals(u.seMax, json.get("standard_error_max"));
+	}
+
+	@Test
+	void aFreePolynomialStatesNoBias() {
+		final LensFit free = fit(ModelChoice.POLYNOMIAL, 4, Double.NaN, 1);
+		assertTrue(!free.correctionUncertainty.includesBias && free.correctionUncertainty.biasMax == 0);
+		assertNull(((Map<?, ?>) ResultJson.build(free, null).get("correction_uncertainty_px")).get("penalty_bias_max"));
 	}
 }
