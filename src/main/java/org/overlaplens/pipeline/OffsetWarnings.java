@@ -41,8 +41,9 @@ final class OffsetWarnings {
 			final double rx = s.shift[b][0] - s.shift[a][0] - e.dx, ry = s.shift[b][1] - s.shift[a][1] - e.dy;
 			w.add(String.format(Locale.ROOT, "pair %s: its offset correction (%+.1f, %+.1f) px disagrees with the " +
 				"layer's by %.1f px (more than %.0f): %s", name(k, overlaps, patches), e.dx, e.dy, Math.hypot(rx, ry),
-				OffsetSolver.LOOP_TOLERANCE, s.unresolved.contains(k) ? "a pair around its loop is probably a period of " +
-					"the specimen off, or its overlap is too small; check the project's offsets of these tiles" :
+				OffsetSolver.LOOP_TOLERANCE, s.unresolved.contains(k) ? "the pairs around its loop each have one clear peak, so " +
+					"a strong lens distortion (which the fit estimates with the offsets) or a small overlap is the likely " +
+					"cause; if the residuals stay high, check the project's offsets of these tiles" :
 					"the other pairs around its loops agree without it, so it was left out of the offsets (a period of " +
 					"the specimen off?)"));
 		}
@@ -50,13 +51,19 @@ final class OffsetWarnings {
 	}
 
 	/**
-	 * The refusal when loops of the tile graph do not close and no single pair explains it: an ambiguity (a
-	 * periodic specimen) the offsets cannot be resolved by; null when there is none.
+	 * The refusal when loops of the tile graph do not close, no single pair explains it and one of those pairs'
+	 * offset histograms has comparable peaks: an ambiguity (a periodic specimen) the offsets cannot be resolved by;
+	 * null when there is none. Loops whose pairs each have one clear peak are no ambiguity: a strong lens makes
+	 * the translations of a loop's overlaps differ by its distortion (a 2x2 of 1280 px tiles with K = 2e-8, about
+	 * 15 px at the corners: the diagonal pairs disagree by 8.7 px), and the fit estimates the offsets with the lens;
+	 * {@link #of} warns about them.
 	 */
 	static String unresolved(final OffsetSolver.Solution s, final List<Overlap> overlaps,
 		final List<TrakEM2Patch> patches)
 	{
-		if (s.unresolved.isEmpty()) return null;
+		boolean periodic = false;
+		for (final int k : s.unresolved) periodic |= s.estimates.get(k).isAmbiguous();
+		if (!periodic) return null;
 		final List<String> pairs = new ArrayList<>();
 		double worst = 0;
 		for (final int k : s.unresolved) {

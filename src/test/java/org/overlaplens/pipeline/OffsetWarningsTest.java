@@ -86,4 +86,36 @@ class OffsetWarningsTest {
 		assertTrue(w.get(0).contains("took the one nearest the project's offset, a correction of (+0.0, +0.0) px; the " +
 			"others are at (+50.0, +0.0)"), w.get(0));
 	}
+
+	/**
+	 * Loops that do not close with one clear peak per pair are a strong lens, not a period (a 2x2 of 1280 px tiles
+	 * with K = 2e-8 was refused as "ambiguous" by 8.7 px): a warning; with comparable peaks, a refusal.
+	 */
+	@Test
+	void unclosedLoopsAreRefusedOnlyWhereAPairHasComparablePeaks(@TempDir final Path dir) {
+		final List<TrakEM2Patch> patches = block(dir);
+		final List<Overlap> ov = overlaps(patches);
+		final int[] a = new int[ov.size()], b = new int[ov.size()];
+		final List<TranslationEstimate> lens = new ArrayList<>(), periodic = new ArrayList<>();
+		for (int k = 0; k < ov.size(); k++) {
+			a[k] = ov.get(k).index(0);
+			b[k] = ov.get(k).index(1);
+			// the two diagonal pairs off by 20 px each, in opposite directions: no one pair explains it
+			final boolean diagonal = a[k] + b[k] == 3 && a[k] != b[k] && Math.abs(a[k] - b[k]) != 1 || a[k] == 1 && b[k] == 2;
+			final double d = diagonal ? (a[k] == 0 ? 20 : -20) : 0;
+			lens.add(new TranslationEstimate(d, 0, 100, 90, 0.3));
+			// the same, where a diagonal pair's histogram also has a comparable peak (that nothing predicts)
+			periodic.add(diagonal ? new TranslationEstimate(d, 0, 100, 90, 0.3, Collections.singletonList(new double[] {
+				d + 300, 0, 85 })) : new TranslationEstimate(0, 0, 100, 90, 0.3));
+		}
+		final OffsetSolver.Solution s = OffsetSolver.consistent(4, 0, a, b, lens, 20);
+		assertFalse(s.unresolved.isEmpty(), "the loops do not close: " + s.inconsistent);
+		assertEquals(null, OffsetWarnings.unresolved(s, ov, patches));
+		final List<String> w = OffsetWarnings.of(s, ov, patches);
+		assertTrue(w.stream().anyMatch(x -> x.contains("a strong lens distortion")), w.toString());
+		final OffsetSolver.Solution p = OffsetSolver.consistent(4, 0, a, b, periodic, 20);
+		assertFalse(p.unresolved.isEmpty(), p.inconsistent.toString());
+		final String refusal = OffsetWarnings.unresolved(p, ov, patches);
+		assertTrue(refusal != null && refusal.startsWith("the offsets are ambiguous"), refusal);
+	}
 }

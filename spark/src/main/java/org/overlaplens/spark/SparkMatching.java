@@ -184,12 +184,11 @@ public final class SparkMatching implements MatchingBackend {
 				final TranslationEstimate e = new TranslationEstimator().tolerance(tolerance).norm(norm).estimate(
 					new FeatureIndex(p._2[0].features()), specs.get(a[k]).geometry(), new FeatureIndex(p._2[1].features()),
 					specs.get(b[k]).geometry());
-				return new Tuple2<>(k, new double[] { e.dx, e.dy, e.votes, e.support, e.spread });
+				return new Tuple2<>(k, pack(e));
 			}).collectAsMap());
 			final List<TranslationEstimate> out = new ArrayList<>();
 			for (int k = 0; k < pa.length; k++) {
-				final double[] e = est.get(k);
-				out.add(new TranslationEstimate(e[0], e[1], (int) e[2], (int) e[3], e[4]));
+				out.add(unpack(est.get(k)));
 			}
 			return out;
 		}
@@ -245,5 +244,27 @@ public final class SparkMatching implements MatchingBackend {
 		public void close() {
 			features.unpersist(true);
 		}
+	}
+
+	/**
+	 * A pair's translation estimate as the executor returns it: the five figures, then its comparable peaks as
+	 * {dx, dy, support} triples (the offsets' loop check and their warnings read them, as on one machine).
+	 */
+	static double[] pack(final TranslationEstimate e) {
+		final double[] packed = new double[5 + 3 * e.alternatives.size()];
+		packed[0] = e.dx;
+		packed[1] = e.dy;
+		packed[2] = e.votes;
+		packed[3] = e.support;
+		packed[4] = e.spread;
+		for (int j = 0; j < e.alternatives.size(); j++)
+			System.arraycopy(e.alternatives.get(j), 0, packed, 5 + 3 * j, 3);
+		return packed;
+	}
+
+	static TranslationEstimate unpack(final double[] e) {
+		final List<double[]> alternatives = new ArrayList<>();
+		for (int j = 5; j + 2 < e.length; j += 3) alternatives.add(java.util.Arrays.copyOfRange(e, j, j + 3));
+		return new TranslationEstimate(e[0], e[1], (int) e[2], (int) e[3], e[4], alternatives);
 	}
 }

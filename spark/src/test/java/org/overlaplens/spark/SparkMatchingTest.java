@@ -23,4 +23,18 @@ class SparkMatchingTest {
 		assertNull(SparkMatching.quoted("Job aborted due to stage failure: Task 0 failed 4 times; java.io.IOException"));
 		assertNull(SparkMatching.quoted(null));
 	}
+
+	/** The executors' estimates keep their comparable peaks (a 40x40 layer lost 30 offset warnings without them). */
+	@Test
+	void aTranslationEstimateCrossesToTheDriverWithItsComparablePeaks() {
+		final org.overlaplens.match.TranslationEstimate e = new org.overlaplens.match.TranslationEstimate(0.2, 0.1, 300,
+			90, 0.4, java.util.Arrays.asList(new double[] { -40.8, -12.9, 85 }, new double[] { 9.5, -6.7, 80 }));
+		final org.overlaplens.match.TranslationEstimate back = SparkMatching.unpack(SparkMatching.pack(e));
+		assertEquals(e.toString(), back.toString());
+		assertEquals(2, back.alternatives.size());
+		assertEquals(-12.9, back.alternatives.get(0)[1], 0);
+		assertEquals(80, back.alternatives.get(1)[2], 0);
+		assertEquals(0, SparkMatching.unpack(SparkMatching.pack(new org.overlaplens.match.TranslationEstimate(1, 2, 3, 3,
+			0.5))).alternatives.size());
+	}
 }
