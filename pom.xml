@@ -144,7 +144,8 @@
 			<scope>test</scope>
 		</dependency>
 		<!-- ImageJMacroTest's child JVM: the Maven Central part of ImageJ2's legacy layer (../shared/imagej-legacy's
-		     README lists it); the layer's own jars are not on Central and never on any classpath of this build -->
+		     README lists it); the layer's own jars are not on Central and never on any classpath of this build.
+		     imglib2 also serves the real TrakEM2 tests (trakem2real) below. -->
 		<dependency>
 			<groupId>net.imglib2</groupId>
 			<artifactId>imglib2</artifactId>
@@ -194,12 +195,6 @@
 			<groupId>gov.nist.math</groupId>
 			<artifactId>jama</artifactId>
 			<version>1.0.3</version>
-			<scope>test</scope>
-		</dependency>
-		<dependency>
-			<groupId>net.imglib2</groupId>
-			<artifactId>imglib2</artifactId>
-			<version>7.1.4</version>
 			<scope>test</scope>
 		</dependency>
 		<dependency>
