@@ -48,7 +48,7 @@ class LevenbergMarquardtTest {
 			final NormalEquations eq = new NormalEquations(pr, weight, null);
 			final double[] theta0 = pr.pack(t, d.initialPlacements(kind));
 			final double[] ours = LevenbergMarquardt.minimize(eq, theta0), ref = reference(pr, weight, theta0);
-			final double costOurs = eq.at(ours, null, null), costRef = eq.at(ref, null, null);
+			final double costOurs = eq.at(ours, (double[][]) null, null), costRef = eq.at(ref, (double[][]) null, null);
 			assertEquals(costRef, costOurs, 1e-8 * costRef, t.type() + " " + kind + " cost at the minimum");
 			// the parameters agree to a small fraction of their standard errors (both stop within the tolerance)
 			final double[][] jtj = new double[ours.length][ours.length];
@@ -58,7 +58,7 @@ class LevenbergMarquardtTest {
 			for (int j = 0; j < ours.length; j++)
 				assertEquals(ref[j], ours[j], 0.01 * Math.sqrt(cov[j][j] * s2), t.type() + " " + kind + " parameter " + j);
 			// a distorted start is fitted: the identity is not the answer
-			assertTrue(eq.at(theta0, null, null) > 2 * costOurs, "the start was already optimal");
+			assertTrue(eq.at(theta0, (double[][]) null, null) > 2 * costOurs, "the start was already optimal");
 		}
 	}
 

@@ -37,7 +37,7 @@ class NormalEquationsTest {
 			double ss = 0;
 			for (final double v : r) ss += v * v;
 			assertEquals(ss, cost, 1e-9 * ss, kind + " cost");
-			assertEquals(cost, eq.at(theta, null, null), 0, kind + " cost without the Jacobian");
+			assertEquals(cost, eq.at(theta, (double[][]) null, null), 0, kind + " cost without the Jacobian");
 			for (int a = 0; a < p; a++) {
 				double g = 0;
 				for (int i = 0; i < rows; i++) g += jac[i][a] * r[i];
@@ -101,7 +101,7 @@ class NormalEquationsTest {
 			try (Parallel parallel = new Parallel(threads)) {
 				final NormalEquations eq = new NormalEquations(pr, pr.unitWeights(), parallel);
 				cost = eq.at(theta, jtj, jtr);
-				assertEquals(cost, eq.at(theta, null, null), 0, "cost without the Jacobian");
+				assertEquals(cost, eq.at(theta, (double[][]) null, null), 0, "cost without the Jacobian");
 			}
 			if (first == null) {
 				first = jtj;
@@ -126,10 +126,10 @@ class NormalEquationsTest {
 		final double[] theta = pr.pack(truth, d.initialPlacements(TilePlacement.TRANSLATION));
 		final double[] weight = pr.unitWeights();
 		final NormalEquations eq = new NormalEquations(pr, weight, null);
-		final double cost = eq.at(theta, null, null);
+		final double cost = eq.at(theta, (double[][]) null, null);
 		java.util.Arrays.fill(weight, 0);
-		assertEquals(cost, eq.at(theta, null, null), 0);
+		assertEquals(cost, eq.at(theta, (double[][]) null, null), 0);
 		assertTrue(cost > 0);
-		assertEquals(0, new NormalEquations(pr, weight, null).at(theta, null, null), 0);
+		assertEquals(0, new NormalEquations(pr, weight, null).at(theta, (double[][]) null, null), 0);
 	}
 }
