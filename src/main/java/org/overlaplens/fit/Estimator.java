@@ -22,4 +22,12 @@ interface Estimator {
 	 * is the full fit's solution. The estimator keeps its own weights: nothing of the full fit changes.
 	 */
 	double[] refit(boolean[] train, Solution full);
+
+	/**
+	 * The same estimator running its passes over the matches on the caller's thread: for the choice's folds and
+	 * candidates, which run side by side instead (the same bits: the passes' chunks do not depend on the threads).
+	 */
+	default Estimator serial() {
+		return this;
+	}
 }

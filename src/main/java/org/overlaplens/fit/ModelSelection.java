@@ -135,7 +135,8 @@ final class ModelSelection {
 			final LensFamily ref = auto ? LensFamily.POLYNOMIAL : o.model.family();
 			final int degree = auto ? Math.min(PLACEMENT_REFERENCE_DEGREE, o.degree) : o.degree;
 			List<Trial> ts = new ArrayList<>();
-			for (final TilePlacement p : TilePlacement.values()) ts.add(m.trial(ref, degree, p));
+			for (final TilePlacement p : TilePlacement.values()) ts.add(new Trial(ref, degree, p));
+			ts = m.trials(ts);
 			try {
 				placementStage = m.decide(ts);
 			}
@@ -144,18 +145,20 @@ final class ModelSelection {
 				// family chooses the placement then (a named family's failure stays the user's answer)
 				if (!auto) throw e;
 				ts = new ArrayList<>();
-				for (final TilePlacement p : TilePlacement.values()) ts.add(m.trial(LensFamily.DIVISION, o.degree, p));
+				for (final TilePlacement p : TilePlacement.values()) ts.add(new Trial(LensFamily.DIVISION, o.degree, p));
+				ts = m.trials(ts);
 				placementStage = m.decide(ts);
 			}
 			chosen = ts.get(placementStage.chosen);
 			placement = chosen.placement;
 		}
 		if (o.model == ModelChoice.AUTO) {
-			final List<Trial> ts = new ArrayList<>();
+			List<Trial> ts = new ArrayList<>();
 			for (final LensFamily f : LensFamily.values()) {
-				if (f != LensFamily.POLYNOMIAL) ts.add(m.trial(f, o.degree, placement));
-				else for (int d = 2; d <= Math.max(2, o.degree); d++) ts.add(m.trial(f, d, placement));
+				if (f != LensFamily.POLYNOMIAL) ts.add(new Trial(f, o.degree, placement));
+				else for (int d = 2; d <= Math.max(2, o.degree); d++) ts.add(new Trial(f, d, placement));
 			}
+			ts = m.trials(ts);
 			modelStage = m.decide(ts);
 			chosen = ts.get(modelStage.chosen);
 		}
@@ -193,12 +196,32 @@ final class ModelSelection {
 		return t;
 	}
 
-	/** The fit of one candidate on all matches (its cross-validation comes in {@link #decide}). */
-	private Trial trial(final LensFamily family, final int degree, final TilePlacement placement) {
-		final Trial t = new Trial(family, degree, placement);
-		final String key = t.label() + "/" + placement;
-		if (tried.containsKey(key)) return tried.get(key);
-		tried.put(key, t);
+	/**
+	 * The candidates, each fitted once (a candidate tried before is that trial), side by side on the threads: each
+	 * fit's passes on its own thread, so the same bits for any thread count. division2 after division, from its
+	 * optimum.
+	 */
+	private List<Trial> trials(final List<Trial> wanted) {
+		final List<Trial> out = new ArrayList<>(), fresh = new ArrayList<>(), nested = new ArrayList<>();
+		for (final Trial w : wanted) {
+			final String key = w.label() + "/" + w.placement;
+			final Trial t = tried.computeIfAbsent(key, k -> w);
+			out.add(t);
+			if (t != w || fresh.contains(t) || nested.contains(t)) continue;
+			(t.family == LensFamily.DIVISION2 ? nested : fresh).add(t);
+		}
+		for (final List<Trial> batch : java.util.Arrays.asList(fresh, nested))
+			parallel.mapChunks(batch.size(), batch.size(), (i, end) -> {
+				fit(batch.get(i));
+				return null;
+			});
+		return out;
+	}
+
+	/** Fits a trial on the matches, or records why it was refused. */
+	private void fit(final Trial t) {
+		final LensFamily family = t.family;
+		final TilePlacement placement = t.placement;
 		try {
 			// division2 nests division: start it from division's optimum (K2 = 0), which saves the slow crawl
 			// along its nearly degenerate K1-K2 valley
@@ -208,26 +231,25 @@ final class ModelSelection {
 				final double[] p = division.fit.model.parameters();
 				start = new double[] { p[0], 0, p[1], p[2] };
 			}
-			t.problem = new ReprojectionProblem(data, LensEstimator.template(family, data.width, data.height, degree),
+			t.problem = new ReprojectionProblem(data, LensEstimator.template(family, data.width, data.height, t.degree),
 				placement);
 			t.parameters = t.problem.parameterCount();
 			data.requireEnough(t.parameters, t.label(), placement.label());
 			t.estimator = LensEstimator.estimator(data, t.problem, options, start, family, parallel);
-			t.solution = t.estimator.fit();
+			t.solution = t.estimator.serial().fit();
 			t.fit = FitSummary.of(data, t.problem, t.estimator, t.solution, 0, options.seed);
 		}
 		catch (final OverlapLensException e) {
 			t.refused = e.getMessage();
 			t.refusedKind = e.kind();
-			if (t.parameters == 0) t.parameters = family.identity(2, 2, degree).parameterCount() + (data.ids.size() - 1) *
+			if (t.parameters == 0) t.parameters = family.identity(2, 2, t.degree).parameterCount() + (data.ids.size() - 1) *
 				placement.count;
 		}
-		return t;
 	}
 
 	/** Per fold: refit on the inliers outside the block, the held-out matches' residuals. */
 	private double[][] crossValidate(final Trial t) {
-		return folds.heldOutResiduals(t.problem, t.estimator, t.solution, t.label());
+		return folds.heldOutResiduals(t.problem, t.estimator, t.solution, t.label(), null, parallel);
 	}
 
 	/** Scores, refusals and the parsimonious choice among trials (see the class comment). */

@@ -154,6 +154,7 @@ final class NormalEquations {
 			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
 			java.util.Arrays.fill(jtr, 0);
 		}
+		final int[] segC = new int[3], segP = new int[3], segL = new int[3];
 		final int[] pos = sparse == null ? null : sparse.layout.pos;
 		final double[] sv = sparse == null ? null : sparse.a.values;
 		double cost = 0;
@@ -179,7 +180,28 @@ final class NormalEquations {
 				compact[nc] = c2 + j;
 				cols[nc++] = b2 + j;
 			}
-			if (sparse != null) for (int u = 0; u < nc; u++) {
+			if (jtj != null) {
+				// dense: the non-zero columns are up to 3 contiguous segments (model, the lower tile, the higher),
+				// so the inner loops run over contiguous ranges (which the JIT vectorises); each element of J^T J
+				// gets the same products in the same order as column by column, so the same bits
+				int ns = 0;
+				segC[ns] = 0;
+				segP[ns] = 0;
+				segL[ns++] = nm;
+				if (b1 >= 0) {
+					segC[ns] = c1;
+					segP[ns] = b1;
+					segL[ns++] = np;
+				}
+				if (b2 >= 0 && b2 != b1) {
+					segC[ns] = c2;
+					segP[ns] = b2;
+					segL[ns++] = np;
+				}
+				for (int k = 0; k < 4; k++) denseRow(jac[k], r[k], ns, segC, segP, segL, jtj, jtr);
+				continue;
+			}
+			for (int u = 0; u < nc; u++) {
 				env[u] = pos[cols[u]];
 				rowBase[u] = sparse.a.rowBase(env[u]);
 			}
@@ -190,20 +212,38 @@ final class NormalEquations {
 					final double ja = row[compact[u]];
 					if (ja == 0) continue;
 					jtr[cols[u]] += ja * rk;
-					if (jtj != null) {
-						final double[] out = jtj[cols[u]];
-						for (int v = u; v < nc; v++) out[cols[v]] += ja * row[compact[v]];
-					}
-					else {
-						final int eu = env[u], bu = rowBase[u];
-						for (int v = u; v < nc; v++) {
-							final int ev = env[v];
-							sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];
-						}
+					final int eu = env[u], bu = rowBase[u];
+					for (int v = u; v < nc; v++) {
+						final int ev = env[v];
+						sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];
 					}
 				}
 			}
 		}
 		return cost;
+	}
+
+	/**
+	 * One Jacobian row (compact columns; residual rk) into the dense upper triangle of jtj and into jtr: segment s
+	 * is the compact columns [segC[s], segC[s] + segL[s]) at the problem's columns from segP[s], ascending.
+	 */
+	private static void denseRow(final double[] row, final double rk, final int ns, final int[] segC, final int[] segP,
+		final int[] segL, final double[][] jtj, final double[] jtr)
+	{
+		for (int su = 0; su < ns; su++) {
+			final int cu0 = segC[su], pu0 = segP[su], lu = segL[su];
+			for (int uu = 0; uu < lu; uu++) {
+				final double ja = row[cu0 + uu];
+				if (ja == 0) continue;
+				final int pu = pu0 + uu;
+				jtr[pu] += ja * rk;
+				final double[] out = jtj[pu];
+				for (int vv = uu; vv < lu; vv++) out[pu0 + vv] += ja * row[cu0 + vv];
+				for (int sv = su + 1; sv < ns; sv++) {
+					final int cv0 = segC[sv], pv0 = segP[sv], lv = segL[sv];
+					for (int vv = 0; vv < lv; vv++) out[pv0 + vv] += ja * row[cv0 + vv];
+				}
+			}
+		}
 	}
 }

@@ -102,6 +102,11 @@ final class ReprojectionEstimator implements Estimator {
 		return new Solution(theta, inlier, rhoBefore, true, Double.NaN, new ArrayList<>());
 	}
 
+	@Override
+	public Estimator serial() {
+		return parallel == null ? this : new ReprojectionEstimator(data, problem, options, start, family, null);
+	}
+
 	/** Least squares on the training matches, from the full fit's solution (the outliers stay out). */
 	@Override
 	public double[] refit(final boolean[] train, final Solution full) {

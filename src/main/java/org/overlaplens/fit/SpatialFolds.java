@@ -81,29 +81,46 @@ final class SpatialFolds {
 	double[][] heldOutResiduals(final ReprojectionProblem pr, final Estimator estimator, final Solution solution,
 		final String label, final double[][] starts)
 	{
-		final double[][] held = new double[folds()][];
-		final double[] ones = pr.unitWeights(), r = new double[4 * pr.n], rho = new double[pr.n];
+		return heldOutResiduals(pr, estimator, solution, label, starts, null);
+	}
+
+	/**
+	 * The same with the folds refitted side by side on parallel's threads (null: one after the other), each
+	 * fold's passes on its own thread ({@link Estimator#serial}): the same bits for any thread count.
+	 */
+	double[][] heldOutResiduals(final ReprojectionProblem pr, final Estimator estimator, final Solution solution,
+		final String label, final double[][] starts, final org.overlaplens.util.Parallel parallel)
+	{
 		final int need = Math.max(10, pr.parameterCount() + 5);
-		for (int f = 0; f < held.length; f++) {
-			final boolean[] out = heldOut[f], train = new boolean[pr.n];
-			int nTrain = 0, nHeld = 0;
-			for (int i = 0; i < pr.n; i++) {
-				train[i] = solution.inlier[i] && !out[i];
-				if (train[i]) nTrain++;
-				if (out[i]) nHeld++;
-			}
+		for (int f = 0; f < folds(); f++) {
+			int nTrain = 0;
+			for (int i = 0; i < pr.n; i++) if (solution.inlier[i] && !heldOut[f][i]) nTrain++;
 			if (nTrain < need) throw new OverlapLensException(String.format(Locale.ROOT, "too few matches outside " +
 				"block (%d, %d) of the tile to refit the %s model: %d, need %d", block[f][0], block[f][1], label, nTrain,
 				need));
+		}
+		final Estimator e = parallel == null ? estimator : estimator.serial();
+		final org.overlaplens.util.Parallel.RangeTask<double[]> fold = (f, end) -> {
+			final boolean[] out = heldOut[f], train = new boolean[pr.n];
+			int nHeld = 0;
+			for (int i = 0; i < pr.n; i++) {
+				train[i] = solution.inlier[i] && !out[i];
+				if (out[i]) nHeld++;
+			}
 			final Solution from = starts == null || starts[f] == null ? solution : new Solution(starts[f], solution.inlier,
 				solution.rhoBefore, solution.placementsEstimated, solution.meanDistance, solution.warnings);
-			final double[] theta = estimator.refit(train, from);
+			final double[] theta = e.refit(train, from);
 			if (starts != null) starts[f] = theta;
-			pr.evaluate(theta, ones, r, null, rho);
-			held[f] = new double[nHeld];
-			for (int i = 0, k = 0; i < pr.n; i++) if (out[i]) held[f][k++] = rho[i];
-		}
-		return held;
+			final double[] r = new double[4 * pr.n], rho = new double[pr.n];
+			pr.evaluate(theta, pr.unitWeights(), r, null, rho);
+			final double[] h = new double[nHeld];
+			for (int i = 0, k = 0; i < pr.n; i++) if (out[i]) h[k++] = rho[i];
+			return h;
+		};
+		final java.util.List<double[]> held = parallel == null ? null : parallel.mapChunks(folds(), folds(), fold);
+		final double[][] out = new double[folds()][];
+		for (int f = 0; f < out.length; f++) out[f] = held != null ? held.get(f) : fold.run(f, f + 1);
+		return out;
 	}
 
 	/**

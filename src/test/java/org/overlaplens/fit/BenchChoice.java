@@ -38,13 +38,26 @@ public final class BenchChoice {
 		final List<PointMatch> matches, final int threads)
 	{
 		o.threads = threads;
-		final long t0 = System.nanoTime();
+		for (final java.lang.management.MemoryPoolMXBean b : java.lang.management.ManagementFactory
+			.getMemoryPoolMXBeans())
+			b.resetPeakUsage();
+		final long t0 = System.nanoTime(), c0 = cpuNanos();
 		final LensFit fit = LensEstimator.estimate(matches, s.sizes, s.perturbedOffsets(3, 7), s.ids.get(0), o);
-		final double secs = (System.nanoTime() - t0) / 1e9;
+		final double secs = (System.nanoTime() - t0) / 1e9, cpu = (cpuNanos() - c0) / 1e9;
+		long peak = 0;
+		for (final java.lang.management.MemoryPoolMXBean b : java.lang.management.ManagementFactory
+			.getMemoryPoolMXBeans())
+			if (b.getType() == java.lang.management.MemoryType.HEAP) peak += b.getPeakUsage().getUsed();
 		final ModelChoiceRecord r = fit.modelChoice;
-		System.out.printf(Locale.ROOT, "%s: %.1f s, %s%s with %s tiles, after rms %.4f px, verdict %s%s%n", what, secs,
-			fit.model.type(), fit.model.type().equals("polynomial") ? " d=" + o.degree : "", fit.tileModel.label(),
+		System.out.printf(Locale.ROOT, "%s: %.1f s wall, %.1f s cpu, peak heap %d MB (pools' sum), %s%s with %s tiles, after rms %.4f px, verdict %s%s%n", what, secs,
+			cpu, peak >> 20, fit.model.type(), fit.model.type().equals("polynomial") ? " d=" + o.degree : "", fit.tileModel.label(),
 			fit.after.rms, Verdict.of(fit).decision.label, r == null ? "" : String.format(Locale.ROOT,
 				" (chosen: %s; choice on %d of %d matches)", r.last().chosen().label(), r.matchesUsed, r.matchesTotal));
+	}
+
+	/** CPU time of the whole process (all threads): comparable across runs on a shared machine, unlike wall time. */
+	static long cpuNanos() {
+		return ((com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory
+			.getOperatingSystemMXBean()).getProcessCpuTime();
 	}
 }

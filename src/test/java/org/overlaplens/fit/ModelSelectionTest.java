@@ -137,4 +137,21 @@ class ModelSelectionTest {
 			0.02, 41), autoOptions());
 		assertFalse(((Map<?, ?>) ResultJson.build(g, null).get("model_choice")).containsKey("tiles"));
 	}
+
+	@Test
+	void theChoiceIsTheSameBitsOnOneThreadAndOnSeveral() {
+		// the candidates and the folds are fitted side by side on the threads: nothing may depend on that
+		final SyntheticMatches s = SyntheticMatches.grid(W, 2, 2, 0.2);
+		final RadialDivisionModel truth = RadialDivisionModel.division(W, W, 1.5e-8, 400, 370);
+		final List<PointMatch> m = s.matches(truth, 400, 0.3, 0.02, 7);
+		final String[] json = new String[2];
+		for (int k = 0; k < 2; k++) {
+			final FitOptions o = autoOptions();
+			o.tileModelAuto = true;
+			o.threads = k == 0 ? 1 : 3;
+			json[k] = String.valueOf(ResultJson.build(auto(s, m, o), null));
+		}
+		assertTrue(json[0].contains("model_choice"), json[0]);
+		assertEquals(json[0], json[1]);
+	}
 }
