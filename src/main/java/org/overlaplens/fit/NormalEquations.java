@@ -198,7 +198,7 @@ final class NormalEquations {
 					segP[ns] = b2;
 					segL[ns++] = np;
 				}
-				for (int k = 0; k < 4; k++) denseRow(jac[k], r[k], ns, segC, segP, segL, jtj, jtr);
+				denseRows(jac, r, ns, segC, segP, segL, jtj, jtr);
 				continue;
 			}
 			for (int u = 0; u < nc; u++) {
@@ -224,24 +224,41 @@ final class NormalEquations {
 	}
 
 	/**
-	 * One Jacobian row (compact columns; residual rk) into the dense upper triangle of jtj and into jtr: segment s
-	 * is the compact columns [segC[s], segC[s] + segL[s]) at the problem's columns from segP[s], ascending.
+	 * A match's 4 Jacobian rows (compact columns; residuals r) into the dense upper triangle of jtj and into jtr:
+	 * segment s is the compact columns [segC[s], segC[s] + segL[s]) at the problem's columns from segP[s],
+	 * ascending. Each element gets the rows' products in row order, as four passes row by row would add them (the
+	 * same bits), but is loaded and stored once; a zero entry of a row adds nothing, as there.
 	 */
-	private static void denseRow(final double[] row, final double rk, final int ns, final int[] segC, final int[] segP,
-		final int[] segL, final double[][] jtj, final double[] jtr)
+	private static void denseRows(final double[][] jac, final double[] r, final int ns, final int[] segC,
+		final int[] segP, final int[] segL, final double[][] jtj, final double[] jtr)
 	{
+		final double[] j0 = jac[0], j1 = jac[1], j2 = jac[2], j3 = jac[3];
 		for (int su = 0; su < ns; su++) {
 			final int cu0 = segC[su], pu0 = segP[su], lu = segL[su];
 			for (int uu = 0; uu < lu; uu++) {
-				final double ja = row[cu0 + uu];
-				if (ja == 0) continue;
-				final int pu = pu0 + uu;
-				jtr[pu] += ja * rk;
+				final int cu = cu0 + uu, pu = pu0 + uu;
+				final double a0 = j0[cu], a1 = j1[cu], a2 = j2[cu], a3 = j3[cu];
 				final double[] out = jtj[pu];
-				for (int vv = uu; vv < lu; vv++) out[pu0 + vv] += ja * row[cu0 + vv];
-				for (int sv = su + 1; sv < ns; sv++) {
-					final int cv0 = segC[sv], pv0 = segP[sv], lv = segL[sv];
-					for (int vv = 0; vv < lv; vv++) out[pv0 + vv] += ja * row[cv0 + vv];
+				if (a0 != 0 && a1 != 0 && a2 != 0 && a3 != 0) {
+					jtr[pu] = jtr[pu] + a0 * r[0] + a1 * r[1] + a2 * r[2] + a3 * r[3];
+					for (int sv = su; sv < ns; sv++) {
+						final int cv0 = segC[sv] - segP[sv], from = sv == su ? pu : segP[sv], to = segP[sv] + segL[sv];
+						for (int v = from; v < to; v++) {
+							final int c = cv0 + v;
+							out[v] = out[v] + a0 * j0[c] + a1 * j1[c] + a2 * j2[c] + a3 * j3[c];
+						}
+					}
+					continue;
+				}
+				for (int k = 0; k < 4; k++) {
+					final double[] row = jac[k];
+					final double ja = row[cu];
+					if (ja == 0) continue;
+					jtr[pu] += ja * r[k];
+					for (int sv = su; sv < ns; sv++) {
+						final int cv0 = segC[sv] - segP[sv], from = sv == su ? pu : segP[sv], to = segP[sv] + segL[sv];
+						for (int v = from; v < to; v++) out[v] += ja * row[cv0 + v];
+					}
 				}
 			}
 		}

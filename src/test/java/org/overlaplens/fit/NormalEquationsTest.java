@@ -132,4 +132,42 @@ class NormalEquationsTest {
 		assertTrue(cost > 0);
 		assertEquals(0, new NormalEquations(pr, weight, null).at(theta, (double[][]) null, null), 0);
 	}
+
+	/**
+	 * The dense J^T J and J^T r are, bit for bit, the row-by-row sums in match order (one chunk): the fused update
+	 * of a match's 4 rows must not change the order of the additions (the golden outputs depend on it).
+	 */
+	@Test
+	void theDenseNormalEquationsAreTheRowOrderSumsBitForBit() {
+		final SyntheticMatches s = SyntheticMatches.report(1024);
+		final RadialDivisionModel truth = RadialDivisionModel.division(1024, 1024, 6e-9, 530, 500);
+		final List<PointMatch> m = s.matches(truth, 200, 0.3, 0.1, 9);
+		for (final TilePlacement kind : TilePlacement.values()) {
+			final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(2, 1), "T1");
+			final org.overlaplens.model.LensModel t = org.overlaplens.model.PolynomialModel.identity(1024, 1024, 3);
+			final ReprojectionProblem pr = new ReprojectionProblem(d, t, kind);
+			final double[] weight = new double[pr.n];
+			for (int i = 0; i < pr.n; i++) weight[i] = i % 7 == 0 ? 0 : 0.5 + (i % 3);
+			final NormalEquations eq = new NormalEquations(pr, weight, null);
+			final double[] theta = pr.pack(t, d.initialPlacements(kind));
+			for (int j = 0; j < t.parameterCount(); j++) theta[j] = 1e-3 * Math.sin(j + 1);
+			final int rows = 4 * pr.n, p = theta.length;
+			final double[] r = new double[rows];
+			final double[][] jac = new double[rows][p];
+			pr.evaluate(theta, weight, r, jac, null);
+			final double[][] jtj = new double[p][p];
+			final double[] jtr = new double[p];
+			eq.at(theta, jtj, jtr);
+			for (int a = 0; a < p; a++) {
+				double g = 0;
+				for (int i = 0; i < rows; i++) if (weight[i / 4] != 0) g += jac[i][a] * r[i];
+				assertEquals(g, jtr[a], 0, kind + " J'r " + a);
+				for (int b = a; b < p; b++) {
+					double v = 0;
+					for (int i = 0; i < rows; i++) if (weight[i / 4] != 0) v += jac[i][a] * jac[i][b];
+					assertEquals(v, jtj[a][b], 0, kind + " J'J " + a + "," + b);
+				}
+			}
+		}
+	}
 }
