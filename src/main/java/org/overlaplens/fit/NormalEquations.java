@@ -205,14 +205,24 @@ final class NormalEquations {
 				env[u] = pos[cols[u]];
 				rowBase[u] = sparse.a.rowBase(env[u]);
 			}
-			for (int k = 0; k < 4; k++) {
-				final double[] row = jac[k];
-				final double rk = r[k];
-				for (int u = 0; u < nc; u++) {
-					final double ja = row[compact[u]];
+			// as denseRows: the 4 rows' products into each element in row order (the same bits as row by row)
+			final double[] j0 = jac[0], j1 = jac[1], j2 = jac[2], j3 = jac[3];
+			for (int u = 0; u < nc; u++) {
+				final int cu = compact[u], eu = env[u], bu = rowBase[u];
+				final double a0 = j0[cu], a1 = j1[cu], a2 = j2[cu], a3 = j3[cu];
+				if (a0 != 0 && a1 != 0 && a2 != 0 && a3 != 0) {
+					jtr[cols[u]] = jtr[cols[u]] + a0 * r[0] + a1 * r[1] + a2 * r[2] + a3 * r[3];
+					for (int v = u; v < nc; v++) {
+						final int ev = env[v], c = compact[v], at = eu >= ev ? bu + ev : rowBase[v] + eu;
+						sv[at] = sv[at] + a0 * j0[c] + a1 * j1[c] + a2 * j2[c] + a3 * j3[c];
+					}
+					continue;
+				}
+				for (int k = 0; k < 4; k++) {
+					final double[] row = jac[k];
+					final double ja = row[cu];
 					if (ja == 0) continue;
-					jtr[cols[u]] += ja * rk;
-					final int eu = env[u], bu = rowBase[u];
+					jtr[cols[u]] += ja * r[k];
 					for (int v = u; v < nc; v++) {
 						final int ev = env[v];
 						sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];

@@ -170,4 +170,38 @@ class NormalEquationsTest {
 			}
 		}
 	}
+
+	/** The same for the tile graph's sparse layout (forced on a small montage): the row-order sums, bit for bit. */
+	@Test
+	void theSparseNormalEquationsAreTheRowOrderSumsBitForBit() {
+		final SyntheticMatches s = SyntheticMatches.grid(512, 3, 3, 0.2);
+		final RadialDivisionModel truth = RadialDivisionModel.division(512, 512, 2e-8, 260, 250);
+		final List<PointMatch> m = s.matches(truth, 300, 0.3, 0.05, 4);
+		final IndexedMatches d = IndexedMatches.of(m, s.sizes, s.perturbedOffsets(2, 1), s.ids.get(0));
+		final org.overlaplens.model.LensModel t = org.overlaplens.model.PolynomialModel.identity(512, 512, 3);
+		final ReprojectionProblem pr = new ReprojectionProblem(d, t, TilePlacement.AFFINE).withDenseLimit(0);
+		final double[] weight = new double[pr.n];
+		for (int i = 0; i < pr.n; i++) weight[i] = i % 7 == 0 ? 0 : 0.5 + (i % 3);
+		final NormalEquations eq = new NormalEquations(pr, weight, null);
+		final double[] theta = pr.pack(t, d.initialPlacements(TilePlacement.AFFINE));
+		for (int j = 0; j < t.parameterCount(); j++) theta[j] = 1e-3 * Math.cos(j + 1);
+		final int rows = 4 * pr.n, p = theta.length;
+		final double[] r = new double[rows];
+		final double[][] jac = new double[rows][p];
+		pr.evaluate(theta, weight, r, jac, null);
+		final TileGraphNormal n = (TileGraphNormal) eq.matrix();
+		final double[] jtr = new double[p];
+		eq.at(theta, n, jtr);
+		final int[] pos = n.layout.pos;
+		for (int a = 0; a < p; a++) {
+			double g = 0;
+			for (int i = 0; i < rows; i++) if (weight[i / 4] != 0) g += jac[i][a] * r[i];
+			assertEquals(g, jtr[a], 0, "J'r " + a);
+			for (int b = a; b < p; b++) {
+				double v = 0;
+				for (int i = 0; i < rows; i++) if (weight[i / 4] != 0) v += jac[i][a] * jac[i][b];
+				assertEquals(v, n.a.get(pos[a], pos[b]), 0, "J'J " + a + "," + b);
+			}
+		}
+	}
 }
