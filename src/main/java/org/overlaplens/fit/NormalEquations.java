@@ -154,6 +154,7 @@ final class NormalEquations {
 			for (final double[] row : jtj) java.util.Arrays.fill(row, 0);
 			java.util.Arrays.fill(jtr, 0);
 		}
+		final int[] segC = new int[3], segP = new int[3], segL = new int[3];
 		final int[] pos = sparse == null ? null : sparse.layout.pos;
 		final double[] sv = sparse == null ? null : sparse.a.values;
 		double cost = 0;
@@ -179,31 +180,97 @@ final class NormalEquations {
 				compact[nc] = c2 + j;
 				cols[nc++] = b2 + j;
 			}
-			if (sparse != null) for (int u = 0; u < nc; u++) {
+			if (jtj != null) {
+				// dense: the non-zero columns are up to 3 contiguous segments (model, the lower tile, the higher),
+				// so the inner loops run over contiguous ranges (which the JIT vectorises); each element of J^T J
+				// gets the same products in the same order as column by column, so the same bits
+				int ns = 0;
+				segC[ns] = 0;
+				segP[ns] = 0;
+				segL[ns++] = nm;
+				if (b1 >= 0) {
+					segC[ns] = c1;
+					segP[ns] = b1;
+					segL[ns++] = np;
+				}
+				if (b2 >= 0 && b2 != b1) {
+					segC[ns] = c2;
+					segP[ns] = b2;
+					segL[ns++] = np;
+				}
+				denseRows(jac, r, ns, segC, segP, segL, jtj, jtr);
+				continue;
+			}
+			for (int u = 0; u < nc; u++) {
 				env[u] = pos[cols[u]];
 				rowBase[u] = sparse.a.rowBase(env[u]);
 			}
-			for (int k = 0; k < 4; k++) {
-				final double[] row = jac[k];
-				final double rk = r[k];
-				for (int u = 0; u < nc; u++) {
-					final double ja = row[compact[u]];
-					if (ja == 0) continue;
-					jtr[cols[u]] += ja * rk;
-					if (jtj != null) {
-						final double[] out = jtj[cols[u]];
-						for (int v = u; v < nc; v++) out[cols[v]] += ja * row[compact[v]];
+			// as denseRows: the 4 rows' products into each element in row order (the same bits as row by row)
+			final double[] j0 = jac[0], j1 = jac[1], j2 = jac[2], j3 = jac[3];
+			for (int u = 0; u < nc; u++) {
+				final int cu = compact[u], eu = env[u], bu = rowBase[u];
+				final double a0 = j0[cu], a1 = j1[cu], a2 = j2[cu], a3 = j3[cu];
+				if (a0 != 0 && a1 != 0 && a2 != 0 && a3 != 0) {
+					jtr[cols[u]] = jtr[cols[u]] + a0 * r[0] + a1 * r[1] + a2 * r[2] + a3 * r[3];
+					for (int v = u; v < nc; v++) {
+						final int ev = env[v], c = compact[v], at = eu >= ev ? bu + ev : rowBase[v] + eu;
+						sv[at] = sv[at] + a0 * j0[c] + a1 * j1[c] + a2 * j2[c] + a3 * j3[c];
 					}
-					else {
-						final int eu = env[u], bu = rowBase[u];
-						for (int v = u; v < nc; v++) {
-							final int ev = env[v];
-							sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];
-						}
+					continue;
+				}
+				for (int k = 0; k < 4; k++) {
+					final double[] row = jac[k];
+					final double ja = row[cu];
+					if (ja == 0) continue;
+					jtr[cols[u]] += ja * r[k];
+					for (int v = u; v < nc; v++) {
+						final int ev = env[v];
+						sv[eu >= ev ? bu + ev : rowBase[v] + eu] += ja * row[compact[v]];
 					}
 				}
 			}
 		}
 		return cost;
+	}
+
+	/**
+	 * A match's 4 Jacobian rows (compact columns; residuals r) into the dense upper triangle of jtj and into jtr:
+	 * segment s is the compact columns [segC[s], segC[s] + segL[s]) at the problem's columns from segP[s],
+	 * ascending. Each element gets the rows' products in row order, as four passes row by row would add them (the
+	 * same bits), but is loaded and stored once; a zero entry of a row adds nothing, as there.
+	 */
+	private static void denseRows(final double[][] jac, final double[] r, final int ns, final int[] segC,
+		final int[] segP, final int[] segL, final double[][] jtj, final double[] jtr)
+	{
+		final double[] j0 = jac[0], j1 = jac[1], j2 = jac[2], j3 = jac[3];
+		for (int su = 0; su < ns; su++) {
+			final int cu0 = segC[su], pu0 = segP[su], lu = segL[su];
+			for (int uu = 0; uu < lu; uu++) {
+				final int cu = cu0 + uu, pu = pu0 + uu;
+				final double a0 = j0[cu], a1 = j1[cu], a2 = j2[cu], a3 = j3[cu];
+				final double[] out = jtj[pu];
+				if (a0 != 0 && a1 != 0 && a2 != 0 && a3 != 0) {
+					jtr[pu] = jtr[pu] + a0 * r[0] + a1 * r[1] + a2 * r[2] + a3 * r[3];
+					for (int sv = su; sv < ns; sv++) {
+						final int cv0 = segC[sv] - segP[sv], from = sv == su ? pu : segP[sv], to = segP[sv] + segL[sv];
+						for (int v = from; v < to; v++) {
+							final int c = cv0 + v;
+							out[v] = out[v] + a0 * j0[c] + a1 * j1[c] + a2 * j2[c] + a3 * j3[c];
+						}
+					}
+					continue;
+				}
+				for (int k = 0; k < 4; k++) {
+					final double[] row = jac[k];
+					final double ja = row[cu];
+					if (ja == 0) continue;
+					jtr[pu] += ja * r[k];
+					for (int sv = su; sv < ns; sv++) {
+						final int cv0 = segC[sv] - segP[sv], from = sv == su ? pu : segP[sv], to = segP[sv] + segL[sv];
+						for (int v = from; v < to; v++) out[v] += ja * row[cv0 + v];
+					}
+				}
+			}
+		}
 	}
 }
