@@ -12,6 +12,10 @@
 #   scripts/bench-peers.sh [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]
 #   TRAKEM2=false  our rows only (e.g. ours against ours --features mpicbg without the slow TrakEM2 runs)
 #   MAX_OCTAVE=N  TrakEM2's SIFT size limit (default: its own, printed in the note: 1600 px in ../shared's build)
+#   CONFIGS='|dimension=3|lambda=0.1'  TrakEM2 runs per montage, '|'-separated, each the driver's KEY=VALUE
+#                 overrides of its dialog's defaults (empty: the defaults; see scripts/peers/TrakEM2LensCorrection.java)
+#   OURS=all|auto|none  which of our rows (default all)
+#   TEXTURE=DIR   synth --texture DIR for every montage (real EM texture, e.g. ../shared/data/isbi2012-sstem)
 # Skips when ../shared/trakem2 is absent. Defaults (7 montages, 1280x1080) took 25 min on 2 cores at load 15-20 (the TrakEM2 runs most of it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,5 +37,8 @@ mvn -B -o -q dependency:build-classpath -Dmdep.includeScope=test -Dmdep.outputFi
 CP="target/classes:target/test-classes:$(cat target/bench-classpath.txt):$JARS/mpicbg.jar"
 OPT=(-Dpeers.trakem2="${TRAKEM2:-true}")
 if [ -n "${MAX_OCTAVE:-}" ]; then OPT+=(-Dpeers.maxOctaveSize="$MAX_OCTAVE"); fi
+if [ -n "${CONFIGS:-}" ]; then OPT+=(-Dpeers.trakem2.configs="$CONFIGS"); fi
+if [ -n "${OURS:-}" ]; then OPT+=(-Dpeers.ours="$OURS"); fi
+if [ -n "${TEXTURE:-}" ]; then OPT+=(-Dbench.texture="$TEXTURE"); fi
 exec java -Xmx3g -Djava.awt.headless=true -Dpeers.classpath="$PEERCP" -Dpeers.java="$(command -v java)" \
 	-Dpeers.source=scripts/peers/TrakEM2LensCorrection.java "${OPT[@]}" -cp "$CP" org.overlaplens.testmontage.BenchPeers "$@"

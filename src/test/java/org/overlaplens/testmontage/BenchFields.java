@@ -40,6 +40,10 @@ import org.overlaplens.util.Json;
  */
 public final class BenchFields {
 
+	/** synth --texture for the montages when the property bench.texture names a folder of EM images (real texture). */
+	static final Path TEXTURE = System.getProperty("bench.texture") == null ? null : Paths.get(System.getProperty(
+		"bench.texture"));
+
 	static final Path CALIBRATIONS = Paths.get("..", "shared", "data", "render-lens-calibrations", "calibrations.json");
 
 	/** The geometries of issue 15: the report's 2x2 (Table 1, about 10% overlap), 3x3 with 20% and 50%. */
@@ -228,6 +232,7 @@ public final class BenchFields {
 		s.offsetError = 4;
 		s.seed = seed;
 		s.threads = 1;
+		s.texture = TEXTURE;
 		final SynthPipeline.Result r = SynthPipeline.run(s);
 		final MontageTruth truth = TruthFile.read(r.truthFile);
 		return new Montage(r.project, SynthPipeline.trueField(truth, r.truthFile));

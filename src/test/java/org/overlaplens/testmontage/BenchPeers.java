@@ -33,7 +33,12 @@ import org.overlaplens.trakem2.NonLinearTransform;
  * Args: [cases=radial,3x3-20,2x2-10,3x3-50] [calibrations=2] [tile=1280x1080]. System properties:
  * peers.classpath (the child's class path, required), peers.source (the driver's source), peers.java (the java launcher),
  * peers.trakem2=false (our rows only), peers.maxOctaveSize (TrakEM2's SIFT size limit; default: its own, 1600 px
- * in ../shared's build).
+ * in ../shared's build), peers.trakem2.configs (TrakEM2 runs per montage, separated by '|', each a space-separated
+ * list of the driver's KEY=VALUE overrides, e.g. "|dimension=3|lambda=0.1"; empty: its dialog's defaults),
+ * peers.ours=all|auto|none (which of our rows), bench.texture (synth --texture: real EM texture).
+ * Besides the whole tile, each correction is also judged inside the overlap frame only (the tile's border band as
+ * wide as the overlap, where matches are: modulo an affine fitted there), and TrakEM2's own overlap residual
+ * (the mean match distance its log reports, before and after its correction) is noted.
  */
 public final class BenchPeers {
 
@@ -43,6 +48,9 @@ public final class BenchPeers {
 	static final class Score {
 		final String who;
 		final FieldError error;
+		double[] frame;
+		/** The correction judged (null for none and failures). */
+		PointMap map;
 		final double wall, cpu;
 		final String note;
 
@@ -88,21 +96,32 @@ public final class BenchPeers {
 					final String label = radial ? "-" : Integer.toString(calibrations.get(i).index);
 					final List<Score> scores = new ArrayList<>();
 					scores.add(new Score("none", FieldError.of(BenchFields.identity(), m.field, width, height), 0, 0, ""));
-					scores.add(ours(m, dir.resolve("ours"), width, height, "ours (default model)"));
-					scores.add(ours(m, dir.resolve("auto"), width, height, "ours --model auto", "--model", "auto"));
-					if (org.overlaplens.sift.MpicbgSift.available()) {
+					scores.get(0).frame = frame(BenchFields.identity(), m.field, width, height, radial ? 0.1 : BenchFields
+						.Geometry.of(name).overlap == null ? 0.1 : BenchFields.Geometry.of(name).overlap);
+					final String ourRows = System.getProperty("peers.ours", "all");
+					if (ourRows.equals("all")) scores.add(ours(m, dir.resolve("ours"), width, height,
+						"ours (default model)"));
+					if (!ourRows.equals("none")) scores.add(ours(m, dir.resolve("auto"), width, height,
+						"ours --model auto", "--model", "auto"));
+					if (ourRows.equals("all") && org.overlaplens.sift.MpicbgSift.available()) {
 						scores.add(ours(m, dir.resolve("mpicbg"), width, height, "ours --features mpicbg", "--features",
 							"mpicbg"));
 						scores.add(ours(m, dir.resolve("auto-mpicbg"), width, height, "ours --model auto --features mpicbg",
 							"--model", "auto", "--features", "mpicbg"));
 					}
-					if (!"false".equals(System.getProperty("peers.trakem2"))) scores.add(trakem2(m, cp, width, height));
+					if (!"false".equals(System.getProperty("peers.trakem2")))
+						for (final String config : System.getProperty("peers.trakem2.configs", "").split("\\|", -1))
+							scores.add(trakem2(m, cp, width, height, config.trim()));
+					final double band = radial ? 0.1 : BenchFields.Geometry.of(name).overlap == null ? 0.1 : BenchFields
+						.Geometry.of(name).overlap;
 					for (final Score s : scores) {
+						if (s.frame == null && s.map != null) s.frame = frame(s.map, m.field, width, height, band);
 						System.out.printf(Locale.ROOT, "%s,%s,%s,%s,%s,%.1f,%.1f,\"%s\"%n", name, label, s.who, s.error == null ?
 							"" : String.format(Locale.ROOT, "%.3f", s.error.rms), s.error == null ? "" : String.format(Locale.ROOT,
 								"%.3f", s.error.max), s.wall, s.cpu, s.note.replace('"', '\''));
 						rows.add(new String[] { name, label, s.who, s.error == null ? "failed" : String.format(Locale.ROOT,
-							"%.3f / %.3f", s.error.rms, s.error.max), s.who.equals("none") ? "-" : String.format(Locale.ROOT,
+							"%.3f / %.3f", s.error.rms, s.error.max), s.frame == null ? "-" : String.format(Locale.ROOT,
+								"%.3f / %.3f", s.frame[0], s.frame[1]), s.who.equals("none") ? "-" : String.format(Locale.ROOT,
 								"%.1f / %.1f", s.wall, s.cpu) });
 					}
 					System.out.flush();
@@ -110,8 +129,9 @@ public final class BenchPeers {
 				}
 			}
 			System.out.println();
-			System.out.println("| montage | calibration | correction | whole-tile error rms / max px | wall / CPU s |");
-			System.out.println("|---|---|---|---|---|");
+			System.out.println("| montage | calibration | correction | whole-tile error rms / max px | in the overlap " +
+				"frame rms / max px | wall / CPU s |");
+			System.out.println("|---|---|---|---|---|---|");
 			for (final String[] r : rows) System.out.println("| " + String.join(" | ", r) + " |");
 			System.out.println("# load at the end " + load());
 		}
@@ -129,6 +149,7 @@ public final class BenchPeers {
 		s.offsetError = 4;
 		s.seed = 1;
 		s.threads = 1;
+		s.texture = BenchFields.TEXTURE;
 		final SynthPipeline.Result r = SynthPipeline.run(s);
 		return new BenchFields.Montage(r.project, SynthPipeline.trueField(TruthFile.read(r.truthFile), r.truthFile));
 	}
@@ -147,21 +168,64 @@ public final class BenchPeers {
 		final Map<?, ?> model = (Map<?, ?>) result.get("model");
 		final String note = model.get("type") + (model.get("degree") instanceof Number ? " d=" + ((Number) model.get(
 			"degree")).intValue() : "") + ", verdict " + ((Map<?, ?>) result.get("verdict")).get("decision");
-		return new Score(who, FieldError.of(written, m.field, width, height), wall, cpu, note);
+		final Score score = new Score(who, FieldError.of(written, m.field, width, height), wall, cpu, note);
+		score.map = written;
+		return score;
+	}
+
+	/**
+	 * The error inside the overlap frame only: grid points (41 x 41) within band x width or band x height of the
+	 * tile's border (where any tile of a grid montage has its overlaps, so where the matches lie), modulo the
+	 * least-squares affine fitted on those points; {rms, max} px.
+	 */
+	static double[] frame(final PointMap correction, final PointMap truth, final int width, final int height,
+		final double band)
+	{
+		final List<double[]> p = new ArrayList<>(), d = new ArrayList<>();
+		final double[] a = new double[2], b = new double[2];
+		for (final double[] q : FieldError.grid(width, height, FieldError.GRID)) {
+			final double bx = band * (width - 1), by = band * (height - 1);
+			if (q[0] > bx && q[0] < width - 1 - bx && q[1] > by && q[1] < height - 1 - by) continue;
+			correction.apply(q[0], q[1], a);
+			truth.apply(q[0], q[1], b);
+			p.add(q);
+			d.add(new double[] { a[0] - b[0], a[1] - b[1] });
+		}
+		final double[][] pts = p.toArray(new double[0][]), v = d.toArray(new double[0][]);
+		final double[][] affine = FieldError.affineFit(pts, v);
+		double s = 0, max = 0;
+		for (int i = 0; i < pts.length; i++) {
+			final double r = Math.hypot(v[i][0] - FieldError.evaluate(affine[0], pts[i]), v[i][1] - FieldError.evaluate(
+				affine[1], pts[i]));
+			s += r * r;
+			max = Math.max(max, r);
+		}
+		return new double[] { Math.sqrt(s / pts.length), max };
 	}
 
 	/** TrakEM2's lens correction in a child JVM; its NonLinearTransform read back by ours (checked at 9 points). */
-	static Score trakem2(final BenchFields.Montage m, final String cp, final int width, final int height)
-		throws IOException, InterruptedException
+	static Score trakem2(final BenchFields.Montage m, final String cp, final int width, final int height,
+		final String config) throws IOException, InterruptedException
 	{
+		final String who = "TrakEM2 DistortionCorrectionTask" + (config.isEmpty() ? "" : " " + config);
+		// a fresh copy of the montage for every run: TrakEM2 writes its mipmaps and state into the project's folder,
+		// and a second run on the same folder fails to open it
+		final Path source = m.project.getParent(), copy = Files.createTempDirectory(source.getParent(), "trakem2-");
+		try (java.util.stream.Stream<Path> files = Files.list(source)) {
+			for (final Path f : (Iterable<Path>) files::iterator) if (Files.isRegularFile(f)) Files.copy(f, copy.resolve(
+				f.getFileName()));
+		}
+		final Path project = copy.resolve(m.project.getFileName());
 		final List<String> cmd = new ArrayList<>(Arrays.asList(System.getProperty("peers.java", "java"), "-Xmx3g",
 			"-Djava.awt.headless=true", "--add-opens", "java.desktop/javax.swing=ALL-UNNAMED", "--add-opens",
 			"java.base/java.io=ALL-UNNAMED", "--add-opens", "java.base/java.lang=ALL-UNNAMED", "--add-opens",
 			"java.base/java.util=ALL-UNNAMED", "--add-opens", "java.desktop/java.awt=ALL-UNNAMED", "-cp", cp, System
-				.getProperty("peers.source", "scripts/peers/TrakEM2LensCorrection.java"), m.project.toString(), "1"));
-		if (System.getProperty("peers.maxOctaveSize") != null) cmd.add(System.getProperty("peers.maxOctaveSize"));
+				.getProperty("peers.source", "scripts/peers/TrakEM2LensCorrection.java"), project.toString(), "threads=1"));
+		if (System.getProperty("peers.maxOctaveSize") != null) cmd.add("maxOctaveSize=" + System.getProperty(
+			"peers.maxOctaveSize"));
+		if (!config.isEmpty()) cmd.addAll(Arrays.asList(config.split("[\\s,]+")));
 		final Process p = new ProcessBuilder(cmd).redirectErrorStream(true).start();
-		String data = null, params = "";
+		String data = null, params = "", epsilon = "", render = "";
 		double seconds = Double.NaN, cpu = Double.NaN;
 		final List<double[]> points = new ArrayList<>();
 		final StringBuilder tail = new StringBuilder();
@@ -170,6 +234,8 @@ public final class BenchPeers {
 				if (line.startsWith("PEER data ")) data = line.substring(10).trim();
 				else if (line.startsWith("PEER params ")) params = line.substring(12);
 				else if (line.startsWith("PEER seconds ")) seconds = Double.parseDouble(line.substring(13).trim());
+				else if (line.startsWith("PEER epsilon ")) epsilon = line.substring(13).trim();
+				else if (line.startsWith("PEER render ")) render = line.substring(12).trim();
 				else if (line.startsWith("PEER cpu ")) cpu = Double.parseDouble(line.substring(9).trim());
 				else if (line.startsWith("PEER point ")) points.add(Arrays.stream(line.substring(11).trim().split(" "))
 					.mapToDouble(Double::parseDouble).toArray());
@@ -179,8 +245,7 @@ public final class BenchPeers {
 			}
 		}
 		final int rc = p.waitFor();
-		if (rc != 0 || data == null) return new Score("TrakEM2 DistortionCorrectionTask", null, seconds, cpu, "rc " + rc +
-			": " + tail);
+		if (rc != 0 || data == null) return new Score(who, null, seconds, cpu, "rc " + rc + ": " + tail);
 		final NonLinearTransform theirs = NonLinearTransform.parse(data);
 		double reading = 0;
 		final double[] o = new double[2];
@@ -190,8 +255,13 @@ public final class BenchPeers {
 		}
 		if (points.isEmpty() || reading > 1e-3) throw new IllegalStateException("our reading of TrakEM2's " +
 			"NonLinearTransform differs from TrakEM2's mapping by " + reading + " px");
-		return new Score("TrakEM2 DistortionCorrectionTask", FieldError.of(theirs, m.field, width, height), seconds, cpu,
-			String.format(Locale.ROOT, "its mapping read back within %.1e px; %s", reading, params));
+		final String[] e = epsilon.split(" ");
+		final Score score = new Score(who, FieldError.of(theirs, m.field, width, height), seconds, cpu, String.format(
+			Locale.ROOT, "its mapping read back within %.1e px; its render transform = it then the patch affine within " +
+				"%s px; its overlap residual (mean match distance) %s px before, %s px after %s iterations; %s", reading,
+			render, e[0], e.length > 1 ? e[1] : "?", e.length > 2 ? e[2] : "?", params));
+		score.map = theirs;
+		return score;
 	}
 
 	private static long cpuNanos() {
