@@ -14,6 +14,7 @@
 #   MAX_OCTAVE=N  TrakEM2's SIFT size limit (default: its own, printed in the note: 1600 px in ../shared's build)
 #   CONFIGS='|dimension=3|lambda=0.1'  TrakEM2 runs per montage, '|'-separated, each the driver's KEY=VALUE
 #                 overrides of its dialog's defaults (empty: the defaults; see scripts/peers/TrakEM2LensCorrection.java)
+#                 '|multipleHypotheses=false dimension=3' adds the best setting found (docs/benchmarks-peers.md)
 #   OURS=all|auto|none  which of our rows (default all)
 #   TEXTURE=DIR   synth --texture DIR for every montage (real EM texture, e.g. ../shared/data/isbi2012-sstem)
 # Skips when ../shared/trakem2 is absent. Defaults (7 montages, 1280x1080) took 25 min on 2 cores at load 15-20 (the TrakEM2 runs most of it).
