@@ -20,7 +20,7 @@ started = getTime();
 run("Estimate Lens Distortion...", "project=[" + project + "] out=[" + out + "]" +
 	" tiles=[] layer=[] model=auto threads=0 offsettolerance=50 tilemodel=auto upsample=false" +
 	" contrastthreshold=0.04 features=overlaplens norm=200 window=10 degree=5 objective=reprojection regularizer=none lambda=1" +
-	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1");
+	" analysiswindow=59 sweepdx=[] sweepdy=[] folds=5 seed=1 prior=[]");
 // File.lastModified is in ms, getTime too; a second of slack for file systems with coarse times
 if (!File.exists(out + "result.json") || File.lastModified(out + "result.json") < started - 1000) {
 	why = "see the Log window";

@@ -29,7 +29,8 @@ corrected=$out/corrected.xml
 # the command line's defaults (EstimateLensDistortionCommandTest checks this list against EstimateOptions)
 declare -A p=([tiles]="" [layer]="" [model]=auto [threads]=0 [offsetTolerance]=50 [tileModel]=auto
 	[upsample]=false [contrastThreshold]=0.04 [features]=overlaplens [norm]=200 [window]=10 [degree]=5 [objective]=reprojection
-	[regularizer]=none [lambda]=1 [analysisWindow]=59 [sweepDx]="" [sweepDy]="" [folds]=5 [seed]=1)
+	[regularizer]=none [lambda]=1 [analysisWindow]=59 [sweepDx]="" [sweepDy]="" [folds]=5 [seed]=1
+	[prior]="")
 for kv in "$@"; do
 	name=${kv%%=*}
 	[[ $kv == *=* && -v "p[$name]" ]] || { echo "headless.sh: unknown estimate parameter '$kv' (one of: ${!p[*]})" >&2; exit 64; }

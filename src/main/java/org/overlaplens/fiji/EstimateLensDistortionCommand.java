@@ -226,7 +226,7 @@ public class EstimateLensDistortionCommand extends OverlapLensCommand {
 			" contrastthreshold=" + NumberText.integerOrShortest(contrastThreshold) + " features=" + features + " norm=" + NumberText.integerOrShortest(norm) + " window=" + NumberText.integerOrShortest(window) +
 			" degree=" + degree + " objective=" + objective + " regularizer=" + regularizer + " lambda=" + NumberText.integerOrShortest(lambda) +
 			" analysiswindow=" + NumberText.integerOrShortest(analysisWindow) + " sweepdx=[" + nz(sweepDx) + "] sweepdy=[" + nz(sweepDy) +
-			"] folds=" + folds + " seed=" + seed + (DefaultOutput.unset(prior) ? "" : " prior=[" + absolute(prior) + "]") +
+			"] folds=" + folds + " seed=" + seed + " prior=[" + (DefaultOutput.unset(prior) ? "" : absolute(prior)) + "]" +
 			"\");";
 	}
 

@@ -321,6 +321,9 @@ class EstimateLensDistortionCommandTest {
 				continue;
 			defaults.put(n, String.valueOf(module.getInput(n)));
 		}
+		// an unset file, given as empty: were it left out, SciJava's file preprocessor would ask for that one
+		// last file in a dialog, and headless cancel the run without a word
+		defaults.put("prior", "");
 		final String sh = new String(Files.readAllBytes(Path.of("scripts", "headless.sh")), StandardCharsets.UTF_8);
 		final java.util.regex.Matcher block = java.util.regex.Pattern.compile("declare -A p=\\(([^)]*)\\)").matcher(sh);
 		assertTrue(block.find(), "headless.sh declares its parameters");

@@ -40,6 +40,12 @@ class EstimateOptionsTest {
 			else if (t == java.nio.file.Path.class) v = Paths.get("p-" + f.getName());
 			else if (t == SweepRange.class) v = new SweepRange(-1, 1, 0.5);
 			else if (t == java.util.List.class) v = Arrays.asList("a", "b");
+			// immutable (final fields only): copies may share it
+			else if (t == org.overlaplens.model.LensPrior.class) v = new org.overlaplens.model.LensPrior("prior.json",
+				"render", (x, y, out) -> {
+					out[0] = x;
+					out[1] = y;
+				}, 2560, 2160, 5);
 			else if (t == FitOptions.class || t == SiftParameters.class) {
 				setEveryField(old);
 				continue;
