@@ -143,7 +143,7 @@
 			<version>${jazzer.version}</version>
 			<scope>test</scope>
 		</dependency>
-		<!-- ImageJMacroTest's child JVM: the Maven Central part of ImageJ2's legacy layer (../shared/imagej-legacy's
+		<!-- ImageJMacroTest's child JVM: the Maven Central part of ImageJ2's legacy layer (the shared ImageJ2 legacy folder's
 		     README lists it); the layer's own jars are not on Central and never on any classpath of this build.
 		     imglib2 also serves the real TrakEM2 tests (trakem2real) below. -->
 		<dependency>
@@ -176,7 +176,7 @@
 			<version>${boofcv.version}</version>
 			<scope>test</scope>
 		</dependency>
-		<!-- Real TrakEM2 in a child JVM (trakem2real): the rest of the classpath of ../shared/trakem2/jars, from Maven
+		<!-- Real TrakEM2 in a child JVM (trakem2real): the rest of the classpath of the shared TrakEM2 jars, from Maven
 		     Central, as its README lists it. Never on the plugin's compile classpath; RealTrakEM2 picks them out of
 		     the test classpath for the child JVM. -->
 		<dependency>

@@ -57,18 +57,7 @@ final class NormalEquations {
 		final double[][] q = problem.placements(theta);
 		sparse.a.setZero();
 		java.util.Arrays.fill(jtr, 0);
-		double cost = accumulate(model, q, 0, problem.n, null, sparse, jtr);
-		final double[][] pen = problem.penalty;
-		if (pen == null) return cost;
-		double e = 0;
-		for (int a = 0; a < pen.length; a++) {
-			double g = 0;
-			for (int b = 0; b < pen.length; b++) g += pen[a][b] * theta[b];
-			e += theta[a] * g;
-			jtr[a] += g;
-			for (int b = a; b < pen.length; b++) sparse.add(a, b, pen[a][b]);
-		}
-		return cost + e;
+		return penalise(theta, accumulate(model, q, 0, problem.n, null, sparse, jtr), jtr, sparse::add);
 	}
 
 	/**
@@ -83,7 +72,7 @@ final class NormalEquations {
 		final double[][] q = problem.placements(theta);
 		// Large p (many tiles) stays in one chunk: a p x p partial per chunk.
 		final int chunks = p > 64 ? 1 : (int) Math.max(1, Math.min(8, n / CHUNK));
-		if (chunks == 1) return penalise(theta, accumulate(model, q, 0, n, jtj, null, jtr), jtj, jtr);
+		if (chunks == 1) return penalise(theta, accumulate(model, q, 0, n, jtj, null, jtr), jtr, dense(jtj));
 		final double[][][] pj = jtj == null ? null : new double[chunks][p][p];
 		final double[][] pg = jtj == null ? null : new double[chunks][p];
 		// one task per chunk (mapChunks over the chunk indices), each writing only its own partial sums
@@ -103,11 +92,19 @@ final class NormalEquations {
 					for (int b = a; b < p; b++) jtj[a][b] += pj[c][a][b];
 				}
 		}
-		return penalise(theta, sum, jtj, jtr);
+		return penalise(theta, sum, jtr, dense(jtj));
 	}
 
-	/** cost plus the problem's penalty (none: cost itself, the same bits), its rows added to jtj and jtr. */
-	private double penalise(final double[] theta, final double cost, final double[][] jtj, final double[] jtr) {
+	/** Adds v to entry (a, b) of J^T J, whatever its layout. */
+	private interface Entries {
+		void add(int a, int b, double v);
+	}
+
+	/**
+	 * cost plus the problem's penalty (none: cost itself, the same bits), its rows added to jtj (null: the cost
+	 * only) and jtr.
+	 */
+	private double penalise(final double[] theta, final double cost, final double[] jtr, final Entries jtj) {
 		final double[][] pen = problem.penalty;
 		if (pen == null) return cost;
 		double e = 0;
@@ -117,9 +114,13 @@ final class NormalEquations {
 			e += theta[a] * g;
 			if (jtj == null) continue;
 			jtr[a] += g;
-			for (int b = a; b < pen.length; b++) jtj[a][b] += pen[a][b];
+			for (int b = a; b < pen.length; b++) jtj.add(a, b, pen[a][b]);
 		}
 		return cost + e;
+	}
+
+	private static Entries dense(final double[][] jtj) {
+		return jtj == null ? null : (a, b, v) -> jtj[a][b] += v;
 	}
 
 	private static List<Double> serial(final int chunks, final Parallel.RangeTask<Double> task) {
