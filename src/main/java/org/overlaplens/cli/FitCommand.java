@@ -48,19 +48,27 @@ public final class FitCommand implements Callable<Integer> {
 	@Option(names = "--sweep-dy", paramLabel = "FROM:TO:STEP", description = "Offset sweep in y.")
 	String sweepDy;
 
-	@Override
-	public Integer call() {
-		final String[] s = tileSize.split(",");
-		final int w, h;
+	/** {@code --tile-size W,H} (fit and plan), refused in one line unless it is two integers. */
+	static int[] tileSize(final String text) {
+		final String[] s = text.split(",");
 		try {
 			if (s.length != 2) throw new NumberFormatException();
-			w = Integer.parseInt(s[0].trim());
-			h = Integer.parseInt(s[1].trim());
-			if (w < 1 || h < 1) throw new NumberFormatException();
+			return new int[] { Integer.parseInt(s[0].trim()), Integer.parseInt(s[1].trim()) };
 		}
 		catch (final NumberFormatException e) {
-			throw OverlapLensException.badOption("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + tileSize + "')");
+			throw badTileSize(text);
 		}
+	}
+
+	private static OverlapLensException badTileSize(final String text) {
+		return OverlapLensException.badOption("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + text + "')");
+	}
+
+	@Override
+	public Integer call() {
+		final int[] size = tileSize(tileSize);
+		final int w = size[0], h = size[1];
+		if (w < 1 || h < 1) throw badTileSize(tileSize);
 		final FitOptions o = new FitOptions();
 		fitArguments.into(o);
 		// fit's polynomial may go higher than estimate's (whose degree is also the NonLinearTransform's, 1..9)

@@ -47,15 +47,9 @@ public final class PlanCommand implements Callable<Integer> {
 	@Override
 	public Integer call() {
 		final AcquisitionPlan.Options o = new AcquisitionPlan.Options();
-		final String[] s = tileSize.split(",");
-		try {
-			if (s.length != 2) throw new NumberFormatException();
-			o.width = Integer.parseInt(s[0].trim());
-			o.height = Integer.parseInt(s[1].trim());
-		}
-		catch (final NumberFormatException e) {
-			throw OverlapLensException.badOption("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + tileSize + "')");
-		}
+		final int[] size = FitCommand.tileSize(tileSize);
+		o.width = size[0];
+		o.height = size[1];
 		fitArguments.into(o.fit);
 		o.fit.validate();
 		o.prior = o.fit.prior;

@@ -91,7 +91,7 @@ public final class PriorVerdict {
 			reasons.add(deviation);
 			next = "check that " + p.source + " is this camera's calibration and the set-up (magnification, binning, " +
 				"camera) has not changed; then run estimate without --prior (its verdict says whether these overlaps pin " +
-				"the lens), or calibrate again (java -jar overlap-lens.jar plan shows which montage does)";
+				"the lens), or calibrate again (java -jar target/overlap-lens.jar plan shows which montage does)";
 		}
 		else if (!significant) {
 			d = HOLDS;

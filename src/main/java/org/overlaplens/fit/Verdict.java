@@ -197,7 +197,7 @@ public final class Verdict {
 		if (geometryPins) return (fewInliers || simpler == null ? "more matches per overlap (more texture or contrast)" :
 			simpler + " or more matches per overlap") + "; " + had;
 		return acquire + (fewInliers ? " and more matches" : "") + (simpler == null ? "" : ", or " + simpler) + "; " + had +
-			f("; java -jar overlap-lens.jar plan --tile-size %d,%d predicts the uncertainty of other acquisitions",
+			f("; java -jar target/overlap-lens.jar plan --tile-size %d,%d predicts the uncertainty of other acquisitions",
 				fit.model.width, fit.model.height);
 	}
 

@@ -76,7 +76,7 @@ class VerdictTest {
 		assertTrue(v.nextStep.contains("3x3 montage") && v.nextStep.contains(">= 20% overlap"), v.nextStep);
 		assertTrue(v.nextStep.contains("2 x 1 tiles, overlap 20% in x"), v.nextStep);
 		// and the command that predicts other acquisitions (issue 30 item 4)
-		assertTrue(v.nextStep.contains("java -jar overlap-lens.jar plan --tile-size " + W + "," + W), v.nextStep);
+		assertTrue(v.nextStep.contains("java -jar target/overlap-lens.jar plan --tile-size " + W + "," + W), v.nextStep);
 	}
 
 	@Test
