@@ -2,7 +2,6 @@ package org.overlaplens.fit;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.model.TilePlacement;
-import org.overlaplens.util.Choices;
 
 /**
  * Options of {@link LensEstimator}: public fields whose initial values are the defaults of {@code estimate},
@@ -70,8 +69,9 @@ public final class FitOptions implements Cloneable {
 		if (objective == null) throw OverlapLensException.badOption("--objective is missing");
 		if (regularizer == null) throw OverlapLensException.badOption("--regularizer is missing");
 		if (tileModel == null) throw OverlapLensException.badOption("--tile-model is missing");
-		if (!(lambda >= 0) || !Double.isFinite(lambda))
-			throw OverlapLensException.badOption("--lambda must be a finite number >= 0, not " + lambda);
+		for (final org.overlaplens.util.OptionSpec<FitOptions> s : FitOptionSpecs.ALL) s.check(this);
+		if (model == ModelChoice.POLYNOMIAL && degree < 2) throw OverlapLensException.badOption("--model polynomial " +
+			"needs --degree 2 or more, not " + degree);
 		// the choice scores raw-pixel residuals: the paper's D fits one named model with the offsets fixed (its
 		// path: --model division --tile-model translation); refused here, before SIFT, not after it
 		if (objective == Objective.PAPER && (model == ModelChoice.AUTO || tileModelAuto)) throw OverlapLensException
@@ -80,8 +80,6 @@ public final class FitOptions implements Cloneable {
 					"--tile-model auto") + " chooses with the reprojection objective only");
 		if (model == ModelChoice.SMOOTH && tileModelAuto) throw OverlapLensException.badOption("--tile-model auto " +
 			"chooses the placement with --model auto or a family; with --model smooth name the placement");
-		if (!Double.isNaN(bendingLambda) && !(bendingLambda >= 0 && Double.isFinite(bendingLambda)))
-			throw OverlapLensException.badOption("--bending-lambda must be a finite number >= 0, not " + bendingLambda);
 		if (!Double.isNaN(bendingLambda) && model != ModelChoice.SMOOTH) throw OverlapLensException.badOption(
 			"--bending-lambda weighs --model smooth's penalty; it means nothing with --model " + model);
 		if (model == ModelChoice.SMOOTH && degree < SmoothField.ORDER) throw OverlapLensException.badOption(
@@ -97,27 +95,19 @@ public final class FitOptions implements Cloneable {
 			"--objective paper fits the division model only (eq. 1-2), not --model " + model);
 		if (prior != null && objective != Objective.REPROJECTION) throw OverlapLensException.badOption("--prior " +
 			"updates the prior by the reprojection objective; it means nothing with --objective " + objective);
-		if (folds < 2 || folds > MAX_FOLDS)
-			throw OverlapLensException.badOption("--folds must be 2.." + MAX_FOLDS + ", not " + folds);
 	}
 
 	/**
-	 * Sets the four options that are words, as the command line and the Fiji command spell them; an unknown
-	 * word is refused with one line naming the option and the words it takes. The tile model may also be
-	 * {@link #TILE_MODEL_AUTO}.
+	 * Sets the four options that are words, as the command line and the Fiji command spell them (any case); an
+	 * unknown word is refused with one line naming the option and the words it takes.
 	 */
 	public void parseChoices(final String model, final String objective, final String regularizer,
 		final String tileModel)
 	{
-		this.model = Choices.parse("--model", model, ModelChoice.values());
-		this.objective = Choices.parse("--objective", objective, Objective.values());
-		this.regularizer = Choices.parse("--regularizer", regularizer, Regularizer.values());
-		this.tileModelAuto = TILE_MODEL_AUTO.equalsIgnoreCase(tileModel);
-		final TilePlacement t = tileModelAuto ? TilePlacement.TRANSLATION : Choices.find(TilePlacement.values(),
-			tileModel);
-		if (t == null) throw OverlapLensException.badOption("--tile-model '" + tileModel + "': expected one of " + String
-			.join(", ", Choices.labels(TilePlacement.values())) + ", " + TILE_MODEL_AUTO);
-		this.tileModel = t;
+		FitOptionSpecs.MODEL.set(this, model);
+		FitOptionSpecs.OBJECTIVE.set(this, objective);
+		FitOptionSpecs.REGULARIZER.set(this, regularizer);
+		FitOptionSpecs.TILE_MODEL.set(this, tileModel);
 	}
 
 	/** The {@code --tile-model} word that asks for the placement to be chosen. */

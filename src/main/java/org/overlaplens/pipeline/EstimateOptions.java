@@ -73,8 +73,6 @@ public final class EstimateOptions implements Cloneable {
 	public static final int MAX_FOLDS = FitOptions.MAX_FOLDS;
 	/** Largest offset tolerance in px (the pre-estimate's vote histogram has (2 t + 1)^2 cells). */
 	public static final double MAX_OFFSET_TOLERANCE = 2000;
-	/** Degrees of the NonLinearTransform written to TrakEM2 (and of the polynomial family). */
-	public static final int MIN_DEGREE = 1, MAX_DEGREE = 9;
 	public static final int MAX_THREADS = 1024;
 
 	/**
@@ -83,16 +81,10 @@ public final class EstimateOptions implements Cloneable {
 	 * (EstimatePipeline.run calls it).
 	 */
 	public void validate() {
-		positive("--norm", norm, 1e4);
-		positive("--window", window, 1e4);
-		positive("--analysis-window", analysisWindow, 1e4);
-		positive("--offset-tolerance", offsetTolerance, MAX_OFFSET_TOLERANCE);
 		if (fit == null) throw new OverlapLensException("estimate needs the fit's options");
+		if (sift == null) throw new OverlapLensException("estimate needs SIFT parameters");
+		EstimateOptionSpecs.SET.check(this);
 		fit.validate();
-		if (fit.degree < MIN_DEGREE || fit.degree > MAX_DEGREE)
-			throw OverlapLensException.badOption("--degree must be " + MIN_DEGREE + ".." + MAX_DEGREE + ", not " + fit.degree);
-		if (threads < 1 || threads > MAX_THREADS)
-			throw OverlapLensException.badOption("--threads must be 1.." + MAX_THREADS + ", not " + threads);
 		if (layer != null && !Double.isFinite(layer)) throw OverlapLensException.badOption("--layer must be a finite z");
 		if (tiles != null) {
 			final Set<Integer> seen = new HashSet<>();
@@ -102,9 +94,6 @@ public final class EstimateOptions implements Cloneable {
 		}
 		if ((sweepDx == null) != (sweepDy == null)) throw OverlapLensException.badOption("--sweep-dx and --sweep-dy go together");
 		if (sweepDx != null) checkSweep(sweepDx, sweepDy);
-		if (sift == null) throw new OverlapLensException("estimate needs SIFT parameters");
-		if (!(sift.contrastThreshold >= 0 && sift.contrastThreshold < 1))
-			throw OverlapLensException.badOption("--contrast-threshold must be in [0, 1), not " + sift.contrastThreshold);
 		sift.validate();
 		if (sift.features == FeatureSource.MPICBG) MpicbgSift.require();
 	}
@@ -137,12 +126,6 @@ public final class EstimateOptions implements Cloneable {
 			MAX_SWEEP_CELLS));
 	}
 
-	private static void positive(final String name, final double v, final double max) {
-		if (!(v > 0) || !Double.isFinite(v)) throw OverlapLensException.badOption(name + " must be a positive number");
-		if (v > max) throw OverlapLensException.badOption(name + " " + EstimateReport.fmt(v) + " is too large (at most " +
-			EstimateReport.fmt(max) + ")");
-	}
-
 	/** The fit's share of the options, with estimate's thread count. */
 	public FitOptions fitOptions() {
 		final FitOptions f = fit.copy();
@@ -170,27 +153,6 @@ public final class EstimateOptions implements Cloneable {
 
 	/** The options as recorded in result.json and the report (no paths that vary between machines). */
 	public Map<String, Object> toMap() {
-		final Map<String, Object> m = new LinkedHashMap<>();
-		m.put("tiles", tileNames != null ? String.join(",", tileNames) : tiles == null ? "all" : java.util.Arrays.toString(tiles));
-		m.put("layer", layer == null ? "first with two or more patches" : layer);
-		m.put("norm", norm);
-		m.put("window", window);
-		m.put("analysis_window", analysisWindow);
-		m.put("offset_tolerance", offsetTolerance);
-		m.put("model", fit.model.toString());
-		m.put("objective", fit.objective.toString());
-		m.put("regularizer", fit.regularizer.toString());
-		m.put("lambda", fit.lambda);
-		m.put("tile_model", fit.tileModelLabel());
-		m.put("degree", fit.degree);
-		if (!Double.isNaN(fit.bendingLambda)) m.put("bending_lambda", fit.bendingLambda); // --model smooth's, by hand
-		m.put("folds", fit.folds);
-		m.put("seed", fit.seed);
-		m.put("sweep_dx", sweepDx == null ? null : sweepDx.toString());
-		m.put("sweep_dy", sweepDy == null ? null : sweepDy.toString());
-		m.put("upsample", sift.upsample);
-		m.put("contrast_threshold", sift.contrastThreshold);
-		if (sift.features != FeatureSource.OVERLAPLENS) m.put("features", sift.features.toString()); // golden files keep the default's
-		return m;
+		return EstimateOptionSpecs.SET.toMap(this);
 	}
 }

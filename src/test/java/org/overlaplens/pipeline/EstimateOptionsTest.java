@@ -114,7 +114,7 @@ class EstimateOptionsTest {
 		final String[][] cases = { { "offsetTolerance", "30000", "--offset-tolerance" }, { "fit.folds", "1000000",
 			"--folds" }, { "fit.folds", "1", "--folds" }, { "fit.lambda", "NaN", "--lambda" }, { "norm", "-1", "--norm" },
 			{ "threads", "0", "--threads" }, { "threads", "1025", "--threads" }, { "window", "Infinity", "--window" },
-			{ "analysisWindow", "0", "--analysis-window" }, { "fit.degree", "0", "--degree" }, { "fit.degree", "10",
+			{ "analysisWindow", "0", "--analysis-window" }, { "fit.degree", "0", "--degree" }, { "fit.degree", "13",
 				"--degree" }, { "layer", "NaN", "--layer" } };
 		for (final String[] c : cases) {
 			final EstimateOptions o = new EstimateOptions();
