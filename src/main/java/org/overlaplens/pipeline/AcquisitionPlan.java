@@ -38,14 +38,22 @@ public final class AcquisitionPlan {
 
 	public static final class Options {
 		public int width = 2048, height = 2048;
-		/** The lens: a calibration (--lens), else the prior's correction (also fitted against), else a division K. */
-		public LensPrior lens, prior;
+		/** The lens: a calibration (--lens), else the prior's correction ({@code fit.prior}, also fitted against), else a division K. */
+		public LensPrior lens;
 		/** Division model K (px^-2) when there is no prior; NaN: synth's default for the tile width. */
 		public double k = Double.NaN;
 		/** Matches per Mpx^2 of overlap (synth's texture gives ~1300 at 640x540 px tiles). */
 		public double density = 1300;
 		public FitOptions fit = new FitOptions();
 		public long seed = 1;
+
+		/** Refuses what no plan may take, in one line naming the option, before any work. */
+		public void validate() {
+			PlanOptionSpecs.SET.check(this);
+			fit.validate();
+			if (!Double.isNaN(k) && (lens != null || fit.prior != null)) throw OverlapLensException.badOption("--k and " +
+				(lens != null ? "--lens" : "--prior") + " exclude each other (the calibration is the lens)");
+		}
 	}
 
 	/** One acquisition's prediction. */
@@ -88,10 +96,9 @@ public final class AcquisitionPlan {
 	private AcquisitionPlan() {}
 
 	public static List<Row> run(final Options o) {
+		o.validate();
 		if (o.width < 32 || o.height < 32) throw OverlapLensException.badOption("--tile-size must be 32 px or more");
-		if (!(o.density > 0) || o.density > 1e6) throw OverlapLensException.badOption("--density must be 0..1e6 " +
-			"matches per Mpx^2");
-		final LensPrior given = o.lens != null ? o.lens : o.prior;
+		final LensPrior given = o.lens != null ? o.lens : o.fit.prior;
 		final LensModel lens = given != null ? given.onTile(o.width, o.height).polynomial : RadialDivisionModel
 			.exact(o.width, o.height, Double.isNaN(o.k) ? SynthPipeline.defaultK(o.width) : o.k, 0.5 * o.width, 0.5 *
 				o.height);

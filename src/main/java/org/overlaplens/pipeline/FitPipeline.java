@@ -31,19 +31,49 @@ public final class FitPipeline {
 
 	private FitPipeline() {}
 
-	public static LensFit run(final Path matchesCsv, final int width, final int height, final Path outDir,
-		final FitOptions options, final String sweepDx, final String sweepDy)
-	{
+	/** What fit takes: every option of the command, declared in {@link FitPipelineOptionSpecs}. */
+	public static final class Options {
+		public Path matches, out;
+		/** Width and height of every tile, px (--tile-size, required). */
+		public int width, height;
+		public FitOptions fit = new FitOptions();
+		/** The offset sweep; one axis alone sweeps only that one. */
+		public SweepRange sweepDx, sweepDy;
+
+		/** Refuses what no fit may take, in one line naming the option, before any work. */
+		public void validate() {
+			if (matches == null) throw OverlapLensException.badOption("fit needs MATCHES.csv");
+			if (out == null) throw OverlapLensException.badOption("--out is required");
+			FitPipelineOptionSpecs.SET.check(this);
+			FitPipelineOptionSpecs.parseTileSize(width + "," + height);
+			fit.validate();
+			if (sweepDx != null || sweepDy != null) EstimateOptions.checkSweep(sweepX(), sweepY());
+		}
+
+		SweepRange sweepX() {
+			return sweepDx == null ? SweepRange.parse("--sweep-dx", "0:0:1") : sweepDx;
+		}
+
+		SweepRange sweepY() {
+			return sweepDy == null ? SweepRange.parse("--sweep-dy", "0:0:1") : sweepDy;
+		}
+	}
+
+	/** Runs fit; {@code progress} can stop it (a stopped run writes nothing), as estimate's can. */
+	public static LensFit run(final Options o, final Progress progress) {
 		// bad options before any work, so nothing is written for them
-		validate(options, width, height);
+		o.validate();
+		return org.overlaplens.util.Cancellation.during(progress::cancelled, () -> fit(o));
+	}
+
+	private static LensFit fit(final Options o) {
+		final Path matchesCsv = o.matches, outDir = o.out;
+		final int width = o.width, height = o.height;
+		final FitOptions options = o.fit;
 		double[] dxs = null, dys = null;
-		if (sweepDx != null || sweepDy != null) {
-			// one axis alone sweeps only that one
-			final SweepRange rx = SweepRange.parse("--sweep-dx", sweepDx == null ? "0:0:1" : sweepDx);
-			final SweepRange ry = SweepRange.parse("--sweep-dy", sweepDy == null ? "0:0:1" : sweepDy);
-			EstimateOptions.checkSweep(rx, ry);
-			dxs = rx.values();
-			dys = ry.values();
+		if (o.sweepDx != null || o.sweepDy != null) {
+			dxs = o.sweepX().values();
+			dys = o.sweepY().values();
 		}
 		// replaces only what an earlier fit wrote there and nobody changed since
 		final OutputFolder folder = OutputFolder.open(outDir, "fit", java.util.Arrays.asList(OUTPUT_NAMES));
@@ -110,13 +140,6 @@ public final class FitPipeline {
 
 	/** Files fit writes into its folder. */
 	static final String[] OUTPUT_NAMES = { "result.json", "sweep.csv", "sweep.png", "render_transform.json" };
-
-	/** fit's options, bounded before any work (one line naming the option). */
-	static void validate(final FitOptions o, final int width, final int height) {
-		if (width < 2 || height < 2 || width > 1 << 20 || height > 1 << 20)
-			throw OverlapLensException.badOption("--tile-size must be 2..1048576 px per side, not " + width + "," + height);
-		o.validate();
-	}
 
 	/**
 	 * Refuses data where more than 5% of the points lie outside the tile, or any lies far outside it (more than

@@ -60,7 +60,7 @@ class FitPipelineTest {
 		o.model = ModelChoice.AUTO;
 		o.degree = 3;
 		o.folds = 2;
-		final LensFit fit = FitPipeline.run(csv, w, w, dir.resolve("out"), o, null, null);
+		final LensFit fit = FitPipeline.run(options(csv, w, w, dir.resolve("out"), o), Progress.lines(new java.io.PrintWriter(new java.io.StringWriter())));
 		assertEquals("division", fit.model.type(), fit.modelChoice.model.reason);
 		final Map<?, ?> root = (Map<?, ?>) Json.parse(new String(Files.readAllBytes(dir.resolve("out").resolve(
 			"result.json")), StandardCharsets.UTF_8));
@@ -99,7 +99,7 @@ class FitPipelineTest {
 		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.folds = 2;
-		final LensFit fit = FitPipeline.run(csv, 1280, 1080, dir.resolve("out"), o, null, null);
+		final LensFit fit = FitPipeline.run(options(csv, 1280, 1080, dir.resolve("out"), o), Progress.lines(new java.io.PrintWriter(new java.io.StringWriter())));
 		final double none = FieldError.of((x, y, out) -> {
 			out[0] = x;
 			out[1] = y;
@@ -107,5 +107,15 @@ class FitPipelineTest {
 		assertTrue(none > 2, "the field bends the tile by " + none + " px rms");
 		assertTrue(err < 0.1, fit.modelChoice.model.chosen().label() + ": " + err + " px rms off over the tile; " + fit
 			.modelChoice.model.reason);
+	}
+
+	static FitPipeline.Options options(final Path csv, final int w, final int h, final Path out, final FitOptions fit) {
+		final FitPipeline.Options o = new FitPipeline.Options();
+		o.matches = csv;
+		o.width = w;
+		o.height = h;
+		o.out = out;
+		o.fit = fit;
+		return o;
 	}
 }

@@ -9,30 +9,37 @@ import java.lang.reflect.Modifier;
 
 import org.junit.jupiter.api.Test;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.FitOptionSpecs;
 import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.ModelChoice;
 import org.overlaplens.fit.Objective;
 import org.overlaplens.fit.Regularizer;
 import org.overlaplens.model.TilePlacement;
+import org.overlaplens.util.OptionSet;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 
-class FitArgumentsTest {
+/** picocli's options made from an option set: here the fit's group, as estimate, fit and plan take it. */
+class ModelOptionsTest {
 
-	@Command(name = "t")
-	static final class WithFitArguments {
-		@Mixin
-		FitArguments fit;
+	@Command(name = "t", modelTransformer = ModelOptions.class)
+	static final class WithFitOptions implements ModelOptions.Source {
+		final ModelOptions.Given<FitOptions> given = new ModelOptions.Given<>(OptionSet.of(FitOptions::new,
+			FitOptionSpecs.ALL));
+
+		@Override
+		public ModelOptions.Given<?> given() {
+			return given;
+		}
 	}
 
 	static FitOptions parse(final String... args) {
-		final WithFitArguments c = new WithFitArguments();
+		final WithFitOptions c = new WithFitOptions();
 		new CommandLine(c).parseArgs(args);
 		final FitOptions o = new FitOptions();
 		o.threads = 3;
-		c.fit.into(o);
+		c.given.into(o);
 		return o;
 	}
 
