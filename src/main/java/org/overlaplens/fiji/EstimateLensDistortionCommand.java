@@ -19,9 +19,9 @@ import org.scijava.widget.FileWidget;
 
 /**
  * Plugins > Transform > Overlap Lens > Estimate Lens Distortion... - the {@code estimate} command of the
- * command line. Every option is a parameter named as the field of {@link EstimateOptions} (the CLI's
- * {@code --offset-tolerance} is {@code offsetTolerance}), with the CLI's default and checks; the output folder
- * is {@code out}, as in every Overlap Lens command. The fields of one project (project, out, tiles, layer) are
+ * command line. Every option is a parameter named as its option of {@link EstimateOptionSpecs#SET} (the CLI's
+ * {@code --offset-tolerance} is {@code offsetTolerance}), with that option's label, tooltip, default and checks;
+ * the output folder is {@code out}, as in every Overlap Lens command. The fields of one project (project, out, tiles, layer) are
  * never remembered between runs, so a macro or headless run without them means what the command line means;
  * the method's knobs are.
  */
