@@ -51,7 +51,7 @@ class LayeringTest {
 		allow("io", "analysis", "fit", "match", "model", "render", "sift", "synth", "trakem2", "util");
 		allow("image", "sift", "synth", "util");
 		allow("plot", "analysis", "fit", "match", "model", "util");
-		allow("report", "plot", "util");
+		allow("report", "analysis", "fit", "match", "model", "plot", "trakem2", "util");
 		// the one place that runs the steps
 		allow("pipeline", "analysis", "fit", "image", "io", "match", "model", "plot", "render", "report", "resample",
 			"sift", "synth", "trakem2", "util");

@@ -43,6 +43,11 @@ public final class LensFit {
 	/** --prior: what the fit found against the prior ({@link PriorFit}); null otherwise. */
 	PriorFit.Record prior;
 
+	/** result.json's model "bending_energy" (--model smooth), or null for the other models. */
+	public java.util.Map<String, Object> bendingJson() {
+		return bending == null ? null : bending.toJson();
+	}
+
 	/** --prior's record (result.json "prior"), or null without a prior. */
 	public PriorFit.Record prior() {
 		return prior;

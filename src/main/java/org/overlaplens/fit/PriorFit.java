@@ -89,8 +89,8 @@ final class PriorFit {
 			m.put("heldout_rms_updated_px", heldoutChosen);
 			m.put("heldout_rms_free_px", heldoutFree);
 			m.put("sigma_free_px", sigmaFree);
-			m.put("weights", ResultJson.list(weights));
-			m.put("weight_heldout_rms_px", ResultJson.list(scores));
+			m.put("weights", org.overlaplens.util.Json.list(weights));
+			m.put("weight_heldout_rms_px", org.overlaplens.util.Json.list(scores));
 			m.put("definition", "correction = the prior's polynomial (affine removed) + a deviation of its degree, " +
 				"penalised toward zero by its Dirichlet energy; weight by spatial cross-validation; sizes over the " +
 				"whole tile modulo an affine");

@@ -11,6 +11,7 @@ import org.overlaplens.match.TileGeometry;
 import org.overlaplens.model.Affine2D;
 import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.model.PointMap;
+import org.overlaplens.util.Json;
 
 /**
  * The fitted tile placements as TrakEM2 patch affines for the affine-free correction C' written into the
@@ -74,7 +75,7 @@ final class CorrectedPlacements {
 		m.put("form", "per tile oid the patch affine after the written correction C' (TrakEM2 transform without its " +
 			"bounding-box origin), [a, b, c, d, e, f]: x' = a x + c y + e, y' = b x + d y + f");
 		final Map<String, Object> t = new LinkedHashMap<>();
-		for (final Map.Entry<String, double[]> e : placements.entrySet()) t.put(e.getKey(), list(e.getValue()));
+		for (final Map.Entry<String, double[]> e : placements.entrySet()) t.put(e.getKey(), Json.list(e.getValue()));
 		m.put("tiles", t);
 		return m;
 	}
@@ -82,18 +83,12 @@ final class CorrectedPlacements {
 	/** result.json's "correction_affine_removed": G, taken out of the fitted correction before writing it. */
 	static Map<String, Object> removedJson(final AffineFreeCorrection c) {
 		final Map<String, Object> m = new LinkedHashMap<>();
-		m.put("matrix", list(c.removed()));
+		m.put("matrix", Json.list(c.removed()));
 		m.put("area_scale", c.areaScale());
 		m.put("rotation_deg", c.rotationDegrees());
 		m.put("definition", "G, the least-squares affine of the fitted correction's displacement over the tile (41 x 41 " +
 			"grid), [a, b, c, d, e, f]: x' = a x + c y + e, y' = b x + d y + f; the written correction is G^-1 o model, " +
 			"the placements carry G");
 		return m;
-	}
-
-	private static java.util.List<Object> list(final double[] v) {
-		final java.util.List<Object> l = new java.util.ArrayList<>();
-		for (final double d : v) l.add(d);
-		return l;
 	}
 }

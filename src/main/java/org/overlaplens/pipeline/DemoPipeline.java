@@ -4,6 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 
+import org.overlaplens.report.EstimateFigures;
 import org.overlaplens.synth.MontageTruth;
 
 /**

@@ -15,6 +15,7 @@ import org.overlaplens.match.WindowMatcher;
 import org.overlaplens.sift.FeatureSource;
 import org.overlaplens.sift.MpicbgSift;
 import org.overlaplens.sift.SiftParameters;
+import org.overlaplens.util.NumberText;
 
 /**
  * Every option of {@code estimate}, the one place their defaults and bounds are declared: the command
@@ -122,10 +123,10 @@ public final class EstimateOptions implements Cloneable {
 		final boolean byDefault = offsetTolerance == new EstimateOptions().offsetTolerance;
 		if (offsetTolerance > half) throw new OverlapLensException(String.format(Locale.ROOT,
 			"--offset-tolerance %s px%s is more than half the %d x %d px tile; give --offset-tolerance %s or less",
-			EstimateReport.fmt(offsetTolerance), byDefault ? " (the default)" : "", tileWidth, tileHeight,
-			EstimateReport.fmt(Math.floor(half))));
+			NumberText.asTyped(offsetTolerance), byDefault ? " (the default)" : "", tileWidth, tileHeight,
+			NumberText.asTyped(Math.floor(half))));
 		if (Math.max(window, analysisWindow) > half) throw new OverlapLensException(String.format(Locale.ROOT,
-			"--window/--analysis-window %s px is more than half the %d x %d px tile", EstimateReport.fmt(Math.max(
+			"--window/--analysis-window %s px is more than half the %d x %d px tile", NumberText.asTyped(Math.max(
 				window, analysisWindow)), tileWidth, tileHeight));
 	}
 
@@ -139,8 +140,8 @@ public final class EstimateOptions implements Cloneable {
 
 	private static void positive(final String name, final double v, final double max) {
 		if (!(v > 0) || !Double.isFinite(v)) throw OverlapLensException.badOption(name + " must be a positive number");
-		if (v > max) throw OverlapLensException.badOption(name + " " + EstimateReport.fmt(v) + " is too large (at most " +
-			EstimateReport.fmt(max) + ")");
+		if (v > max) throw OverlapLensException.badOption(name + " " + NumberText.asTyped(v) + " is too large (at most " +
+			NumberText.asTyped(max) + ")");
 	}
 
 	/** The fit's share of the options, with estimate's thread count. */

@@ -6,11 +6,18 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
-import org.overlaplens.fit.ResultJson;
+import org.overlaplens.io.ResultJson;
+import org.overlaplens.io.RenderTransformJson;
+import org.overlaplens.io.NonLinearTransformJson;
 import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.model.AffineFreeCorrection;
+import org.overlaplens.report.EstimateFigures;
+import org.overlaplens.report.EstimateReport;
+import org.overlaplens.report.EstimateRun;
+import org.overlaplens.report.ReportTables;
+import org.overlaplens.report.VerdictText;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.util.Json;
@@ -62,17 +69,16 @@ final class EstimateOutputs {
 		result.put("options", o.toMap());
 
 		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
-		final EstimateFigures figures = EstimateFigures.make(layer.fit, layer.matches, layer.placed.offsets(),
-			layer.analysis, layer.sweep, o, layer.patches);
-		figures.writeAll(folder);
+		final EstimateRun run = LayerReport.of(o, project, layer, result, applied);
+		final EstimateFigures figures = EstimateFigures.make(run, layer.matches, layer.placed.offsets());
+		for (final String file : figures.images.keySet()) folder.writeBytes(file, figures.png(file));
 		if (layer.analysis.patches != null) {
 			AnalysisCsv.writePatchStatistics(folder.path("patch_stats.csv"), layer.analysis.patches);
 			AnalysisCsv.writeBandRegression(folder.path("band_regression.csv"), layer.analysis.bands);
 		}
 		if (layer.sweep != null) AnalysisCsv.writeSweep(folder.path("sweep.csv"), layer.sweep.rows);
-		final Map<String, List<List<String>>> tables = EstimateReport.tables(layer.fit, layer.analysis, layer.sweep);
-		folder.writeString("report.html", EstimateReport.html(o, project, layer.patches, result, layer.fit,
-			layer.analysis, layer.sweep, figures, tables, applied));
+		final Map<String, List<List<String>>> tables = ReportTables.tables(layer.fit, run.analyses, run.sweep);
+		folder.writeString("report.html", EstimateReport.html(run, figures, tables));
 		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
 		if (applied.mipmapsFolder != null) folder.createdFolder(applied.mipmapsFolder);
 		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
@@ -87,7 +93,7 @@ final class EstimateOutputs {
 		folder.writeString("run.json", Json.write(timer.toJson(o.threads)));
 		final Object decision = result.get("verdict") instanceof Map ? ((Map<?, ?>) result.get("verdict")).get(
 			"decision") : null;
-		final String fits = EstimateReport.fitsAsWritten(result);
+		final String fits = VerdictText.fitsAsWritten(result);
 		progress.stage("done", "wrote " + out.resolve("result.json") + ", corrected.xml (" + applied.corrected.size() +
 			" patches) and report.html" + ("apply".equals(decision) && fits != null ? "; " + fits + "; re-running the " +
 				"montage is optional" : ""));

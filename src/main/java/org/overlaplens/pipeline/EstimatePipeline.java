@@ -20,11 +20,13 @@ import org.overlaplens.match.Rect;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.TranslationEstimate;
 import org.overlaplens.model.TilePlacement;
+import org.overlaplens.report.ModelText;
 import org.overlaplens.sift.Feature;
 import org.overlaplens.sift.SiftParameters;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectWriter;
+import org.overlaplens.util.NumberText;
 
 /**
  * The whole estimate job: read the project, SIFT in the overlaps, the translation pre-estimate, the report's
@@ -233,7 +235,7 @@ public final class EstimatePipeline {
 		for (int k = 0; k < r.pairs.size(); k++) {
 			r.matches.addAll(r.pairs.get(k));
 			progress.stage("matching", String.format(Locale.ROOT, "%s (%s): %d matches within %s px", TileName.pair(r
-				.overlaps.get(k), r.patches), r.overlaps.get(k).kind(), r.pairs.get(k).size(), EstimateReport.fmt(o.window)));
+				.overlaps.get(k), r.patches), r.overlaps.get(k).kind(), r.pairs.get(k).size(), NumberText.asTyped(o.window)));
 		}
 		timer.stop();
 	}
@@ -270,7 +272,7 @@ public final class EstimatePipeline {
 			throw fitError(e, o.project, r.overlaps);
 		}
 		final LensFit fit = r.fit;
-		progress.stage("fit", fit.model.type() + " " + EstimateReport.describe(fit) + String.format(Locale.ROOT,
+		progress.stage("fit", fit.model.type() + " " + ModelText.describe(fit) + String.format(Locale.ROOT,
 			"; residual rms %.3f -> %.3f px (held out %.3f)", fit.before.rms, fit.after.rms, fit.heldout == null
 				? Double.NaN : fit.heldout.rms));
 		for (final String w : fit.warnings) progress.warning(w);
@@ -313,8 +315,8 @@ public final class EstimatePipeline {
 		r.sweep = new LayerEstimate.Sweep(ids.get(1), dxs, dys, OffsetSweep.run(base, moved, dxs, dys, o.threads));
 		final OffsetSweep.Row best = OffsetSweep.best(r.sweep.rows);
 		progress.stage("sweep", String.format(Locale.ROOT, "%d cells, regularizer %s: best D %.4f at dx=%s dy=%s " +
-			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.fit.regularizer, best.d, EstimateReport.fmt(best.dx),
-			EstimateReport.fmt(best.dy), best.k, best.xc, best.yc));
+			"(K=%.3g, centre %.0f, %.0f)", r.sweep.rows.size(), o.fit.regularizer, best.d, NumberText.asTyped(best.dx),
+			NumberText.asTyped(best.dy), best.k, best.xc, best.yc));
 		final String ranOff = OffsetSweep.ranOffWarning(r.sweep.rows, r.fit.model.width, r.fit.model.height);
 		if (ranOff != null) {
 			progress.warning(ranOff);

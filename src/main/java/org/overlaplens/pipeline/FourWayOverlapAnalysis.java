@@ -14,6 +14,7 @@ import org.overlaplens.match.PairMatches;
 import org.overlaplens.match.TileGeometry;
 import org.overlaplens.match.WindowMatcher;
 import org.overlaplens.sift.Feature;
+import org.overlaplens.util.NumberText;
 
 /**
  * The method's analyses (section 3) on one 4-way overlap: on a 2x2 montage its only one; on a larger grid
@@ -143,7 +144,7 @@ final class FourWayOverlapAnalysis {
 		a.note = String.format(Locale.ROOT, "the 4-way overlap of %s (%.0f x %.0f px)%s", String.join(", ", ids),
 			w, h, placed.size() == 4 ? "" : ", the one nearest the montage centre");
 		progress.stage("analyses", String.format(Locale.ROOT, "%s: %d matches within %s px over %d pairs -> " +
-			"patch_stats.csv, band_regression.csv", a.note, n, EstimateReport.fmt(o.analysisWindow), a.differences
+			"patch_stats.csv, band_regression.csv", a.note, n, NumberText.asTyped(o.analysisWindow), a.differences
 				.size()));
 		return a;
 	}

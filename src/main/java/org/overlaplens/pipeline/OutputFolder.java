@@ -202,9 +202,22 @@ public final class OutputFolder implements AutoCloseable {
 		deletions.add(name);
 	}
 
-	/** Writes one output file (staged until the run succeeds) and vouches for it in the manifest. */
+	/**
+	 * Writes one output file (staged until the run succeeds) from what {@code content} writes to the stream
+	 * it is handed, and vouches for it in the manifest: the one way an output of a folder is written.
+	 */
+	public void write(final String name, final AtomicFiles.Content content) {
+		AtomicFiles.write(path(name), content);
+	}
+
+	/** {@link #write} of UTF-8 text. */
 	public void writeString(final String name, final String text) {
-		AtomicFiles.writeString(path(name), text);
+		write(name, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
+	}
+
+	/** {@link #write} of bytes made already (a PNG encoded once for its file and the page). */
+	public void writeBytes(final String name, final byte[] bytes) {
+		write(name, out -> out.write(bytes));
 	}
 
 	/** A folder (relative to this one) that this run leaves, e.g. the corrected project's mipmaps folder. */

@@ -9,7 +9,8 @@ import java.util.function.Function;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
-import org.overlaplens.fit.ResultJson;
+import org.overlaplens.io.ResultJson;
+import org.overlaplens.io.NonLinearTransformJson;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;

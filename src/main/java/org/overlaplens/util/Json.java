@@ -151,6 +151,13 @@ public final class Json {
 		return what.isEmpty() ? "malformed JSON" : Character.toLowerCase(what.charAt(0)) + what.substring(1);
 	}
 
+	/** A double[] as the list a JSON tree holds (what {@link #parse} gives back for it). */
+	public static List<Object> list(final double[] v) {
+		final List<Object> l = new java.util.ArrayList<>(v.length);
+		for (final double d : v) l.add(d);
+		return l;
+	}
+
 	public static String write(final Object value) {
 		final StringBuilder sb = new StringBuilder();
 		write(value, sb, 0);

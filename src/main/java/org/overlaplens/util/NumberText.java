@@ -16,6 +16,11 @@ public final class NumberText {
 		return isSmallInteger(v) ? Long.toString((long) v) : Double.toString(v);
 	}
 
+	/** An option's or a cell's value as typed: whole numbers without a decimal point, else 4 digits. */
+	public static String asTyped(final double v) {
+		return integerOrSignificant(v, 4);
+	}
+
 	/** Whole numbers as integers, everything else with {@code digits} significant digits ("%.4g"). */
 	public static String integerOrSignificant(final double v, final int digits) {
 		return isSmallInteger(v) ? Long.toString((long) v) : significant(v, digits);

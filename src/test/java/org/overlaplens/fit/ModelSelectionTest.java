@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.io.ResultJson;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.PolynomialModel;
 import org.overlaplens.model.RadialDivisionModel;

@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.io.ResultJson;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.FieldError;
 import org.overlaplens.model.PolynomialModel;

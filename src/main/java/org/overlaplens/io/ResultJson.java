@@ -1,4 +1,4 @@
-package org.overlaplens.fit;
+package org.overlaplens.io;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -6,15 +6,19 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.overlaplens.fit.CorrectionUncertainty;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.PriorVerdict;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.Json;
 import org.overlaplens.util.Software;
 
 /**
  * result.json of docs/cli.md from a {@link LensFit}: the required keys exactly as specified
  * (model with type, parameters, center, tile_size, standard_error; offsets; residual_px before / after /
  * heldout_after; matches; nonlinear_transform), plus correlation, condition number, placements,
- * the correction's uncertainty over the tile, candidates, warnings and the {@link Verdict}. No timings (results must be reproducible byte for byte).
+ * the correction's uncertainty over the tile, candidates, warnings and the {@link org.overlaplens.fit.Verdict}. No timings (results must be reproducible byte for byte).
  */
 public final class ResultJson {
 
@@ -32,7 +36,7 @@ public final class ResultJson {
 		corr.put("matrix", rows);
 		m.put("correlation", corr);
 		m.put("condition_number", fit.conditionNumber);
-		if (fit.bending != null) m.put("bending_energy", fit.bending.toJson());
+		if (fit.bendingJson() != null) m.put("bending_energy", fit.bendingJson());
 		root.put("model", m);
 		final Map<String, Object> offsets = new LinkedHashMap<>(), offSe = new LinkedHashMap<>();
 		for (final String id : fit.tiles) {
@@ -95,7 +99,7 @@ public final class ResultJson {
 		}
 		putModelChoice(root, fit);
 		root.put("warnings", new ArrayList<Object>(fit.warnings));
-		if (fit.prior != null) root.put("prior", fit.prior.toJson());
+		if (fit.prior() != null) root.put("prior", fit.prior().toJson());
 		root.put("verdict", PriorVerdict.json(fit));
 		if (nonlinearTransformOrNull != null) root.put("nonlinear_transform", nonlinearTransformOrNull);
 		addSoftware(root);
@@ -126,9 +130,7 @@ public final class ResultJson {
 		return m;
 	}
 
-	static List<Object> list(final double[] v) {
-		final List<Object> l = new ArrayList<>(v.length);
-		for (final double d : v) l.add(d);
-		return l;
+	private static List<Object> list(final double[] v) {
+		return Json.list(v);
 	}
 }

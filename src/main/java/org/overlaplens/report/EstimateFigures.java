@@ -1,12 +1,12 @@
-package org.overlaplens.pipeline;
+package org.overlaplens.report;
 
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
+import org.overlaplens.analysis.PatchStatistics;
 import org.overlaplens.fit.CorrectionUncertainty;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.Regularizer;
@@ -16,11 +16,10 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.plot.FieldMapFigure;
 import org.overlaplens.plot.PatchStatsFigure;
 import org.overlaplens.plot.Png;
-import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.plot.QuiverPlot;
 import org.overlaplens.plot.ScatterPlot;
 import org.overlaplens.plot.SweepFigure;
-import org.overlaplens.trakem2.TrakEM2Patch;
+import org.overlaplens.util.NumberText;
 
 /**
  * The figures of an estimate run, by file name: the method's Figure 1, residual vectors before and after (one
@@ -29,10 +28,10 @@ import org.overlaplens.trakem2.TrakEM2Patch;
  * Residuals here are the montage-frame disagreement of a match, g_B(c(x_b)) - g_A(c(x_a)), drawn at x_a in
  * tile A's pixels (before: no correction, the pre-estimated offsets).
  */
-final class EstimateFigures {
+public final class EstimateFigures {
 
 	/** File name -> image, in report order. */
-	final Map<String, BufferedImage> images = new LinkedHashMap<>();
+	public final Map<String, BufferedImage> images = new LinkedHashMap<>();
 	/** File name -> caption. */
 	final Map<String, String> captions = new LinkedHashMap<>();
 	/** Per match (matches' order): its montage disagreement before and after the correction (px). */
@@ -40,17 +39,24 @@ final class EstimateFigures {
 	/** The matches those are of. */
 	List<PointMatch> matches;
 
-	static EstimateFigures make(final LensFit fit, final List<PointMatch> matches, final Map<String, double[]> initial,
-		final FourWayOverlapAnalysis analyses, final LayerEstimate.Sweep sweep, final EstimateOptions o,
-		final List<TrakEM2Patch> patches)
+	/**
+	 * @param matches the fit's matches, in their order
+	 * @param initial tile id -> its offset before the fit (the pre-estimated one)
+	 */
+	public static EstimateFigures make(final EstimateRun run, final List<PointMatch> matches,
+		final Map<String, double[]> initial)
 	{
+		final LensFit fit = run.fit;
+		final EstimateRun.Analyses analyses = run.analyses;
+		final EstimateRun.Sweep sweep = run.sweep;
+		final EstimateRun.Settings o = run.settings;
 		final EstimateFigures f = new EstimateFigures();
 		final LensModel model = fit.model;
 		final int w = model.width, h = model.height;
 		if (analyses.patches != null) f.add("figure1_patch_stats.png", PatchStatsFigure.render(analyses.patches, String
 			.format(Locale.ROOT, "4-way overlap %.0f x %.0f px in 4 x 4 patches, w = %s px, t = %s", analyses.region.rect(
-				0).width(), analyses.region.rect(0).height(), EstimateReport.fmt(o.analysisWindow), EstimateReport.fmt(
-					o.norm)), pairTitles(analyses, patches)), "The method's Figure 1: mean dx, dy per patch and pair; bars: standard deviations");
+				0).width(), analyses.region.rect(0).height(), NumberText.asTyped(o.analysisWindow), NumberText.asTyped(
+					o.norm)), pairTitles(analyses, run.tileNames)), "The method's Figure 1: mean dx, dy per patch and pair; bars: standard deviations");
 
 		final int n = matches.size();
 		final double[] x = new double[n], y = new double[n], u0 = new double[n], v0 = new double[n], u1 = new double[n],
@@ -127,18 +133,18 @@ final class EstimateFigures {
 				"affine part included (what TrakEM2 applies)");
 
 		if (sweep != null) f.add("sweep.png", SweepFigure.draw("Offset sweep of tile " + sweep.movedTile +
-			", regularizer " + o.fit.regularizer + (o.fit.regularizer == Regularizer.NONE ? "" :
-				", lambda " + EstimateReport.fmt(o.fit.lambda)), sweep.rows, sweep.dxs, sweep.dys, w, h), "The method's " +
+			", regularizer " + o.regularizer + (o.regularizer == Regularizer.NONE ? "" :
+				", lambda " + NumberText.asTyped(o.lambda)), sweep.rows, sweep.dxs, sweep.dys, w, h), "The method's " +
 					"Figures 2-5: K (px^-2), xc, yc and the final D per shift (dx, dy) of the second tile's origin; the best " +
 					"cell is marked, cells that ran off (centre more than a tile outside, or K of no size) are grey");
 		return f;
 	}
 
 	/** Figure 1's panel titles: each pair label ("T0T1", indices into the chosen tiles) as the two tiles' names. */
-	static Map<String, String> pairTitles(final FourWayOverlapAnalysis analyses, final List<TrakEM2Patch> patches) {
+	static Map<String, String> pairTitles(final EstimateRun.Analyses analyses, final List<String> tileNames) {
 		final Map<String, String> t = new LinkedHashMap<>();
-		for (final org.overlaplens.analysis.PatchStatistics.Patch p : analyses.patches)
-			t.computeIfAbsent(p.pair, k -> EstimateReport.pairName(k, patches).replace(" - ", " and "));
+		for (final PatchStatistics.Patch p : analyses.patches)
+			t.computeIfAbsent(p.pair, k -> EstimateReport.pairName(k, tileNames).replace(" - ", " and "));
 		return t;
 	}
 
@@ -150,17 +156,13 @@ final class EstimateFigures {
 	/** File name -> PNG bytes, encoded once for the file and the report. */
 	private final Map<String, byte[]> encoded = new LinkedHashMap<>();
 
-	/** The figure {@code file} as PNG bytes. */
-	byte[] png(final String file) {
+	/** The figure {@code file} as PNG bytes (what the output folder writes, and the page embeds). */
+	public byte[] png(final String file) {
 		return encoded.computeIfAbsent(file, f -> Png.encode(images.get(f)));
 	}
 
-	void writeAll(final OutputFolder folder) {
-		for (final String file : images.keySet()) AtomicFiles.writeBytes(folder.path(file), png(file));
-	}
-
 	/** The distortion centre where the model has one, else the tile middle. */
-	static double[] centre(final LensFit fit) {
+	public static double[] centre(final LensFit fit) {
 		final String[] names = fit.model.reportNames();
 		double xc = fit.model.width / 2.0, yc = fit.model.height / 2.0;
 		for (int i = 0; i < names.length; i++) {

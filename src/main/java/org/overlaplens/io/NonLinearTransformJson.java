@@ -1,4 +1,4 @@
-package org.overlaplens.pipeline;
+package org.overlaplens.io;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
@@ -7,11 +7,11 @@ import org.overlaplens.trakem2.NonLinearTransform;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 
 /** result.json's "nonlinear_transform" entry: what TrakEM2 gets, and how closely it follows the model. */
-final class NonLinearTransformJson {
+public final class NonLinearTransformJson {
 
 	private NonLinearTransformJson() {}
 
-	static Map<String, Object> of(final NonLinearTransformFit.Result fit) {
+	public static Map<String, Object> of(final NonLinearTransformFit.Result fit) {
 		final Map<String, Object> m = new LinkedHashMap<>();
 		m.put("class", NonLinearTransform.CLASS_NAME);
 		m.put("data", fit.transform.format());

@@ -1,4 +1,4 @@
-package org.overlaplens.fit;
+package org.overlaplens.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -8,6 +8,10 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.LensEstimator;
+import org.overlaplens.fit.LensFit;
+import org.overlaplens.fit.SyntheticMatches;
 import org.overlaplens.util.Json;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.ModelJson;

@@ -1,8 +1,7 @@
-package org.overlaplens.pipeline;
+package org.overlaplens.io;
 
 import java.nio.file.Path;
 
-import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.render.LensCorrectionSpec;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 
@@ -10,11 +9,11 @@ import org.overlaplens.trakem2.NonLinearTransformFit;
  * render_transform.json: the lens correction as a render transform spec (the data string of corrected.xml's
  * NonLinearTransform, under mpicbg's class name, labelled "lens"), for render's transformIdToSpecMap.
  */
-final class RenderTransformJson {
+public final class RenderTransformJson {
 
 	private RenderTransformJson() {}
 
-	static void write(final Path file, final NonLinearTransformFit.Result fit) {
+	public static void write(final Path file, final NonLinearTransformFit.Result fit) {
 		RenderSpecsFile.write(file, LensCorrectionSpec.of(fit.transform.format()).toJson());
 	}
 }
