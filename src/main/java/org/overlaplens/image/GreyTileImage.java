@@ -1,11 +1,11 @@
 package org.overlaplens.image;
 
-import org.overlaplens.util.AtomicFiles;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.Encoder;
 
 import ij.ImagePlus;
 import ij.process.ImageProcessor;
@@ -74,10 +74,11 @@ public final class GreyTileImage implements AutoCloseable {
 		void fill(int y0, int rows, short[] pixels);
 	}
 
-	public static void writeTiff(final Path target, final int width, final int height, final int bitDepth,
-		final int rowsPerStrip, final Strips strips)
+	/** The TIFF, written strip by strip to the stream the caller's writer hands it. */
+	public static Encoder tiff(final int width, final int height, final int bitDepth, final int rowsPerStrip,
+		final Strips strips)
 	{
-		AtomicFiles.write(target, out -> {
+		return out -> {
 			final TiffStripWriter w = new TiffStripWriter(out, width, height, bitDepth, rowsPerStrip);
 			final short[] buf = new short[Math.min(rowsPerStrip, height) * width];
 			for (int y = 0; y < height; y += rowsPerStrip) {
@@ -86,7 +87,7 @@ public final class GreyTileImage implements AutoCloseable {
 				w.strip(y, n, buf);
 			}
 			w.finish();
-		});
+		};
 	}
 
 }

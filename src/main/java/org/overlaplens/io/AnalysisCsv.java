@@ -1,12 +1,12 @@
 package org.overlaplens.io;
 
-import java.nio.file.Path;
 import java.util.List;
 
 import org.overlaplens.analysis.BandRegression;
 import org.overlaplens.analysis.PatchStatistics;
 import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.util.CsvWriter;
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.NumberText;
 
 /**
@@ -22,24 +22,24 @@ public final class AnalysisCsv {
 
 	private AnalysisCsv() {}
 
-	public static void writePatchStatistics(final Path file, final List<PatchStatistics.Patch> patches) {
-		CsvWriter.write(file, PATCH_STATS_HEADER, csv -> {
+	public static Encoder patchStatistics(final List<PatchStatistics.Patch> patches) {
+		return CsvWriter.encode(PATCH_STATS_HEADER, csv -> {
 			for (final PatchStatistics.Patch p : patches)
 				csv.add(p.pair).add(p.row).add(p.col).add(p.n).add(num(p.meanDx)).add(num(p.stdDx)).add(num(p.meanDy))
 					.add(num(p.stdDy)).endRow();
 		});
 	}
 
-	public static void writeBandRegression(final Path file, final List<BandRegression.Band> bands) {
-		CsvWriter.write(file, BAND_REGRESSION_HEADER, csv -> {
+	public static Encoder bandRegression(final List<BandRegression.Band> bands) {
+		return CsvWriter.encode(BAND_REGRESSION_HEADER, csv -> {
 			for (final BandRegression.Band b : bands)
 				csv.add(b.pair).add(b.direction).add(num(b.start)).add(num(b.end)).add(b.n).add(num(b.slope)).add(num(
 					b.intercept)).add(num(b.r2)).endRow();
 		});
 	}
 
-	public static void writeSweep(final Path file, final List<OffsetSweep.Row> rows) {
-		CsvWriter.write(file, SWEEP_HEADER, csv -> {
+	public static Encoder sweep(final List<OffsetSweep.Row> rows) {
+		return CsvWriter.encode(SWEEP_HEADER, csv -> {
 			for (final OffsetSweep.Row r : rows)
 				csv.add(r.dx).add(r.dy).add(r.k).add(r.xc).add(r.yc).add(r.d).add(r.converged).add(r.evaluations).add(
 					r.objective).endRow();

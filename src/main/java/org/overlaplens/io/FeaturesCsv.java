@@ -13,6 +13,7 @@ import java.util.List;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.CsvWriter;
+import org.overlaplens.util.Encoder;
 
 /**
  * features.csv: header {@code x,y,scale,orientation,d0,..,d127}, one feature per row, coordinates in the
@@ -29,9 +30,9 @@ public final class FeaturesCsv {
 		return sb.toString();
 	}
 
-	public static void write(final Path file, final List<Feature> features) {
+	public static Encoder encode(final List<Feature> features) {
 		final int len = features.isEmpty() ? 128 : features.get(0).descriptor.length;
-		CsvWriter.write(file, header(len), csv -> {
+		return CsvWriter.encode(header(len), csv -> {
 			for (final Feature f : features) {
 				csv.add(f.x).add(f.y).add(f.scale).add(f.orientation);
 				for (final byte b : f.descriptor)

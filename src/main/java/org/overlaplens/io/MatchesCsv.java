@@ -16,6 +16,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.MatchResiduals;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.CsvWriter;
+import org.overlaplens.util.Encoder;
 
 /**
  * matches.csv of docs/cli.md: header {@code tile_a,x_a,y_a,tile_b,x_b,y_b}, one row per pairwise
@@ -33,16 +34,16 @@ public final class MatchesCsv {
 	private MatchesCsv() {}
 
 	/** The six columns only (correspondences without a fit, e.g. for {@code fit}). */
-	public static void write(final Path file, final List<PointMatch> matches) {
-		CsvWriter.write(file, HEADER, csv -> {
+	public static Encoder encode(final List<PointMatch> matches) {
+		return CsvWriter.encode(HEADER, csv -> {
 			for (final PointMatch m : matches)
 				csv.add(m.tileA).add(m.xa).add(m.ya).add(m.tileB).add(m.xb).add(m.yb).endRow();
 		});
 	}
 
 	/** With each match's residual in px after the fit (NaN if the fit did not see it) and its inlier flag. */
-	public static void write(final Path file, final List<PointMatch> matches, final MatchResiduals fit) {
-		CsvWriter.write(file, HEADER + "," + FIT_COLUMNS, csv -> {
+	public static Encoder encode(final List<PointMatch> matches, final MatchResiduals fit) {
+		return CsvWriter.encode(HEADER + "," + FIT_COLUMNS, csv -> {
 			for (final PointMatch m : matches)
 				csv.add(m.tileA).add(m.xa).add(m.ya).add(m.tileB).add(m.xb).add(m.yb).add(fit.residualPx(m)).add(fit
 					.inlier(m)).endRow();

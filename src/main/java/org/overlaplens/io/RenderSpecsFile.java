@@ -1,5 +1,6 @@
 package org.overlaplens.io;
 
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.Json;
 
 import org.overlaplens.util.AtomicFiles;
@@ -60,7 +61,8 @@ public final class RenderSpecsFile {
 		return TileSpecCollection.parse(json, file);
 	}
 
-	public static void write(final Path file, final Object json) {
-		AtomicFiles.writeString(file, Json.write(json));
+	/** A render spec file: the JSON tree as util.Json writes it. */
+	public static Encoder encode(final Object json) {
+		return Encoder.utf8(Json.write(json));
 	}
 }

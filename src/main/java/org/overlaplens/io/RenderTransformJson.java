@@ -1,9 +1,9 @@
 package org.overlaplens.io;
 
-import java.nio.file.Path;
 
 import org.overlaplens.render.LensCorrectionSpec;
 import org.overlaplens.trakem2.NonLinearTransformFit;
+import org.overlaplens.util.Encoder;
 
 /**
  * render_transform.json: the lens correction as a render transform spec (the data string of corrected.xml's
@@ -13,7 +13,7 @@ public final class RenderTransformJson {
 
 	private RenderTransformJson() {}
 
-	public static void write(final Path file, final NonLinearTransformFit.Result fit) {
-		RenderSpecsFile.write(file, LensCorrectionSpec.of(fit.transform.format()).toJson());
+	public static Encoder encode(final NonLinearTransformFit.Result fit) {
+		return RenderSpecsFile.encode(LensCorrectionSpec.of(fit.transform.format()).toJson());
 	}
 }

@@ -5,7 +5,7 @@ import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.synth.MontageTruth;
-import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.Json;
 
 /** truth.json of a synthetic montage ({@link MontageTruth#toJson} and {@link MontageTruth#fromJson}), with one-line errors naming the file. */
@@ -13,8 +13,8 @@ public final class TruthFile {
 
 	private TruthFile() {}
 
-	public static void write(final Path file, final MontageTruth truth) {
-		AtomicFiles.writeString(file, Json.write(truth.toJson()));
+	public static Encoder encode(final MontageTruth truth) {
+		return Encoder.utf8(Json.write(truth.toJson()));
 	}
 
 	public static MontageTruth read(final Path file) {

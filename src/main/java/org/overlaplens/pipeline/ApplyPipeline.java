@@ -134,8 +134,8 @@ public final class ApplyPipeline {
 				.isEmpty() ? "positions kept (" + resultJson.getFileName() + " has no corrected_placements for these " +
 					"patches); re-run the montage alignment" : null;
 		final Summary s = correct(p, map, String.valueOf(model.get("type")), tile, out, forceSize, degree, options,
-			own, placements, kept, progress);
-		RenderTransformJson.write(renderSpec, s.fit);
+			own, placements, kept, c -> writeWithMipmaps(c, out, options), progress);
+		AtomicFiles.write(renderSpec, RenderTransformJson.encode(s.fit));
 		progress.stage(STAGE, "render transform spec -> " + renderSpec);
 		return s;
 	}
@@ -151,7 +151,7 @@ public final class ApplyPipeline {
 		final Progress progress)
 	{
 		return correct(p, map, modelName, tile, out, forceSize, degree, options, new LinkedHashMap<>(),
-			new LinkedHashMap<>(), null, progress);
+			new LinkedHashMap<>(), null, c -> writeWithMipmaps(c, out, options), progress);
 	}
 
 	/**
@@ -159,11 +159,13 @@ public final class ApplyPipeline {
 	 * @param placements patch oid -> its affine after the correction ({@link CorrectedPlacements}); a corrected
 	 *          patch named there moves to it, unless it keeps a transform other than its lens correction
 	 * @param kept why there are no placements, for the progress line (null: none said)
+	 * @param out where the corrected project goes (its folder for relative image paths)
+	 * @param write writes the corrected project: apply's file beside its mipmaps folder, estimate's output folder
 	 */
 	static Summary correct(final TrakEM2Project p, final PointMap map, final String modelName, final int[] tile,
 		final Path out, final boolean forceSize, final int degree, final Options options,
 		final Map<String, CoordinateTransformSpec> own, final Map<String, double[]> placements, final String kept,
-		final Progress progress)
+		final java.util.function.Consumer<TrakEM2ProjectWriter.Corrected> write, final Progress progress)
 	{
 		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
 		final PointMap lens = map instanceof AffineFreeCorrection ? ((AffineFreeCorrection) map).original() : map;
@@ -262,7 +264,9 @@ public final class ApplyPipeline {
 		}
 		if (!stay.isEmpty()) progress.warning("patches " + String.join(", ", stay) + " keep their positions: they " +
 			"have coordinate transforms besides a lens correction, so the fitted placements do not hold for them");
-		final String mipmaps = writeWithMipmaps(p, cts, out, options, moves);
+		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace, moves);
+		write.accept(c);
+		final String mipmaps = c.mipmapsFolder;
 		progress.stage(STAGE, "corrected " + corrected.size() + " of " + p.patches().size() + " patches -> " + out +
 			(moves.isEmpty() ? kept == null ? "" : "; " + kept : "; " + moves.size() + " moved to their fitted placements"));
 		return new Summary(fit, corrected, skipped, mipmaps, new ArrayList<>(moves.keySet()));
@@ -272,22 +276,18 @@ public final class ApplyPipeline {
 	 * Writes the corrected project and, with it, its (empty) mipmaps folder: the folder is made just before
 	 * the XML is moved into place and removed again when that fails, so a failed run leaves neither.
 	 */
-	private static String writeWithMipmaps(final TrakEM2Project p, final Map<String, CoordinateTransformSpec> cts,
-		final Path out, final Options options, final Map<String, double[]> placements)
-	{
-		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, options.replace, placements);
+	private static void writeWithMipmaps(final TrakEM2ProjectWriter.Corrected c, final Path out, final Options options) {
 		// what a killed apply left beside its output (recognisable by name, its process gone)
 		if (options.createMipmaps) AtomicFiles.removeStaleTemporaries(out.toAbsolutePath().normalize().getParent());
-		final List<Path> created = options.createMipmaps ? TrakEM2ProjectWriter.createMipmapsFolder(out,
-			c.mipmapsFolder) : new ArrayList<>();
+		final List<Path> created = options.createMipmaps ? AtomicFiles.createMissingFolders(TrakEM2ProjectWriter
+			.mipmapsDir(out, c.mipmapsFolder), TrakEM2ProjectWriter.MIPMAPS_FOLDER) : new ArrayList<>();
 		try {
 			AtomicFiles.writeBytes(out, c.bytes);
 		}
 		catch (final RuntimeException e) {
-			TrakEM2ProjectWriter.removeFolders(created);
+			AtomicFiles.removeFolders(created);
 			throw e;
 		}
-		return c.mipmapsFolder;
 	}
 
 	/**

@@ -45,7 +45,6 @@ final class EstimateOutputs {
 		timer.start("write");
 		final TrakEM2Project project = input.project;
 		final Path out = folder.dir();
-		final Path pending = folder.temporary("corrected.xml");
 		// the raw tiles were measured, so an earlier lens correction in the project is superseded, not stacked
 		final ApplyPipeline.Options ao = new ApplyPipeline.Options();
 		ao.replace = true;
@@ -56,7 +55,8 @@ final class EstimateOutputs {
 		final Map<String, double[]> placements = CorrectedPlacements.of(layer.fit, written, layer.placed.geometry()
 			.get(0));
 		final ApplyPipeline.Summary applied = ApplyPipeline.correct(project, written, layer.fit.model.type(), tile,
-			pending, false, o.fit.degree, ao, new LinkedHashMap<>(), placements, null, progress.warningsOnly());
+			out.resolve("corrected.xml"), false, o.fit.degree, ao, new LinkedHashMap<>(), placements, null, c -> folder
+				.writeBytes("corrected.xml", c.bytes), progress.warningsOnly());
 		final Map<String, Object> result = ResultJson.build(layer.fit, NonLinearTransformJson.of(applied.fit));
 		result.put("correction_affine_removed", CorrectedPlacements.removedJson(written));
 		final boolean allPlaced = applied.placed.size() == placements.size();
@@ -68,24 +68,23 @@ final class EstimateOutputs {
 		result.put("analysis", analysisSummary(sel, layer));
 		result.put("options", o.toMap());
 
-		MatchesCsv.write(folder.path("matches.csv"), layer.matches, layer.fit.matchResiduals());
+		folder.write("matches.csv", MatchesCsv.encode(layer.matches, layer.fit.matchResiduals()));
 		final EstimateRun run = LayerReport.of(o, project, layer, result, applied);
 		final EstimateFigures figures = EstimateFigures.make(run, layer.matches, layer.placed.offsets());
 		for (final String file : figures.images.keySet()) folder.writeBytes(file, figures.png(file));
 		if (layer.analysis.patches != null) {
-			AnalysisCsv.writePatchStatistics(folder.path("patch_stats.csv"), layer.analysis.patches);
-			AnalysisCsv.writeBandRegression(folder.path("band_regression.csv"), layer.analysis.bands);
+			folder.write("patch_stats.csv", AnalysisCsv.patchStatistics(layer.analysis.patches));
+			folder.write("band_regression.csv", AnalysisCsv.bandRegression(layer.analysis.bands));
 		}
-		if (layer.sweep != null) AnalysisCsv.writeSweep(folder.path("sweep.csv"), layer.sweep.rows);
+		if (layer.sweep != null) folder.write("sweep.csv", AnalysisCsv.sweep(layer.sweep.rows));
 		final Map<String, List<List<String>>> tables = ReportTables.tables(layer.fit, run.analyses, run.sweep);
 		folder.writeString("report.html", EstimateReport.html(run, figures, tables));
 		// the corrected project's mipmaps folder appears with it (TrakEM2 resolves it beside the XML)
 		if (applied.mipmapsFolder != null) folder.createdFolder(applied.mipmapsFolder);
-		RenderTransformJson.write(folder.path("render_transform.json"), applied.fit);
+		folder.write("render_transform.json", RenderTransformJson.encode(applied.fit));
 		// read from render specs: the corrected project in their form too
-		if (input.render != null) RenderSpecsFile.write(folder.path("corrected_tiles.json"), CorrectedTileSpecs.of(input,
-			o.project, applied.fit.transform.format(), placements, applied.placed));
-		folder.moveIntoPlace(pending, "corrected.xml");
+		if (input.render != null) folder.write("corrected_tiles.json", RenderSpecsFile.encode(CorrectedTileSpecs.of(input,
+			o.project, applied.fit.transform.format(), placements, applied.placed)));
 		folder.delete("error.txt");
 		folder.writeString("result.json", Json.write(result));
 		timer.stop();

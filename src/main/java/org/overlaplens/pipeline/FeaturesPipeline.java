@@ -48,7 +48,7 @@ public final class FeaturesPipeline {
 		AtomicFiles.refuseInput(image, out, "input image");
 		AtomicFiles.refuseExisting(out, force);
 		final List<Feature> features = extract(image, slice, roi, params, threads);
-		FeaturesCsv.write(out, features);
+		AtomicFiles.write(out, FeaturesCsv.encode(features));
 		return features.size();
 	}
 }

@@ -87,11 +87,11 @@ public final class FitPipeline {
 			folder.removeEarlierOutputs();
 			try {
 				if (rows != null) {
-					AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
-					Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
-						fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height));
+					folder.write("sweep.csv", AnalysisCsv.sweep(rows));
+					folder.writeBytes("sweep.png", Png.encode(SweepFigure.draw("Offset sweep of tile '" +
+						fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height)));
 				}
-				RenderTransformJson.write(folder.path("render_transform.json"), nlt);
+				folder.write("render_transform.json", RenderTransformJson.encode(nlt));
 				folder.writeString("result.json", result);
 				folder.record();
 			}

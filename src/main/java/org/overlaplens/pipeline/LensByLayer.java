@@ -1,7 +1,6 @@
 package org.overlaplens.pipeline;
 
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -15,6 +14,7 @@ import org.overlaplens.fit.LensFit;
 import org.overlaplens.model.LensModel;
 import org.overlaplens.plot.ErrorBarPanels;
 import org.overlaplens.util.CsvWriter;
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.NumberText;
 
 /**
@@ -244,12 +244,12 @@ public final class LensByLayer {
 	}
 
 	/**
-	 * Writes lens_by_layer.csv: one row per layer, then the pooled model ("pooled" in z); the parameters are the
+	 * lens_by_layer.csv: one row per layer, then the pooled model ("pooled" in z); the parameters are the
 	 * pooled model's (empty for a layer of another family).
 	 */
-	public void write(final Path file) {
+	public Encoder csv() {
 		final String[] names = pooled.model.reportNames();
-		CsvWriter.write(file, header(), csv -> {
+		return CsvWriter.encode(header(), csv -> {
 			final Double first = firstDrift();
 			for (final Row r : rows) {
 				csv.add(NumberText.integerOrShortest(r.z));

@@ -14,8 +14,8 @@ import java.util.Map;
 import java.util.Set;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.trakem2.TrakEM2ProjectWriter;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.Json;
 
 /**
@@ -147,9 +147,9 @@ public final class OutputFolder implements AutoCloseable {
 
 	/**
 	 * Where this run writes output {@code name}: its staged name beside its place, moved there by
-	 * {@link #record} when the run succeeds.
+	 * {@link #record} when the run succeeds. Only {@link #write} writes there: no writer sees the path.
 	 */
-	public Path path(final String name) {
+	private Path path(final String name) {
 		prepare();
 		return staged.computeIfAbsent(name, n -> {
 			final Path p = dir.resolve(OutputCommit.stagedName(n));
@@ -206,7 +206,7 @@ public final class OutputFolder implements AutoCloseable {
 	 * Writes one output file (staged until the run succeeds) from what {@code content} writes to the stream
 	 * it is handed, and vouches for it in the manifest: the one way an output of a folder is written.
 	 */
-	public void write(final String name, final AtomicFiles.Content content) {
+	public void write(final String name, final Encoder content) {
 		AtomicFiles.write(path(name), content);
 	}
 
@@ -227,23 +227,11 @@ public final class OutputFolder implements AutoCloseable {
 
 	/**
 	 * The same, for a folder the caller made already (innermost last, as
-	 * {@link TrakEM2ProjectWriter#createMipmapsFolder} returns them): removed again if the run fails.
+	 * {@link AtomicFiles#createMissingFolders} returns them): removed again if the run fails.
 	 */
 	public void createdFolder(final String relative, final List<Path> made) {
 		madeFolders.addAll(made);
 		createdFolder(relative);
-	}
-
-	/** The file to write output {@code name} to: its staged name, as {@link #path}. */
-	public Path temporary(final String name) {
-		return path(name);
-	}
-
-	/** Stages a finished file (from {@link #temporary}, or another temporary) as output {@code name}. */
-	public void moveIntoPlace(final Path temporary, final String name) {
-		final Path s = path(name);
-		if (!temporary.toAbsolutePath().normalize().equals(s.toAbsolutePath().normalize()))
-			AtomicFiles.moveIntoPlace(temporary, s);
 	}
 
 	/**
@@ -258,7 +246,7 @@ public final class OutputFolder implements AutoCloseable {
 			if (!prepared || OutputCommit.inProgress(dir)) return; // a swap under way is completed by the next run
 			for (final Path p : staged.values()) deleteQuietly(p);
 			staged.clear();
-			TrakEM2ProjectWriter.removeFolders(madeFolders);
+			AtomicFiles.removeFolders(madeFolders);
 			final Path error = dir.resolve("error.txt");
 			if (names.contains("error.txt") && (!Files.exists(error, LinkOption.NOFOLLOW_LINKS) || previous.containsKey(
 				"error.txt")))

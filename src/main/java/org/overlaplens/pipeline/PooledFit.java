@@ -5,6 +5,7 @@ import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.BiConsumer;
 import java.util.function.Function;
 
 import org.overlaplens.OverlapLensException;
@@ -12,6 +13,7 @@ import org.overlaplens.fit.LensFit;
 import org.overlaplens.io.ResultJson;
 import org.overlaplens.io.NonLinearTransformJson;
 import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Encoder;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
@@ -49,7 +51,7 @@ public final class PooledFit {
 		final EstimateOptions o, final Path outDir, final Map<String, Object> extra, final List<Double> z,
 		final List<LensFit> layerFits)
 	{
-		return run(matches, sizes, initial, fixed, alsoFixed, o, outDir::resolve, extra, z, layerFits);
+		return run(matches, sizes, initial, fixed, alsoFixed, o, into(outDir), extra, z, layerFits);
 	}
 
 	/**
@@ -61,12 +63,12 @@ public final class PooledFit {
 		final EstimateOptions o, final OutputFolder folder, final Map<String, Object> extra, final List<Double> z,
 		final List<LensFit> layerFits)
 	{
-		return run(matches, sizes, initial, fixed, alsoFixed, o, folder::path, extra, z, layerFits);
+		return run(matches, sizes, initial, fixed, alsoFixed, o, folder::write, extra, z, layerFits);
 	}
 
 	private static LensByLayer run(final List<PointMatch> matches, final Map<String, int[]> sizes,
 		final Map<String, double[]> initial, final String fixed, final Collection<String> alsoFixed,
-		final EstimateOptions o, final Function<String, Path> at, final Map<String, Object> extra, final List<Double> z,
+		final EstimateOptions o, final BiConsumer<String, Encoder> at, final Map<String, Object> extra, final List<Double> z,
 		final List<LensFit> layerFits)
 	{
 		final LensByLayer[] byLayer = new LensByLayer[1];
@@ -78,8 +80,8 @@ public final class PooledFit {
 			t, o));
 		run(pool.matches, PooledLayers.tiles(pool.sizes, pool.initial, pool.fixed), o, at, extra, fit -> {
 			byLayer[0] = LensByLayer.of(fit, z, layerFits);
-			byLayer[0].write(at.apply(LENS_BY_LAYER_CSV));
-			Png.write(at.apply(LENS_BY_LAYER_PNG), byLayer[0].figure());
+			at.accept(LENS_BY_LAYER_CSV, byLayer[0].csv());
+			at.accept(LENS_BY_LAYER_PNG, Encoder.of(Png.encode(byLayer[0].figure())));
 			final Map<String, Object> more = new LinkedHashMap<>();
 			more.put("layers_differing", byLayer[0].differing());
 			more.putAll(pool.resultEntries(fit, fit.warnings));
@@ -94,12 +96,12 @@ public final class PooledFit {
 	public static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
 		final Path outDir, final Map<String, Object> extra)
 	{
-		return run(matches, tiles, o, outDir::resolve, extra, fit -> java.util.Collections.<String, Object> emptyMap());
+		return run(matches, tiles, o, into(outDir), extra, fit -> java.util.Collections.<String, Object> emptyMap());
 	}
 
 	/** @param before more files written after the fit, before result.json; returns more result.json entries */
 	private static LensFit run(final List<PointMatch> matches, final TileSet tiles, final EstimateOptions o,
-		final Function<String, Path> at, final Map<String, Object> extra,
+		final BiConsumer<String, Encoder> at, final Map<String, Object> extra,
 		final Function<LensFit, Map<String, Object>> before)
 	{
 		final LensFit fit = fit(matches, tiles, o);
@@ -111,9 +113,14 @@ public final class PooledFit {
 		result.putAll(extra);
 		result.putAll(more);
 		result.put("options", o.toMap());
-		MatchesCsv.write(at.apply("matches.csv"), matches, fit.matchResiduals());
-		AtomicFiles.writeString(at.apply("result.json"), Json.write(result));
+		at.accept("matches.csv", MatchesCsv.encode(matches, fit.matchResiduals()));
+		at.accept("result.json", Encoder.utf8(Json.write(result)));
 		return fit;
+	}
+
+	/** Output name -> file of that name in {@code dir}, each written whole through {@link AtomicFiles}. */
+	private static BiConsumer<String, Encoder> into(final Path dir) {
+		return (name, content) -> AtomicFiles.write(dir.resolve(name), content);
 	}
 
 	/** The pooled fit; a problem of the data is one of the project's layers (named), an option error stays one. */

@@ -211,8 +211,9 @@ public final class SynthPipeline {
 			o.offsetError, o.seed, o.texture == null ? null : o.texture.toString(), tiles,
 			calibration == null ? null : describe(o.distortion, calibration, (CalibrationField) field));
 		final Path truthFile = dir.resolve(TRUTH);
-		TruthFile.write(truthFile, truth);
-		TrakEM2ProjectCreator.write(project, "synthetic montage " + geometry.layout() + " seed " + o.seed, patches);
+		AtomicFiles.write(truthFile, TruthFile.encode(truth));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("synthetic montage " + geometry.layout() + " seed " +
+			o.seed, patches));
 		return new Result(dir, project, truthFile, files, truth, (System.nanoTime() - start) * 1e-9);
 	}
 

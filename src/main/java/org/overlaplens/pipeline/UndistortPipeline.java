@@ -1,6 +1,5 @@
 package org.overlaplens.pipeline;
 
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -179,9 +178,14 @@ public final class UndistortPipeline {
 		// the relinked project's fresh mipmaps folder exists with it, as apply's does (TrakEM2 warns otherwise)
 		final Map<String, int[]> frames = new LinkedHashMap<>();
 		for (final String oid : images.keySet()) frames.put(oid, frame);
-		if (source.render == null) TrakEM2ProjectWriter.createMipmapsFolder(outProject, TrakEM2ProjectWriter
-			.writeRelinked(source.project, images, outProject, frames));
-		else RenderSpecsFile.write(outProject, renderSpecs(source, images, input, frame));
+		if (source.render == null) {
+			final TrakEM2ProjectWriter.Corrected relinked = TrakEM2ProjectWriter.relinked(source.project, images,
+				outProject, frames);
+			AtomicFiles.writeBytes(outProject, relinked.bytes);
+			AtomicFiles.createMissingFolders(TrakEM2ProjectWriter.mipmapsDir(outProject, relinked.mipmapsFolder),
+				TrakEM2ProjectWriter.MIPMAPS_FOLDER);
+		}
+		else AtomicFiles.write(outProject, RenderSpecsFile.encode(renderSpecs(source, images, input, frame)));
 		progress.stage(STAGE, String.format(Locale.ROOT, "undistorted %d of %d tiles (%s) -> %s", images.size(),
 			patches.size(), interpolation.name().toLowerCase(Locale.ROOT), outProject) + canvasLine);
 		return new Summary(outProject, images, skipped);
@@ -196,7 +200,7 @@ public final class UndistortPipeline {
 			final int w = raw.width, h = raw.height, ow = grid.width;
 			final float max = raw.bitDepth == 8 ? 255 : 65535;
 			final float[] strip = new float[STRIP_ROWS * ow];
-			GreyTileImage.writeTiff(out, ow, grid.height, raw.bitDepth, STRIP_ROWS, (y0, rows, pixels) -> {
+			AtomicFiles.write(out, GreyTileImage.tiff(ow, grid.height, raw.bitDepth, STRIP_ROWS, (y0, rows, pixels) -> {
 				final int[] band = StripResampler.rawRows(grid, y0, rows, h);
 				final int n = band[1] - band[0];
 				final float[] rawRows = new float[Math.max(0, n) * w];
@@ -207,7 +211,7 @@ public final class UndistortPipeline {
 					final float v = Math.round(strip[i]);
 					pixels[i] = (short) (v < 0 ? 0 : v > max ? max : v);
 				}
-			});
+			}));
 		}
 	}
 

@@ -6,7 +6,6 @@ import java.awt.Graphics2D;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -26,10 +25,6 @@ public final class PatchStatsFigure {
 		MARGIN_B = 62;
 
 	private PatchStatsFigure() {}
-
-	public static void write(final Path file, final List<PatchStatistics.Patch> patches, final String caption) {
-		Png.write(file, render(patches, caption));
-	}
 
 	/** @param caption a line under the panels (e.g. the patch size and window), or null */
 	public static BufferedImage render(final List<PatchStatistics.Patch> patches, final String caption) {

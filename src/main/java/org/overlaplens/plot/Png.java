@@ -5,11 +5,9 @@ import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
-import org.overlaplens.util.AtomicFiles;
 
 /** Figure canvases and PNG output (headless java.awt; written through {@link AtomicFiles}). */
 public final class Png {
@@ -33,10 +31,6 @@ public final class Png {
 		g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
 		g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_NORMALIZE);
 		return g;
-	}
-
-	public static void write(final Path file, final BufferedImage img) {
-		AtomicFiles.writeBytes(file, encode(img));
 	}
 
 	/** The image as PNG bytes (for files, and for the report's embedded figures). */

@@ -6,7 +6,6 @@ import java.awt.Graphics2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 import java.util.Locale;
 
 import org.overlaplens.util.Bins;
@@ -158,10 +157,6 @@ public final class QuiverPlot {
 		g.drawString(key, (float) (ax0 + mag * unit * s + 10), (float) ay0 + 5);
 		g.dispose();
 		return img;
-	}
-
-	public void write(final Path file, final int width, final int height) {
-		Png.write(file, render(width, height));
 	}
 
 	/** The arrows' colour for a length fraction f of the longest: the heatmaps' ramp short of its pale yellow. */

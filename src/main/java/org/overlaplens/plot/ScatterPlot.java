@@ -7,7 +7,6 @@ import java.awt.RenderingHints;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Path2D;
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -174,9 +173,5 @@ public final class ScatterPlot {
 			g.draw(p);
 		}
 		g.setStroke(new BasicStroke(1f));
-	}
-
-	public void write(final Path file, final int width, final int height) {
-		Png.write(file, render(width, height));
 	}
 }

@@ -1,11 +1,9 @@
 package org.overlaplens.trakem2;
 
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Path;
 import java.util.List;
 
-import org.overlaplens.OverlapLensException;
-import org.overlaplens.util.AtomicFiles;
+import org.overlaplens.util.Encoder;
 
 /**
  * Writes a new TrakEM2 project: one layer holding one patch per tile, each placed by a pure
@@ -45,10 +43,10 @@ public final class TrakEM2ProjectCreator {
 	/** Project-wide oids: the layer set, the layer, then one per patch, then the display. */
 	private static final int LAYER_SET_OID = 3, LAYER_OID = 4, FIRST_PATCH_OID = 5;
 
-	public static void write(final Path xmlFile, final String projectTitle, final List<NewPatch> patches) {
-		if (patches.isEmpty()) throw OverlapLensException.inFile(xmlFile, "a project needs at least one tile");
-		AtomicFiles.writeString(xmlFile, text(projectTitle, patches, unuidFor(projectTitle, patches)),
-			StandardCharsets.ISO_8859_1);
+	/** The project file (ISO-8859-1, as its XML declaration says), for the caller to write. */
+	public static Encoder encode(final String projectTitle, final List<NewPatch> patches) {
+		if (patches.isEmpty()) throw new IllegalArgumentException("a project needs at least one tile");
+		return Encoder.of(text(projectTitle, patches, unuidFor(projectTitle, patches)), StandardCharsets.ISO_8859_1);
 	}
 
 	static String text(final String projectTitle, final List<NewPatch> patches, final String unuid) {

@@ -1,7 +1,6 @@
 package org.overlaplens.trakem2;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -40,31 +39,9 @@ public final class TrakEM2ProjectWriter {
 	}
 
 	/**
-	 * @param newTransforms patch oid -> the coordinate transform to add (distorted raw source pixels ->
-	 *          corrected pixels); applied after any CT the patch already has
-	 * @param out the corrected project (.xml, or gzipped when it ends in .gz); must not be the input
-	 * @return the project's new {@code mipmaps_folder} (relative to the folder of {@code out}; null when
-	 *         nothing was corrected), which the caller creates with {@link #createMipmapsFolder}
+	 * A corrected project ready to write (by the caller: this class writes no file): the file's bytes (gzipped
+	 * for .gz) and its new mipmaps_folder.
 	 */
-	public static String writeCorrected(final TrakEM2Project project,
-		final Map<String, CoordinateTransformSpec> newTransforms, final Path out)
-	{
-		return writeCorrected(project, newTransforms, out, false);
-	}
-
-	/**
-	 * @param replaceLens swap a lens correction the patch already has for the new transform (keeping its
-	 *          other transforms, in their order) instead of appending to it
-	 */
-	public static String writeCorrected(final TrakEM2Project project,
-		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens)
-	{
-		final Corrected c = prepare(project, newTransforms, out, replaceLens);
-		AtomicFiles.writeBytes(out, c.bytes);
-		return c.mipmapsFolder;
-	}
-
-	/** A corrected project ready to write: the file's bytes (gzipped for .gz) and its new mipmaps_folder. */
 	public static final class Corrected {
 		public final byte[] bytes;
 		/** Relative to the folder of the output file; null when no patch was corrected. */
@@ -76,7 +53,16 @@ public final class TrakEM2ProjectWriter {
 		}
 	}
 
-	/** The corrected project for the file {@code out}, without writing it. */
+	/**
+	 * The corrected project for the file {@code out}, without writing it.
+	 *
+	 * @param newTransforms patch oid -> the coordinate transform to add (distorted raw source pixels ->
+	 *          corrected pixels); applied after any CT the patch already has
+	 * @param out where the corrected project will be (.xml, or gzipped when it ends in .gz): its folder is what
+	 *          relative image paths are written against; must not be the input
+	 * @param replaceLens swap a lens correction the patch already has for the new transform (keeping its
+	 *          other transforms, in their order) instead of appending to it
+	 */
 	public static Corrected prepare(final TrakEM2Project project,
 		final Map<String, CoordinateTransformSpec> newTransforms, final Path out, final boolean replaceLens)
 	{
@@ -114,61 +100,41 @@ public final class TrakEM2ProjectWriter {
 	}
 
 	/**
-	 * Creates the (empty) mipmaps folder a corrected project names, where TrakEM2 looks for it: a relative
-	 * {@code mipmaps_folder} resolves against the folder holding the XML file (FSLoader.parseXMLOptions;
-	 * not the storage folder). Without it TrakEM2 makes one itself and warns that the mipmaps may be "out of
-	 * synch". Returns the folders created (innermost last), so a caller whose run fails can remove them.
+	 * Where the (empty) mipmaps folder a corrected project names belongs, for the caller to create
+	 * ({@link #MIPMAPS_FOLDER}): TrakEM2 resolves a relative {@code mipmaps_folder} against the folder holding
+	 * the XML file (FSLoader.parseXMLOptions; not the storage folder). Without it TrakEM2 makes one itself and
+	 * warns that the mipmaps may be "out of synch". Null when {@code mipmapsFolder} is.
 	 */
-	public static List<Path> createMipmapsFolder(final Path xml, final String mipmapsFolder) {
-		final List<Path> created = new ArrayList<>();
-		if (mipmapsFolder == null) return created;
-		final Path dir = xml.toAbsolutePath().normalize().getParent().resolve(mipmapsFolder).normalize();
-		final List<Path> missing = new ArrayList<>();
-		for (Path p = dir; p != null && !Files.exists(p); p = p.getParent()) missing.add(0, p);
-		try {
-			for (final Path p : missing) {
-				Files.createDirectory(p);
-				created.add(p);
-			}
-		}
-		catch (final IOException e) {
-			removeFolders(created);
-			throw OverlapLensException.inFile(dir, "cannot create the corrected project's mipmaps folder: " +
-				AtomicFiles.describe(e));
-		}
-		return created;
+	public static Path mipmapsDir(final Path xml, final String mipmapsFolder) {
+		if (mipmapsFolder == null) return null;
+		return xml.toAbsolutePath().normalize().getParent().resolve(mipmapsFolder).normalize();
 	}
 
-	/** Removes folders made by {@link #createMipmapsFolder} (innermost first), each only if still empty. */
-	public static void removeFolders(final List<Path> created) {
-		for (int i = created.size() - 1; i >= 0; i--) try {
-			Files.deleteIfExists(created.get(i));
-		}
-		catch (final IOException ignored) {
-			// not empty any more: someone uses it
-		}
-	}
+	/** What the mipmaps folder is called in a message ("cannot create ...: permission denied"). */
+	public static final String MIPMAPS_FOLDER = "the corrected project's mipmaps folder";
 
 	/**
 	 * A copy of the project whose patches {@code newImages} names show other image files (undistort's corrected
 	 * tiles): only their file_path changes, written relative to {@code out}'s folder when the image lies below it,
 	 * else absolute; the project gets a new unuid and mipmaps folder, as the old previews show the old pixels.
 	 *
-	 * @return the new {@code mipmaps_folder}, relative to out's folder (for {@link #createMipmapsFolder})
+	 * @param out where the new project will be (its folder for the relative paths); not written here
+	 * @return the project's bytes and its new {@code mipmaps_folder}, relative to out's folder (for
+	 *         {@link #mipmapsDir})
 	 */
-	public static String writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+	public static Corrected relinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
 		final Path out)
 	{
-		return writeRelinked(project, newImages, out, java.util.Collections.<String, int[]> emptyMap());
+		return relinked(project, newImages, out, java.util.Collections.<String, int[]> emptyMap());
 	}
 
 	/**
-	 * As {@link #writeRelinked(TrakEM2Project, Map, Path)}, where the new image of a patch named in {@code frames}
+	 * As {@link #relinked(TrakEM2Project, Map, Path)}, where the new image of a patch named in {@code frames}
 	 * is a larger canvas {x, y, width, height}: its pixel (0, 0) is the old image's coordinate (x, y). The patch's
 	 * o_width, o_height, width and height become the canvas size and its transform starts at the canvas origin
 	 * (AT * T(x, y)), so the image content stays where it was.
 	 */
-	public static String writeRelinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
+	public static Corrected relinked(final TrakEM2Project project, final Map<String, java.nio.file.Path> newImages,
 		final Path out, final Map<String, int[]> frames)
 	{
 		refuseInput(project.file, out);
@@ -208,8 +174,7 @@ public final class TrakEM2ProjectWriter {
 		setAttribute(project.text, pe, "unuid", unuid, edits);
 		final String mipmaps = Unuid.mipmapsFolder(unuid);
 		setAttribute(project.text, pe, "mipmaps_folder", mipmaps, edits);
-		AtomicFiles.writeBytes(out, projectBytes(out, apply(project.text, edits), project));
-		return mipmaps;
+		return new Corrected(projectBytes(out, apply(project.text, edits), project), mipmaps);
 	}
 
 	/** Refuses an output path that is the input (also through a link), before any work is done. */

@@ -21,12 +21,8 @@ public final class AtomicFiles {
 
 	private AtomicFiles() {}
 
-	/** Something that writes a whole file's content to a stream. */
-	public interface Content {
-		void writeTo(OutputStream out) throws IOException;
-	}
-
-	public static void write(final Path target, final Content content) {
+	/** Writes {@code target} from what {@code content} writes to the stream it is handed. */
+	public static void write(final Path target, final Encoder content) {
 		final Path abs = target.toAbsolutePath();
 		final Path dir = abs.getParent();
 		Path tmp = null;
@@ -147,11 +143,11 @@ public final class AtomicFiles {
 	}
 
 	public static void writeString(final Path target, final String text, final Charset charset) {
-		write(target, out -> out.write(text.getBytes(charset)));
+		write(target, Encoder.of(text, charset));
 	}
 
 	public static void writeBytes(final Path target, final byte[] bytes) {
-		write(target, out -> out.write(bytes));
+		write(target, Encoder.of(bytes));
 	}
 
 	/**
@@ -199,6 +195,40 @@ public final class AtomicFiles {
 			throw OverlapLensException.inFile(dir, "cannot create " + what + ": " + describe(e));
 		}
 		if (!Files.isWritable(abs)) throw OverlapLensException.inFile(dir, what + " is not writable: permission denied");
+	}
+
+	/**
+	 * Creates {@code dir} and those of its parents that are missing, returning the folders it made (innermost
+	 * last) so that a run that fails can remove them again ({@link #removeFolders}); refuses in one line
+	 * ("cannot create WHAT: ...") naming the folder. Nothing for a null {@code dir}.
+	 */
+	public static java.util.List<Path> createMissingFolders(final Path dir, final String what) {
+		final java.util.List<Path> created = new java.util.ArrayList<>();
+		if (dir == null) return created;
+		final Path abs = dir.toAbsolutePath().normalize();
+		final java.util.List<Path> missing = new java.util.ArrayList<>();
+		for (Path p = abs; p != null && !Files.exists(p); p = p.getParent()) missing.add(0, p);
+		try {
+			for (final Path p : missing) {
+				Files.createDirectory(p);
+				created.add(p);
+			}
+		}
+		catch (final IOException e) {
+			removeFolders(created);
+			throw OverlapLensException.inFile(abs, "cannot create " + what + ": " + describe(e));
+		}
+		return created;
+	}
+
+	/** Removes folders made by {@link #createMissingFolders} (innermost first), each only if still empty. */
+	public static void removeFolders(final java.util.List<Path> created) {
+		for (int i = created.size() - 1; i >= 0; i--) try {
+			Files.deleteIfExists(created.get(i));
+		}
+		catch (final IOException ignored) {
+			// not empty any more: someone uses it
+		}
 	}
 
 	/**

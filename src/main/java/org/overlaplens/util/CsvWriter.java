@@ -4,12 +4,11 @@ import java.io.IOException;
 import java.io.OutputStreamWriter;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Path;
 
 /**
  * The one CSV writer (matches.csv, features.csv and the analysis tables): a header line, then rows of
- * comma-separated fields, each line ending in '\n' on every platform, UTF-8, streamed through
- * {@link AtomicFiles} so a failed run leaves no half-written file. Fields are written as given, without
+ * comma-separated fields, each line ending in '\n' on every platform, UTF-8, streamed as an {@link Encoder}
+ * to the stream the output's writer ({@link AtomicFiles}, the output folder) hands it. Fields are written as given, without
  * quoting: ours are numbers, tile ids and fixed words. Doubles are {@link Double#toString} (exact round
  * trip); callers that want a shorter form pass text from {@link NumberText}.
  */
@@ -28,15 +27,15 @@ public final class CsvWriter {
 		this.out = out;
 	}
 
-	/** Writes {@code file}: the header line, then what {@code rows} adds. */
-	public static void write(final Path file, final String header, final Rows rows) {
-		AtomicFiles.write(file, stream -> {
+	/** A CSV file: the header line, then what {@code rows} adds. */
+	public static Encoder encode(final String header, final Rows rows) {
+		return stream -> {
 			final Writer w = new OutputStreamWriter(stream, StandardCharsets.UTF_8);
 			w.write(header);
 			w.write('\n');
 			rows.writeTo(new CsvWriter(w));
 			w.flush();
-		});
+		};
 	}
 
 	public CsvWriter add(final String field) {

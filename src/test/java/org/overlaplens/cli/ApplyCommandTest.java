@@ -18,6 +18,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.CoordinateTransforms;
@@ -38,10 +39,10 @@ class ApplyCommandTest {
 	@BeforeEach
 	void setUp() throws Exception {
 		project = dir.resolve("project.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(
 			new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 640, 480, 0, 0, 255, 0, 0),
 			new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 640, 480, 0, 0, 255, 580, 0),
-			new TrakEM2ProjectCreator.NewPatch("odd", "c.tif", 320, 240, 0, 0, 255, 0, 440)));
+			new TrakEM2ProjectCreator.NewPatch("odd", "c.tif", 320, 240, 0, 0, 255, 0, 440))));
 		result = dir.resolve("result.json");
 		final Map<String, Object> model = new LinkedHashMap<>();
 		model.put("type", "division");
@@ -272,9 +273,9 @@ class ApplyCommandTest {
 
 	@Test
 	void forceSizeReportsTheErrorOverThePatchesItIsAppliedTo() throws Exception {
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(
 			new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 640, 480, 0, 0, 255, 0, 0),
-			new TrakEM2ProjectCreator.NewPatch("big", "big.tif", 1920, 1440, 0, 0, 255, 700, 0)));
+			new TrakEM2ProjectCreator.NewPatch("big", "big.tif", 1920, 1440, 0, 0, 255, 700, 0))));
 		assertTrue(apply("--out", dir.resolve("c.xml").toString(), "--force-size").startsWith("0|"), err.toString());
 		final String o = out.toString();
 		final java.util.regex.Matcher m = java.util.regex.Pattern.compile("over the 1920 x 1440 px patches corrected " +

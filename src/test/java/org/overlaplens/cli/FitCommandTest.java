@@ -14,6 +14,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.fit.SyntheticMatches;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
@@ -35,7 +36,7 @@ class FitCommandTest {
 		final RadialDivisionModel truth = RadialDivisionModel.division(w, w, 1.2e-8, 530, 500);
 		final List<PointMatch> m = s.matches(truth, 1500, 0.3, 0.03, 5);
 		final Path csv = dir.resolve("matches.csv");
-		MatchesCsv.write(csv, m);
+		AtomicFiles.write(csv, MatchesCsv.encode(m));
 		final byte[] before = Files.readAllBytes(csv);
 		final Path out = dir.resolve("out");
 		final String[] r = run("fit", csv.toString(), "--tile-size", w + "," + w, "--out", out.toString(),

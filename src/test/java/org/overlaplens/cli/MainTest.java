@@ -20,6 +20,7 @@ import org.overlaplens.fit.SyntheticMatches;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
+import org.overlaplens.util.AtomicFiles;
 
 import ij.ImagePlus;
 import ij.io.FileSaver;
@@ -39,14 +40,14 @@ class MainTest {
 	@BeforeEach
 	void setUp() throws IOException {
 		project = dir.resolve("project.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(
 			new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 640, 480, 0, 0, 255, 0, 0),
-			new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 640, 480, 0, 0, 255, 580, 0)));
+			new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 640, 480, 0, 0, 255, 580, 0))));
 		result = write("result.json", "{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [330, 250], " +
 			"\"tile_size\": [640, 480]}}");
 		final SyntheticMatches s = SyntheticMatches.report(1024);
 		csv = dir.resolve("matches.csv");
-		MatchesCsv.write(csv, s.matches(RadialDivisionModel.division(1024, 1024, 1.2e-8, 530, 500), 200, 0.3, 0, 5));
+		AtomicFiles.write(csv, MatchesCsv.encode(s.matches(RadialDivisionModel.division(1024, 1024, 1.2e-8, 530, 500), 200, 0.3, 0, 5)));
 		image = dir.resolve("img.tif");
 		final ByteProcessor bp = new ByteProcessor(96, 80);
 		for (int y = 0; y < 80; y++) for (int x = 0; x < 96; x++) bp.set(x, y, (x * 7 + y * 13 + x * y) % 251);

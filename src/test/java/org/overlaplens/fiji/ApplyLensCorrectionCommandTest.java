@@ -18,6 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 import org.scijava.Context;
 import org.scijava.command.CommandModule;
 import org.scijava.command.CommandService;
@@ -39,8 +40,8 @@ class ApplyLensCorrectionCommandTest {
 	@Test
 	void correctsEveryPatchOfTheTileSizeThroughTheCommandService(@TempDir final Path dir) throws Exception {
 		final Path project = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
-			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 512, 512, 0, 0, 255, 460, 3)));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
+			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 512, 512, 0, 0, 255, 460, 3))));
 		final byte[] before = Files.readAllBytes(project);
 		final Path result = dir.resolve("result.json");
 		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
@@ -59,8 +60,8 @@ class ApplyLensCorrectionCommandTest {
 	@Test
 	void missingModelCancelsWithTheFileName(@TempDir final Path dir) throws Exception {
 		final Path project = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 64,
-			64, 0, 0, 255, 0, 0)));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 64,
+			64, 0, 0, 255, 0, 0))));
 		final CommandModule m = context.service(CommandService.class).run(ApplyLensCorrectionCommand.class, true,
 			"project", project.toFile(), "model", dir.resolve("nope.json").toFile(), "out", dir.resolve("o.xml")
 				.toFile()).get();
@@ -75,8 +76,8 @@ class ApplyLensCorrectionCommandTest {
 		throws Exception
 	{
 		final Path project = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
-			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 512, 512, 0, 0, 255, 460, 3)));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
+			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 512, 512, 0, 0, 255, 460, 3))));
 		final Path result = dir.resolve("result.json");
 		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
 			"\"tile_size\": [512, 512]}}").getBytes(StandardCharsets.UTF_8));

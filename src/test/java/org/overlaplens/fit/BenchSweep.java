@@ -41,9 +41,10 @@ public final class BenchSweep {
 			System.out.printf(java.util.Locale.ROOT,
 				"%-4s %d cells %.3f s; best cell dx %.0f dy %.0f: K %.3g xc %.0f yc %.0f D %.3f%n", reg, rows.size(), secs,
 				b.dx, b.dy, b.k, b.xc, b.yc, b.d);
-			org.overlaplens.io.AnalysisCsv.writeSweep(out.resolve("sweep-" + reg + ".csv"), rows);
-			Png.write(out.resolve("sweep-" + reg + ".png"), SweepFigure.draw("Setting 1 (T0, T1), regularizer " +
-				reg, rows, dxs, dys));
+			org.overlaplens.util.AtomicFiles.write(out.resolve("sweep-" + reg + ".csv"), org.overlaplens.io.AnalysisCsv
+				.sweep(rows));
+			org.overlaplens.util.AtomicFiles.writeBytes(out.resolve("sweep-" + reg + ".png"), Png.encode(SweepFigure.draw(
+				"Setting 1 (T0, T1), regularizer " + reg, rows, dxs, dys)));
 		}
 	}
 }

@@ -14,6 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.AtomicFiles;
 
 class OffsetSweepTest {
 
@@ -47,7 +48,7 @@ class OffsetSweepTest {
 		assertEquals(5, best.dy, 0);
 		assertEquals(3e-9, best.k, 0.1 * 3e-9);
 		for (final OffsetSweep.Row r : rows) assertTrue(r.evaluations > 0 && Double.isFinite(r.d));
-		org.overlaplens.io.AnalysisCsv.writeSweep(dir.resolve("sweep.csv"), rows);
+		AtomicFiles.write(dir.resolve("sweep.csv"), org.overlaplens.io.AnalysisCsv.sweep(rows));
 		final List<String> lines = Files.readAllLines(dir.resolve("sweep.csv"));
 		assertEquals("dx,dy,K,xc,yc,D,converged,evaluations,objective", lines.get(0));
 		assertEquals(106, lines.size());

@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.AtomicFiles;
 
 class GreyTileImageTest {
 
@@ -21,10 +22,10 @@ class GreyTileImageTest {
 		for (final int bits : new int[] { 8, 16 }) {
 			final int w = 37, h = 23;
 			final Path f = dir.resolve("t" + bits + ".tif");
-			GreyTileImage.writeTiff(f, w, h, bits, 5, (y0, rows, px) -> {
+			AtomicFiles.write(f, GreyTileImage.tiff(w, h, bits, 5, (y0, rows, px) -> {
 				for (int r = 0; r < rows; r++) for (int x = 0; x < w; x++) px[r * w + x] = (short) (((y0 + r) * 7 + x * 3) %
 					(bits == 8 ? 256 : 60000));
-			});
+			}));
 			try (GreyTileImage g = GreyTileImage.open(f)) {
 				assertEquals(w, g.width);
 				assertEquals(h, g.height);

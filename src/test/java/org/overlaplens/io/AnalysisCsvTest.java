@@ -20,6 +20,7 @@ import org.overlaplens.fit.SweepObjective;
 import org.overlaplens.fit.SyntheticMatches;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.AtomicFiles;
 
 class AnalysisCsvTest {
 
@@ -29,7 +30,7 @@ class AnalysisCsvTest {
 		final PairDifferences d = new PairDifferences("T0T1", new double[] { 10, 20, 30, 60 }, new double[] { 10, 20,
 			30, 10 }, new double[] { 1, 2, 4, 0.5 }, new double[] { 0, 0, 0, -1e-7 });
 		final Path csv = dir.resolve("patch_stats.csv");
-		AnalysisCsv.writePatchStatistics(csv, PatchStatistics.compute(Arrays.asList(d), 100, 100, 2));
+		AtomicFiles.write(csv, AnalysisCsv.patchStatistics(PatchStatistics.compute(Arrays.asList(d), 100, 100, 2)));
 		assertEquals("pair,patch_row,patch_col,n,mean_dx,std_dx,mean_dy,std_dy\n" +
 			"T0T1,0,0,3,2.33333,1.52753,0,0\n" +
 			"T0T1,0,1,1,0.5,NaN,-1.00000e-07,NaN\n" +
@@ -42,7 +43,7 @@ class AnalysisCsvTest {
 		final PairDifferences d = new PairDifferences("T0T1", new double[] { 10, 30, 50 }, new double[] { 10, 20, 30 },
 			new double[] { 1, 2, 3 }, new double[] { 0, 0, 0 });
 		final Path csv = dir.resolve("band_regression.csv");
-		AnalysisCsv.writeBandRegression(csv, BandRegression.compute(Arrays.asList(d), 100, 100, 2));
+		AtomicFiles.write(csv, AnalysisCsv.bandRegression(BandRegression.compute(Arrays.asList(d), 100, 100, 2)));
 		assertEquals("pair,direction,band_start,band_end,n,slope,intercept,r2\n" +
 			"T0T1,horizontal,0,50,3,0.05,0.5,1\n" +
 			"T0T1,horizontal,50,100,0,NaN,NaN,NaN\n" +
@@ -60,7 +61,7 @@ class AnalysisCsvTest {
 		final List<OffsetSweep.Row> rows = OffsetSweep.run(SweepObjective.of(m, s.sizes, s.offsets, "T0", o), 1,
 			new double[] { -2, 0, 2.5 }, new double[] { 0 });
 		final Path csv = dir.resolve("sweep.csv");
-		AnalysisCsv.writeSweep(csv, rows);
+		AtomicFiles.write(csv, AnalysisCsv.sweep(rows));
 		final StringBuilder want = new StringBuilder("dx,dy,K,xc,yc,D,converged,evaluations,objective\n");
 		for (final OffsetSweep.Row r : rows)
 			want.append(String.format(Locale.ROOT, "%s,%s,%s,%s,%s,%s,%b,%d,%s", r.dx, r.dy, r.k, r.xc, r.yc, r.d,

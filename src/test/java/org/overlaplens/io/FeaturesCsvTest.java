@@ -16,6 +16,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.AtomicFiles;
 
 class FeaturesCsvTest {
 
@@ -32,7 +33,7 @@ class FeaturesCsvTest {
 		final List<Feature> in = Arrays.asList(new Feature(1.25, -0.5, 1.7999999, 3.0e-3, d1),
 			new Feature(1000.1234567891, 2.0, 12.5, -Math.PI, d2));
 		final Path f = dir.resolve("f.csv");
-		FeaturesCsv.write(f, in);
+		AtomicFiles.write(f, FeaturesCsv.encode(in));
 		final List<String> lines = Files.readAllLines(f, StandardCharsets.UTF_8);
 		assertEquals(3, lines.size());
 		assertTrue(lines.get(0).startsWith("x,y,scale,orientation,d0,d1,"));

@@ -19,6 +19,7 @@ import org.overlaplens.fit.SyntheticMatches;
 import org.overlaplens.model.RadialDivisionModel;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.AtomicFiles;
 
 class MatchesCsvTest {
 
@@ -27,7 +28,7 @@ class MatchesCsvTest {
 		final List<PointMatch> in = Arrays.asList(new PointMatch("12", 0.1, 1e-7, "13", 12287.999999, -3.25),
 			new PointMatch("a b", 1, 2, "c", 3, 4));
 		final Path f = dir.resolve("matches.csv");
-		MatchesCsv.write(f, in);
+		AtomicFiles.write(f, MatchesCsv.encode(in));
 		final List<PointMatch> out = MatchesCsv.read(f);
 		assertEquals(in.size(), out.size());
 		for (int i = 0; i < in.size(); i++) assertEquals(in.get(i).toString(), out.get(i).toString());
@@ -43,7 +44,7 @@ class MatchesCsvTest {
 		in.add(new PointMatch(g.tileA, g.xa, g.ya, g.tileB, g.xb + 40, g.yb)); // an outlier
 		final LensFit fit = LensEstimator.estimate(in, s.sizes, s.offsets, "T0", FitOptions.reportMethod());
 		final Path f = dir.resolve("matches.csv");
-		MatchesCsv.write(f, in, fit.matchResiduals());
+		AtomicFiles.write(f, MatchesCsv.encode(in, fit.matchResiduals()));
 		final List<String> lines = Files.readAllLines(f);
 		assertEquals("tile_a,x_a,y_a,tile_b,x_b,y_b,residual_px,inlier", lines.get(0));
 		final String[] last = lines.get(lines.size() - 1).split(",");

@@ -14,6 +14,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.synth.MontageTruth;
+import org.overlaplens.util.AtomicFiles;
 
 class TruthFileTest {
 
@@ -26,11 +27,11 @@ class TruthFileTest {
 	@Test
 	void writingWhatWasReadGivesTheSameBytes(@TempDir final Path dir) throws Exception {
 		final Path file = dir.resolve("truth.json"), again = dir.resolve("again.json");
-		TruthFile.write(file, sample());
+		AtomicFiles.write(file, TruthFile.encode(sample()));
 		final MontageTruth back = TruthFile.read(file);
 		assertEquals(1846.9666666666667, back.tile("6").x);
 		assertEquals("2x2", back.layout());
-		TruthFile.write(again, back);
+		AtomicFiles.write(again, TruthFile.encode(back));
 		assertArrayEquals(Files.readAllBytes(file), Files.readAllBytes(again));
 		assertTrue(new String(Files.readAllBytes(file), StandardCharsets.UTF_8).startsWith(
 			"{\n  \"generator\": \"overlap-lens synth\",\n  \"model\": {\n    \"type\": \"division\",\n"));

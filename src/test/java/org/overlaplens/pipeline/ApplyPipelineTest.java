@@ -13,6 +13,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
+import org.overlaplens.util.AtomicFiles;
 
 class ApplyPipelineTest {
 
@@ -32,8 +33,8 @@ class ApplyPipelineTest {
 	@Test
 	void warnsThroughProgressAndReportsWhatItDid() throws Exception {
 		final Path project = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
-			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("small", "b.tif", 256, 256, 0, 0, 255, 460, 3)));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
+			512, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("small", "b.tif", 256, 256, 0, 0, 255, 460, 3))));
 		final Path result = dir.resolve("result.json");
 		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
 			"\"tile_size\": [512, 512]}}").getBytes(StandardCharsets.UTF_8));
@@ -54,8 +55,8 @@ class ApplyPipelineTest {
 	/** The warnings apply gives for a result.json whose verdict (or none) is the given JSON text. */
 	private List<String> verdictWarnings(final String name, final String verdictOrNull) throws Exception {
 		final Path project = dir.resolve(name + ".xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
-			512, 0, 0, 255, 0, 0)));
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 512,
+			512, 0, 0, 255, 0, 0))));
 		final Path result = dir.resolve(name + ".json");
 		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
 			"\"tile_size\": [512, 512]}" + (verdictOrNull == null ? "" : ", \"verdict\": " + verdictOrNull) + "}")

@@ -21,6 +21,7 @@ import org.overlaplens.resample.StripResampler;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * Properties of apply (plain, --replace, --append into one folder) and undistort over seeded random small
@@ -51,7 +52,7 @@ class ApplyUndistortPropertyTest {
 					0));
 			}
 			final Path project = d.resolve("in.xml");
-			TrakEM2ProjectCreator.write(project, "p", patches);
+			AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", patches));
 			final double r2 = 0.25 * (w * (double) w + h * (double) h);
 			final double k = (2 * rnd.nextDouble() - 1) * 0.05 / r2;
 			final String verdict = VERDICTS[rnd.nextInt(VERDICTS.length)];

@@ -26,6 +26,7 @@ import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.FieldError;
 import org.overlaplens.model.PointMap;
 import org.overlaplens.model.RadialDivisionModel;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 
 class FitPipelineTest {
@@ -55,7 +56,7 @@ class FitPipelineTest {
 		final SyntheticMatches s = SyntheticMatches.grid(w, 3, 3, 0.25);
 		final List<PointMatch> m = s.matches(RadialDivisionModel.division(w, w, 1.5e-8, 400, 370), 300, 0.3, 0.02, 7);
 		final Path csv = dir.resolve("matches.csv");
-		MatchesCsv.write(csv, m);
+		AtomicFiles.write(csv, MatchesCsv.encode(m));
 		final FitOptions o = FitOptions.reportMethod();
 		o.model = ModelChoice.AUTO;
 		o.degree = 3;

@@ -15,6 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
+import org.overlaplens.util.AtomicFiles;
 
 class MontageInputTest {
 
@@ -68,8 +69,8 @@ class MontageInputTest {
 
 	Path writeProject() {
 		final Path xml = dir.resolve("p.xml");
-		org.overlaplens.trakem2.TrakEM2ProjectCreator.write(xml, "p", java.util.Collections.singletonList(
-			new org.overlaplens.trakem2.TrakEM2ProjectCreator.NewPatch("t", "t.tif", 64, 48, 0, 0, 255, 0, 0)));
+		AtomicFiles.write(xml, org.overlaplens.trakem2.TrakEM2ProjectCreator.encode("p", java.util.Collections.singletonList(
+			new org.overlaplens.trakem2.TrakEM2ProjectCreator.NewPatch("t", "t.tif", 64, 48, 0, 0, 255, 0, 0))));
 		return xml;
 	}
 

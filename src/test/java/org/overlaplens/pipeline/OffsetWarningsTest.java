@@ -21,6 +21,7 @@ import org.overlaplens.match.TranslationEstimate;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 
 class OffsetWarningsTest {
 
@@ -30,7 +31,7 @@ class OffsetWarningsTest {
 		for (int r = 0; r < 2; r++) for (int c = 0; c < 2; c++)
 			p.add(new TrakEM2ProjectCreator.NewPatch("t" + r + c, "t" + r + c + ".tif", 100, 100, 0, 0, 255, 80 * c, 80 * r));
 		final Path xml = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(xml, "p", p);
+		AtomicFiles.write(xml, TrakEM2ProjectCreator.encode("p", p));
 		return TrakEM2ProjectReader.read(xml).patches();
 	}
 

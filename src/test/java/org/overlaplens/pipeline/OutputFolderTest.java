@@ -106,8 +106,9 @@ class OutputFolderTest {
 		f.removeEarlierOutputs();
 		f.writeString("result.json", "{}");
 		f.writeString("sweep.csv", "dx,dy\n");
-		final Path pending = f.temporary("corrected.xml");
-		Files.write(pending, new byte[] { 1 });
+		f.writeBytes("corrected.xml", new byte[] { 1 });
+		final Path pending = dir.resolve(OutputCommit.stagedName("corrected.xml"));
+		assertTrue(Files.exists(pending), "staged beside its place");
 		final Path made = dir.resolve("trakem2.1/trakem2.mipmaps");
 		Files.createDirectories(made);
 		f.createdFolder("trakem2.1/trakem2.mipmaps/", Arrays.asList(dir.resolve("trakem2.1"), made));
@@ -248,12 +249,13 @@ class OutputFolderTest {
 	}
 
 	@Test
-	void aTemporaryMovedIntoPlaceIsAnOutputOfThisRun() throws Exception {
+	void anEncodedFileIsAnOutputOfThisRun() throws Exception {
 		final OutputFolder f = OutputFolder.open(dir, "fit", NAMES);
 		f.prepare();
-		final Path t = f.temporary("result.json");
-		Files.write(t, "{3}".getBytes(StandardCharsets.UTF_8));
-		f.moveIntoPlace(t, "result.json");
+		f.write("result.json", org.overlaplens.util.Encoder.utf8("{3}"));
+		final Path t = dir.resolve(OutputCommit.stagedName("result.json"));
+		assertTrue(Files.exists(t), "staged until the run succeeds");
+		assertFalse(Files.exists(dir.resolve("result.json")));
 		f.record();
 		assertEquals("{3}", read(dir.resolve("result.json")));
 		assertFalse(Files.exists(t));

@@ -30,6 +30,7 @@ import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 
 /** apply --per-layer: the differing layer gets its own model, every other layer the pooled one. */
@@ -46,9 +47,9 @@ class PerLayerModelsTest {
 	@BeforeEach
 	void setUp() throws Exception {
 		project = dir.resolve("project.xml");
-		TrakEM2ProjectCreator.write(project, "p", Arrays.asList(
+		AtomicFiles.write(project, TrakEM2ProjectCreator.encode("p", Arrays.asList(
 			new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 640, 480, 0, 0, 255, 0, 0),
-			new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 640, 480, 0, 0, 255, 580, 0)));
+			new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 640, 480, 0, 0, 255, 580, 0))));
 		final String xml = new String(Files.readAllBytes(project), StandardCharsets.UTF_8);
 		final int from = xml.indexOf("\t\t<t2_layer "), to = xml.indexOf("</t2_layer>") + "</t2_layer>\n".length();
 		final Matcher m = Pattern.compile("oid=\"(\\d+)\"").matcher(xml.substring(from, to).replace("z=\"0.0\"", "z=\"1.0\""));

@@ -11,6 +11,7 @@ import org.overlaplens.render.ImageUrl;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * The tiles of a synthetic montage's project.xml as render's resolved tile specs: each tile referenced to a shared
@@ -47,7 +48,7 @@ final class RenderMontage {
 		final Map<String, Object> shared = new LinkedHashMap<>();
 		shared.put("identity", map("id", "identity", "type", "leaf", "className",
 			"mpicbg.trakem2.transform.AffineModel2D", "dataString", "1 0 0 1 0 0"));
-		RenderSpecsFile.write(specs, map("transformIdToSpecMap", shared, "tileIdToSpecMap", tiles));
+		AtomicFiles.write(specs, RenderSpecsFile.encode(map("transformIdToSpecMap", shared, "tileIdToSpecMap", tiles)));
 		return specs;
 	}
 

@@ -15,6 +15,7 @@ import org.overlaplens.OverlapLensException;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
+import org.overlaplens.util.AtomicFiles;
 
 class TileSelectionTest {
 
@@ -24,8 +25,8 @@ class TileSelectionTest {
 	/** A project whose one layer sits at the given z (as text). */
 	private TrakEM2Project atZ(final String... zs) throws Exception {
 		final Path p = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(p, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 100, 80, 0,
-			0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		AtomicFiles.write(p, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "a.tif", 100, 80, 0,
+			0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "b.tif", 100, 80, 0, 0, 255, 90, 0))));
 		String text = new String(Files.readAllBytes(p), StandardCharsets.ISO_8859_1);
 		final int start = text.indexOf("<t2_layer "), end = text.indexOf("</t2_layer>") + "</t2_layer>".length();
 		final String layer = text.substring(start, end);
@@ -63,7 +64,7 @@ class TileSelectionTest {
 		for (int r = 0; r < 3; r++) for (int c = 0; c < 3; c++)
 			ps.add(new TrakEM2ProjectCreator.NewPatch("t" + r + c, "img_" + r + c + ".tif", 100, 80, 0, 0, 255, 90 * c,
 				70 * r));
-		TrakEM2ProjectCreator.write(p, "g", ps);
+		AtomicFiles.write(p, TrakEM2ProjectCreator.encode("g", ps));
 		return TrakEM2ProjectReader.read(p);
 	}
 
@@ -96,8 +97,8 @@ class TileSelectionTest {
 	@Test
 	void twoPatchesWithOneTitleAreAmbiguous() throws Exception {
 		final Path f = dir.resolve("same.xml");
-		TrakEM2ProjectCreator.write(f, "s", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("same", "a.tif", 100, 80,
-			0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("same", "b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		AtomicFiles.write(f, TrakEM2ProjectCreator.encode("s", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("same", "a.tif", 100, 80,
+			0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("same", "b.tif", 100, 80, 0, 0, 255, 90, 0))));
 		final TrakEM2Project p = TrakEM2ProjectReader.read(f);
 		final String e = assertThrows(OverlapLensException.class, () -> TileSelection.choose(p, null, null, Arrays
 			.asList("same", "a.tif"), p.file)).getMessage();

@@ -19,6 +19,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.fit.LensFit;
+import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.render.TileSpec;
@@ -132,7 +133,7 @@ class UndistortPipelineTest {
 			list.add(0, RenderMontage.map("type", "ref", "refId", lens.get("id")));
 		}
 		final Path lensSpecs = dir.resolve("lens-specs").resolve("tiles.json");
-		RenderSpecsFile.write(lensSpecs, json);
+		AtomicFiles.write(lensSpecs, RenderSpecsFile.encode(json));
 		final Path out2 = dir.resolve("undistorted-lens-specs");
 		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
 			StripResampler.Interpolation.BICUBIC, 3, Progress.NONE);
@@ -161,8 +162,8 @@ class UndistortPipelineTest {
 			bp.fill();
 			new ij.io.FileSaver(new ij.ImagePlus("a", bp)).saveAsTiff(f.resolve("a.tif").toString());
 			final Path project = f.resolve("p.xml"), model = f.resolve("result.json");
-			org.overlaplens.trakem2.TrakEM2ProjectCreator.write(project, "p", java.util.Arrays.asList(new org.overlaplens
-				.trakem2.TrakEM2ProjectCreator.NewPatch("a", "a.tif", w, h, 0, 0, 255, 100, 50)));
+			AtomicFiles.write(project, org.overlaplens.trakem2.TrakEM2ProjectCreator.encode("p", java.util.Arrays.asList(new org.overlaplens
+				.trakem2.TrakEM2ProjectCreator.NewPatch("a", "a.tif", w, h, 0, 0, 255, 100, 50))));
 			Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": " + k + ", \"center\": [330, 235], " +
 				"\"tile_size\": [640, 480]}}").getBytes(StandardCharsets.UTF_8));
 			final UndistortPipeline.Summary u = UndistortPipeline.run(project, model, f.resolve("out"), StripResampler

@@ -15,6 +15,7 @@ import org.overlaplens.match.PairMatches;
 import org.overlaplens.match.SyntheticMontage;
 import org.overlaplens.match.WindowMatcher;
 import org.overlaplens.sift.Feature;
+import org.overlaplens.util.AtomicFiles;
 
 /**
  * Writes sample figures of a synthetic 2x2 block (report geometry at 2048 px, known division model) into
@@ -34,10 +35,10 @@ public final class FigureSamples {
 		final List<PairDifferences> d = PairDifferences.inRegion(region, m.tiles, m.features, pairs);
 		final double w = region.rect(0).width(), h = region.rect(0).height();
 		final List<PatchStatistics.Patch> patches = PatchStatistics.compute(d, w, h, 4);
-		org.overlaplens.io.AnalysisCsv.writePatchStatistics(out.resolve("patch_stats.csv"), patches);
-		org.overlaplens.io.AnalysisCsv.writeBandRegression(out.resolve("band_regression.csv"), BandRegression.compute(d, w, h, 4));
-		PatchStatsFigure.write(out.resolve("patch_stats.png"), patches, String.format(java.util.Locale.ROOT,
-			"4-way region %.0f x %.0f px in 16 patches; w = 59 px, t = 200", w, h));
+		AtomicFiles.write(out.resolve("patch_stats.csv"), org.overlaplens.io.AnalysisCsv.patchStatistics(patches));
+		AtomicFiles.write(out.resolve("band_regression.csv"), org.overlaplens.io.AnalysisCsv.bandRegression(BandRegression.compute(d, w, h, 4)));
+		AtomicFiles.writeBytes(out.resolve("patch_stats.png"), Png.encode(PatchStatsFigure.render(patches, String.format(
+			java.util.Locale.ROOT, "4-way region %.0f x %.0f px in 16 patches; w = 59 px, t = 200", w, h))));
 		// the model's displacement over tile 0, and residual vs radius of the matches of T0,T1
 		final int n = m.features.get(0).size();
 		final double[] x = new double[n], y = new double[n], u = new double[n], v = new double[n];
@@ -50,8 +51,8 @@ public final class FigureSamples {
 			u[i] = f.x - dd[0];
 			v[i] = f.y - dd[1];
 		}
-		new QuiverPlot("distortion of tile T0 (raw - corrected)", 2048, 2048, x, y, u, v).write(out.resolve(
-			"quiver.png"), 720, 720);
+		AtomicFiles.writeBytes(out.resolve("quiver.png"), Png.encode(new QuiverPlot("distortion of tile T0 (raw - " +
+			"corrected)", 2048, 2048, x, y, u, v).render(720, 720)));
 		final PairDifferences t01 = d.get(0);
 		final PairMatches p01 = pairs.get(0);
 		final double[] r = new double[p01.size()], res = new double[p01.size()], flat = new double[p01.size()];
@@ -65,8 +66,8 @@ public final class FigureSamples {
 			res[k] = Math.hypot(wa[0] - wb[0], wa[1] - wb[1]);
 			flat[k] = 0.2 + 0.05 * Math.sin(k);
 		}
-		ScatterPlot.residualVsRadius("T0,T1 matches: residual vs radius").add("before", r, res).add("after (fake)", r,
-			flat).write(out.resolve("residual_vs_radius.png"), 720, 480);
+		AtomicFiles.writeBytes(out.resolve("residual_vs_radius.png"), Png.encode(ScatterPlot.residualVsRadius(
+			"T0,T1 matches: residual vs radius").add("before", r, res).add("after (fake)", r, flat).render(720, 480)));
 		System.out.println("wrote " + out.toAbsolutePath() + " (" + t01.size() + " T0T1 matches in the 4-way region)");
 	}
 }

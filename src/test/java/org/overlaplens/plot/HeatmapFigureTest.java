@@ -22,7 +22,7 @@ class HeatmapFigureTest {
 		final BufferedImage img = HeatmapFigure.draw("test", new String[] { "a", "b", "c", "d" }, v, xs, ys,
 			new int[] { 2, 1 });
 		final Path f = dir.resolve("h.png");
-		Png.write(f, img);
+		java.nio.file.Files.write(f, Png.encode(img));
 		final BufferedImage back = ImageIO.read(f.toFile());
 		assertEquals(img.getWidth(), back.getWidth());
 		// colour ramp ends differ and the mark is red

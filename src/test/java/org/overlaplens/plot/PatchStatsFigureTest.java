@@ -51,7 +51,7 @@ class PatchStatsFigureTest {
 					" bar pixels");
 			}
 		final Path png = dir.resolve("patch_stats.png");
-		PatchStatsFigure.write(png, patches(6), null);
+		java.nio.file.Files.write(png, Png.encode(PatchStatsFigure.render(patches(6), null)));
 		final BufferedImage back = ImageIO.read(png.toFile());
 		assertNotNull(back);
 	}

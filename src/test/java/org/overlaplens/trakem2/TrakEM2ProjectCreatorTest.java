@@ -15,6 +15,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.xml.sax.Attributes;
 import org.xml.sax.helpers.DefaultHandler;
+import org.overlaplens.util.AtomicFiles;
 
 class TrakEM2ProjectCreatorTest {
 
@@ -30,7 +31,7 @@ class TrakEM2ProjectCreatorTest {
 	@Test
 	void wellFormedIso88591WithDoctypeTrakEM2Needs() throws Exception {
 		final Path xml = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(xml, "montage", tiles());
+		AtomicFiles.write(xml, TrakEM2ProjectCreator.encode("montage", tiles()));
 		final String text = new String(Files.readAllBytes(xml), StandardCharsets.ISO_8859_1);
 		assertTrue(text.startsWith("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<!DOCTYPE trakem2_anything ["));
 		final String subset = text.substring(text.indexOf('[') + 1, text.indexOf(']'));
@@ -56,8 +57,8 @@ class TrakEM2ProjectCreatorTest {
 	@Test
 	void sameInputSameBytes() throws Exception {
 		final Path a = dir.resolve("a.xml"), b = dir.resolve("b.xml");
-		TrakEM2ProjectCreator.write(a, "m", tiles());
-		TrakEM2ProjectCreator.write(b, "m", tiles());
+		AtomicFiles.write(a, TrakEM2ProjectCreator.encode("m", tiles()));
+		AtomicFiles.write(b, TrakEM2ProjectCreator.encode("m", tiles()));
 		assertTrue(Arrays.equals(Files.readAllBytes(a), Files.readAllBytes(b)));
 	}
 }

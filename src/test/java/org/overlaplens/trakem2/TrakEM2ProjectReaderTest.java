@@ -19,6 +19,7 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.util.AtomicFiles;
 
 class TrakEM2ProjectReaderTest {
 
@@ -128,7 +129,7 @@ class TrakEM2ProjectReaderTest {
 			new TrakEM2ProjectCreator.NewPatch("t \"0\"", "tiles/t0.tif", 512, 384, 0, 0, 255, 0, 0),
 			new TrakEM2ProjectCreator.NewPatch("t1", "t1.tif", 500, 300, 1, 12.5, 4000, 460.25, -3));
 		final Path f = dir.resolve("c.xml");
-		TrakEM2ProjectCreator.write(f, "montage", tiles);
+		AtomicFiles.write(f, TrakEM2ProjectCreator.encode("montage", tiles));
 		final TrakEM2Project p = TrakEM2ProjectReader.read(f);
 		assertEquals(1, p.layers().size());
 		assertEquals(Unuid.mipmapsFolder(p.unuid), p.mipmapsFolder);

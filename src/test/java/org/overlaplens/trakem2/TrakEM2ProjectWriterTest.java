@@ -23,8 +23,31 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.model.RadialDivisionModel;
 import org.overlaplens.model.PointMap;
+import org.overlaplens.util.AtomicFiles;
 
 class TrakEM2ProjectWriterTest {
+
+	/** The corrected project written as apply writes it (through AtomicFiles); returns its mipmaps_folder. */
+	private static String writeCorrected(final TrakEM2Project p, final Map<String, CoordinateTransformSpec> cts,
+		final Path out)
+	{
+		return writeCorrected(p, cts, out, false);
+	}
+
+	private static String writeCorrected(final TrakEM2Project p, final Map<String, CoordinateTransformSpec> cts,
+		final Path out, final boolean replaceLens)
+	{
+		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.prepare(p, cts, out, replaceLens);
+		AtomicFiles.writeBytes(out, c.bytes);
+		return c.mipmapsFolder;
+	}
+
+	/** The relinked project written as undistort writes it. */
+	private static String writeRelinked(final TrakEM2Project p, final Map<String, Path> images, final Path out) {
+		final TrakEM2ProjectWriter.Corrected c = TrakEM2ProjectWriter.relinked(p, images, out);
+		AtomicFiles.writeBytes(out, c.bytes);
+		return c.mipmapsFolder;
+	}
 
 	@TempDir
 	Path dir;
@@ -46,7 +69,7 @@ class TrakEM2ProjectWriterTest {
 	void unchangedRoundTripIsByteIdentical() throws Exception {
 		final Path in = copyOfRhizo();
 		final Path out = dir.resolve("same.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.emptyMap(), out);
+		writeCorrected(TrakEM2ProjectReader.read(in), Collections.emptyMap(), out);
 		assertArrayEquals(Files.readAllBytes(in), Files.readAllBytes(out));
 	}
 
@@ -57,7 +80,7 @@ class TrakEM2ProjectWriterTest {
 		final Map<String, CoordinateTransformSpec> cts = new LinkedHashMap<>();
 		for (final TrakEM2Patch patch : p.patches()) cts.put(patch.oid, lens(patch.oWidth, patch.oHeight));
 		final Path out = dir.resolve("corrected.xml");
-		TrakEM2ProjectWriter.writeCorrected(p, cts, out);
+		writeCorrected(p, cts, out);
 
 		final List<String> a = Arrays.asList(new String(Files.readAllBytes(in), StandardCharsets.ISO_8859_1).split("\n", -1));
 		final List<String> b = Arrays.asList(new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1).split("\n", -1));
@@ -102,7 +125,7 @@ class TrakEM2ProjectWriterTest {
 		}
 		// same input, same correction -> same bytes (the unuid is derived, not random)
 		final Path again = dir.resolve("again.xml");
-		TrakEM2ProjectWriter.writeCorrected(p, cts, again);
+		writeCorrected(p, cts, again);
 		assertArrayEquals(Files.readAllBytes(out), Files.readAllBytes(again));
 		// the hunt: apply --replace and --append from one input into one folder shared one unuid, so both
 		// projects named one mipmaps folder
@@ -131,7 +154,7 @@ class TrakEM2ProjectWriterTest {
 		cts.put("5", shift);
 		cts.put("6", lens(64, 32));
 		final Path out = dir.resolve("ct-corrected.xml");
-		TrakEM2ProjectWriter.writeCorrected(p, cts, out);
+		writeCorrected(p, cts, out);
 		final String o = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
 		assertTrue(o.contains("\t\t\t\t<ict_transform_list>\n\t\t\t\t\t" + oldCt + "\n\t\t\t\t\t<ict_transform class=\"" +
 			"mpicbg.trakem2.transform.TranslationModel2D\" data=\"-5.5 2.25\"/>\n\t\t\t\t</ict_transform_list>\n"), o);
@@ -162,7 +185,7 @@ class TrakEM2ProjectWriterTest {
 		final Path twice = dir.resolve("twice.xml");
 		final Map<String, CoordinateTransformSpec> again = new LinkedHashMap<>();
 		again.put("5", shift);
-		TrakEM2ProjectWriter.writeCorrected(q, again, twice);
+		writeCorrected(q, again, twice);
 		final TrakEM2Patch c = TrakEM2ProjectReader.read(twice).patch("5");
 		assertEquals(3, c.transforms.get(0).children.size());
 		// (x-box of [affine, shift, shift]: 20 - 11 = 9) AT0 = (24.5 - 14, 9 - 12) + (9, 14)
@@ -176,14 +199,14 @@ class TrakEM2ProjectWriterTest {
 		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
 		final Map<String, CoordinateTransformSpec> cts = Collections.singletonMap("5", lens(100, 80));
 		final byte[] before = Files.readAllBytes(in);
-		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, in));
-		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, dir.resolve("x/../in.xml")));
+		assertThrows(OverlapLensException.class, () -> writeCorrected(p, cts, in));
+		assertThrows(OverlapLensException.class, () -> writeCorrected(p, cts, dir.resolve("x/../in.xml")));
 		final Path link = dir.resolve("link.xml");
 		Files.createSymbolicLink(link, in);
-		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p, cts, link));
+		assertThrows(OverlapLensException.class, () -> writeCorrected(p, cts, link));
 		assertArrayEquals(before, Files.readAllBytes(in));
 		final OverlapLensException e = assertThrows(OverlapLensException.class,
-			() -> TrakEM2ProjectWriter.writeCorrected(p, Collections.singletonMap("99", lens(100, 80)), dir.resolve("o.xml")));
+			() -> writeCorrected(p, Collections.singletonMap("99", lens(100, 80)), dir.resolve("o.xml")));
 		assertTrue(e.getMessage().contains("no patch with oid 99"));
 	}
 
@@ -193,7 +216,7 @@ class TrakEM2ProjectWriterTest {
 		final String text = TrakEM2ProjectReaderTest.small("", "").replace("\n", "\r\n");
 		Files.write(in, text.getBytes(StandardCharsets.ISO_8859_1));
 		final Path out = dir.resolve("crlf-out.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
+		writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
 		final String o = new String(Files.readAllBytes(out), StandardCharsets.ISO_8859_1);
 		assertEquals(o.split("\n", -1).length, o.split("\r\n", -1).length, "every line ends in CRLF");
 		assertTrue(o.contains(">\r\n\t\t\t\t<ict_transform class=\"lenscorrection.NonLinearTransform\""), o);
@@ -210,11 +233,11 @@ class TrakEM2ProjectWriterTest {
 		final Path in = dir.resolve("ctfile.xml");
 		Files.write(in, TrakEM2ProjectReaderTest.small(" ct_id=\"42\"", "").getBytes(StandardCharsets.ISO_8859_1));
 		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeCorrected(p,
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> writeCorrected(p,
 			Collections.singletonMap("6", lens(64, 32)), dir.resolve("o.xml")));
 		assertTrue(e.getMessage().contains("patch 5") && e.getMessage().contains("ct_id=42"), e.getMessage());
 		// nothing to change: still a faithful copy
-		TrakEM2ProjectWriter.writeCorrected(p, Collections.emptyMap(), dir.resolve("same.xml"));
+		writeCorrected(p, Collections.emptyMap(), dir.resolve("same.xml"));
 		assertArrayEquals(Files.readAllBytes(in), Files.readAllBytes(dir.resolve("same.xml")));
 	}
 
@@ -223,7 +246,7 @@ class TrakEM2ProjectWriterTest {
 		final Path in = dir.resolve("in.xml");
 		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
 		final Path out = dir.resolve("out.xml.gz");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
+		writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), out);
 		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
 		assertTrue(q.gzipped);
 		assertEquals(1, q.patch("5").transforms.size());
@@ -232,11 +255,11 @@ class TrakEM2ProjectWriterTest {
 	@Test
 	void aProjectWrittenElsewhereStillFindsItsImages() throws Exception {
 		final Path in = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(in, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
-			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "/abs/b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		AtomicFiles.write(in, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
+			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "/abs/b.tif", 100, 80, 0, 0, 255, 90, 0))));
 		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
 		final Path out = dir.resolve("elsewhere/deeper/corrected.xml");
-		TrakEM2ProjectWriter.writeCorrected(p, Collections.singletonMap("5", lens(100, 80)), out);
+		writeCorrected(p, Collections.singletonMap("5", lens(100, 80)), out);
 		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
 		assertEquals(p.patches().get(0).imagePath, q.patches().get(0).imagePath, "relative path re-based");
 		assertEquals(p.patches().get(1).imagePath, q.patches().get(1).imagePath, "absolute path kept");
@@ -257,18 +280,18 @@ class TrakEM2ProjectWriterTest {
 		final Path in = dir.resolve("in.xml");
 		Files.write(in, TrakEM2ProjectReaderTest.small("", "").getBytes(StandardCharsets.ISO_8859_1));
 		final Path once = dir.resolve("once.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), once);
+		writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5", lens(100, 80)), once);
 		// a second, non-lens transform after the lens correction
 		final CoordinateTransformSpec shift = CoordinateTransformSpec.ict("mpicbg.trakem2.transform.TranslationModel2D",
 			"3.0 4.0");
 		final Path two = dir.resolve("two.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(once), Collections.singletonMap("5", shift), two);
+		writeCorrected(TrakEM2ProjectReader.read(once), Collections.singletonMap("5", shift), two);
 		final CoordinateTransformSpec other = lens(100, 80);
 		final NonLinearTransform t = NonLinearTransformFit.fit(RadialDivisionModel.exact(100, 80, -2e-8, 40, 50), 100, 80,
 			5).transform;
 		final CoordinateTransformSpec newLens = CoordinateTransformSpec.ict(NonLinearTransform.CLASS_NAME, t.format());
 		final Path swapped = dir.resolve("swapped.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(two), Collections.singletonMap("5", newLens),
+		writeCorrected(TrakEM2ProjectReader.read(two), Collections.singletonMap("5", newLens),
 			swapped, true);
 		final TrakEM2Patch p = TrakEM2ProjectReader.read(swapped).patch("5");
 		final CoordinateTransformSpec list = p.transforms.get(0);
@@ -278,7 +301,7 @@ class TrakEM2ProjectWriterTest {
 		assertNotEquals(other.data, list.children.get(0).data);
 		// the same box as writing [new lens, shift] onto the uncorrected patch directly
 		final Path direct = dir.resolve("direct.xml");
-		TrakEM2ProjectWriter.writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5",
+		writeCorrected(TrakEM2ProjectReader.read(in), Collections.singletonMap("5",
 			CoordinateTransformSpec.list(Arrays.asList(newLens, shift))), direct);
 		final TrakEM2Patch d = TrakEM2ProjectReader.read(direct).patch("5");
 		assertArrayEquals(d.affine(), p.affine(), 1e-9);
@@ -289,20 +312,21 @@ class TrakEM2ProjectWriterTest {
 	@Test
 	void theMipmapsFolderResolvesBesideTheXml() throws Exception {
 		final Path xml = dir.resolve("deep/c.xml");
-		final List<Path> made = TrakEM2ProjectWriter.createMipmapsFolder(xml, "trakem2.1.2.3/trakem2.mipmaps/");
+		final List<Path> made = AtomicFiles.createMissingFolders(TrakEM2ProjectWriter.mipmapsDir(xml,
+			"trakem2.1.2.3/trakem2.mipmaps/"), TrakEM2ProjectWriter.MIPMAPS_FOLDER);
 		assertTrue(Files.isDirectory(dir.resolve("deep/trakem2.1.2.3/trakem2.mipmaps")));
-		TrakEM2ProjectWriter.removeFolders(made);
+		AtomicFiles.removeFolders(made);
 		assertFalse(Files.exists(dir.resolve("deep")));
 	}
 
 	@Test
 	void relinkedChangesOnlyTheImagePathsAndTheUnuid() throws Exception {
 		final Path in = dir.resolve("p.xml");
-		TrakEM2ProjectCreator.write(in, "p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
-			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "tiles/b.tif", 100, 80, 0, 0, 255, 90, 0)));
+		AtomicFiles.write(in, TrakEM2ProjectCreator.encode("p", Arrays.asList(new TrakEM2ProjectCreator.NewPatch("a", "tiles/a.tif", 100,
+			80, 0, 0, 255, 0, 0), new TrakEM2ProjectCreator.NewPatch("b", "tiles/b.tif", 100, 80, 0, 0, 255, 90, 0))));
 		final TrakEM2Project p = TrakEM2ProjectReader.read(in);
 		final Path out = dir.resolve("undistorted").resolve("p.xml");
-		TrakEM2ProjectWriter.writeRelinked(p, Collections.singletonMap("5", dir.resolve("undistorted").resolve("a.tif")),
+		writeRelinked(p, Collections.singletonMap("5", dir.resolve("undistorted").resolve("a.tif")),
 			out);
 		final TrakEM2Project q = TrakEM2ProjectReader.read(out);
 		assertEquals(dir.resolve("undistorted").resolve("a.tif").toAbsolutePath(), q.patches().get(0).imagePath);
@@ -314,6 +338,6 @@ class TrakEM2ProjectWriterTest {
 		final String original = new String(Files.readAllBytes(in), StandardCharsets.ISO_8859_1);
 		assertEquals(original.replace(p.unuid, q.unuid).replace("tiles/a.tif", "a.tif").replace("tiles/b.tif",
 			"../tiles/b.tif"), t, "nothing else changes");
-		assertThrows(OverlapLensException.class, () -> TrakEM2ProjectWriter.writeRelinked(p, Collections.emptyMap(), in));
+		assertThrows(OverlapLensException.class, () -> writeRelinked(p, Collections.emptyMap(), in));
 	}
 }
