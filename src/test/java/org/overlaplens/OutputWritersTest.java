@@ -38,8 +38,8 @@ class OutputWritersTest {
 	static final Set<String> WRITERS = new HashSet<>(Arrays.asList("util/AtomicFiles.java",
 		"pipeline/OutputFolder.java", "pipeline/OutputCommit.java", "pipeline/OutputLock.java"));
 
-	/** The packages that may hand AtomicFiles a path: the pipelines (one output file each) and util itself. */
-	static final Set<String> PATH_OWNERS = new HashSet<>(Arrays.asList("pipeline", "util"));
+	/** The package that may hand AtomicFiles a path: the pipelines (one output file each, or the folder's). */
+	static final String PATH_OWNER = "pipeline";
 
 	/** Java's and ImageJ's ways of writing, moving or deleting a file (not AtomicFiles' own methods). */
 	static final Pattern WRITES = Pattern.compile("(?<![A-Za-z])Files\\s*\\.\\s*(write|writeString|newOutputStream|" +
@@ -68,7 +68,7 @@ class OutputWritersTest {
 				while (m.find()) violations.add(rel + ": " + m.group().trim());
 				final String pkg = rel.contains("/") ? rel.substring(0, rel.indexOf('/')) : "";
 				final Matcher a = ATOMIC_WRITES.matcher(code);
-				if (root == MAIN && !PATH_OWNERS.contains(pkg)) while (a.find()) violations.add(rel + ": " + a.group()
+				if (root == MAIN && !pkg.equals(PATH_OWNER) && !WRITERS.contains(rel)) while (a.find()) violations.add(rel + ": " + a.group()
 					.trim() + " (an encoder returns its content; the pipeline writes it)");
 			}
 		}
