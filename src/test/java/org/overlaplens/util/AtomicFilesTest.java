@@ -126,4 +126,23 @@ class AtomicFilesTest {
 			locked.toFile().setWritable(true, false);
 		}
 	}
+
+	/** The missing folders are made and given back innermost last; removing them leaves what was there. */
+	@Test
+	void createMissingFoldersMakesOnlyTheMissingOnesAndTakesThemBack() throws Exception {
+		final Path deep = dir.resolve("a/b/c");
+		Files.createDirectories(dir.resolve("a"));
+		final java.util.List<Path> made = AtomicFiles.createMissingFolders(deep, "the test folder");
+		assertEquals(java.util.Arrays.asList(dir.resolve("a/b").toAbsolutePath(), deep.toAbsolutePath()), made);
+		assertTrue(Files.isDirectory(deep));
+		AtomicFiles.removeFolders(made);
+		assertFalse(Files.exists(dir.resolve("a/b")));
+		assertTrue(Files.isDirectory(dir.resolve("a")), "not made here: stays");
+		assertTrue(AtomicFiles.createMissingFolders(null, "none").isEmpty());
+		final Path file = dir.resolve("f");
+		Files.write(file, new byte[] { 1 });
+		final OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(OverlapLensException.class,
+			() -> AtomicFiles.createMissingFolders(file.resolve("x"), "the corrected project's mipmaps folder"));
+		assertTrue(e.getMessage().contains("cannot create the corrected project's mipmaps folder: "), e.getMessage());
+	}
 }

@@ -86,4 +86,12 @@ class JsonTest {
 			"none.json"))).getMessage();
 		assertTrue(missing.contains("none.json: cannot read"), missing);
 	}
+
+	/** A double[] in a tree is written as the list that parsing gives back. */
+	@Test
+	void listOfDoublesRoundTrips() throws Exception {
+		final java.util.List<Object> l = Json.list(new double[] { 1.5, -2, Double.NaN });
+		assertEquals(java.util.Arrays.<Object> asList(1.5, -2.0, Double.NaN), l);
+		assertEquals("[1.5, -2.0, null]\n", Json.write(l));
+	}
 }

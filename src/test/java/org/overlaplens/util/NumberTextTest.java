@@ -46,4 +46,13 @@ class NumberTextTest {
 			Locale.setDefault(before);
 		}
 	}
+
+	/** An option's value as the user typed it: "600", not "600.0"; else 4 significant digits. */
+	@Test
+	void asTypedKeepsWholeNumbersWhole() {
+		assertEquals("600", NumberText.asTyped(600));
+		assertEquals("-3", NumberText.asTyped(-3));
+		assertEquals("0.2500", NumberText.asTyped(0.25));
+		assertEquals("1.235e+09", NumberText.asTyped(1234567890.5));
+	}
 }
