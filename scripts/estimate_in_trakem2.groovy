@@ -25,6 +25,7 @@ import org.overlaplens.pipeline.EstimateOptions
 import org.overlaplens.pipeline.EstimatePipeline
 import org.overlaplens.pipeline.Progress
 import org.overlaplens.trakem2.TrakEM2ProjectCreator
+import org.overlaplens.util.AtomicFiles
 
 def front = Display.getFront()
 if (front == null) throw new IllegalStateException("Overlap Lens: open the TrakEM2 project to correct and bring its display to the front")
@@ -53,7 +54,7 @@ o.outDir = outDir.toPath().toAbsolutePath()
 o.project = o.outDir.resolve("front_layer.xml")
 if (threads > 0) o.threads = threads
 java.nio.file.Files.createDirectories(o.outDir)
-TrakEM2ProjectCreator.write(o.project, project.toString(), tiles)
+AtomicFiles.write(o.project, TrakEM2ProjectCreator.encode(project.toString(), tiles))
 o.commandLine = ["estimate", "--out=" + o.outDir, o.project.toString()]
 
 def progress = new Progress() {
