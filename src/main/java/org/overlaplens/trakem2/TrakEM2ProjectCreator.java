@@ -6,7 +6,7 @@ import java.util.List;
 import org.overlaplens.util.Encoder;
 
 /**
- * Writes a new TrakEM2 project: one layer holding one patch per tile, each placed by a pure
+ * A new TrakEM2 project (its content, for the caller to write): one layer holding one patch per tile, each placed by a pure
  * translation, with the header, DOCTYPE and elements TrakEM2's loader needs (see
  * docs/trakem2.md). Used by the synthetic montage generator and by tests.
  */

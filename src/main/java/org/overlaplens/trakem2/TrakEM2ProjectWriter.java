@@ -15,11 +15,13 @@ import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.model.PointMap;
 
 /**
- * Writes a corrected copy of a TrakEM2 project by editing its original text: for each corrected patch
+ * A corrected copy of a TrakEM2 project, made by editing its original text: for each corrected patch
  * only width, height, transform (the bounding-box rule of docs/trakem2.md), the dropped
  * ct_id and the new coordinate-transform child change; the DOCTYPE gains missing ict_* declarations and
  * the project a new unuid and mipmaps folder (so TrakEM2 regenerates its previews). Every other byte -
- * comments, attribute order and layout, unknown elements - stays as it was. Never overwrites the input.
+ * comments, attribute order and layout, unknown elements - stays as it was. Returns the file's bytes for the
+ * caller to write (apply and undistort through util.AtomicFiles, estimate through its output folder), and
+ * refuses an output path that is the input.
  */
 public final class TrakEM2ProjectWriter {
 
