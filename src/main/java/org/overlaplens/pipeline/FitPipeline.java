@@ -11,11 +11,13 @@ import org.overlaplens.fit.FitOptions;
 import org.overlaplens.fit.LensFit;
 import org.overlaplens.fit.OffsetSweep;
 import org.overlaplens.fit.MeanDistanceObjective;
-import org.overlaplens.fit.ResultJson;
 import org.overlaplens.util.Json;
 import org.overlaplens.trakem2.NonLinearTransformFit;
 import org.overlaplens.io.AnalysisCsv;
 import org.overlaplens.io.MatchesCsv;
+import org.overlaplens.io.NonLinearTransformJson;
+import org.overlaplens.io.RenderTransformJson;
+import org.overlaplens.io.ResultJson;
 import org.overlaplens.match.PointMatch;
 import org.overlaplens.model.AffineFreeCorrection;
 import org.overlaplens.plot.Png;
@@ -115,11 +117,11 @@ public final class FitPipeline {
 			folder.removeEarlierOutputs();
 			try {
 				if (rows != null) {
-					AnalysisCsv.writeSweep(folder.path("sweep.csv"), rows);
-					Png.write(folder.path("sweep.png"), SweepFigure.draw("Offset sweep of tile '" +
-						fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height));
+					folder.write("sweep.csv", AnalysisCsv.sweep(rows));
+					folder.writeBytes("sweep.png", Png.encode(SweepFigure.draw("Offset sweep of tile '" +
+						fit.tiles.get(1) + "', regularizer " + options.regularizer, rows, dxs, dys, width, height)));
 				}
-				RenderTransformJson.write(folder.path("render_transform.json"), nlt);
+				folder.write("render_transform.json", RenderTransformJson.encode(nlt));
 				folder.writeString("result.json", result);
 				folder.record();
 			}
