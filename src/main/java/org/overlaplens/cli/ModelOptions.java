@@ -93,8 +93,9 @@ public final class ModelOptions implements CommandLine.IModelTransformer {
 	static <O> String description(final OptionSet<O> set, final OptionSpec<O> s) {
 		final String bounds = s.kind() == OptionSpec.Kind.WORD ? "" : s.boundsText();
 		final String def = set.defaultText(s);
-		final String tail = bounds.isEmpty() ? def.isEmpty() ? "" : "default: " + def : bounds + (def.isEmpty() ? "" :
-			"; default: " + def);
+		// "required unless --list-tiles" is not a default
+		final String d = def.isEmpty() ? "" : def.startsWith("required") ? def : "default: " + def;
+		final String tail = bounds.isEmpty() ? d : bounds + (d.isEmpty() ? "" : "; " + d);
 		return s.help().replace("%", "%%") + (tail.isEmpty() ? "" : " (" + tail.replace("%", "%%") + ")");
 	}
 }
