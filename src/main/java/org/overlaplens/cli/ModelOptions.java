@@ -58,6 +58,8 @@ public final class ModelOptions implements CommandLine.IModelTransformer {
 	}
 
 	private static <O> void add(final CommandSpec spec, final Given<O> given) {
+		// --help shows the options under their groups' headings (a group checks nothing: validate(false))
+		final Map<String, CommandLine.Model.ArgGroupSpec.Builder> groups = new LinkedHashMap<>();
 		for (final OptionSpec<O> s : given.set.specs()) {
 			final String help = description(given.set, s);
 			final Class<?> type = s.kind().type;
@@ -74,8 +76,12 @@ public final class ModelOptions implements CommandLine.IModelTransformer {
 				if (s.isNegatable()) b.negatable(true).defaultValue(String.valueOf(s.get(given.set.defaults())));
 			}
 			else b.paramLabel(s.paramLabel());
-			spec.addOption(b.build());
+			// picocli checks a required option only outside a group that validates nothing
+			if (s.group().isEmpty() || s.isRequired()) spec.addOption(b.build());
+			else groups.computeIfAbsent(s.group(), g -> CommandLine.Model.ArgGroupSpec.builder().heading(g + ":%n")
+				.exclusive(false).multiplicity("0..1").validate(false)).addArg(b.build());
 		}
+		for (final CommandLine.Model.ArgGroupSpec.Builder g : groups.values()) spec.addArgGroup(g.build());
 	}
 
 	private static <O> CommandLine.Model.ISetter setter(final Given<O> given, final OptionSpec<O> s) {
