@@ -3,7 +3,8 @@ package org.overlaplens.fiji;
 import java.io.File;
 
 import org.overlaplens.OverlapLensException;
-import org.overlaplens.fit.FitOptions;
+import org.overlaplens.fit.FitOptionSpecs;
+import org.overlaplens.pipeline.ApplyOptionSpecs;
 import org.overlaplens.pipeline.ApplyPipeline;
 import org.scijava.command.Command;
 import org.scijava.plugin.Parameter;
@@ -20,49 +21,47 @@ import org.scijava.widget.FileWidget;
 @Plugin(type = Command.class, menuPath = "Plugins>Transform>Overlap Lens>Apply Lens Correction to TrakEM2 Project...")
 public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 
-	@Parameter(label = "TrakEM2 project (.xml)", style = FileWidget.OPEN_STYLE, persist = false,
-		required = false, description = "The project to correct (never modified).")
+	/** The command line's defaults. */
+	private static final ApplyPipeline.Options DEFAULTS = new ApplyPipeline.Options();
+
+	// Labels and tooltips are the options model's (ApplyOptionSpecs.SET: its Fiji constants, SciJava reads
+	// annotations); each field is named as its option (fiji.ModelParameters). required = false: SciJava would cancel
+	// a macro call without one silently, before run(); execute() names a missing one.
+
+	@Parameter(label = ApplyOptionSpecs.Fiji.PROJECT, style = FileWidget.OPEN_STYLE, persist = false,
+		required = false, description = ApplyOptionSpecs.Fiji.PROJECT_TIP)
 	private File project;
 
-	@Parameter(label = "Overlap Lens result.json", style = FileWidget.OPEN_STYLE, persist = false,
-		required = false, description = "The result.json of Estimate Lens Distortion (or the command line's estimate or fit).")
+	@Parameter(label = ApplyOptionSpecs.Fiji.MODEL, style = FileWidget.OPEN_STYLE, persist = false,
+		required = false, description = ApplyOptionSpecs.Fiji.MODEL_TIP)
 	private File model;
 
-	@Parameter(label = "Corrected project (.xml, new file; empty = PROJECT-corrected.xml)", style =
-		FileWidget.SAVE_STYLE, persist = false, required = false, description = "The corrected copy of the project; " +
-			"must not exist yet (with CORRECTED.render_transform.json beside it). Empty: a new file beside the project " +
-			"(project-corrected.xml, project-corrected-2.xml, ...).")
+	@Parameter(label = ApplyOptionSpecs.Fiji.OUT, style = FileWidget.SAVE_STYLE, persist = false, required = false,
+		description = ApplyOptionSpecs.Fiji.OUT_TIP)
 	private File out;
 
-	@Parameter(label = "Replace an existing lens correction", description = "Patches that already have a lens " +
-		"correction: swap it for the new one (otherwise apply refuses, naming the patch).")
-	private boolean replace = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.REPLACE, description = ApplyOptionSpecs.Fiji.REPLACE_TIP)
+	private boolean replace = DEFAULTS.replace;
 
-	@Parameter(label = "Append to an existing lens correction", description = "Patches that already have a lens " +
-		"correction: add the new one after it (otherwise apply refuses, naming the patch).")
-	private boolean append = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.APPEND, description = ApplyOptionSpecs.Fiji.APPEND_TIP)
+	private boolean append = DEFAULTS.append;
 
-	@Parameter(label = "Keep the patches' positions", description = "Keep the project's tile positions instead of " +
-		"moving the tiles the estimate placed to its fitted placements (for those who re-run the montage anyway).")
-	private boolean keepPositions = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.KEEP_POSITIONS, description = ApplyOptionSpecs.Fiji.KEEP_POSITIONS_TIP)
+	private boolean keepPositions = DEFAULTS.keepPositions;
 
-	@Parameter(label = "Also correct patches of another size", description = "Correct patches whose size differs " +
-		"from the model's tile size too (the polynomial extrapolates there).")
-	private boolean forceSize = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.FORCE_SIZE, description = ApplyOptionSpecs.Fiji.FORCE_SIZE_TIP)
+	private boolean forceSize = DEFAULTS.forceSize;
 
-	@Parameter(label = "Each differing layer its own model", description = "The model is the pooled result.json " +
-		"of estimate --all-layers: the layers its \"layers_differing\" names get their own model, " +
-		"layer-Z/result.json beside it; every other layer the pooled one.")
-	private boolean perLayer = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.PER_LAYER, description = ApplyOptionSpecs.Fiji.PER_LAYER_TIP)
+	private boolean perLayer = DEFAULTS.perLayer;
 
-	@Parameter(label = "Pooled model on differing layers too", description = "The model is a pooled result.json " +
-		"whose \"layers_differing\" names layers of the project: put the pooled model on them anyway (refused " +
-		"otherwise).")
-	private boolean allowDifferingLayers = false;
+	@Parameter(label = ApplyOptionSpecs.Fiji.ALLOW_DIFFERING_LAYERS, description =
+		ApplyOptionSpecs.Fiji.ALLOW_DIFFERING_LAYERS_TIP)
+	private boolean allowDifferingLayers = DEFAULTS.allowDifferingLayers;
 
-	@Parameter(label = "Degree of the NonLinearTransform", min = "1", max = "12", description = "Polynomial degree " +
-		"of the correction written to TrakEM2.")
-	private int degree = new FitOptions().degree;
+	@Parameter(label = ApplyOptionSpecs.Fiji.DEGREE, min = "" + FitOptionSpecs.MIN_DEGREE, max = "" +
+		FitOptionSpecs.MAX_DEGREE, description = ApplyOptionSpecs.Fiji.DEGREE_TIP)
+	private int degree = DEFAULTS.degree;
 
 	@Override
 	protected String title() {
@@ -85,15 +84,9 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 			.toPath()) })
 			if (java.nio.file.Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS)) throw OverlapLensException.inFile(
 				f, "exists already; choose a new file for out (this command never overwrites)");
-		final ApplyPipeline.Options o = new ApplyPipeline.Options();
-		o.replace = replace;
-		o.append = append;
-		o.keepPositions = keepPositions;
-		o.perLayer = perLayer;
-		o.allowDifferingLayers = allowDifferingLayers;
+		final ApplyPipeline.Options o = ModelParameters.into(this, ApplyOptionSpecs.SET, new ApplyPipeline.Options());
 		o.force = false; // never overwrite from Fiji: choose a new file
-		final ApplyPipeline.Summary s = ApplyPipeline.run(project.toPath(), model.toPath(), out.toPath(), forceSize,
-			degree, o, progress());
+		final ApplyPipeline.Summary s = ApplyPipeline.run(o, progress());
 		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + out);
 	}
 }

@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.Map;
 
 import org.overlaplens.OverlapLensException;
+import org.overlaplens.fit.FitOptions;
 import org.overlaplens.util.AtomicFiles;
 import org.overlaplens.util.Json;
 import org.overlaplens.model.AffineFreeCorrection;
@@ -35,8 +36,21 @@ public final class ApplyPipeline {
 	/** The stage of apply's progress lines. */
 	static final String STAGE = "apply";
 
-	/** How apply treats an existing output and a patch that already has a lens correction. */
+	/**
+	 * apply's options ({@link ApplyOptionSpecs#SET} declares each once): what to correct with what, and how apply
+	 * treats an existing output and a patch that already has a lens correction.
+	 */
 	public static final class Options {
+		/** The TrakEM2 project to correct (never modified). */
+		public Path project;
+		/** result.json of estimate or fit (its "model"). */
+		public Path model;
+		/** The corrected project (a new file unless {@link #force}). */
+		public Path out;
+		/** Also correct patches whose o_width x o_height differs from the model's tile size. */
+		public boolean forceSize;
+		/** Degree of the NonLinearTransform fitted to the model. */
+		public int degree = new FitOptions().degree;
 		/** Replace an existing output file (never an input). */
 		public boolean force;
 		/** Swap an existing lens correction for the new one ({@code --replace}) or add after it ({@code --append}). */
@@ -58,6 +72,14 @@ public final class ApplyPipeline {
 		public boolean allowDifferingLayers;
 		/** Create the corrected project's mipmaps folder beside it (estimate does this itself, at the end). */
 		boolean createMipmaps = true;
+
+		/** Refuses options out of their bounds, or that exclude each other, in one line naming the option. */
+		public void validate() {
+			for (final org.overlaplens.util.OptionSpec<Options> s : ApplyOptionSpecs.SET.specs())
+				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			ApplyOptionSpecs.SET.check(this);
+			if (replace && append) throw OverlapLensException.badOption("--replace and --append exclude each other");
+		}
 	}
 
 	/** What apply did. */
@@ -82,20 +104,16 @@ public final class ApplyPipeline {
 	}
 
 	/**
-	 * @param forceSize also correct patches whose o_width x o_height differs from the model's tile size
+	 * Writes {@code options.out}, the project corrected by the model of {@code options.model}, and its render
+	 * transform spec beside it.
+	 *
 	 * @param progress what was done (stage "apply") and warnings, one line each
 	 */
-	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
-		final int degree, final Progress progress)
-	{
-		return run(project, resultJson, out, forceSize, degree, new Options(), progress);
-	}
-
-	public static Summary run(final Path project, final Path resultJson, final Path out, final boolean forceSize,
-		final int degree, final Options options, final Progress progress)
-	{
-		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
-		if (options.replace && options.append) throw OverlapLensException.badOption("--replace and --append exclude each other");
+	public static Summary run(final Options options, final Progress progress) {
+		options.validate();
+		final Path project = options.project, resultJson = options.model, out = options.out;
+		final boolean forceSize = options.forceSize;
+		final int degree = options.degree;
 		// the output is never an input, whatever --force says; nor an existing file without it
 		TrakEM2ProjectWriter.refuseInput(project, out);
 		AtomicFiles.refuseInput(resultJson, out, "--model file");
@@ -164,7 +182,6 @@ public final class ApplyPipeline {
 		final Map<String, CoordinateTransformSpec> own, final Map<String, double[]> placements, final String kept,
 		final Progress progress)
 	{
-		if (degree < 1 || degree > 12) throw OverlapLensException.badOption("--degree must be 1..12, is " + degree);
 		final PointMap lens = map instanceof AffineFreeCorrection ? ((AffineFreeCorrection) map).original() : map;
 		if (lens instanceof LensModel) {
 			final String fold = ((LensModel) lens).foldProblem();

@@ -20,6 +20,16 @@ class ApplyPipelineTest {
 	Path dir;
 
 	/** Progress that keeps "stage: message" lines. */
+	/** apply's options for correcting {@code project} with {@code result} into {@code out} (degree 5). */
+	static ApplyPipeline.Options options(final Path project, final Path result, final Path out) {
+		final ApplyPipeline.Options o = new ApplyPipeline.Options();
+		o.project = project;
+		o.model = result;
+		o.out = out;
+		o.degree = 5;
+		return o;
+	}
+
 	static final class Recorded implements Progress {
 		final List<String> lines = new ArrayList<>();
 
@@ -38,7 +48,7 @@ class ApplyPipelineTest {
 		Files.write(result, ("{\"model\": {\"type\": \"division\", \"K\": 5e-8, \"center\": [260, 250], " +
 			"\"tile_size\": [512, 512]}}").getBytes(StandardCharsets.UTF_8));
 		final Recorded p = new Recorded();
-		final ApplyPipeline.Summary s = ApplyPipeline.run(project, result, dir.resolve("c.xml"), false, 5, p);
+		final ApplyPipeline.Summary s = ApplyPipeline.run(options(project, result, dir.resolve("c.xml")), p);
 		assertEquals(1, s.corrected.size());
 		final List<String> warnings = new ArrayList<>(), apply = new ArrayList<>();
 		for (final String l : p.lines) (l.startsWith("warning: ") ? warnings : apply).add(l);
@@ -61,7 +71,7 @@ class ApplyPipelineTest {
 			"\"tile_size\": [512, 512]}" + (verdictOrNull == null ? "" : ", \"verdict\": " + verdictOrNull) + "}")
 				.getBytes(StandardCharsets.UTF_8));
 		final Recorded p = new Recorded();
-		ApplyPipeline.run(project, result, dir.resolve(name + "-c.xml"), false, 5, p);
+		ApplyPipeline.run(options(project, result, dir.resolve(name + "-c.xml")), p);
 		final List<String> warnings = new ArrayList<>();
 		for (final String l : p.lines) if (l.startsWith("warning: ")) warnings.add(l);
 		return warnings;

@@ -71,12 +71,13 @@ class ApplyUndistortPropertyTest {
 			};
 			final Path once = d.resolve("once.xml"), replaced = d.resolve("replaced.xml"), appended = d.resolve(
 				"appended.xml");
-			ApplyPipeline.run(project, result, once, false, 5, recordWarnings);
-			final ApplyPipeline.Options rep = new ApplyPipeline.Options(), app = new ApplyPipeline.Options();
+			ApplyPipeline.run(ApplyPipelineTest.options(project, result, once), recordWarnings);
+			final ApplyPipeline.Options rep = ApplyPipelineTest.options(once, result, replaced), app = ApplyPipelineTest
+				.options(once, result, appended);
 			rep.replace = true;
 			app.append = true;
-			ApplyPipeline.run(once, result, replaced, false, 5, rep, Progress.NONE);
-			ApplyPipeline.run(once, result, appended, false, 5, app, Progress.NONE);
+			ApplyPipeline.run(rep, Progress.NONE);
+			ApplyPipeline.run(app, Progress.NONE);
 			final TrakEM2Project in = TrakEM2ProjectReader.read(project), p1 = TrakEM2ProjectReader.read(once),
 				pr = TrakEM2ProjectReader.read(replaced), pa = TrakEM2ProjectReader.read(appended);
 			final Set<String> unuids = new HashSet<>(List.of(in.unuid, p1.unuid, pr.unuid, pa.unuid));

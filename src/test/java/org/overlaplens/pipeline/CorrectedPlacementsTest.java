@@ -105,16 +105,16 @@ public class CorrectedPlacementsTest {
 		final double estimated = disagreement(TrakEM2ProjectReader.read(o.outDir.resolve("corrected.xml")), inliers,
 			true);
 		final Path moved = dir.resolve("applied.xml"), kept = dir.resolve("kept.xml");
-		final ApplyPipeline.Summary s = ApplyPipeline.run(montage.project, o.outDir.resolve("result.json"), moved, false,
-			5, new ApplyPipeline.Options(), Progress.NONE);
+		final ApplyPipeline.Summary s = ApplyPipeline.run(ApplyPipelineTest.options(montage.project, o.outDir
+			.resolve("result.json"), moved), Progress.NONE);
 		assertEquals(s.corrected, s.placed);
 		assertEquals(estimated, disagreement(TrakEM2ProjectReader.read(moved), inliers, true), 1e-9,
 			"apply writes what estimate wrote");
-		final ApplyPipeline.Options keep = new ApplyPipeline.Options();
+		final ApplyPipeline.Options keep = ApplyPipelineTest.options(montage.project, o.outDir.resolve(
+			"result.json"), kept);
 		keep.keepPositions = true;
 		final ApplyPipelineTest.Recorded lines = new ApplyPipelineTest.Recorded();
-		assertTrue(ApplyPipeline.run(montage.project, o.outDir.resolve("result.json"), kept, false, 5, keep, lines)
-			.placed.isEmpty());
+		assertTrue(ApplyPipeline.run(keep, lines).placed.isEmpty());
 		assertTrue(lines.lines.toString().contains("positions kept (--keep-positions)"), lines.lines.toString());
 		// kept: each patch's transform is its old one plus the correction's bounding-box origin
 		final TrakEM2Project in = TrakEM2ProjectReader.read(montage.project), k = TrakEM2ProjectReader.read(kept);

@@ -83,11 +83,11 @@ class PerLayerModelsTest {
 	}
 
 	private TrakEM2Project apply(final boolean perLayer, final boolean allowDiffering, final String name) {
-		final ApplyPipeline.Options o = new ApplyPipeline.Options();
+		final Path out = dir.resolve(name);
+		final ApplyPipeline.Options o = ApplyPipelineTest.options(project, pooled, out);
 		o.perLayer = perLayer;
 		o.allowDifferingLayers = allowDiffering;
-		final Path out = dir.resolve(name);
-		ApplyPipeline.run(project, pooled, out, false, 5, o, Progress.lines(new PrintWriter(log, true)));
+		ApplyPipeline.run(o, Progress.lines(new PrintWriter(log, true)));
 		return TrakEM2ProjectReader.read(out);
 	}
 
