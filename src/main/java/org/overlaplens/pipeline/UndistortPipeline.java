@@ -65,38 +65,41 @@ public final class UndistortPipeline {
 		}
 	}
 
-	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final Progress progress)
-	{
-		return run(input, resultJson, outDir, interpolation, 1, progress);
+	/** undistort's options ({@link UndistortOptionSpecs#SET} declares each once). */
+	public static final class Options {
+		/** A TrakEM2 project or render tile specs (never modified). */
+		public Path input;
+		/** result.json of estimate or fit (its "model"). */
+		public Path model;
+		/** Folder for the corrected tiles and the project or specs. */
+		public Path out;
+		public StripResampler.Interpolation interpolation = StripResampler.Interpolation.BICUBIC;
+		/** Rows of a strip are resampled in parallel; the output is the same for any count. */
+		public int threads = Runtime.getRuntime().availableProcessors();
+		/** Replace output files that exist already in DIR (never an input). */
+		public boolean force;
+		/**
+		 * Put a pooled model on the layers its "layers_differing" names (refused otherwise,
+		 * {@link PerLayerModels#refuseDiffering}).
+		 */
+		public boolean allowDifferingLayers;
+
+		/** Refuses options out of their bounds in one line naming the option. */
+		public void validate() {
+			for (final org.overlaplens.util.OptionSpec<Options> s : UndistortOptionSpecs.SET.specs())
+				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			if (interpolation == null) throw OverlapLensException.badOption("--interpolation is required");
+			UndistortOptionSpecs.SET.check(this);
+		}
 	}
 
-	/** @param threads rows of a strip are resampled in parallel; the output is the same for any count */
-	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final int threads, final Progress progress)
-	{
-		return run(input, resultJson, outDir, interpolation, threads, false, progress);
-	}
-
-	/**
-	 * @param force replace output files that exist already in DIR (never an input)
-	 * @param progress each tile written (stage "undistort") and warnings, one line each
-	 */
-	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
-		final Progress progress)
-	{
-		return run(input, resultJson, outDir, interpolation, threads, force, false, progress);
-	}
-
-	/**
-	 * @param allowDifferingLayers put a pooled model on the layers its "layers_differing" names (refused
-	 *          otherwise, {@link PerLayerModels#refuseDiffering})
-	 */
-	public static Summary run(final Path input, final Path resultJson, final Path outDir,
-		final StripResampler.Interpolation interpolation, final int threads, final boolean force,
-		final boolean allowDifferingLayers, final Progress progress)
-	{
+	/** @param progress each tile written (stage "undistort") and warnings, one line each */
+	public static Summary run(final Options options, final Progress progress) {
+		options.validate();
+		final Path input = options.input, resultJson = options.model, outDir = options.out;
+		final StripResampler.Interpolation interpolation = options.interpolation;
+		final int threads = options.threads;
+		final boolean force = options.force, allowDifferingLayers = options.allowDifferingLayers;
 		final Map<String, Object> root = ApplyPipeline.readRoot(resultJson);
 		@SuppressWarnings("unchecked")
 		final Map<String, Object> model = (Map<String, Object>) root.get("model");

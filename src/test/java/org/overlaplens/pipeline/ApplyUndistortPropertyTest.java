@@ -91,8 +91,8 @@ class ApplyUndistortPropertyTest {
 
 			// undistort: every tile written at its size, the same warning
 			final List<String> undistortWarnings = new ArrayList<>();
-			final UndistortPipeline.Summary u = UndistortPipeline.run(project, result, d.resolve("undistorted"),
-				StripResampler.Interpolation.values()[rnd.nextInt(2)], (stage, message) -> {
+			final UndistortPipeline.Summary u = UndistortPipeline.run(UndistortPipelineTest.options(project, result, d.resolve("undistorted"),
+				StripResampler.Interpolation.values()[rnd.nextInt(2)], 1), (stage, message) -> {
 					if (stage.equals("warning")) undistortWarnings.add(message);
 				});
 			assertEquals(applyWarnings, undistortWarnings, label + ": the same words");

@@ -122,8 +122,8 @@ class PerLayerModelsTest {
 			e.getMessage());
 		assertTrue(!Files.exists(dir.resolve("refused.xml")));
 		// undistort: the same refusal (it has no --per-layer)
-		final OverlapLensException u = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(project,
-			pooled, dir.resolve("undistorted"), org.overlaplens.resample.StripResampler.Interpolation.BILINEAR, 1, false,
+		final OverlapLensException u = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(UndistortPipelineTest.options(project, pooled, dir.resolve("undistorted"),
+			org.overlaplens.resample.StripResampler.Interpolation.BILINEAR, 1),
 			Progress.NONE));
 		assertTrue(u.getMessage().contains("undistort would mis-correct it: use the layer's own model (layer-1/result.json)" +
 			", or pass --allow-differing-layers"), u.getMessage());

@@ -34,6 +34,19 @@ import org.overlaplens.trakem2.TrakEM2ProjectReader;
  */
 class UndistortPipelineTest {
 
+	/** undistort's options for {@code input} with {@code model} into {@code out}. */
+	static UndistortPipeline.Options options(final Path input, final Path model, final Path out,
+		final StripResampler.Interpolation interpolation, final int threads)
+	{
+		final UndistortPipeline.Options o = new UndistortPipeline.Options();
+		o.input = input;
+		o.model = model;
+		o.out = out;
+		o.interpolation = interpolation;
+		o.threads = threads;
+		return o;
+	}
+
 	@TempDir
 	static Path dir;
 
@@ -80,8 +93,8 @@ class UndistortPipelineTest {
 	@Test
 	void theOverlapsOfUndistortedTilesAgreeToTheFitsResidual() {
 		final StringWriter log = new StringWriter();
-		final UndistortPipeline.Summary u = UndistortPipeline.run(montage.project, viaXml.resultFile(), dir.resolve(
-			"undistorted"), StripResampler.Interpolation.BILINEAR, Progress.lines(new PrintWriter(log, true)));
+		final UndistortPipeline.Summary u = UndistortPipeline.run(options(montage.project, viaXml.resultFile(), dir.resolve("undistorted"),
+			StripResampler.Interpolation.BILINEAR, 1), Progress.lines(new PrintWriter(log, true)));
 		assertEquals(4, u.images.size());
 		final TrakEM2Project p = TrakEM2ProjectReader.read(u.project);
 		assertTrue(Files.isDirectory(u.project.getParent().resolve(p.mipmapsFolder)), "the new mipmaps folder exists");
@@ -104,8 +117,8 @@ class UndistortPipelineTest {
 	@Test
 	void renderSpecsAreWrittenWithTheNewImagesAndWithoutTheLensCorrection() throws Exception {
 		final Path out = dir.resolve("undistorted-specs");
-		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, viaSpecs.resultFile(), out,
-			StripResampler.Interpolation.BICUBIC, Progress.NONE);
+		final UndistortPipeline.Summary u = UndistortPipeline.run(options(specs, viaSpecs.resultFile(), out,
+			StripResampler.Interpolation.BICUBIC, 1), Progress.NONE);
 		final TileSpecCollection c = RenderSpecsFile.read(u.project);
 		assertEquals(TileSpecCollection.Shape.RESOLVED, c.shape);
 		for (final TileSpec t : c.tiles()) {
@@ -134,8 +147,8 @@ class UndistortPipelineTest {
 		final Path lensSpecs = dir.resolve("lens-specs").resolve("tiles.json");
 		RenderSpecsFile.write(lensSpecs, json);
 		final Path out2 = dir.resolve("undistorted-lens-specs");
-		final UndistortPipeline.Summary u2 = UndistortPipeline.run(lensSpecs, viaSpecs.resultFile(), out2,
-			StripResampler.Interpolation.BICUBIC, 3, Progress.NONE);
+		final UndistortPipeline.Summary u2 = UndistortPipeline.run(options(lensSpecs, viaSpecs.resultFile(), out2,
+			StripResampler.Interpolation.BICUBIC, 3), Progress.NONE);
 		for (final TileSpec t : RenderSpecsFile.read(u2.project).tiles()) assertEquals(3, t.transforms.children().size());
 		// the same pixels, with 3 threads as with 1
 		for (final Path img : u.images.values())
@@ -165,8 +178,8 @@ class UndistortPipelineTest {
 				.trakem2.TrakEM2ProjectCreator.NewPatch("a", "a.tif", w, h, 0, 0, 255, 100, 50)));
 			Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": " + k + ", \"center\": [330, 235], " +
 				"\"tile_size\": [640, 480]}}").getBytes(StandardCharsets.UTF_8));
-			final UndistortPipeline.Summary u = UndistortPipeline.run(project, model, f.resolve("out"), StripResampler
-				.Interpolation.BILINEAR, Progress.NONE);
+			final UndistortPipeline.Summary u = UndistortPipeline.run(options(project, model, f.resolve("out"),
+				StripResampler.Interpolation.BILINEAR, 1), Progress.NONE);
 			final ij.process.ImageProcessor out = ij.IJ.openImage(u.images.values().iterator().next().toString())
 				.getProcessor();
 			final int ow = out.getWidth(), oh = out.getHeight();
@@ -240,12 +253,12 @@ class UndistortPipelineTest {
 	@Test
 	void inputsAreNeverOverwritten() {
 		final Path folder = montage.project.getParent();
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(
-			montage.project, viaXml.resultFile(), folder, StripResampler.Interpolation.BILINEAR, Progress.NONE));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(options(montage.project, viaXml.resultFile(), folder,
+			StripResampler.Interpolation.BILINEAR, 1), Progress.NONE));
 		assertTrue(e.getMessage().contains("choose another --out"), e.getMessage());
 		// the specs' folder does not hold the images, but the specs themselves would be replaced
-		final OverlapLensException s = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(specs,
-			viaXml.resultFile(), specs.getParent(), StripResampler.Interpolation.BILINEAR, Progress.NONE));
+		final OverlapLensException s = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(options(specs, viaXml.resultFile(), specs.getParent(),
+			StripResampler.Interpolation.BILINEAR, 1), Progress.NONE));
 		assertTrue(s.getMessage().contains("holds the input tiles.json"), s.getMessage());
 	}
 
@@ -263,8 +276,8 @@ class UndistortPipelineTest {
 		Files.write(model, ("{\"model\": {\"type\": \"division\", \"K\": 1e-6, \"center\": [32, 32], " +
 			"\"tile_size\": [64, 64]}}").getBytes(StandardCharsets.UTF_8));
 		final List<String> lines = new java.util.ArrayList<>();
-		final UndistortPipeline.Summary u = UndistortPipeline.run(specs, model, f.resolve("out"), StripResampler
-			.Interpolation.BILINEAR, (stage, message) -> lines.add(stage + ": " + message));
+		final UndistortPipeline.Summary u = UndistortPipeline.run(options(specs, model, f.resolve("out"),
+			StripResampler.Interpolation.BILINEAR, 1), (stage, message) -> lines.add(stage + ": " + message));
 		assertEquals(1, u.skipped.size(), u.skipped.toString());
 		assertEquals(3, lines.size(), lines.toString());
 		assertTrue(lines.get(0).matches("warning: .* is 32 x 32 px, not the model's 64 x 64; left as it is"), lines
@@ -290,7 +303,8 @@ class UndistortPipelineTest {
 				"\"tile_size\": [64, 64]}, \"verdict\": {\"decision\": \"" + decision + "\", \"reasons\": [], " +
 				"\"next_step\": \"acquire a 3x3 montage\"}}").getBytes(StandardCharsets.UTF_8));
 			final List<String> warnings = new java.util.ArrayList<>();
-			UndistortPipeline.run(specs, model, f.resolve("out-" + decision), StripResampler.Interpolation.BILINEAR,
+			UndistortPipeline.run(options(specs, model, f.resolve("out-" + decision),
+				StripResampler.Interpolation.BILINEAR, 1),
 				(stage, message) -> {
 					if (stage.equals("warning")) warnings.add(message);
 				});
