@@ -71,7 +71,10 @@ public final class ModelOptions implements CommandLine.IModelTransformer {
 				.description(help).required(s.isRequired()).setter(setter(given, s));
 			if (s.kind() == OptionSpec.Kind.FLAG) {
 				b.arity("0");
-				if (s.isNegatable()) b.negatable(true).defaultValue(String.valueOf(s.get(given.set.defaults())));
+				// fallback true: --NAME gives true and --no-NAME false, whatever the default (without it picocli
+				// negates the default, so a flag that is on by default would be turned off by --NAME)
+				if (s.isNegatable()) b.negatable(true).defaultValue(String.valueOf(s.get(given.set.defaults())))
+					.fallbackValue("true");
 			}
 			else b.paramLabel(s.paramLabel());
 			spec.addOption(b.build());

@@ -12,6 +12,7 @@ import org.overlaplens.sift.PixelSource;
 import org.overlaplens.sift.Region;
 import org.overlaplens.sift.Sift;
 import org.overlaplens.sift.SiftParameters;
+import org.overlaplens.util.Cancellation;
 
 /** The {@code features} command: SIFT features of one image (slice), optionally inside a rectangle, to CSV. */
 public final class FeaturesPipeline {
@@ -34,21 +35,42 @@ public final class FeaturesPipeline {
 		}
 	}
 
-	/** Extracts and writes FEATURES.csv; returns the number of features written. */
-	public static int run(final Path image, final int slice, final Region roi, final SiftParameters params,
-		final int threads, final Path out)
-	{
-		return run(image, slice, roi, params, threads, out, false);
+	/** features' options ({@link FeaturesOptionSpecs#SET} declares each once). */
+	public static final class Options {
+		/** The grey image (never modified). */
+		public Path image;
+		/** FEATURES.csv. */
+		public Path out;
+		/** Replace an existing FEATURES.csv (never the image). */
+		public boolean force;
+		/** Only features inside this rectangle; null: the whole image. */
+		public Region roi;
+		/** Stack slice, 1-based. */
+		public int slice = 1;
+		public int threads = Runtime.getRuntime().availableProcessors();
+		public SiftParameters sift = new SiftParameters();
+
+		/** Refuses options out of their bounds in one line naming the option. */
+		public void validate() {
+			for (final org.overlaplens.util.OptionSpec<Options> s : FeaturesOptionSpecs.SET.specs())
+				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			if (sift == null) throw new OverlapLensException("features needs SIFT parameters");
+			FeaturesOptionSpecs.SET.check(this);
+		}
 	}
 
-	/** @param force replace an existing FEATURES.csv (never the image) */
-	public static int run(final Path image, final int slice, final Region roi, final SiftParameters params,
-		final int threads, final Path out, final boolean force)
-	{
-		AtomicFiles.refuseInput(image, out, "input image");
-		AtomicFiles.refuseExisting(out, force);
-		final List<Feature> features = extract(image, slice, roi, params, threads);
-		FeaturesCsv.write(out, features);
+	/**
+	 * Extracts and writes FEATURES.csv; returns the number of features written.
+	 *
+	 * @param progress its stop request ({@link Progress#cancelled()}) stops SIFT between chunks
+	 */
+	public static int run(final Options options, final Progress progress) {
+		options.validate();
+		AtomicFiles.refuseInput(options.image, options.out, "input image");
+		AtomicFiles.refuseExisting(options.out, options.force);
+		final List<Feature> features = Cancellation.during(progress::cancelled, () -> extract(options.image,
+			options.slice, options.roi, options.sift, options.threads));
+		FeaturesCsv.write(options.out, features);
 		return features.size();
 	}
 }

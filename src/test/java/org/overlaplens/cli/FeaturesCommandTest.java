@@ -65,6 +65,19 @@ class FeaturesCommandTest {
 		assertTrue(FeaturesCsv.read(csv).stream().anyMatch(g -> g.orientation != 0));
 	}
 
+	/** --upright is on by default: --upright keeps it on, --no-upright turns it off (a negatable flag of the model). */
+	@Test
+	void uprightIsOnUnlessNoUpright() {
+		for (final String[] a : new String[][] { { "i.tif", "--out", "f.csv" }, { "i.tif", "--out", "f.csv", "--upright" },
+			{ "i.tif", "--out", "f.csv", "--no-upright" } })
+		{
+			final FeaturesCommand c = new FeaturesCommand();
+			new picocli.CommandLine(c).parseArgs(a);
+			assertEquals(a.length < 4 || a[3].equals("--upright"), c.given.into(new org.overlaplens.pipeline
+				.FeaturesPipeline.Options()).sift.upright, String.join(" ", a));
+		}
+	}
+
 	@Test
 	void badInputIsOneLineAndExitOne() {
 		final Path img = image();

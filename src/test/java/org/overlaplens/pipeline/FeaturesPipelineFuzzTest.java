@@ -44,7 +44,8 @@ class FeaturesPipelineFuzzTest {
 		Files.deleteIfExists(out);
 		final int n;
 		try {
-			n = FeaturesPipeline.run(image, 1, null, new SiftParameters(), 1, out);
+			n = FeaturesPipeline.run(FeaturesPipelineTest.options(image, null, new SiftParameters(), 1, out),
+				Progress.NONE);
 		}
 		catch (final OverlapLensException expected) {
 			if (Files.exists(out)) throw new AssertionError("refused input left " + out);

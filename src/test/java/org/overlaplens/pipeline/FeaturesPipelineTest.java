@@ -25,6 +25,19 @@ import ij.process.ShortProcessor;
 
 class FeaturesPipelineTest {
 
+	/** features' options for slice 1 of {@code image}. */
+	static FeaturesPipeline.Options options(final Path image, final Region roi, final SiftParameters sift,
+		final int threads, final Path out)
+	{
+		final FeaturesPipeline.Options o = new FeaturesPipeline.Options();
+		o.image = image;
+		o.roi = roi;
+		o.sift = sift;
+		o.threads = threads;
+		o.out = out;
+		return o;
+	}
+
 	@TempDir
 	Path dir;
 
@@ -51,7 +64,7 @@ class FeaturesPipelineTest {
 		final SiftParameters p = new SiftParameters();
 		final List<Feature> expected = Sift.extract(new ArrayPixelSource(px, w, h, min, max), roi, p, 1);
 		final Path out = dir.resolve("f.csv");
-		final int n = FeaturesPipeline.run(img, 1, roi, p, 2, out);
+		final int n = FeaturesPipeline.run(options(img, roi, p, 2, out), Progress.NONE);
 		final List<Feature> got = FeaturesCsv.read(out);
 		assertTrue(n > 10, "features " + n);
 		assertEquals(expected.size(), n);
@@ -76,8 +89,8 @@ class FeaturesPipelineTest {
 		final byte[] b = java.nio.file.Files.readAllBytes(whole);
 		// ImageJ writes the header and IFD first, then the pixels: cutting the end leaves the IFD intact
 		java.nio.file.Files.write(cut, java.util.Arrays.copyOf(b, b.length - 4000));
-		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FeaturesPipeline.run(cut, 1, null,
-			new SiftParameters(), 1, out));
+		final OverlapLensException e = assertThrows(OverlapLensException.class, () -> FeaturesPipeline.run(options(cut,
+			null, new SiftParameters(), 1, out), Progress.NONE));
 		assertTrue(e.getMessage().startsWith(cut + ": is truncated"), e.getMessage());
 		assertTrue(!java.nio.file.Files.exists(out));
 	}
