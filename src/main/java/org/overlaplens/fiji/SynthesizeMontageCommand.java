@@ -2,6 +2,7 @@ package org.overlaplens.fiji;
 
 import java.io.File;
 
+import org.overlaplens.pipeline.SynthOptionSpecs;
 import org.overlaplens.pipeline.SynthPipeline;
 import org.scijava.command.Command;
 import org.scijava.plugin.Parameter;
@@ -19,47 +20,51 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	/** The command line's defaults. */
 	private static final SynthPipeline.Options DEFAULTS = new SynthPipeline.Options();
 
-	// required = false: SciJava would cancel a macro call without it silently, before run(); execute() names it
-	@Parameter(label = "Output folder", style = FileWidget.DIRECTORY_STYLE, persist = false, required = false,
-		description = "Where the tiles, project.xml and truth.json go.")
+	// Labels and tooltips are the options model's (SynthOptionSpecs.SET: its Fiji constants, SciJava reads
+	// annotations); each field is named as its option (fiji.ModelParameters); an empty text is the option's default.
+	// required = false: SciJava would cancel a macro call without it silently, before run(); execute() names it.
+	@Parameter(label = SynthOptionSpecs.Fiji.OUT, style = FileWidget.DIRECTORY_STYLE, persist = false, required = false,
+		description = SynthOptionSpecs.Fiji.OUT_TIP)
 	private File out;
 
-	@Parameter(label = "Tile size (px)", min = "64")
+	@Parameter(label = SynthOptionSpecs.Fiji.TILE, min = "" + SynthOptionSpecs.MIN_TILE, max = "" +
+		SynthOptionSpecs.MAX_TILE, description = SynthOptionSpecs.Fiji.TILE_TIP)
 	private int tile = DEFAULTS.tile;
 
-	@Parameter(label = "Tile height (px; 0 = square tiles)", min = "0")
+	@Parameter(label = SynthOptionSpecs.Fiji.TILE_HEIGHT, min = "0", max = "" + SynthOptionSpecs.MAX_TILE,
+		description = SynthOptionSpecs.Fiji.TILE_HEIGHT_TIP)
 	private int tileHeight = 0;
 
-	@Parameter(label = "Layout (columns x rows)")
+	@Parameter(label = SynthOptionSpecs.Fiji.LAYOUT, description = SynthOptionSpecs.Fiji.LAYOUT_TIP)
 	private String layout = DEFAULTS.columns + "x" + DEFAULTS.rows;
 
-	@Parameter(label = "K (px^-2; empty = the report's regime)", required = false)
+	@Parameter(label = SynthOptionSpecs.Fiji.K, required = false, description = SynthOptionSpecs.Fiji.K_TIP)
 	private String k = "";
 
-	@Parameter(label = "Centre X,Y (px; empty = a few percent off the middle)", required = false)
+	@Parameter(label = SynthOptionSpecs.Fiji.CENTER, required = false, description = SynthOptionSpecs.Fiji.CENTER_TIP)
 	private String center = "";
 
-	@Parameter(label = "Noise (fraction of the grey range)", min = "0")
+	@Parameter(label = SynthOptionSpecs.Fiji.NOISE, min = "0", max = "1", description = SynthOptionSpecs.Fiji.NOISE_TIP)
 	private double noise = DEFAULTS.noise;
 
-	@Parameter(label = "Offset error in the project (px)", min = "0")
+	@Parameter(label = SynthOptionSpecs.Fiji.OFFSET_ERROR, min = "0", description = SynthOptionSpecs.Fiji.OFFSET_ERROR_TIP)
 	private double offsetError = DEFAULTS.offsetError;
 
-	@Parameter(label = "Bit depth", choices = { "8", "16" })
+	@Parameter(label = SynthOptionSpecs.Fiji.BIT_DEPTH, choices = { "8", "16" }, description =
+		SynthOptionSpecs.Fiji.BIT_DEPTH_TIP)
 	private String bitDepth = String.valueOf(DEFAULTS.bitDepth);
 
-	@Parameter(label = "Seed")
+	@Parameter(label = SynthOptionSpecs.Fiji.SEED, description = SynthOptionSpecs.Fiji.SEED_TIP)
 	private long seed = DEFAULTS.seed;
 
-	@Parameter(label = "Real lens calibration FILE.json[#index] (empty = the division model above)", required = false,
-		persist = false, description = "Render through the N-th lens calibration of a render transform spec file " +
-			"instead of the division model.")
+	@Parameter(label = SynthOptionSpecs.Fiji.DISTORTION, required = false, persist = false, description =
+		SynthOptionSpecs.Fiji.DISTORTION_TIP)
 	private String distortion = "";
 
-	@Parameter(label = "Overlap (fraction of the tile; empty = the default layouts)", required = false)
+	@Parameter(label = SynthOptionSpecs.Fiji.OVERLAP, required = false, description = SynthOptionSpecs.Fiji.OVERLAP_TIP)
 	private String overlap = "";
 
-	@Parameter(label = "Overwrite an existing project")
+	@Parameter(label = SynthOptionSpecs.Fiji.FORCE, description = SynthOptionSpecs.Fiji.FORCE_TIP)
 	private boolean force = false;
 
 	@Override
@@ -69,38 +74,11 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 
 	@Override
 	protected void execute() {
-		final SynthPipeline.Options o = new SynthPipeline.Options();
 		if (DefaultOutput.unset(out)) throw org.overlaplens.OverlapLensException.badOption("out is required: the folder " +
 			"for the tiles, project.xml and truth.json, e.g. out=[/data/synth]");
-		o.out = out.toPath();
-		o.tile = tile;
-		if (tileHeight > 0) o.tileHeight = tileHeight;
-		final int[] cr = SynthPipeline.parseLayout(layout);
-		o.columns = cr[0];
-		o.rows = cr[1];
-		if (k != null && !k.trim().isEmpty()) {
-			try {
-				o.k = Double.valueOf(k.trim());
-			}
-			catch (final NumberFormatException e) {
-				throw new org.overlaplens.OverlapLensException("K '" + k + "' is not a number");
-			}
-		}
-		if (center != null && !center.trim().isEmpty()) o.center = SynthPipeline.parsePair(center, "center");
-		o.noise = noise;
-		o.offsetError = offsetError;
-		o.bitDepth = Integer.parseInt(bitDepth);
-		o.seed = seed;
-		o.force = force;
-		if (distortion != null && !distortion.trim().isEmpty()) o.distortion = distortion.trim();
-		if (overlap != null && !overlap.trim().isEmpty()) {
-			try {
-				o.overlap = Double.valueOf(overlap.trim());
-			}
-			catch (final NumberFormatException e) {
-				throw org.overlaplens.OverlapLensException.badOption("overlap '" + overlap + "' is not a number");
-			}
-		}
+		final SynthPipeline.Options o = ModelParameters.into(this, SynthOptionSpecs.SET, new SynthPipeline.Options());
+		// 0 (the dialog's "square tiles") is no height, as --tile-height left out
+		if (tileHeight <= 0) o.tileHeight = null;
 		final org.overlaplens.pipeline.Progress progress = progress();
 		progress.stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
 		final SynthPipeline.Result r = SynthPipeline.run(o, progress);

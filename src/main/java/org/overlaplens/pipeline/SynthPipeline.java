@@ -75,6 +75,40 @@ public final class SynthPipeline {
 		public String distortion;
 		/** Overlap of grid neighbours as a fraction of the tile (regular grid, 2x2 too); null: the default layouts. */
 		public Double overlap;
+
+		/**
+		 * Refuses options out of their bounds ({@link SynthOptionSpecs#SET}) or that do not go together, in one line
+		 * naming the option, before anything is rendered.
+		 */
+		public void validate() {
+			if (out == null) throw OverlapLensException.badOption("--out is required");
+			SynthOptionSpecs.SET.check(this);
+			if (columns < 1 || rows < 1 || (long) columns * rows > 10000)
+				throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");
+			if (bitDepth != 8 && bitDepth != 16) throw OverlapLensException.badOption("--bit-depth must be 8 or 16");
+			final int h = tileHeight != null ? tileHeight : tile;
+			// beyond half a tile the written offsets put a tile nearer another neighbour than its own: not an error
+			// of the offsets any more but another montage
+			if (offsetError > Math.min(tile, h) / 2.0) throw OverlapLensException.badOption(String.format(Locale.ROOT,
+				"--offset-error must be at most half the tile (%s px), not %s", NumberText.integerOrSignificant(Math.min(
+					tile, h) / 2.0, 4), NumberText.integerOrSignificant(offsetError, 4)));
+			if (k != null && !Double.isFinite(k)) throw OverlapLensException.badOption("--k must be a finite number");
+			if (center != null && (center.length != 2 || !Double.isFinite(center[0]) || !Double.isFinite(center[1])))
+				throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
+			// a lens centre may lie off the tile, but not further than a tile away: beyond, any K that moves the
+			// tile's pixels folds it, and the fold would be blamed on --k
+			if (center != null && !(center[0] >= -tile && center[0] <= 2.0 * tile && center[1] >= -h && center[1] <= 2.0 *
+				h)) throw OverlapLensException.badOption(String.format(Locale.ROOT, "--center must lie within one tile of " +
+					"the %d x %d px tile (x %d..%d, y %d..%d), not %s,%s", tile, h, -tile, 2 * tile, -h, 2 * h, NumberText
+						.integerOrSignificant(center[0], 4), NumberText.integerOrSignificant(center[1], 4)));
+			if (distortion != null && k != null) throw OverlapLensException.badOption("--distortion and --k exclude " +
+				"each other (the calibration is the distortion)");
+			if (distortion != null && center != null) throw OverlapLensException.badOption("--distortion and --center " +
+				"exclude each other (the calibration is the distortion)");
+			// truth.json records the seed as a JSON number (a double)
+			if (Math.abs(seed) > SynthOptionSpecs.MAX_SEED) throw OverlapLensException.badOption("--seed must be below " +
+				"2^53 in magnitude");
+		}
 	}
 
 	/** What was written. */
@@ -129,7 +163,7 @@ public final class SynthPipeline {
 	/** As {@link #run(Options)}, with a progress step as each tile is written (stage "synth"). */
 	public static Result run(final Options o, final Progress progress) {
 		final long start = System.nanoTime();
-		check(o);
+		o.validate();
 		final Path dir = o.out;
 		final Path project = dir.resolve(PROJECT);
 		if (Files.exists(project) && !o.force)
@@ -259,44 +293,6 @@ public final class SynthPipeline {
 		m.put("field_max_px", size.max);
 		m.put("field_grid", size.grid);
 		return m;
-	}
-
-	private static void check(final Options o) {
-		if (o.out == null) throw OverlapLensException.badOption("--out is required");
-		if (o.tile < 64 || o.tile > 32768) throw OverlapLensException.badOption("--tile must be 64 to 32768 px");
-		if (o.tileHeight != null && (o.tileHeight < 64 || o.tileHeight > 32768))
-			throw OverlapLensException.badOption("--tile-height must be 64 to 32768 px");
-		if (o.columns < 1 || o.rows < 1 || (long) o.columns * o.rows > 10000)
-			throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");
-		if (o.bitDepth != 8 && o.bitDepth != 16) throw OverlapLensException.badOption("--bit-depth must be 8 or 16");
-		if (!(o.noise >= 0 && o.noise <= 1))
-			throw OverlapLensException.badOption("--noise must be in [0, 1] (a fraction of the full grey range)");
-		if (!(o.offsetError >= 0) || !Double.isFinite(o.offsetError))
-			throw OverlapLensException.badOption("--offset-error must be a non-negative number of pixels");
-		final int h = o.tileHeight != null ? o.tileHeight : o.tile;
-		// beyond half a tile the written offsets put a tile nearer another neighbour than its own: not an error
-		// of the offsets any more but another montage
-		if (o.offsetError > Math.min(o.tile, h) / 2.0) throw OverlapLensException.badOption(String.format(Locale.ROOT,
-			"--offset-error must be at most half the tile (%s px), not %s", NumberText.integerOrSignificant(Math.min(o.tile, h) / 2.0, 4),
-			NumberText.integerOrSignificant(o.offsetError, 4)));
-		if (o.k != null && !Double.isFinite(o.k)) throw OverlapLensException.badOption("--k must be a finite number");
-		if (o.center != null && (o.center.length != 2 || !Double.isFinite(o.center[0]) || !Double.isFinite(o.center[1])))
-			throw OverlapLensException.badOption("--center must be X,Y in tile pixels");
-		// a lens centre may lie off the tile, but not further than a tile away: beyond, any K that moves the
-		// tile's pixels folds it, and the fold would be blamed on --k
-		if (o.center != null && !(o.center[0] >= -o.tile && o.center[0] <= 2.0 * o.tile && o.center[1] >= -h &&
-			o.center[1] <= 2.0 * h)) throw OverlapLensException.badOption(String.format(Locale.ROOT,
-				"--center must lie within one tile of the %d x %d px tile (x %d..%d, y %d..%d), not %s,%s", o.tile, h,
-				-o.tile, 2 * o.tile, -h, 2 * h, NumberText.integerOrSignificant(o.center[0], 4), NumberText.integerOrSignificant(o.center[1], 4)));
-		if (o.threads < 1) throw OverlapLensException.badOption("--threads must be at least 1");
-		if (o.supersampling < 1 || o.supersampling > 8) throw OverlapLensException.badOption("--supersample must be 1 to 8");
-		if (o.distortion != null && o.k != null)
-			throw OverlapLensException.badOption("--distortion and --k exclude each other (the calibration is the distortion)");
-		if (o.distortion != null && o.center != null)
-			throw OverlapLensException.badOption("--distortion and --center exclude each other (the calibration is the distortion)");
-		if (o.overlap != null && !(o.overlap >= 0 && o.overlap <= 0.9))
-			throw OverlapLensException.badOption("--overlap must be 0 to 0.9 (a fraction of the tile)");
-		if (Math.abs(o.seed) > (1L << 53)) throw OverlapLensException.badOption("--seed must be below 2^53 in magnitude");
 	}
 
 	/** "CxR" (e.g. 2x2) as {columns, rows}. */
