@@ -1,24 +1,22 @@
 package org.overlaplens.cli;
 
-import java.nio.file.Path;
-import java.nio.file.Paths;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.fit.Verdict;
+import org.overlaplens.pipeline.DemoOptionSpecs;
 import org.overlaplens.pipeline.DemoPipeline;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
-import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
-@Command(name = "demo", mixinStandardHelpOptions = true, description = { "Makes a small synthetic montage with " +
-	"known distortion (DIR/montage) and runs estimate on it (DIR/estimate).",
+@Command(name = "demo", mixinStandardHelpOptions = true, modelTransformer = ModelOptions.class, description = {
+	"Makes a small synthetic montage with known distortion (DIR/montage) and runs estimate on it (DIR/estimate).",
 	"Prints where report.html is, how close the estimate came to the truth, and the verdict last." })
-public final class DemoCommand implements Callable<Integer> {
+public final class DemoCommand implements Callable<Integer>, ModelOptions.Source {
 
 	@Mixin
 	CommonOptions common;
@@ -26,16 +24,17 @@ public final class DemoCommand implements Callable<Integer> {
 	@Spec
 	CommandSpec spec;
 
-	@Option(names = "--out", paramLabel = "DIR", defaultValue = "overlap-lens-demo", description = "Output folder " +
-		"(default: ${DEFAULT-VALUE}).")
-	Path out = Paths.get("overlap-lens-demo");
+	/** Every option of demo: made from the options model, {@link DemoOptionSpecs#SET}. */
+	final ModelOptions.Given<DemoPipeline.Options> given = new ModelOptions.Given<>(DemoOptionSpecs.SET);
 
-	@Option(names = "--threads", paramLabel = "N", description = "Threads; 0 or absent: all cores.")
-	Integer threads;
+	@Override
+	public ModelOptions.Given<?> given() {
+		return given;
+	}
 
 	@Override
 	public Integer call() {
-		final EstimateResult r = DemoPipeline.run(out, CommonOptions.threads(threads), Progress.console(spec
+		final EstimateResult r = DemoPipeline.run(given.into(new DemoPipeline.Options()), Progress.console(spec
 			.commandLine().getOut()));
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
 		// last, as estimate prints it

@@ -2,6 +2,7 @@ package org.overlaplens.pipeline;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.Paths;
 import java.util.Locale;
 
 import org.overlaplens.synth.MontageTruth;
@@ -14,7 +15,23 @@ public final class DemoPipeline {
 
 	private DemoPipeline() {}
 
-	public static EstimateResult run(final Path dir, final int threads, final Progress progress) {
+	/** demo's options ({@link DemoOptionSpecs#SET} declares each once). */
+	public static final class Options {
+		/** The demo's folder: DIR/montage and DIR/estimate. */
+		public Path out = Paths.get("overlap-lens-demo");
+		public int threads = Runtime.getRuntime().availableProcessors();
+
+		/** Refuses options out of their bounds in one line naming the option. */
+		public void validate() {
+			if (out == null) throw org.overlaplens.OverlapLensException.badOption("--out is required");
+			DemoOptionSpecs.SET.check(this);
+		}
+	}
+
+	public static EstimateResult run(final Options options, final Progress progress) {
+		options.validate();
+		final Path dir = options.out;
+		final int threads = options.threads;
 		final Path montage = dir.resolve("montage"), estimate = dir.resolve("estimate");
 		final SynthPipeline.Options s = new SynthPipeline.Options();
 		s.out = montage;
