@@ -84,9 +84,14 @@ public class ApplyLensCorrectionCommand extends OverlapLensCommand {
 			.toPath()) })
 			if (java.nio.file.Files.exists(f, java.nio.file.LinkOption.NOFOLLOW_LINKS)) throw OverlapLensException.inFile(
 				f, "exists already; choose a new file for out (this command never overwrites)");
+		final ApplyPipeline.Summary s = ApplyPipeline.run(options(), progress());
+		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + out);
+	}
+
+	/** The parameters as apply's options (errors name the parameters here). */
+	ApplyPipeline.Options options() {
 		final ApplyPipeline.Options o = ModelParameters.into(this, ApplyOptionSpecs.SET, new ApplyPipeline.Options());
 		o.force = false; // never overwrite from Fiji: choose a new file
-		final ApplyPipeline.Summary s = ApplyPipeline.run(o, progress());
-		log().info("Overlap Lens: corrected " + s.corrected.size() + " patches -> " + out);
+		return o;
 	}
 }

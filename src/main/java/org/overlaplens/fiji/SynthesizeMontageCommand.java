@@ -76,12 +76,18 @@ public class SynthesizeMontageCommand extends OverlapLensCommand {
 	protected void execute() {
 		if (DefaultOutput.unset(out)) throw org.overlaplens.OverlapLensException.badOption("out is required: the folder " +
 			"for the tiles, project.xml and truth.json, e.g. out=[/data/synth]");
-		final SynthPipeline.Options o = ModelParameters.into(this, SynthOptionSpecs.SET, new SynthPipeline.Options());
-		// 0 (the dialog's "square tiles") is no height, as --tile-height left out
-		if (tileHeight <= 0) o.tileHeight = null;
+		final SynthPipeline.Options o = options();
 		final org.overlaplens.pipeline.Progress progress = progress();
 		progress.stage("synth", "rendering " + layout + " tiles of " + tile + " px into " + out);
 		final SynthPipeline.Result r = SynthPipeline.run(o, progress);
 		log().info("Overlap Lens: " + r.summary());
+	}
+
+	/** The parameters as synth's options (errors name the parameters here). */
+	SynthPipeline.Options options() {
+		final SynthPipeline.Options o = ModelParameters.into(this, SynthOptionSpecs.SET, new SynthPipeline.Options());
+		// 0 (the dialog's "square tiles") is no height, as --tile-height left out
+		if (tileHeight <= 0) o.tileHeight = null;
+		return o;
 	}
 }

@@ -15,6 +15,8 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.pipeline.ApplyOptionSpecs;
+import org.overlaplens.pipeline.ApplyPipeline;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2ProjectCreator;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
@@ -106,6 +108,21 @@ class ApplyLensCorrectionCommandTest {
 		assertTrue(again.getCancelReason().contains("exists already") && !again.getCancelReason().contains("--force"),
 			again.getCancelReason());
 		assertArrayEquals(before, Files.readAllBytes(dir.resolve("replaced.xml")));
+	}
+
+	/** Each parameter is an option of apply's option set, with its label and tooltip; the defaults are the command line's. */
+	@Test
+	void parametersAreTheOptionsModels() throws Exception {
+		final org.scijava.command.CommandInfo info = context.service(CommandService.class).getCommand(
+			ApplyLensCorrectionCommand.class);
+		ParametersOfTheModel.assertHeldTo(info, ApplyOptionSpecs.SET);
+		context.service(org.scijava.prefs.PrefService.class).clear(ApplyLensCorrectionCommand.class);
+		final org.scijava.module.Module module = context.service(org.scijava.module.ModuleService.class).createModule(
+			info);
+		final ApplyPipeline.Options fiji = ((ApplyLensCorrectionCommand) ((CommandModule) module).getCommand())
+			.options(), cli = ApplyOptionSpecs.SET.defaults();
+		for (final org.overlaplens.util.OptionSpec<ApplyPipeline.Options> s : ApplyOptionSpecs.SET.specs())
+			assertEquals(s.get(cli), s.get(fiji), s.name());
 	}
 
 	@Test

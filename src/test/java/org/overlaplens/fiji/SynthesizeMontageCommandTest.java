@@ -11,6 +11,8 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.pipeline.SynthOptionSpecs;
+import org.overlaplens.pipeline.SynthPipeline;
 import org.overlaplens.synth.MontageTruth;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
 import org.scijava.Context;
@@ -41,6 +43,24 @@ class SynthesizeMontageCommandTest {
 		assertEquals(2, t.tiles().size());
 		assertEquals(2, TrakEM2ProjectReader.read(dir.resolve("project.xml")).patches().size());
 		for (final MontageTruth.TileTruth tile : t.tiles()) assertTrue(Files.isRegularFile(dir.resolve(tile.file)));
+	}
+
+	/**
+	 * Each parameter is an option of synth's option set, with its label and tooltip (the CLI's --threads,
+	 * --supersample and --texture are not in the dialog); the defaults are the command line's.
+	 */
+	@Test
+	void parametersAreTheOptionsModels() throws Exception {
+		final org.scijava.command.CommandInfo info = context.service(CommandService.class).getCommand(
+			SynthesizeMontageCommand.class);
+		ParametersOfTheModel.assertHeldTo(info, SynthOptionSpecs.SET, "--threads");
+		context.service(org.scijava.prefs.PrefService.class).clear(SynthesizeMontageCommand.class);
+		final org.scijava.module.Module module = context.service(org.scijava.module.ModuleService.class).createModule(
+			info);
+		final SynthPipeline.Options fiji = ((SynthesizeMontageCommand) ((CommandModule) module).getCommand()).options(),
+			cli = SynthOptionSpecs.SET.defaults();
+		for (final org.overlaplens.util.OptionSpec<SynthPipeline.Options> s : SynthOptionSpecs.SET.specs())
+			assertEquals(s.get(cli), s.get(fiji), s.name());
 	}
 
 	@Test
