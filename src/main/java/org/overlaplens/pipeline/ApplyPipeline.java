@@ -75,8 +75,7 @@ public final class ApplyPipeline {
 
 		/** Refuses options out of their bounds, or that exclude each other, in one line naming the option. */
 		public void validate() {
-			for (final org.overlaplens.util.OptionSpec<Options> s : ApplyOptionSpecs.SET.specs())
-				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			ApplyOptionSpecs.SET.checkRequired(this);
 			ApplyOptionSpecs.SET.check(this);
 			if (replace && append) throw OverlapLensException.badOption("--replace and --append exclude each other");
 		}

@@ -52,8 +52,7 @@ public final class FeaturesPipeline {
 
 		/** Refuses options out of their bounds in one line naming the option. */
 		public void validate() {
-			for (final org.overlaplens.util.OptionSpec<Options> s : FeaturesOptionSpecs.SET.specs())
-				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			FeaturesOptionSpecs.SET.checkRequired(this);
 			if (sift == null) throw new OverlapLensException("features needs SIFT parameters");
 			FeaturesOptionSpecs.SET.check(this);
 		}

@@ -81,7 +81,7 @@ public final class SynthPipeline {
 		 * naming the option, before anything is rendered.
 		 */
 		public void validate() {
-			if (out == null) throw OverlapLensException.badOption("--out is required");
+			SynthOptionSpecs.SET.checkRequired(this);
 			SynthOptionSpecs.SET.check(this);
 			if (columns < 1 || rows < 1 || (long) columns * rows > 10000)
 				throw OverlapLensException.badOption("--layout must be CxR with 1 to 10000 tiles");

@@ -86,8 +86,7 @@ public final class UndistortPipeline {
 
 		/** Refuses options out of their bounds in one line naming the option. */
 		public void validate() {
-			for (final org.overlaplens.util.OptionSpec<Options> s : UndistortOptionSpecs.SET.specs())
-				if (s.isRequired() && s.get(this) == null) throw OverlapLensException.badOption(s.name() + " is required");
+			UndistortOptionSpecs.SET.checkRequired(this);
 			if (interpolation == null) throw OverlapLensException.badOption("--interpolation is required");
 			UndistortOptionSpecs.SET.check(this);
 		}

@@ -7,6 +7,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.function.Supplier;
 
+import org.overlaplens.OverlapLensException;
+
 /**
  * The options of one command, in the order the command line's help, the docs' table and result.json's
  * "options" list them: {@link OptionSpec}s of one options object {@code O}, and where a fresh one (the
@@ -57,6 +59,16 @@ public final class OptionSet<O> {
 	/** Each option's bounds ({@link OptionSpec#check}), in declaration order. */
 	public void check(final O o) {
 		for (final OptionSpec<O> s : specs) s.check(o);
+	}
+
+	/**
+	 * Refuses an options object without a value for a required option ("--model is required"), for callers that
+	 * did not come through the command line (which refuses it as bad usage).
+	 */
+	public void checkRequired(final O o) {
+		for (final OptionSpec<O> s : specs)
+			if (s.isRequired() && s.get(o) == null) throw OverlapLensException.badOption(s.name() +
+				" is required");
 	}
 
 	/** result.json's "options": each option with a key, in declaration order. */
