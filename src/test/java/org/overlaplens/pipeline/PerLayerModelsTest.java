@@ -84,11 +84,11 @@ class PerLayerModelsTest {
 	}
 
 	private TrakEM2Project apply(final boolean perLayer, final boolean allowDiffering, final String name) {
-		final ApplyPipeline.Options o = new ApplyPipeline.Options();
+		final Path out = dir.resolve(name);
+		final ApplyPipeline.Options o = ApplyPipelineTest.options(project, pooled, out);
 		o.perLayer = perLayer;
 		o.allowDifferingLayers = allowDiffering;
-		final Path out = dir.resolve(name);
-		ApplyPipeline.run(project, pooled, out, false, 5, o, Progress.lines(new PrintWriter(log, true)));
+		ApplyPipeline.run(o, Progress.lines(new PrintWriter(log, true)));
 		return TrakEM2ProjectReader.read(out);
 	}
 
@@ -123,8 +123,8 @@ class PerLayerModelsTest {
 			e.getMessage());
 		assertTrue(!Files.exists(dir.resolve("refused.xml")));
 		// undistort: the same refusal (it has no --per-layer)
-		final OverlapLensException u = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(project,
-			pooled, dir.resolve("undistorted"), org.overlaplens.resample.StripResampler.Interpolation.BILINEAR, 1, false,
+		final OverlapLensException u = assertThrows(OverlapLensException.class, () -> UndistortPipeline.run(UndistortPipelineTest.options(project, pooled, dir.resolve("undistorted"),
+			org.overlaplens.resample.StripResampler.Interpolation.BILINEAR, 1),
 			Progress.NONE));
 		assertTrue(u.getMessage().contains("undistort would mis-correct it: use the layer's own model (layer-1/result.json)" +
 			", or pass --allow-differing-layers"), u.getMessage());
