@@ -11,9 +11,14 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.overlaplens.pipeline.ApplyOptionSpecs;
+import org.overlaplens.pipeline.DemoOptionSpecs;
 import org.overlaplens.pipeline.EstimateOptionSpecs;
+import org.overlaplens.pipeline.FeaturesOptionSpecs;
 import org.overlaplens.pipeline.FitPipelineOptionSpecs;
 import org.overlaplens.pipeline.PlanOptionSpecs;
+import org.overlaplens.pipeline.SynthOptionSpecs;
+import org.overlaplens.pipeline.UndistortOptionSpecs;
 import org.overlaplens.util.OptionSet;
 
 /**
@@ -28,6 +33,11 @@ class OptionTableTest {
 		m.put("estimate", EstimateOptionSpecs.SET);
 		m.put("fit", FitPipelineOptionSpecs.SET);
 		m.put("plan", PlanOptionSpecs.SET);
+		m.put("apply", ApplyOptionSpecs.SET);
+		m.put("undistort", UndistortOptionSpecs.SET);
+		m.put("features", FeaturesOptionSpecs.SET);
+		m.put("synth", SynthOptionSpecs.SET);
+		m.put("demo", DemoOptionSpecs.SET);
 		return m;
 	}
 
