@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.concurrent.Callable;
 
 import org.overlaplens.fit.Verdict;
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.EstimateResult;
@@ -63,6 +64,12 @@ public final class EstimateCommand implements Callable<Integer> {
 	@Option(names = "--layer", paramLabel = "Z", description = "The layer's z (the nearest within 1e-6 relative). " +
 		"Default: the first layer with two or more patches.")
 	Double layer;
+
+	@Option(names = "--all-layers", description = "Every layer with two or more patches into DIR/layer-Z/ (the " +
+		"outputs of --layer Z), then one model pooled over them (one camera) in DIR: result.json, matches.csv, " +
+		"lens_by_layer.csv and .png; layers whose model differs from the others' are left out of the pool (apply " +
+		"--per-layer gives them their own). Excludes --layer, --tiles and the sweep.")
+	boolean allLayers = DEFAULTS.allLayers;
 
 	@Option(names = "--norm", paramLabel = "T", description = "Descriptor L2 distance threshold, OpenCV units " +
 		"(default: ${DEFAULT-VALUE}, the report's t).")
@@ -121,6 +128,14 @@ public final class EstimateCommand implements Callable<Integer> {
 		}
 		final EstimateOptions o = options();
 		o.commandLine = commandLine();
+		if (o.allLayers) {
+			final AllLayersEstimate.Result p = new AllLayersEstimate(o, Progress.console(spec.commandLine().getOut()))
+				.run();
+			spec.commandLine().getOut().println("layers: " + p.layers.size() + ", pooled model: " + p.resultFile
+				.toAbsolutePath());
+			spec.commandLine().getOut().println(p.verdictSummary());
+			return 0;
+		}
 		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
 		spec.commandLine().getOut().println(org.overlaplens.fit.PriorVerdict.summary(r.fit()));
@@ -135,6 +150,7 @@ public final class EstimateCommand implements Callable<Integer> {
 		o.outDir = out;
 		o.selectTiles(tiles);
 		o.layer = layer;
+		o.allLayers = allLayers;
 		o.norm = norm;
 		o.window = window;
 		o.analysisWindow = analysisWindow;

@@ -49,6 +49,11 @@ public final class EstimateOptions implements Cloneable {
 	}
 	/** The layer's z; null = the first layer with at least two patches. */
 	public Double layer;
+	/**
+	 * Every layer with two or more patches into DIR/layer-Z/, and one model pooled over them in DIR
+	 * ({@link AllLayersEstimate}); excludes {@link #layer}, {@link #tiles} and the sweep.
+	 */
+	public boolean allLayers = false;
 	/** Descriptor L2 distance threshold t, OpenCV units (the report's t = 200). */
 	public double norm = WindowMatcher.DEFAULT_NORM;
 	/** Matching window w in px for the fit (the report's w = 10). */
@@ -94,6 +99,11 @@ public final class EstimateOptions implements Cloneable {
 		if (threads < 1 || threads > MAX_THREADS)
 			throw OverlapLensException.badOption("--threads must be 1.." + MAX_THREADS + ", not " + threads);
 		if (layer != null && !Double.isFinite(layer)) throw OverlapLensException.badOption("--layer must be a finite z");
+		if (allLayers && layer != null) throw OverlapLensException.badOption("--all-layers and --layer exclude each other");
+		if (allLayers && (tiles != null || tileNames != null)) throw OverlapLensException.badOption(
+			"--all-layers uses all patches of each layer; drop --tiles");
+		if (allLayers && (sweepDx != null || sweepDy != null)) throw OverlapLensException.badOption(
+			"--all-layers does not sweep; sweep one layer with --layer");
 		if (tiles != null) {
 			final Set<Integer> seen = new HashSet<>();
 			for (final int t : tiles) {

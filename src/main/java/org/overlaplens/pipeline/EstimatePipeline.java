@@ -43,6 +43,8 @@ public final class EstimatePipeline {
 	private final StageTimer timer = new StageTimer();
 
 	private final MatchingBackend backend;
+	/** What the run found on its layer (set once it has estimated; --all-layers pools it). */
+	private LayerEstimate layer;
 
 	public EstimatePipeline(final EstimateOptions options, final Progress progress) {
 		this(options, progress, null);
@@ -58,6 +60,7 @@ public final class EstimatePipeline {
 	public EstimateResult run() {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		o.validate();
+		if (o.allLayers) throw new IllegalArgumentException("estimate --all-layers runs through AllLayersEstimate");
 		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
 		// a mistyped project path makes no output folder (nor an error.txt in one)
 		if (!java.nio.file.Files.exists(o.project)) throw OverlapLensException.inFile(o.project,
@@ -127,12 +130,18 @@ public final class EstimatePipeline {
 		// a distributed backend hashes the images where it reads them
 		try (InputChecksums checksums = new InputChecksums(inputs, o.threads > 1 && backend == null)) {
 			final LayerEstimate layer = estimateLayer(patches, tiles, overlaps);
+			this.layer = layer;
 			layer.layerWarnings.addAll(0, strays);
 			if (layer.imageChecksums != null) for (int i = 0; i < patches.size(); i++) checksums.known(patches.get(i)
 				.imagePath, layer.imageChecksums[i]);
 			if (backend != null) timer.backend(backend.runInfo());
 			return EstimateOutputs.write(folder, o, input, sel, layer, checksums, timer, progress);
 		}
+	}
+
+	/** What the run found on its layer (its matches, its fit), once {@link #run} has returned. */
+	LayerEstimate layerEstimate() {
+		return layer;
 	}
 
 	private static TileSet placed(final List<TrakEM2Patch> patches) {

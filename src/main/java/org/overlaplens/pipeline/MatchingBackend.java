@@ -34,6 +34,13 @@ public interface MatchingBackend {
 		return Collections.emptyMap();
 	}
 
+	/**
+	 * Ends the work still running at the backend for every layer (a cluster's jobs), when one layer of estimate
+	 * --all-layers failed and the others are of no use: they end soon, rather than each printing its own failure
+	 * later. Nothing by default.
+	 */
+	default void cancelAll() {}
+
 	/** One layer's features, held wherever the backend keeps them, and the per-pair work on them. */
 	interface Layer extends AutoCloseable {
 

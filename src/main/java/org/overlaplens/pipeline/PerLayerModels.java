@@ -30,11 +30,6 @@ final class PerLayerModels {
 
 	private PerLayerModels() {}
 
-	/** The folder of layer z's own outputs in estimate --all-layers' DIR. */
-	static String layerFolder(final double z) {
-		return "layer-" + NumberText.integerOrShortest(z);
-	}
-
 	/**
 	 * Refuses to put a pooled model (estimate --all-layers' result.json) on a layer of {@code p} that its
 	 * "layers_differing" names, in one line: that layer's lens differs from the pooled one beyond its
@@ -57,7 +52,7 @@ final class PerLayerModels {
 			final double z = ((Number) o).doubleValue();
 			for (final TrakEM2Layer l : p.layers()) if (l.z == z && !l.patches().isEmpty()) {
 				hit.add(NumberText.integerOrShortest(z));
-				if (folder == null) folder = layerFolder(z);
+				if (folder == null) folder = AllLayersEstimate.layerFolder(z);
 			}
 		}
 		if (hit.isEmpty()) return;
@@ -88,7 +83,7 @@ final class PerLayerModels {
 			if (!(o instanceof Number)) throw OverlapLensException.inFile(resultJson, "\"layers_differing\" holds " + o +
 				", not a z");
 			final double z = ((Number) o).doubleValue();
-			final Path file = resultJson.toAbsolutePath().getParent().resolve(layerFolder(z)).resolve("result.json");
+			final Path file = resultJson.toAbsolutePath().getParent().resolve(AllLayersEstimate.layerFolder(z)).resolve("result.json");
 			if (!Files.isRegularFile(file)) throw OverlapLensException.inFile(file, "is missing: layer z=" + NumberText
 				.integerOrShortest(z) + " differs from the pooled model, and --per-layer corrects it with its own");
 			final Map<String, Object> model = ApplyPipeline.readModel(file);

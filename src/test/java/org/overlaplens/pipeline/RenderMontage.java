@@ -8,6 +8,7 @@ import java.util.Map;
 
 import org.overlaplens.io.RenderSpecsFile;
 import org.overlaplens.render.ImageUrl;
+import org.overlaplens.trakem2.TrakEM2Layer;
 import org.overlaplens.trakem2.TrakEM2Patch;
 import org.overlaplens.trakem2.TrakEM2Project;
 import org.overlaplens.trakem2.TrakEM2ProjectReader;
@@ -23,11 +24,12 @@ final class RenderMontage {
 	static Path write(final Path projectXml, final Path specs) {
 		final TrakEM2Project p = TrakEM2ProjectReader.read(projectXml);
 		final Map<String, Object> tiles = new LinkedHashMap<>();
-		for (final TrakEM2Patch patch : p.patches()) {
+		// every layer's tiles at its z (render's one layer per z)
+		for (final TrakEM2Layer layer : p.layers()) for (final TrakEM2Patch patch : layer.patches()) {
 			final double[] a = patch.affine();
 			final Map<String, Object> t = new LinkedHashMap<>();
 			t.put("tileId", patch.oid);
-			t.put("z", p.layers().get(0).z);
+			t.put("z", layer.z);
 			t.put("width", (double) patch.oWidth);
 			t.put("height", (double) patch.oHeight);
 			t.put("minIntensity", patch.min);

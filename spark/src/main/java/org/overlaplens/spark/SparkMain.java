@@ -9,6 +9,7 @@ import org.apache.spark.SparkConf;
 import org.apache.spark.api.java.JavaSparkContext;
 import org.overlaplens.OverlapLensException;
 import org.overlaplens.cli.EstimateCommand;
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimateResult;
 import org.overlaplens.pipeline.Progress;
@@ -56,14 +57,12 @@ public final class SparkMain {
 			return 2;
 		}
 		final List<String> rest = new ArrayList<>(Arrays.asList(args).subList(i + 1, args.length));
-		final boolean allLayers = rest.remove("--all-layers");
 		final CommandLine cl = new CommandLine(new EstimateCommand());
 		final EstimateOptions o;
 		try {
 			final CommandLine.ParseResult pr = cl.parseArgs(rest.toArray(new String[0]));
 			if (pr.isUsageHelpRequested()) {
 				cl.usage(out);
-				out.println("--all-layers: every layer with two or more patches into DIR/layer-Z/, one model pooled over them in DIR/result.json");
 				return 0;
 			}
 			o = ((EstimateCommand) cl.getCommand()).options();
@@ -93,10 +92,10 @@ public final class SparkMain {
 			if (!SparkCluster.inProcess(sc.master())) ImageSeenNowhere.watch(sc.sc());
 			SparkCluster.awaitExecutors(sc);
 			final Progress progress = Progress.console(out);
-			if (allLayers) {
-				final SparkEstimate.Pooled p = SparkEstimate.runAllLayers(sc, o, progress);
-				out.println("layers: " + p.layers.size() + ", pooled model: " + o.outDir.resolve("result.json")
-					.toAbsolutePath());
+			if (o.allLayers) {
+				final AllLayersEstimate.Result p = SparkEstimate.runAllLayers(sc, o, progress);
+				out.println("layers: " + p.layers.size() + ", pooled model: " + p.resultFile.toAbsolutePath());
+				out.println(p.verdictSummary());
 			}
 			else {
 				final EstimateResult r = SparkEstimate.run(sc, o, progress);

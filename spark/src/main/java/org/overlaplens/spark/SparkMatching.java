@@ -49,6 +49,12 @@ public final class SparkMatching implements MatchingBackend {
 		return SparkCluster.describe(sc);
 	}
 
+	/** A failed layer of --all-layers ends the other layers' jobs, so they end before the context stops. */
+	@Override
+	public void cancelAll() {
+		sc.cancelAllJobs();
+	}
+
 	@Override
 	public Layer extract(final List<TrakEM2Patch> patches, final List<List<Rect>> regions, final SiftParameters sift,
 		final int threads)

@@ -6,7 +6,7 @@ import java.nio.file.Paths;
 import java.util.Locale;
 
 import org.overlaplens.pipeline.EstimateOptions;
-import org.overlaplens.pipeline.EstimatePipeline;
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.Progress;
 
 /**
@@ -28,7 +28,8 @@ final class SparkBenchmark {
 			o.project = project;
 			o.outDir = out;
 			o.threads = Runtime.getRuntime().availableProcessors();
-			SparkEstimate.runAllLayers(o, Progress.NONE, l -> 1, lo -> new EstimatePipeline(lo, Progress.NONE).run());
+			o.allLayers = true;
+			new AllLayersEstimate(o, Progress.NONE).run();
 		}
 		else {
 			final PrintWriter err = new PrintWriter(System.err, true);

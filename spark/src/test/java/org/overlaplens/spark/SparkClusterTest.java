@@ -23,6 +23,7 @@ import org.apache.spark.scheduler.SparkListenerTaskStart;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.Progress;
@@ -126,10 +127,11 @@ class SparkClusterTest {
 		assertTrue(KillAnExecutor.killed.get() != null, "an executor was killed during the run");
 		// one machine, layer by layer, pooled the same way
 		final Path one = dir.resolve("one-machine-all");
-		SparkEstimate.runAllLayers(options(one), Progress.NONE, layers -> 1, lo -> new EstimatePipeline(lo,
-			Progress.NONE).run());
+		final EstimateOptions all = options(one);
+		all.allLayers = true;
+		new AllLayersEstimate(all, Progress.NONE).run();
 		for (final double z : new double[] { 0, 1 }) {
-			final String layer = SparkEstimate.layerFolder(z);
+			final String layer = AllLayersEstimate.layerFolder(z);
 			sameBytes(one.resolve(layer), spark.resolve(layer), "matches.csv");
 			sameBytes(one.resolve(layer), spark.resolve(layer), "result.json");
 		}
@@ -139,7 +141,7 @@ class SparkClusterTest {
 		// the driver heard of the loss: the layers' run.json list it
 		boolean recorded = false;
 		for (final double z : new double[] { 0, 1 })
-			recorded |= backend(spark.resolve(SparkEstimate.layerFolder(z))).containsKey("executors_lost");
+			recorded |= backend(spark.resolve(AllLayersEstimate.layerFolder(z))).containsKey("executors_lost");
 		assertTrue(recorded, "run.json records the executor lost");
 	}
 

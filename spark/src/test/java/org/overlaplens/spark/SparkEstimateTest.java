@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.overlaplens.util.Json;
 import org.overlaplens.io.MatchesCsv;
 import org.overlaplens.match.PointMatch;
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
 import org.overlaplens.pipeline.Progress;
@@ -75,7 +76,7 @@ class SparkEstimateTest {
 			"--all-layers"), err.toString());
 		int n = 0;
 		for (final double z : new double[] { 0, 1 }) {
-			final Path layer = spark.resolve(SparkEstimate.layerFolder(z));
+			final Path layer = spark.resolve(AllLayersEstimate.layerFolder(z));
 			sameAnswer(local("local-" + z, z), layer, "layer z=" + z);
 			n += MatchesCsv.read(layer.resolve("matches.csv")).size();
 		}
@@ -88,7 +89,7 @@ class SparkEstimateTest {
 		final double kPooled = k(spark), se = seK(spark);
 		final double truth = SynthPipeline.defaultK(1024);
 		for (final double z : new double[] { 0, 1 })
-			assertTrue(se < seK(spark.resolve(SparkEstimate.layerFolder(z))), "pooled standard error " + se);
+			assertTrue(se < seK(spark.resolve(AllLayersEstimate.layerFolder(z))), "pooled standard error " + se);
 		assertEquals(truth, kPooled, 4 * se, "pooled K within 4 standard errors of the truth");
 	}
 
