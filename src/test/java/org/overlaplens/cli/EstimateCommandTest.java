@@ -617,4 +617,46 @@ class EstimateCommandTest {
 		final double kb = ((Number) ((Map<?, ?>) b.get("model")).get("K")).doubleValue();
 		assertEquals(ka, kb, 0.2 * Math.abs(ka), "the same lens from either SIFT");
 	}
+
+	/** The montage's project with its layer copied to z = 1 (new oids, the same images). */
+	static Path twoLayers(final Path dir) throws IOException {
+		final int from = xml.indexOf("<t2_layer "), to = xml.indexOf("</t2_layer>") + "</t2_layer>".length();
+		final java.util.regex.Matcher m = java.util.regex.Pattern.compile("oid=\"(\\d+)\"").matcher(xml.substring(from,
+			to).replace("z=\"0.0\"", "z=\"1.0\""));
+		final StringBuffer copy = new StringBuffer("\n\t\t");
+		while (m.find()) m.appendReplacement(copy, "oid=\"" + (Integer.parseInt(m.group(1)) + 100) + "\"");
+		m.appendTail(copy);
+		final Path p = montage.resolve("two-layers.xml");
+		Files.write(p, (xml.substring(0, to) + copy + xml.substring(to)).getBytes(StandardCharsets.ISO_8859_1));
+		return p;
+	}
+
+	@Test
+	void allLayersRunsOnOneMachineAndItsConflictsAreOneLine() throws Exception {
+		final Path two = twoLayers(dir);
+		final Path out = dir.resolve("all");
+		final Outcome r = run("estimate", two.toString(), "--out", out.toString(), "--all-layers", "--threads", "2");
+		assertEquals(0, r.rc, r.err);
+		assertTrue(r.out.contains("layers: 2, pooled model: " + out.resolve("result.json").toAbsolutePath()), r.out);
+		assertTrue(r.out.trim().split("\n")[r.out.trim().split("\n").length - 2].startsWith("verdict: "), r.out);
+		for (final String f : new String[] { "result.json", "matches.csv", "lens_by_layer.csv", "layer-0/result.json",
+			"layer-1/result.json", "layer-1/corrected.xml" })
+			assertTrue(Files.exists(out.resolve(f)), f);
+		final Map<?, ?> pooled = (Map<?, ?>) Json.read(out.resolve("result.json"));
+		assertEquals(2, ((List<?>) pooled.get("layers")).size());
+		// the conflicts: one line each, exit 1, before the folder is touched
+		final Path none = dir.resolve("none");
+		for (final String[] extra : new String[][] { { "--layer", "1" }, { "--tiles", "0,1" }, { "--sweep-dx",
+			"-2:2:1", "--sweep-dy", "-2:2:1" } }) {
+			final List<String> args = new java.util.ArrayList<>(java.util.Arrays.asList("estimate", two.toString(),
+				"--out", none.toString(), "--all-layers"));
+			args.addAll(java.util.Arrays.asList(extra));
+			final Outcome bad = run(args.toArray(new String[0]));
+			assertEquals(1, bad.rc, bad.err);
+			assertTrue(bad.err.startsWith("overlap-lens estimate: --all-layers "), bad.err);
+			assertEquals(1, bad.err.trim().split("\n").length, bad.err);
+		}
+		assertFalse(Files.exists(none), "refused before any work");
+		assertTrue(run("estimate", "--help").out.contains("--all-layers"), "--help names it");
+	}
 }

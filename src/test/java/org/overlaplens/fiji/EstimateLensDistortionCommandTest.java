@@ -58,7 +58,9 @@ class EstimateLensDistortionCommandTest {
 		"--bending-lambda",
 		// a stray tile is left out with a warning in Fiji; the refusal instead is the CLI's (the Fiji command, its
 		// macro line and the headless scripts would all have to carry it)
-		"--strict"));
+		"--strict",
+		// every layer, pooled: the command line's and the Spark job's (the Fiji command runs one layer)
+		"--all-layers"));
 
 	private Context context;
 
