@@ -86,9 +86,11 @@ public final class SparkMain {
 		SparkCluster.retryElsewhere(conf);
 		ExecutorLog.register(conf);
 		JavaSparkContext context = null;
+		final java.util.Map<String, org.apache.logging.log4j.Level> levels = new java.util.LinkedHashMap<>();
 		try (JavaSparkContext sc = new JavaSparkContext(conf)) {
 			context = sc;
 			sc.setLogLevel("WARN");
+			if (!debug && SparkCluster.inProcess(sc.master())) quietTaskFailures(levels);
 			if (!SparkCluster.inProcess(sc.master())) ImageSeenNowhere.watch(sc.sc());
 			SparkCluster.awaitExecutors(sc);
 			final Progress progress = Progress.console(out);
@@ -111,9 +113,34 @@ public final class SparkMain {
 			return 1;
 		}
 		finally {
+			org.apache.logging.log4j.core.config.Configurator.setLevel(levels);
 			out.flush();
 			err.flush();
 		}
+	}
+
+	/** Spark's loggers that report each failed or killed task, with its stack trace. */
+	private static final String[] TASK_FAILURE_LOGGERS = { "org.apache.spark.executor.Executor",
+		"org.apache.spark.scheduler.TaskSetManager", "org.apache.spark.storage.BlockManager" };
+
+	/**
+	 * In process (local[N]) the executor is this JVM: its report of a failed task (a stack trace for the task, the
+	 * scheduler's "Lost task" with the same trace for it and for each task the failure killed) repeats what the
+	 * job's one line says (the executor's message, naming the file); only errors that end the job stay (the
+	 * scheduler's "aborting job"). --debug keeps them all, and a cluster's executors log to their own stderr.
+	 *
+	 * @param previous receives each logger's level before, for the caller to restore
+	 */
+	static void quietTaskFailures(final java.util.Map<String, org.apache.logging.log4j.Level> previous) {
+		final org.apache.logging.log4j.core.LoggerContext ctx = (org.apache.logging.log4j.core.LoggerContext)
+			org.apache.logging.log4j.LogManager.getContext(false);
+		final java.util.Map<String, org.apache.logging.log4j.Level> quiet = new java.util.LinkedHashMap<>();
+		for (final String name : TASK_FAILURE_LOGGERS) {
+			previous.put(name, ctx.getConfiguration().getLoggerConfig(name).getLevel());
+			quiet.put(name, name.endsWith(".Executor") ? org.apache.logging.log4j.Level.FATAL
+				: org.apache.logging.log4j.Level.ERROR);
+		}
+		org.apache.logging.log4j.core.config.Configurator.setLevel(quiet);
 	}
 
 	private static boolean isOurs(final Throwable e) {

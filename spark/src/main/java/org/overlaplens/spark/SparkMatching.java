@@ -77,7 +77,7 @@ public final class SparkMatching implements MatchingBackend {
 
 	/**
 	 * A Spark action; a failed job (Spark wraps what the executor threw) becomes the executor's
-	 * OverlapLensException (a bad image names its file and the executor's host; an image no executor sees, the
+	 * OverlapLensException, of its kind (a bad image names its file and the executor's host; an image no executor sees, the
 	 * message {@link ImageSeenNowhere} ended the job with), else one line saying the job
 	 * failed, with the executors lost and where their logs are.
 	 */
@@ -87,7 +87,8 @@ public final class SparkMatching implements MatchingBackend {
 		}
 		catch (final Exception e) {
 			for (Throwable t = e; t != null; t = t.getCause())
-				if (t instanceof OverlapLensException) throw new OverlapLensException(t.getMessage(), e);
+				if (t instanceof OverlapLensException) throw new OverlapLensException(((OverlapLensException) t).kind(), t
+					.getMessage(), e);
 			// a job the driver ended itself: an image no executor can see (Spark's cause is only "cancelled")
 			final String nowhere = ImageSeenNowhere.endedWith(sc.sc());
 			if (nowhere != null) throw new OverlapLensException(nowhere, e);

@@ -1,6 +1,7 @@
 package org.overlaplens.spark;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.PrintWriter;
@@ -123,6 +124,48 @@ class SparkEstimateTest {
 			"truncated"), err.toString());
 		assertTrue(Files.exists(out.resolve("error.txt")), "error.txt");
 		assertTrue(!Files.exists(out.resolve("result.json")), "no result.json from a failed run");
+	}
+
+	/**
+	 * One missing image in one layer of --all-layers (layer 0, so layer 1 is still running beside it on local[2] and
+	 * is ended): one line naming the file, and no stack trace in Spark's log (issue 27: 17
+	 * RejectedExecutionException traces came before the one-line reason).
+	 */
+	@Test
+	void aMissingImageInOneLayerIsOneLineWithoutTraces() throws Exception {
+		final Path broken = dir.resolve("missing-in-layer-0.xml");
+		Files.write(broken, text(project).replaceFirst("file_path=\"", "file_path=\"gone/").getBytes(
+			StandardCharsets.UTF_8));
+		final Path out = dir.resolve("spark-missing");
+		final StringWriter err = new StringWriter();
+		final StringWriter logged = new StringWriter();
+		final org.apache.logging.log4j.core.LoggerContext ctx = (org.apache.logging.log4j.core.LoggerContext)
+			org.apache.logging.log4j.LogManager.getContext(false);
+		final org.apache.logging.log4j.core.Appender log = org.apache.logging.log4j.core.appender.WriterAppender
+			.newBuilder().setName("test-log").setTarget(logged).setLayout(org.apache.logging.log4j.core.layout.PatternLayout
+				.newBuilder().withPattern("%p %c{1}: %m%n%ex").build()).build();
+		log.start();
+		ctx.getConfiguration().getRootLogger().addAppender(log, null, null);
+		ctx.updateLoggers();
+		final int rc;
+		try {
+			rc = job(err, "--master", "local[2]", "estimate", broken.toString(), "--out", out.toString(), "--all-layers");
+		}
+		finally {
+			ctx.getConfiguration().getRootLogger().removeAppender("test-log");
+			ctx.updateLoggers();
+			log.stop();
+		}
+		assertEquals(1, rc, err.toString());
+		final String e = err.toString().trim();
+		assertEquals(1, e.split("\n").length, "one line: " + e);
+		assertTrue(e.startsWith("overlap-lens-spark estimate: ") && e.contains("gone/m0/") && e.contains(
+			"no such image file"), e);
+		final String l = logged.toString();
+		assertFalse(l.contains("RejectedExecutionException"), l);
+		assertFalse(l.contains("\tat "), "no stack trace in Spark's log: " + l);
+		assertTrue(text(out.resolve("error.txt")).contains("gone/m0/"), "error.txt names the file");
+		assertFalse(Files.exists(out.resolve("result.json")), "no pooled result.json");
 	}
 
 	private static void sameAnswer(final Path local, final Path spark, final String what) throws Exception {

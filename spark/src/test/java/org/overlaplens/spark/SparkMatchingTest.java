@@ -37,4 +37,17 @@ class SparkMatchingTest {
 		assertEquals(0, SparkMatching.unpack(SparkMatching.pack(new org.overlaplens.match.TranslationEstimate(1, 2, 3, 3,
 			0.5))).alternatives.size());
 	}
+
+	/** An executor's error reaches the driver as its own one line and of its own kind (Spark wraps it). */
+	@Test
+	void anExecutorsErrorKeepsItsKind() {
+		final org.overlaplens.OverlapLensException executor = new org.overlaplens.OverlapLensException(
+			org.overlaplens.OverlapLensException.Kind.NOT_CONVERGED, "/data/t.tif: the fit did not converge");
+		final org.overlaplens.OverlapLensException e = org.junit.jupiter.api.Assertions.assertThrows(
+			org.overlaplens.OverlapLensException.class, () -> new SparkMatching(null).action(() -> {
+				throw new RuntimeException(new org.apache.spark.SparkException("Job aborted due to stage failure", executor));
+			}));
+		assertEquals(org.overlaplens.OverlapLensException.Kind.NOT_CONVERGED, e.kind());
+		assertEquals(executor.getMessage(), e.getMessage());
+	}
 }
