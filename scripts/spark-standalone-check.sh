@@ -6,7 +6,7 @@
 #   1. one layer: matches.csv and result.json as `overlap-lens.jar estimate`;
 #   2. --all-layers with one executor killed (kill -9) while the job runs: every layer's matches.csv and
 #      result.json as `overlap-lens.jar estimate --layer Z`, and the pooled DIR/result.json and matches.csv
-#      as the same job on local[2] (one JVM).
+#      as `overlap-lens.jar estimate --all-layers` (one machine, no Spark).
 # Exits non-zero on any difference. With the default 512 px tiles: 3.7 min on 2 cores at load 4-10, 8.3 min
 # at load 20-27 (other jobs); 1024 px tiles: 9 min at load 20. .ci/run calls it.
 # Usage: scripts/spark-standalone-check.sh [TILE_PX]   (after: mvn install -DskipTests; cd spark && mvn verify)
@@ -32,7 +32,7 @@ same() { # same FILE DIR_A DIR_B
 echo "== one machine"
 java -jar "$CLI" estimate "$P" --out "$W/one" >/dev/null
 for z in 0 1; do java -jar "$CLI" estimate "$P" --layer "$z" --out "$W/one-$z" >/dev/null; done
-java -jar "$SPARK_JAR" --master 'local[2]' estimate "$P" --out "$W/local-all" --all-layers >/dev/null
+java -jar "$CLI" estimate "$P" --out "$W/local-all" --all-layers >/dev/null
 
 start_spark_cluster "$W" 2 1 1g
 JOB=(java -Dspark.executor.memory=1g -Dspark.overlaplens.executorTimeout=120 -jar "$SPARK_JAR"
