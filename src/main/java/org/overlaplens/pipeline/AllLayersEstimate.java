@@ -107,6 +107,7 @@ public final class AllLayersEstimate {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		if (!o.allLayers) throw new IllegalArgumentException("AllLayersEstimate without allLayers");
 		o.validate();
+		org.overlaplens.trakem2.TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
 		// a mistyped project path makes no output folder (nor an error.txt in one)
 		if (!java.nio.file.Files.exists(o.project)) throw OverlapLensException.inFile(o.project,
 			"cannot read: no such file or folder");
