@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
 
+import org.overlaplens.pipeline.AllLayersEstimate;
 import org.overlaplens.pipeline.EstimateOptionSpecs;
 import org.overlaplens.pipeline.EstimateOptions;
 import org.overlaplens.pipeline.EstimatePipeline;
@@ -55,6 +56,14 @@ public final class EstimateCommand implements Callable<Integer>, ModelOptions.So
 		}
 		final EstimateOptions o = options();
 		o.commandLine = commandLine();
+		if (o.allLayers) {
+			final AllLayersEstimate.Result p = new AllLayersEstimate(o, Progress.console(spec.commandLine().getOut()))
+				.run();
+			spec.commandLine().getOut().println("layers: " + p.layers.size() + ", pooled model: " + p.resultFile
+				.toAbsolutePath());
+			spec.commandLine().getOut().println(p.verdictSummary());
+			return 0;
+		}
 		final EstimateResult r = new EstimatePipeline(o, Progress.console(spec.commandLine().getOut())).run();
 		spec.commandLine().getOut().println("report: " + r.report().toAbsolutePath());
 		spec.commandLine().getOut().println(org.overlaplens.fit.PriorVerdict.summary(r.fit()));

@@ -47,6 +47,13 @@ public final class EstimateOptionSpecs {
 			"more patches").key("layer", o -> o.layer == null ? "first with two or more patches" : o.layer).help("The " +
 				"layer's z (the nearest within 1e-6 relative).").fiji(Fiji.LAYER, Fiji.LAYER_TIP);
 
+	/** Not in result.json's options: each layer's result.json and the pooled one keep their bytes. */
+	public static final OptionSpec<EstimateOptions> ALL_LAYERS = OptionSpec.<EstimateOptions> of("--all-layers",
+		Kind.FLAG, o -> o.allLayers, (o, v) -> o.allLayers = (Boolean) v).group(INPUT).help("Every layer with two or " +
+			"more patches into DIR/layer-Z/ (the outputs of --layer Z), then one model pooled over them (one camera) in " +
+			"DIR: result.json, matches.csv, lens_by_layer.csv and .png; layers whose model differs from the others' are " +
+			"left out of the pool (apply --per-layer gives them their own). Excludes --layer, --tiles and the sweep.");
+
 	public static final OptionSpec<EstimateOptions> NORM = OptionSpec.<EstimateOptions> of("--norm", Kind.NUMBER,
 		o -> o.norm, (o, v) -> o.norm = (Double) v).label("T").group(MATCHING).range(0, true, 1e4).key("norm").help(
 			"Descriptor L2 distance threshold, OpenCV units (the report's t).").fiji(Fiji.NORM, Fiji.NORM_TIP);
@@ -118,7 +125,7 @@ public final class EstimateOptionSpecs {
 
 	/** estimate's options in the order of --help, the docs' table and result.json's "options". */
 	public static final OptionSet<EstimateOptions> SET = OptionSet.of(EstimateOptions::new, Arrays.asList(PROJECT, OUT,
-		TILES, LAYER), Arrays.asList(NORM, WINDOW, ANALYSIS_WINDOW, OFFSET_TOLERANCE, STRICT), on(FitOptionSpecs.ALL,
+		TILES, LAYER, ALL_LAYERS), Arrays.asList(NORM, WINDOW, ANALYSIS_WINDOW, OFFSET_TOLERANCE, STRICT), on(FitOptionSpecs.ALL,
 			o -> o.fit), on(Arrays.asList(PRIOR), o -> o.fit), Arrays.asList(SWEEP_DX, SWEEP_DY), on(
 				SiftOptionSpecs.ESTIMATE, o -> o.sift), Arrays.asList(THREADS));
 
