@@ -17,12 +17,18 @@ public final class OptionTable {
 		final StringBuilder s = new StringBuilder();
 		s.append("| option | default | takes | what it sets | Fiji | result.json |\n");
 		s.append("|---|---|---|---|---|---|\n");
-		String group = null;
-		for (final OptionSpec<O> o : set.specs()) {
-			if (!o.group().equals(group)) {
-				group = o.group();
-				s.append("| **").append(cell(group)).append("** | | | | | |\n");
-			}
+		// each group once, where it first appears (as --help shows them)
+		final java.util.Map<String, java.util.List<OptionSpec<O>>> groups = new java.util.LinkedHashMap<>();
+		for (final OptionSpec<O> o : set.specs()) groups.computeIfAbsent(o.group(), g -> new java.util.ArrayList<>()).add(o);
+		for (final java.util.Map.Entry<String, java.util.List<OptionSpec<O>>> g : groups.entrySet()) {
+			s.append("| **").append(cell(g.getKey())).append("** | | | | | |\n");
+			for (final OptionSpec<O> o : g.getValue()) row(s, set, o);
+		}
+		return s.toString();
+	}
+
+	private static <O> void row(final StringBuilder s, final OptionSet<O> set, final OptionSpec<O> o) {
+		{
 			final String name = o.position() >= 0 ? o.paramLabel() : o.name() + (o.isNegatable() ? ", --no-" + o.name()
 				.substring(2) : "") + (o.paramLabel().isEmpty() ? "" : " " + o.paramLabel());
 			final String def = o.isRequired() ? "(required)" : set.defaultText(o).isEmpty() ? o.kind() ==
@@ -32,7 +38,6 @@ public final class OptionTable {
 				.append(cell(o.help())).append(" | ").append(o.fijiLabel() == null ? "" : "`" + o.fijiName() + "`").append(
 					" | ").append(o.key() == null ? "" : "`" + o.key() + "`").append(" |\n");
 		}
-		return s.toString();
 	}
 
 	private static String cell(final String text) {
