@@ -34,7 +34,7 @@ public final class OptionTable {
 			final String def = o.isRequired() ? "(required)" : set.defaultText(o).isEmpty() ? o.kind() ==
 				OptionSpec.Kind.FLAG ? "off" : "" : set.defaultText(o);
 			final String takes = o.kind() == OptionSpec.Kind.WORD ? String.join(", ", o.words()) : o.boundsText();
-			s.append("| `").append(name).append("` | ").append(cell(def)).append(" | ").append(cell(takes)).append(" | ")
+			s.append("| `").append(cell(name)).append("` | ").append(cell(def)).append(" | ").append(cell(takes)).append(" | ")
 				.append(cell(o.help())).append(" | ").append(o.fijiLabel() == null ? "" : "`" + o.fijiName() + "`").append(
 					" | ").append(o.key() == null ? "" : "`" + o.key() + "`").append(" |\n");
 		}

@@ -31,17 +31,8 @@ final class OptionNames {
 		return out.toString();
 	}
 
-	/** "offset-tolerance" -> "offsetTolerance". */
+	/** "offset-tolerance" -> "offsetTolerance" (the options model's spelling of a parameter). */
 	static String camel(final String kebab) {
-		final StringBuilder s = new StringBuilder(kebab.length());
-		boolean up = false;
-		for (final char c : kebab.toCharArray()) {
-			if (c == '-') up = true;
-			else {
-				s.append(up ? Character.toUpperCase(c) : c);
-				up = false;
-			}
-		}
-		return s.toString();
+		return org.overlaplens.util.OptionSpec.camelCase(kebab);
 	}
 }

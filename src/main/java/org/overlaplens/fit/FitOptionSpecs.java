@@ -30,12 +30,14 @@ public final class FitOptionSpecs {
 	public static final OptionSpec<FitOptions> OBJECTIVE = OptionSpec.<FitOptions> of("--objective", Kind.WORD,
 		o -> o.objective, (o, v) -> o.objective = OptionSpec.word("--objective", v, Objective.values())).label("O")
 		.group(GROUP).words(Choices.labels(Objective.values())).key("objective").help("reprojection (raw-pixel " +
-			"residuals, offsets estimated jointly) | paper (the report's eq. 3-6, offsets fixed).").fiji(Fiji.OBJECTIVE, Fiji.OBJECTIVE_TIP);
+			"residuals, offsets estimated jointly) | paper (the report's eq. 3-6, offsets fixed).")
+				.fiji(Fiji.OBJECTIVE, Fiji.OBJECTIVE_TIP);
 
 	public static final OptionSpec<FitOptions> REGULARIZER = OptionSpec.<FitOptions> of("--regularizer", Kind.WORD,
 		o -> o.regularizer, (o, v) -> o.regularizer = OptionSpec.word("--regularizer", v, Regularizer.values()))
 		.label("R").group(GROUP).words(Choices.labels(Regularizer.values())).key("regularizer").help("none|r1|r2|r4 " +
-			"for the paper objective and the sweep (the report's eq. 4-6).").fiji(Fiji.REGULARIZER, Fiji.REGULARIZER_TIP);
+			"for the paper objective and the sweep (the report's eq. 4-6).")
+				.fiji(Fiji.REGULARIZER, Fiji.REGULARIZER_TIP);
 
 	public static final OptionSpec<FitOptions> LAMBDA = OptionSpec.<FitOptions> of("--lambda", Kind.NUMBER,
 		o -> o.lambda, (o, v) -> o.lambda = (Double) v).label("L").group(GROUP).range(0, false, Double.POSITIVE_INFINITY)
@@ -65,7 +67,8 @@ public final class FitOptionSpecs {
 		.key("folds").help("Folds of the held-out validation.").fiji(Fiji.FOLDS, Fiji.FOLDS_TIP);
 
 	public static final OptionSpec<FitOptions> SEED = OptionSpec.<FitOptions> of("--seed", Kind.LONG, o -> o.seed,
-		(o, v) -> o.seed = (Long) v).label("N").group(GROUP).key("seed").help("Seed of every random choice.").fiji(Fiji.SEED, Fiji.SEED_TIP);
+		(o, v) -> o.seed = (Long) v).label("N").group(GROUP).key("seed").help("Seed of every random choice.")
+			.fiji(Fiji.SEED, Fiji.SEED_TIP);
 
 	/** The group, in result.json's order. */
 	public static final List<OptionSpec<FitOptions>> ALL = Arrays.asList(MODEL, OBJECTIVE, REGULARIZER, LAMBDA,
@@ -99,37 +102,35 @@ public final class FitOptionSpecs {
 		private Fiji() {}
 
 		public static final String MODEL = "Lens model";
-		public static final String MODEL_TIP = "auto (default): chosen by spatial cross-validation, see " +
-			"below; division with tile model translation: the method's own path, its one-parameter radial model; " +
+		public static final String MODEL_TIP = "auto (default): chosen by spatial cross-validation, see below; " +
+			"division with tile model translation: the method's own path, its one-parameter radial model; " +
 			"smooth: the polynomial of the degree with a bending penalty over the whole tile, its weight by " +
 			"cross-validation; auto: chosen by spatial cross-validation over blocks of the tile plus each " +
 			"correction's uncertainty over the tile (the simplest within one standard error of the best, its " +
 			"uncertainty bounded).";
 
 		public static final String OBJECTIVE = "Objective";
-		public static final String OBJECTIVE_TIP = "reprojection: raw-pixel residuals with the offsets estimated jointly (recommended); paper: the method's " +
-			"mean distance D (eq. 3), offsets fixed.";
+		public static final String OBJECTIVE_TIP = "reprojection: raw-pixel residuals with the offsets estimated " +
+			"jointly (recommended); paper: the method's mean distance D (eq. 3), offsets fixed.";
 
 		public static final String REGULARIZER = "Regularizer (paper objective)";
-		public static final String REGULARIZER_TIP = "The method's regularisers of the centre (eq. 4-6), for the paper objective and the sweep.";
+		public static final String REGULARIZER_TIP = "The method's regularisers of the centre (eq. 4-6), for the " +
+			"paper objective and the sweep.";
 
 		public static final String LAMBDA = "Regularizer weight lambda";
-		public static final String LAMBDA_TIP = "Weight of the regulariser " +
-			"(finite, >= 0).";
+		public static final String LAMBDA_TIP = "Weight of the regulariser (finite, >= 0).";
 
 		public static final String TILE_MODEL = "Tile model";
-		public static final String TILE_MODEL_TIP = "How each tile may be placed: auto " +
-			"(default): chosen by spatial cross-validation over blocks of the tile; translation for tiles as the " +
-			"microscope took them (the method's); rigid, similarity or affine after a montage alignment rotated " +
-			"or scaled them.";
+		public static final String TILE_MODEL_TIP = "How each tile may be placed: auto (default): chosen by " +
+			"spatial cross-validation over blocks of the tile; translation for tiles as the microscope took them " +
+			"(the method's); rigid, similarity or affine after a montage alignment rotated or scaled them.";
 
 		public static final String DEGREE = "Degree of the NonLinearTransform";
-		public static final String DEGREE_TIP = "Polynomial degree of " +
-			"the correction written to TrakEM2 (and of the polynomial model).";
+		public static final String DEGREE_TIP = "Polynomial degree of the correction written to TrakEM2 (and of " +
+			"the polynomial model).";
 
 		public static final String FOLDS = "Folds of the held-out validation";
-		public static final String FOLDS_TIP = "k of the " +
-			"k-fold held-out residual (each fold is a fit).";
+		public static final String FOLDS_TIP = "k of the k-fold held-out residual (each fold is a fit).";
 
 		public static final String SEED = "Seed";
 		public static final String SEED_TIP = "Seed of every random choice (the same seed gives the same result).";

@@ -40,7 +40,8 @@ public final class EstimateOptionSpecs {
 		EstimateOptionSpecs::tilesText, (o, v) -> o.selectTiles(Arrays.asList(v.toString().split("\\s*,\\s*")))).label(
 			"T,T,...").group(INPUT).defaultText("all patches of the layer").key("tiles", EstimateOptionSpecs::tilesText)
 		.help("The patches to use, each a patch index in document order within the layer (0 = first t2_patch), oid:N " +
-			"(the patch's oid) or its image file name; the first is the fixed tile. --list-tiles shows them.").fiji(Fiji.TILES, Fiji.TILES_TIP);
+			"(the patch's oid) or its image file name; the first is the fixed tile. --list-tiles shows them.")
+				.fiji(Fiji.TILES, Fiji.TILES_TIP);
 
 	public static final OptionSpec<EstimateOptions> LAYER = OptionSpec.<EstimateOptions> of("--layer", Kind.NUMBER,
 		o -> o.layer, EstimateOptionSpecs::setLayer).label("Z").group(INPUT).defaultText("the first layer with two or " +
@@ -70,7 +71,8 @@ public final class EstimateOptionSpecs {
 	public static final OptionSpec<EstimateOptions> OFFSET_TOLERANCE = OptionSpec.<EstimateOptions> of(
 		"--offset-tolerance", Kind.NUMBER, o -> o.offsetTolerance, (o, v) -> o.offsetTolerance = (Double) v).label("PX")
 		.group(MATCHING).range(0, true, EstimateOptions.MAX_OFFSET_TOLERANCE).key("offset_tolerance").help("Largest " +
-			"error of the project's offsets to correct before matching, at most half the tile.").fiji(Fiji.OFFSET_TOLERANCE, Fiji.OFFSET_TOLERANCE_TIP);
+			"error of the project's offsets to correct before matching, at most half the tile.")
+				.fiji(Fiji.OFFSET_TOLERANCE, Fiji.OFFSET_TOLERANCE_TIP);
 
 	public static final OptionSpec<EstimateOptions> STRICT = OptionSpec.<EstimateOptions> of("--strict", Kind.FLAG,
 		o -> o.strict, (o, v) -> o.strict = (Boolean) v).group(MATCHING).help("Refuse a tile that overlaps no other " +
@@ -112,7 +114,8 @@ public final class EstimateOptionSpecs {
 		return n;
 	}
 
-	public static final OptionSpec<EstimateOptions> THREADS = EstimateOptionSpecs.<EstimateOptions> threads(o -> o.threads, (o, n) -> o.threads = n,
+	public static final OptionSpec<EstimateOptions> THREADS = EstimateOptionSpecs.<EstimateOptions> threads(
+		o -> o.threads, (o, n) -> o.threads = n,
 		"Threads for SIFT, matching and the fit", Fiji.THREADS_TIP).range(1, false, EstimateOptions.MAX_THREADS);
 
 	private static <P> List<OptionSpec<EstimateOptions>> on(final List<OptionSpec<P>> group,
@@ -148,15 +151,13 @@ public final class EstimateOptionSpecs {
 
 		private Fiji() {}
 
-		public static final String PROJECT = "TrakEM2 project (.xml) or render tile specs " +
-			"(.json)";
+		public static final String PROJECT = "TrakEM2 project (.xml) or render tile specs (.json)";
 		public static final String PROJECT_TIP = "The montage to measure (never modified).";
 
-		public static final String OUT = "Output folder (empty = " +
-			"PROJECT-lens beside the project)";
-		public static final String OUT_TIP = "Where result.json, corrected.xml, report.html and the figures " +
-			"go. A rerun replaces only files an earlier estimate wrote there and nobody changed since. " +
-			"Empty: a new folder beside the project, named after it (project-lens, project-lens-2, ...).";
+		public static final String OUT = "Output folder (empty = PROJECT-lens beside the project)";
+		public static final String OUT_TIP = "Where result.json, corrected.xml, report.html and the figures go. " +
+			"A rerun replaces only files an earlier estimate wrote there and nobody changed since. Empty: a new " +
+			"folder beside the project, named after it (project-lens, project-lens-2, ...).";
 
 		public static final String TILES = "Tiles (first = fixed; empty = all)";
 		public static final String TILES_TIP = "The patches to use, comma-separated, each a patch index in " +
@@ -164,41 +165,39 @@ public final class EstimateOptionSpecs {
 			"0,1,2,3 or oid:17,tile_r1_c2.tif; the first is held fixed. Empty: every patch of the layer.";
 
 		public static final String LAYER = "Layer z (empty = first with two patches)";
-		public static final String LAYER_TIP = "The " +
-			"layer's z (the nearest within 1e-6 relative). Empty: the first layer with two or more patches.";
+		public static final String LAYER_TIP = "The layer's z (the nearest within 1e-6 relative). Empty: the " +
+			"first layer with two or more patches.";
 
-		public static final String NORM = "Descriptor distance threshold t " +
-			"(OpenCV units)";
-		public static final String NORM_TIP = "A feature matches only when its descriptor is closer than this (the method's t = 200).";
+		public static final String NORM = "Descriptor distance threshold t (OpenCV units)";
+		public static final String NORM_TIP = "A feature matches only when its descriptor is closer than this " +
+			"(the method's t = 200).";
 
 		public static final String WINDOW = "Matching window w (px)";
-		public static final String WINDOW_TIP = "A feature of " +
-			"the other tile matches only within this many px of the predicted position (the method's w = 10); at most " +
-			"half the tile.";
+		public static final String WINDOW_TIP = "A feature of the other tile matches only within this many px of " +
+			"the predicted position (the method's w = 10); at most half the tile.";
 
 		public static final String ANALYSIS_WINDOW = "Matching window of the method's analyses (px)";
-		public static final String ANALYSIS_WINDOW_TIP = "Window w of Figure 1 " +
-			"and Table 2 on the 4-way overlap (the method's w = 59).";
+		public static final String ANALYSIS_WINDOW_TIP = "Window w of Figure 1 and Table 2 on the 4-way overlap " +
+			"(the method's w = 59).";
 
-		public static final String OFFSET_TOLERANCE = "Largest error " +
-			"of the project's offsets (px)";
-		public static final String OFFSET_TOLERANCE_TIP = "How far the project's tile positions may be off; at most 2000 px and " +
-			"half the tile. Raise it when a tile finds no reliable matches.";
+		public static final String OFFSET_TOLERANCE = "Largest error of the project's offsets (px)";
+		public static final String OFFSET_TOLERANCE_TIP = "How far the project's tile positions may be off; at " +
+			"most 2000 px and half the tile. Raise it when a tile finds no reliable matches.";
 
 		public static final String PRIOR = "Prior calibration (empty = none)";
-		public static final String PRIOR_TIP = "An earlier calibration of this camera to " +
-			"update and check (--prior): a render lens transform spec, a TrakEM2 NonLinearTransform data string " +
-			"file or an earlier result.json. The verdict says prior_holds, drifted or prior_contradicted.";
+		public static final String PRIOR_TIP = "An earlier calibration of this camera to update and check " +
+			"(--prior): a render lens transform spec, a TrakEM2 NonLinearTransform data string file or an " +
+			"earlier result.json. The verdict says prior_holds, drifted or prior_contradicted.";
 
 		public static final String SWEEP_DX = "Offset sweep dx START:STOP:STEP (empty = none)";
-		public static final String SWEEP_DX_TIP = "The method's sweep " +
-			"of the second tile's offset in x, e.g. -50:50:5 (with sweepDy; at most 10000 cells).";
+		public static final String SWEEP_DX_TIP = "The method's sweep of the second tile's offset in x, e.g. " +
+			"-50:50:5 (with sweepDy; at most 10000 cells).";
 
 		public static final String SWEEP_DY = "Offset sweep dy START:STOP:STEP (empty = none)";
 		public static final String SWEEP_DY_TIP = "... and in y, e.g. -10:10:5.";
 
 		public static final String THREADS = "Threads (0 = all cores)";
-		public static final String THREADS_TIP = "Threads for SIFT, matching and the fit; the result does not depend " +
-			"on it.";
+		public static final String THREADS_TIP = "Threads for SIFT, matching and the fit; the result does not " +
+			"depend on it.";
 	}
 }

@@ -22,7 +22,8 @@ public final class SiftOptionSpecs {
 	public static final OptionSpec<SiftParameters> CONTRAST_THRESHOLD = OptionSpec.<SiftParameters> of(
 		"--contrast-threshold", Kind.NUMBER, p -> p.contrastThreshold, (p, v) -> p.contrastThreshold = (Double) v).label(
 			"C").group(GROUP).rangeBelow(0, 1).key("contrast_threshold").help("SIFT's contrast threshold on [0,1] " +
-				"intensities, OpenCV's convention; lower finds more features in flat, low-contrast images.").fiji(Fiji.CONTRAST_THRESHOLD, Fiji.CONTRAST_THRESHOLD_TIP);
+				"intensities, OpenCV's convention; lower finds more features in flat, low-contrast images.")
+					.fiji(Fiji.CONTRAST_THRESHOLD, Fiji.CONTRAST_THRESHOLD_TIP);
 
 	public static final OptionSpec<SiftParameters> FEATURES = OptionSpec.<SiftParameters> of("--features", Kind.WORD,
 		p -> p.features, (p, v) -> p.features = OptionSpec.word("--features", v, FeatureSource.values())).label("F")
@@ -46,14 +47,13 @@ public final class SiftOptionSpecs {
 
 		private Fiji() {}
 
-		public static final String UPSAMPLE = "Upsample (small, low-contrast tiles; " +
-			"slower)";
-		public static final String UPSAMPLE_TIP = "Double each overlap before SIFT (as OpenCV does by default): about 4x the features on tiles " +
-			"up to about 2048 px, about 4x the SIFT time.";
+		public static final String UPSAMPLE = "Upsample (small, low-contrast tiles; slower)";
+		public static final String UPSAMPLE_TIP = "Double each overlap before SIFT (as OpenCV does by default): " +
+			"about 4x the features on tiles up to about 2048 px, about 4x the SIFT time.";
 
 		public static final String CONTRAST_THRESHOLD = "SIFT contrast threshold";
-		public static final String CONTRAST_THRESHOLD_TIP = "SIFT's contrast threshold on [0,1] intensities (OpenCV's convention); " +
-			"lower finds more features in flat images.";
+		public static final String CONTRAST_THRESHOLD_TIP = "SIFT's contrast threshold on [0,1] intensities " +
+			"(OpenCV's convention); lower finds more features in flat images.";
 
 		public static final String FEATURES = "Features (whose SIFT)";
 		public static final String FEATURES_TIP = "overlaplens: the plugin's own SIFT; mpicbg: mpicbg's " +

@@ -236,10 +236,14 @@ public final class OptionSpec<O> {
 
 	/** The Fiji parameter (and macro key, lower-cased): the name in camel case, {@code --offset-tolerance} -> offsetTolerance. */
 	public String fijiName() {
-		final String bare = name.replaceFirst("^-+", "");
-		final StringBuilder s = new StringBuilder(bare.length());
+		return camelCase(name.replaceFirst("^-+", ""));
+	}
+
+	/** "offset-tolerance" -> "offsetTolerance": how a Fiji parameter spells a command-line option. */
+	public static String camelCase(final String kebab) {
+		final StringBuilder s = new StringBuilder(kebab.length());
 		boolean up = false;
-		for (final char c : bare.toCharArray()) {
+		for (final char c : kebab.toCharArray()) {
 			if (c == '-') up = true;
 			else {
 				s.append(up ? Character.toUpperCase(c) : c);
