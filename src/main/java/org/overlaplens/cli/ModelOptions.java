@@ -100,7 +100,8 @@ public final class ModelOptions implements CommandLine.IModelTransformer {
 
 	/** The help text, then the bounds and the default in parentheses. */
 	static <O> String description(final OptionSet<O> set, final OptionSpec<O> s) {
-		final String bounds = s.kind() == OptionSpec.Kind.WORD ? "" : s.boundsText();
+		// a word option lists its words, from the model's enum, so a new word needs no new help text
+		final String bounds = s.kind() == OptionSpec.Kind.WORD ? String.join("|", s.words()) : s.boundsText();
 		final String def = set.defaultText(s);
 		// "required unless --list-tiles" is not a default
 		final String d = def.isEmpty() ? "" : def.startsWith("required") ? def : "default: " + def;

@@ -21,7 +21,7 @@ public final class FitOptionSpecs {
 
 	public static final OptionSpec<FitOptions> MODEL = OptionSpec.<FitOptions> of("--model", Kind.WORD, o -> o.model,
 		(o, v) -> o.model = OptionSpec.word("--model", v, ModelChoice.values())).label("M").group(GROUP).words(Choices
-			.labels(ModelChoice.values())).key("model").help("division|division2|brown|polynomial|smooth|auto (smooth: " +
+			.labels(ModelChoice.values())).key("model").help("The lens model (smooth: " +
 				"the polynomial of --degree with a bending-energy penalty over the whole tile; auto: chosen by spatial " +
 				"cross-validation over tile blocks plus each correction's uncertainty over the tile, the simplest within " +
 				"noise of the best, polynomial degree 2..--degree). The method report's own path: --model division " +
@@ -29,13 +29,13 @@ public final class FitOptionSpecs {
 
 	public static final OptionSpec<FitOptions> OBJECTIVE = OptionSpec.<FitOptions> of("--objective", Kind.WORD,
 		o -> o.objective, (o, v) -> o.objective = OptionSpec.word("--objective", v, Objective.values())).label("O")
-		.group(GROUP).words(Choices.labels(Objective.values())).key("objective").help("reprojection (raw-pixel " +
-			"residuals, offsets estimated jointly) | paper (the report's eq. 3-6, offsets fixed).")
+		.group(GROUP).words(Choices.labels(Objective.values())).key("objective").help("reprojection: raw-pixel " +
+			"residuals, offsets estimated jointly; paper: the report's eq. 3-6, offsets fixed.")
 				.fiji(Fiji.OBJECTIVE, Fiji.OBJECTIVE_TIP);
 
 	public static final OptionSpec<FitOptions> REGULARIZER = OptionSpec.<FitOptions> of("--regularizer", Kind.WORD,
 		o -> o.regularizer, (o, v) -> o.regularizer = OptionSpec.word("--regularizer", v, Regularizer.values()))
-		.label("R").group(GROUP).words(Choices.labels(Regularizer.values())).key("regularizer").help("none|r1|r2|r4 " +
+		.label("R").group(GROUP).words(Choices.labels(Regularizer.values())).key("regularizer").help("The regulariser of the centre " +
 			"for the paper objective and the sweep (the report's eq. 4-6).")
 				.fiji(Fiji.REGULARIZER, Fiji.REGULARIZER_TIP);
 
@@ -45,7 +45,7 @@ public final class FitOptionSpecs {
 
 	public static final OptionSpec<FitOptions> TILE_MODEL = OptionSpec.<FitOptions> of("--tile-model", Kind.WORD,
 		FitOptions::tileModelLabel, FitOptionSpecs::setTileModel).label("T").group(GROUP).words(tileModelWords()).key(
-			"tile_model").help("translation|rigid|similarity|affine|auto placement per tile (auto: chosen as --model " +
+			"tile_model").help("Each tile's placement (auto: chosen as --model " +
 				"auto chooses; the method's: translation).").fiji(Fiji.TILE_MODEL, Fiji.TILE_MODEL_TIP);
 
 	/** Degrees of the polynomial family and of the NonLinearTransform written to TrakEM2 and render. */

@@ -28,7 +28,7 @@ public final class SiftOptionSpecs {
 	public static final OptionSpec<SiftParameters> FEATURES = OptionSpec.<SiftParameters> of("--features", Kind.WORD,
 		p -> p.features, (p, v) -> p.features = OptionSpec.word("--features", v, FeatureSource.values())).label("F")
 		.group(GROUP).words(Choices.labels(FeatureSource.values())).key("features", p -> p.features ==
-			FeatureSource.OVERLAPLENS ? OptionSpec.OMIT : p.features.toString()).help("overlaplens|mpicbg: whose SIFT " +
+			FeatureSource.OVERLAPLENS ? OptionSpec.OMIT : p.features.toString()).help("Whose SIFT " +
 				"finds the features; mpicbg: mpicbg's FloatArray2DSIFT (TrakEM2's; Fiji ships it, elsewhere it must be " +
 				"on the class path), at full resolution, its own thresholds and orientations; same matching, fit and " +
 				"verdict.").fiji(Fiji.FEATURES, Fiji.FEATURES_TIP);

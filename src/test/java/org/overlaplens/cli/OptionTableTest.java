@@ -68,6 +68,7 @@ class OptionTableTest {
 		assertTrue(t.contains("| `--norm T` | 200 | > 0, <= 10000 |"), t);
 		assertTrue(t.contains("| `PROJECT.xml` | (required) |"), t);
 		assertTrue(t.contains("| **Matching** |"), t);
-		assertTrue(t.contains("\\|"), "a | inside a cell is escaped");
+		assertTrue(OptionTable.markdown(SynthOptionSpecs.SET).contains("| `--bit-depth 8\\|16` |"), "a | inside a " +
+			"cell is escaped");
 	}
 }
