@@ -116,7 +116,8 @@ class ApplyLensCorrectionCommandTest {
 	void parametersAreTheOptionsModels() throws Exception {
 		final org.scijava.command.CommandInfo info = context.service(CommandService.class).getCommand(
 			ApplyLensCorrectionCommand.class);
-		ParametersOfTheModel.assertHeldTo(info, ApplyOptionSpecs.SET);
+		assertNotNull(info, "discovered through the annotation index");
+		ModelParametersTest.assertParametersAreTheModels(ApplyLensCorrectionCommand.class, ApplyOptionSpecs.SET);
 		context.service(org.scijava.prefs.PrefService.class).clear(ApplyLensCorrectionCommand.class);
 		final org.scijava.module.Module module = context.service(org.scijava.module.ModuleService.class).createModule(
 			info);

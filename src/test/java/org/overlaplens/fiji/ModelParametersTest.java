@@ -23,15 +23,19 @@ class ModelParametersTest {
 	 * Every parameter of {@code command} is an option of {@code set} and its annotation says what the option
 	 * declares: label and tooltip (the model's constants), choices (its words), bounds within the model's; and
 	 * every option with a Fiji label is a parameter. SciJava's annotations take only constants, so this holds the
-	 * literals (choices, min, max) to the one declaration.
+	 * literals (choices, min, max) to the one declaration. The Fiji commands' tests use this.
+	 *
+	 * @param exempt a parameter that is Fiji's own, or an option with a Fiji label this command has no parameter
+	 *        for (a shared spec)
 	 */
 	static <O> void assertParametersAreTheModels(final Class<?> command, final OptionSet<O> set, final String...
-		fijiOnly)
+		exempt)
 	{
+		final List<String> fijiOnly = Arrays.asList(exempt);
 		final List<String> names = new ArrayList<>();
 		for (final Field f : ModelParameters.fields(command, false)) {
 			names.add(f.getName());
-			if (Arrays.asList(fijiOnly).contains(f.getName())) continue;
+			if (fijiOnly.contains(f.getName())) continue;
 			final OptionSpec<O> s = set.find(f.getName());
 			assertNotNull(s, command.getSimpleName() + "." + f.getName() + " is no option of the model");
 			final Parameter p = f.getAnnotation(Parameter.class);
@@ -39,17 +43,20 @@ class ModelParametersTest {
 			assertEquals(s.fijiTip(), p.description(), f.getName() + " tooltip");
 			if (s.kind() == OptionSpec.Kind.WORD) assertEquals(s.words(), Arrays.asList(p.choices()), f.getName() +
 				" choices");
-			// threads' 0 is "all cores", which the option's setter resolves before its bounds are checked
-			if (!p.min().isEmpty() && Double.isFinite(s.min()) && !s.name().equals("--threads")) assertTrue(Double.parseDouble(p.min()) >= s.min(), f
+			// a dialog's 0 below a positive bound means "not given" (threads: all cores; synth's tileHeight: square)
+			final boolean zeroIsUnset = "0".equals(p.min()) && s.min() > 0;
+			if (!p.min().isEmpty() && Double.isFinite(s.min()) && !zeroIsUnset) assertTrue(Double.parseDouble(p.min()) >= s.min(), f
 				.getName() + " min " + p.min() + " within the model's " + s.boundsText());
-			if (Double.isFinite(s.max())) {
+			final boolean numeric = f.getType().isPrimitive() && f.getType() != boolean.class;
+			if (numeric && Double.isFinite(s.max())) {
 				assertTrue(!p.max().isEmpty(), f.getName() + " has the model's max " + s.max());
 				assertTrue(Double.parseDouble(p.max()) <= s.max(), f.getName() + " max " + p.max() + " within " + s
 					.boundsText());
 			}
 		}
 		for (final OptionSpec<O> s : set.specs())
-			if (s.fijiLabel() != null) assertTrue(names.contains(s.fijiName()), s.name() + " has a Fiji label but " +
+			if (s.fijiLabel() != null && !fijiOnly.contains(s.name())) assertTrue(names.contains(s.fijiName()), s.name() +
+				" has a Fiji label but " +
 				command.getSimpleName() + " no parameter " + s.fijiName());
 	}
 

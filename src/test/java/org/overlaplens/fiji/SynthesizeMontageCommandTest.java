@@ -2,6 +2,7 @@ package org.overlaplens.fiji;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -53,7 +54,8 @@ class SynthesizeMontageCommandTest {
 	void parametersAreTheOptionsModels() throws Exception {
 		final org.scijava.command.CommandInfo info = context.service(CommandService.class).getCommand(
 			SynthesizeMontageCommand.class);
-		ParametersOfTheModel.assertHeldTo(info, SynthOptionSpecs.SET, "--threads");
+		assertNotNull(info, "discovered through the annotation index");
+		ModelParametersTest.assertParametersAreTheModels(SynthesizeMontageCommand.class, SynthOptionSpecs.SET, "--threads");
 		context.service(org.scijava.prefs.PrefService.class).clear(SynthesizeMontageCommand.class);
 		final org.scijava.module.Module module = context.service(org.scijava.module.ModuleService.class).createModule(
 			info);
