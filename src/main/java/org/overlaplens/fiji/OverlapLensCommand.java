@@ -14,7 +14,6 @@ import org.scijava.app.StatusService;
 import org.scijava.command.ContextCommand;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
-import org.scijava.service.Service;
 import org.scijava.task.Task;
 import org.scijava.task.TaskService;
 import org.scijava.ui.UIService;
@@ -146,10 +145,7 @@ public abstract class OverlapLensCommand extends ContextCommand {
 	/** The names of this command's parameters (its @Parameter fields other than services and the context). */
 	Set<String> parameterNames() {
 		final Set<String> names = new LinkedHashSet<>();
-		for (Class<?> c = getClass(); c != null && c != Object.class; c = c.getSuperclass())
-			for (final Field f : c.getDeclaredFields())
-				if (f.isAnnotationPresent(Parameter.class) && !Service.class.isAssignableFrom(f.getType()) && f
-					.getType() != org.scijava.Context.class) names.add(f.getName());
+		for (final Field f : ModelParameters.fields(getClass(), true)) names.add(f.getName());
 		return names;
 	}
 
@@ -167,11 +163,8 @@ public abstract class OverlapLensCommand extends ContextCommand {
 
 	/** The parameters a macro may set: {@link #parameterNames()} less the headings (message items). */
 	Set<String> macroKeys() {
-		final Set<String> names = parameterNames();
-		for (Class<?> c = getClass(); c != null && c != Object.class; c = c.getSuperclass())
-			for (final Field f : c.getDeclaredFields())
-				if (f.isAnnotationPresent(Parameter.class) && f.getAnnotation(Parameter.class)
-					.visibility() == org.scijava.ItemVisibility.MESSAGE) names.remove(f.getName());
+		final Set<String> names = new LinkedHashSet<>();
+		for (final Field f : ModelParameters.fields(getClass(), false)) names.add(f.getName());
 		return names;
 	}
 

@@ -47,7 +47,7 @@ public final class FitPipeline {
 			if (matches == null) throw OverlapLensException.badOption("fit needs MATCHES.csv");
 			if (out == null) throw OverlapLensException.badOption("--out is required");
 			FitPipelineOptionSpecs.SET.check(this);
-			FitPipelineOptionSpecs.parseTileSize(width + "," + height);
+			FitPipelineOptionSpecs.checkTileSize(width, height);
 			fit.validate();
 			if (sweepDx != null || sweepDy != null) EstimateOptions.checkSweep(sweepX(), sweepY());
 		}

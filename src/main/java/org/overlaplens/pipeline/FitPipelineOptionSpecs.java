@@ -30,16 +30,23 @@ public final class FitPipelineOptionSpecs {
 
 	static int[] parseTileSize(final String text) {
 		final String[] s = text.split(",");
+		final int w, h;
 		try {
 			if (s.length != 2) throw new NumberFormatException();
-			final int w = Integer.parseInt(s[0].trim()), h = Integer.parseInt(s[1].trim());
-			if (w < 2 || h < 2 || w > MAX_TILE_SIDE || h > MAX_TILE_SIDE) throw OverlapLensException.badOption(
-				"--tile-size must be 2.." + MAX_TILE_SIDE + " px per side, not " + w + "," + h);
-			return new int[] { w, h };
+			w = Integer.parseInt(s[0].trim());
+			h = Integer.parseInt(s[1].trim());
 		}
 		catch (final NumberFormatException e) {
 			throw OverlapLensException.badOption("--tile-size must be W,H in pixels, e.g. 2048,2048 (got '" + text + "')");
 		}
+		checkTileSize(w, h);
+		return new int[] { w, h };
+	}
+
+	/** Refuses a tile size out of 2..{@link #MAX_TILE_SIDE} px a side, naming --tile-size. */
+	static void checkTileSize(final int w, final int h) {
+		if (w < 2 || h < 2 || w > MAX_TILE_SIDE || h > MAX_TILE_SIDE) throw OverlapLensException.badOption(
+			"--tile-size must be 2.." + MAX_TILE_SIDE + " px per side, not " + w + "," + h);
 	}
 
 	public static final OptionSpec<FitPipeline.Options> MATCHES = OptionSpec.<FitPipeline.Options> of("matches",
