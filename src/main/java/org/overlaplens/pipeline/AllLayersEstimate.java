@@ -107,27 +107,10 @@ public final class AllLayersEstimate {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		if (!o.allLayers) throw new IllegalArgumentException("AllLayersEstimate without allLayers");
 		o.validate();
-		org.overlaplens.trakem2.TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
-		// a mistyped project path makes no output folder (nor an error.txt in one)
-		if (!java.nio.file.Files.exists(o.project)) throw OverlapLensException.inFile(o.project,
-			"cannot read: no such file or folder");
 		// as estimate: never replace the project; the earlier pooled outputs are replaced only by a run that succeeds
-		OutputFolder.refuseBeingAnOutput(o.project, o.outDir, "--all-layers", POOLED_OUTPUTS);
-		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", POOLED_OUTPUTS);
-		try {
-			final Result r = org.overlaplens.util.Cancellation.during(progress::cancelled, () -> pool(folder));
-			folder.record();
-			return r;
-		}
-		catch (final RuntimeException | Error e) {
-			folder.failed("estimate --all-layers failed: " + (e instanceof OverlapLensException ? e.getMessage() : e
-				.toString()));
-			throw e;
-		}
-		finally {
-			folder.close();
-		}
+		return EstimatePipeline.intoFolder(o, progress, "estimate --all-layers", POOLED_OUTPUTS, this::pool);
 	}
+
 
 	private Result pool(final OutputFolder folder) {
 		final List<TrakEM2Layer> layers = new ArrayList<>();

@@ -63,30 +63,45 @@ public final class EstimatePipeline {
 		if (o.project == null || o.outDir == null) throw new OverlapLensException("estimate needs a project and --out");
 		o.validate();
 		if (o.allLayers) throw new IllegalArgumentException("estimate --all-layers runs through AllLayersEstimate");
+		return intoFolder(o, progress, "estimate", OUTPUTS, this::estimate);
+	}
+
+	/**
+	 * What estimate and estimate --all-layers do around their work, on options already validated: refuse an
+	 * input among the outputs and a missing project before the folder is touched, open (and lock) the folder, run
+	 * {@code work} into it (a stop request, Fiji's cancel, ends it between stages or inside the SIFT and fit loops)
+	 * and swap the new outputs in only when it succeeds; a failed run leaves every earlier output as it was and says
+	 * why in error.txt.
+	 *
+	 * @param what the command as the messages name it ("estimate", "estimate --all-layers")
+	 */
+	static <T> T intoFolder(final EstimateOptions o, final Progress progress, final String what,
+		final List<String> outputs, final java.util.function.Function<OutputFolder, T> work)
+	{
 		TrakEM2ProjectWriter.refuseInput(o.project, o.outDir);
 		// a mistyped project path makes no output folder (nor an error.txt in one)
 		if (!java.nio.file.Files.exists(o.project)) throw OverlapLensException.inFile(o.project,
 			"cannot read: no such file or folder");
 		// a project that is itself DIR/corrected.xml (or another output) would be lost: refuse before anything
-		OutputFolder.refuseBeingAnOutput(o.project, o.outDir, "estimate", OUTPUTS);
+		OutputFolder.refuseBeingAnOutput(o.project, o.outDir, what.replace("estimate ", ""), outputs);
 		// replaces only what an earlier run wrote and nobody changed since; refuses before writing anything
 		// (and locks it: a second run into it is refused here); the earlier outputs change only when this run succeeds
-		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", OUTPUTS);
+		final OutputFolder folder = OutputFolder.open(o.outDir, "estimate", outputs);
 		try {
-			// a stop request (Fiji's cancel) ends the run between stages or inside the SIFT and fit loops
-			final EstimateResult r = org.overlaplens.util.Cancellation.during(progress::cancelled, () -> estimate(folder));
+			final T r = org.overlaplens.util.Cancellation.during(progress::cancelled, () -> work.apply(folder));
 			folder.record();
 			return r;
 		}
 		catch (final RuntimeException | Error e) {
 			// the earlier outputs stay as they were; a run that got to work says why in a clearly named file
-			folder.failed("estimate failed: " + (e instanceof OverlapLensException ? e.getMessage() : e.toString()));
+			folder.failed(what + " failed: " + (e instanceof OverlapLensException ? e.getMessage() : e.toString()));
 			throw e;
 		}
 		finally {
 			folder.close();
 		}
 	}
+
 
 	/** Reads the project, chooses the layer's tiles, estimates on them and writes the outputs. */
 	private EstimateResult estimate(final OutputFolder folder) {
