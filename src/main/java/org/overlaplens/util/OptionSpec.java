@@ -40,24 +40,24 @@ public final class OptionSpec<O> {
 	private final Kind kind;
 	private final Function<O, Object> getter;
 	private final BiConsumer<O, Object> setter;
-	private String paramLabel = "";
-	private String help = "";
-	private String group = "";
-	private String defaultText;
-	private String fijiLabel, fijiTip;
-	private String key;
+	/** What the option says of itself, shared by {@link #on} with the same option on a larger options object. */
+	private final Declared d;
 	private Function<O, Object> recorded;
-	private double min = Double.NaN, max = Double.NaN;
-	private boolean minExclusive, maxExclusive;
-	private List<String> words = Collections.emptyList();
-	private boolean required, negatable;
-	private int position = -1;
 
-	private OptionSpec(final String name, final Kind kind, final Function<O, Object> getter,
+	private static final class Declared {
+		String paramLabel = "", help = "", group = "", defaultText, fijiLabel, fijiTip, key;
+		double min = Double.NaN, max = Double.NaN;
+		boolean minExclusive, maxExclusive, required, negatable;
+		List<String> words = Collections.emptyList();
+		int position = -1;
+	}
+
+	private OptionSpec(final String name, final Kind kind, final Declared d, final Function<O, Object> getter,
 		final BiConsumer<O, Object> setter)
 	{
 		this.name = name;
 		this.kind = kind;
+		this.d = d;
 		this.getter = getter;
 		this.setter = setter;
 	}
@@ -66,60 +66,48 @@ public final class OptionSpec<O> {
 	public static <O> OptionSpec<O> of(final String name, final Kind kind, final Function<O, Object> getter,
 		final BiConsumer<O, Object> setter)
 	{
-		return new OptionSpec<>(name, kind, getter, setter);
+		return new OptionSpec<>(name, kind, new Declared(), getter, setter);
 	}
 
-	/** The same option on a larger options object that holds this one's ({@code part}). */
+	/**
+	 * The same option on a larger options object that holds this one's ({@code part}); it shares this one's
+	 * declaration, so declare first and derive after.
+	 */
 	public <P> OptionSpec<P> on(final Function<P, O> part) {
-		final OptionSpec<P> s = new OptionSpec<>(name, kind, p -> getter.apply(part.apply(p)), (p, v) -> setter.accept(
-			part.apply(p), v));
-		s.paramLabel = paramLabel;
-		s.help = help;
-		s.group = group;
-		s.defaultText = defaultText;
-		s.fijiLabel = fijiLabel;
-		s.fijiTip = fijiTip;
-		s.key = key;
+		final OptionSpec<P> s = new OptionSpec<>(name, kind, d, p -> getter.apply(part.apply(p)), (p, v) -> setter
+			.accept(part.apply(p), v));
 		s.recorded = recorded == null ? null : p -> recorded.apply(part.apply(p));
-		s.min = min;
-		s.max = max;
-		s.minExclusive = minExclusive;
-		s.maxExclusive = maxExclusive;
-		s.words = words;
-		s.required = required;
-		s.negatable = negatable;
-		s.position = position;
 		return s;
 	}
 
 	// --- declaration (each returns this)
 
 	public OptionSpec<O> label(final String paramLabel) {
-		this.paramLabel = paramLabel;
+		d.paramLabel = paramLabel;
 		return this;
 	}
 
 	/** The command line's help text; "(default: X)" is added where the option has a default. */
 	public OptionSpec<O> help(final String help) {
-		this.help = help;
+		d.help = help;
 		return this;
 	}
 
 	public OptionSpec<O> group(final String group) {
-		this.group = group;
+		d.group = group;
 		return this;
 	}
 
 	/** How the default reads where it is not a value (e.g. "all cores", "by cross-validation"). */
 	public OptionSpec<O> defaultText(final String text) {
-		this.defaultText = text;
+		d.defaultText = text;
 		return this;
 	}
 
 	/** The Fiji dialog's label and tooltip; the parameter's name is {@link #fijiName()}. */
 	public OptionSpec<O> fiji(final String label, final String tooltip) {
-		this.fijiLabel = label;
-		this.fijiTip = tooltip;
+		d.fijiLabel = label;
+		d.fijiTip = tooltip;
 		return this;
 	}
 
@@ -130,38 +118,45 @@ public final class OptionSpec<O> {
 
 	/** The key in result.json's "options" with the value {@code recorded} gives ({@link #OMIT}: no entry). */
 	public OptionSpec<O> key(final String key, final Function<O, Object> recorded) {
-		this.key = key;
+		d.key = key;
 		this.recorded = recorded;
 		return this;
 	}
 
 	/** Bounds checked by {@link #check}: {@code min < v} (exclusive) or {@code min <= v}, and {@code v <= max}. */
 	public OptionSpec<O> range(final double min, final boolean exclusive, final double max) {
-		this.min = min;
-		this.minExclusive = exclusive;
-		this.max = max;
+		d.min = min;
+		d.minExclusive = exclusive;
+		d.max = max;
+		return this;
+	}
+
+	/** Bounds {@code min <= v < max} ("[min, max)"). */
+	public OptionSpec<O> rangeBelow(final double min, final double max) {
+		range(min, false, max);
+		d.maxExclusive = true;
 		return this;
 	}
 
 	public OptionSpec<O> words(final List<String> words) {
-		this.words = Collections.unmodifiableList(words);
+		d.words = Collections.unmodifiableList(words);
 		return this;
 	}
 
 	public OptionSpec<O> required() {
-		this.required = true;
+		d.required = true;
 		return this;
 	}
 
 	/** A flag that also has {@code --no-NAME}. */
 	public OptionSpec<O> negatable() {
-		this.negatable = true;
+		d.negatable = true;
 		return this;
 	}
 
 	/** A positional parameter (index {@code i}) rather than an option. */
 	public OptionSpec<O> positional(final int i) {
-		this.position = i;
+		d.position = i;
 		return this;
 	}
 
@@ -179,59 +174,59 @@ public final class OptionSpec<O> {
 	}
 
 	public String paramLabel() {
-		return paramLabel;
+		return d.paramLabel;
 	}
 
 	public String help() {
-		return help;
+		return d.help;
 	}
 
 	public String group() {
-		return group;
+		return d.group;
 	}
 
 	public String fijiLabel() {
-		return fijiLabel;
+		return d.fijiLabel;
 	}
 
 	public String fijiTip() {
-		return fijiTip;
+		return d.fijiTip;
 	}
 
 	public String key() {
-		return key;
+		return d.key;
 	}
 
 	public List<String> words() {
-		return words;
+		return d.words;
 	}
 
 	public boolean isRequired() {
-		return required;
+		return d.required;
 	}
 
 	public boolean isNegatable() {
-		return negatable;
+		return d.negatable;
 	}
 
 	public int position() {
-		return position;
+		return d.position;
 	}
 
 	public boolean hasBounds() {
-		return !Double.isNaN(min) || !Double.isNaN(max);
+		return !Double.isNaN(d.min) || !Double.isNaN(d.max);
 	}
 
 	public double min() {
-		return min;
+		return d.min;
 	}
 
 	public double max() {
-		return max;
+		return d.max;
 	}
 
 	public boolean minExclusive() {
-		return minExclusive;
+		return d.minExclusive;
 	}
 
 	/** The Fiji parameter (and macro key, lower-cased): the name in camel case, {@code --offset-tolerance} -> offsetTolerance. */
@@ -273,7 +268,7 @@ public final class OptionSpec<O> {
 
 	/** The default as the help text and the docs show it: {@link #defaultText} or the value of a fresh {@code o}. */
 	public String defaultText(final O fresh) {
-		if (defaultText != null) return defaultText;
+		if (d.defaultText != null) return d.defaultText;
 		final Object v = get(fresh);
 		if (v == null || kind == Kind.FLAG && !(Boolean) v) return "";
 		return format(v);
@@ -296,36 +291,29 @@ public final class OptionSpec<O> {
 		if (!(v instanceof Number)) return;
 		final double x = ((Number) v).doubleValue();
 		if (kind == Kind.INTEGER || kind == Kind.LONG) {
-			if (x < min || x > max) throw OverlapLensException.badOption(name + " must be " + format(min) + ".." +
-				format(max) + ", not " + v);
+			if (x < d.min || x > d.max) throw OverlapLensException.badOption(name + " must be " + format(d.min) + ".." +
+				format(d.max) + ", not " + v);
 			return;
 		}
-		if (maxExclusive) {
-			if (!(x >= min && x < max)) throw OverlapLensException.badOption(name + " must be in [" + format(min) + ", " +
-				format(max) + "), not " + format(x));
+		if (d.maxExclusive) {
+			if (!(x >= d.min && x < d.max)) throw OverlapLensException.badOption(name + " must be in [" + format(d.min) + ", " +
+				format(d.max) + "), not " + format(x));
 			return;
 		}
-		final boolean low = minExclusive ? !(x > min) : !(x >= min);
-		if (low || !Double.isFinite(x)) throw OverlapLensException.badOption(name + (min == 0 && minExclusive
-			? " must be a positive number" : " must be a finite number " + (minExclusive ? "> " : ">= ") + format(min) +
+		final boolean low = d.minExclusive ? !(x > d.min) : !(x >= d.min);
+		if (low || !Double.isFinite(x)) throw OverlapLensException.badOption(name + (d.min == 0 && d.minExclusive
+			? " must be a positive number" : " must be a finite number " + (d.minExclusive ? "> " : ">= ") + format(d.min) +
 				", not " + format(x)));
-		if (x > max) throw OverlapLensException.badOption(name + " " + format(x) + " is too large (at most " +
-			format(max) + ")");
+		if (x > d.max) throw OverlapLensException.badOption(name + " " + format(x) + " is too large (at most " +
+			format(d.max) + ")");
 	}
 
 	/** The bounds as the docs show them: "> 0, <= 10000", "1..9"; empty without bounds. */
 	public String boundsText() {
-		if (!hasBounds()) return kind == Kind.WORD ? String.join(", ", words) : "";
-		if (kind == Kind.INTEGER || kind == Kind.LONG) return format(min) + ".." + format(max);
-		if (maxExclusive) return "[" + format(min) + ", " + format(max) + ")";
-		return (minExclusive ? "> " : ">= ") + format(min) + (Double.isFinite(max) ? ", <= " + format(max) : "");
-	}
-
-	/** Bounds {@code min <= v < max} ("[min, max)"). */
-	public OptionSpec<O> rangeBelow(final double min, final double max) {
-		range(min, false, max);
-		this.maxExclusive = true;
-		return this;
+		if (!hasBounds()) return kind == Kind.WORD ? String.join(", ", d.words) : "";
+		if (kind == Kind.INTEGER || kind == Kind.LONG) return format(d.min) + ".." + format(d.max);
+		if (d.maxExclusive) return "[" + format(d.min) + ", " + format(d.max) + ")";
+		return (d.minExclusive ? "> " : ">= ") + format(d.min) + (Double.isFinite(d.max) ? ", <= " + format(d.max) : "");
 	}
 
 	/** A word option's value parsed case-insensitively, refused in one line naming the option and its words. */
@@ -335,7 +323,7 @@ public final class OptionSpec<O> {
 
 	@Override
 	public String toString() {
-		return name + (paramLabel.isEmpty() ? "" : " " + paramLabel) + " (" + kind.name().toLowerCase(Locale.ROOT) +
-			")" + (words.isEmpty() ? "" : " " + Arrays.toString(words.toArray()));
+		return name + (d.paramLabel.isEmpty() ? "" : " " + d.paramLabel) + " (" + kind.name().toLowerCase(Locale.ROOT) +
+			")" + (d.words.isEmpty() ? "" : " " + Arrays.toString(d.words.toArray()));
 	}
 }
