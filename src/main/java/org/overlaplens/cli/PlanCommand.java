@@ -4,6 +4,7 @@ import java.util.concurrent.Callable;
 
 import org.overlaplens.pipeline.AcquisitionPlan;
 import org.overlaplens.pipeline.PlanOptionSpecs;
+import org.overlaplens.pipeline.Progress;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -37,7 +38,8 @@ public final class PlanCommand implements Callable<Integer>, ModelOptions.Source
 		final AcquisitionPlan.Options o = given.into(new AcquisitionPlan.Options());
 		o.validate();
 		spec.commandLine().getOut().println(AcquisitionPlan.HEADER);
-		for (final AcquisitionPlan.Row r : AcquisitionPlan.run(o)) {
+		// a line per geometry fitted on stderr (each is a few fits); stdout keeps the table
+		for (final AcquisitionPlan.Row r : AcquisitionPlan.run(o, Progress.lines(spec.commandLine().getErr()))) {
 			spec.commandLine().getOut().println(r);
 			spec.commandLine().getOut().flush();
 		}

@@ -95,15 +95,27 @@ public final class AcquisitionPlan {
 
 	private AcquisitionPlan() {}
 
-	public static List<Row> run(final Options o) {
+	/**
+	 * The rows, one per geometry of {@link #CHOICES}; each finished geometry is a step of {@code progress}, whose
+	 * stop request ends the run between and inside the fits.
+	 */
+	public static List<Row> run(final Options o, final Progress progress) {
 		o.validate();
+		return org.overlaplens.util.Cancellation.during(progress::cancelled, () -> rows(o, progress));
+	}
+
+	private static List<Row> rows(final Options o, final Progress progress) {
 		if (o.width < 32 || o.height < 32) throw OverlapLensException.badOption("--tile-size must be 32 px or more");
 		final LensPrior given = o.lens != null ? o.lens : o.fit.prior;
 		final LensModel lens = given != null ? given.onTile(o.width, o.height).polynomial : RadialDivisionModel
 			.exact(o.width, o.height, Double.isNaN(o.k) ? SynthPipeline.defaultK(o.width) : o.k, 0.5 * o.width, 0.5 *
 				o.height);
 		final List<Row> rows = new ArrayList<>();
-		for (final double[] c : CHOICES) rows.add(one(lens, (int) c[0], (int) c[1], c[2], o));
+		for (final double[] c : CHOICES) {
+			final Row r = one(lens, (int) c[0], (int) c[1], c[2], o);
+			rows.add(r);
+			progress.step("plan", rows.size(), CHOICES.length, r.acquisition);
+		}
 		return Collections.unmodifiableList(rows);
 	}
 
@@ -133,6 +145,8 @@ public final class AcquisitionPlan {
 			return row;
 		}
 		catch (final OverlapLensException e) {
+			// a stop request ends the whole plan, not this geometry's row
+			if (e.kind() == OverlapLensException.Kind.CANCELLED) throw e;
 			return new Row(label, m.size(), null, null, Double.NaN, Double.NaN, Double.NaN, "no fit: " + e.getMessage());
 		}
 	}
