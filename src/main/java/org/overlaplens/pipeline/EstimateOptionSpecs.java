@@ -118,19 +118,19 @@ public final class EstimateOptionSpecs {
 		o -> o.threads, (o, n) -> o.threads = n,
 		"Threads for SIFT, matching and the fit", Fiji.THREADS_TIP).range(1, false, EstimateOptions.MAX_THREADS);
 
-	private static <P> List<OptionSpec<EstimateOptions>> on(final List<OptionSpec<P>> group,
-		final java.util.function.Function<EstimateOptions, P> part)
-	{
-		final List<OptionSpec<EstimateOptions>> l = new java.util.ArrayList<>();
-		for (final OptionSpec<P> s : group) l.add(s.on(part));
-		return l;
+	/** The fit's group and --prior, as estimate, fit and plan take them (on their options' {@code fit}). */
+	public static final List<OptionSpec<FitOptions>> FIT_WITH_PRIOR;
+	static {
+		final List<OptionSpec<FitOptions>> l = new java.util.ArrayList<>(FitOptionSpecs.ALL);
+		l.add(PRIOR);
+		FIT_WITH_PRIOR = java.util.Collections.unmodifiableList(l);
 	}
 
 	/** estimate's options in the order of --help, the docs' table and result.json's "options". */
 	public static final OptionSet<EstimateOptions> SET = OptionSet.of(EstimateOptions::new, Arrays.asList(PROJECT, OUT,
-		TILES, LAYER, ALL_LAYERS), Arrays.asList(NORM, WINDOW, ANALYSIS_WINDOW, OFFSET_TOLERANCE, STRICT), on(FitOptionSpecs.ALL,
-			o -> o.fit), on(Arrays.asList(PRIOR), o -> o.fit), Arrays.asList(SWEEP_DX, SWEEP_DY), on(
-				SiftOptionSpecs.ESTIMATE, o -> o.sift), Arrays.asList(THREADS));
+		TILES, LAYER, ALL_LAYERS), Arrays.asList(NORM, WINDOW, ANALYSIS_WINDOW, OFFSET_TOLERANCE, STRICT), OptionSpec.on(
+			FIT_WITH_PRIOR, o -> o.fit), Arrays.asList(SWEEP_DX, SWEEP_DY), OptionSpec.on(SiftOptionSpecs.ESTIMATE,
+				o -> o.sift), Arrays.asList(THREADS));
 
 	private static Object tilesText(final EstimateOptions o) {
 		return o.tileNames != null ? String.join(",", o.tileNames) : o.tiles == null ? "all" : Arrays.toString(o.tiles);

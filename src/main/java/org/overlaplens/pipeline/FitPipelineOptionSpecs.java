@@ -68,16 +68,10 @@ public final class FitPipelineOptionSpecs {
 		Kind.TEXT, o -> o.sweepDy, (o, v) -> o.sweepDy = SweepRange.parse("--sweep-dy", v.toString())).label(
 			"FROM:TO:STEP").group(EstimateOptionSpecs.SWEEP).help("Offset sweep in y.");
 
-	private static final java.util.List<OptionSpec<FitPipeline.Options>> FIT = new java.util.ArrayList<>();
-	static {
-		for (final OptionSpec<org.overlaplens.fit.FitOptions> s : FitOptionSpecs.ALL) FIT.add(s.on(o -> o.fit));
-		FIT.add(EstimateOptionSpecs.PRIOR.on(o -> o.fit));
-	}
-
 	/** fit's options in the order of --help and the docs' table. */
 	public static final OptionSet<FitPipeline.Options> SET = OptionSet.of(FitPipeline.Options::new, Arrays.asList(
 		MATCHES, tileSize(o -> new int[] { o.width, o.height }, (o, wh) -> {
 			o.width = wh[0];
 			o.height = wh[1];
-		}), OUT), FIT, Arrays.asList(SWEEP_DX, SWEEP_DY));
+		}), OUT), OptionSpec.on(EstimateOptionSpecs.FIT_WITH_PRIOR, o -> o.fit), Arrays.asList(SWEEP_DX, SWEEP_DY));
 }

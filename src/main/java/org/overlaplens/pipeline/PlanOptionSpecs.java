@@ -1,11 +1,7 @@
 package org.overlaplens.pipeline;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 
-import org.overlaplens.fit.FitOptionSpecs;
-import org.overlaplens.fit.FitOptions;
 import org.overlaplens.util.OptionSet;
 import org.overlaplens.util.OptionSpec;
 import org.overlaplens.util.OptionSpec.Kind;
@@ -31,16 +27,10 @@ public final class PlanOptionSpecs {
 			EstimateOptionSpecs.INPUT).range(0, true, 1e6).help("Matches per Mpx^2 of overlap (the default is synth's " +
 				"EM texture at 640x540 px).");
 
-	private static final List<OptionSpec<AcquisitionPlan.Options>> FIT = new ArrayList<>();
-	static {
-		for (final OptionSpec<FitOptions> s : FitOptionSpecs.ALL) FIT.add(s.on(o -> o.fit));
-		FIT.add(EstimateOptionSpecs.PRIOR.on(o -> o.fit));
-	}
-
 	/** plan's options in the order of --help and the docs' table. */
 	public static final OptionSet<AcquisitionPlan.Options> SET = OptionSet.of(AcquisitionPlan.Options::new, Arrays
 		.asList(FitPipelineOptionSpecs.tileSize(o -> new int[] { o.width, o.height }, (o, wh) -> {
 			o.width = wh[0];
 			o.height = wh[1];
-		}), K, LENS, DENSITY), FIT);
+		}), K, LENS, DENSITY), OptionSpec.on(EstimateOptionSpecs.FIT_WITH_PRIOR, o -> o.fit));
 }

@@ -80,6 +80,13 @@ public final class OptionSpec<O> {
 		return s;
 	}
 
+	/** Each option of {@code group} on the larger options object that holds theirs ({@link #on}). */
+	public static <O, P> List<OptionSpec<P>> on(final List<OptionSpec<O>> group, final Function<P, O> part) {
+		final List<OptionSpec<P>> l = new java.util.ArrayList<>(group.size());
+		for (final OptionSpec<O> s : group) l.add(s.on(part));
+		return l;
+	}
+
 	// --- declaration (each returns this)
 
 	public OptionSpec<O> label(final String paramLabel) {
