@@ -144,7 +144,7 @@ public final class SparkMatching implements MatchingBackend {
 
 		/**
 		 * Both feature sets of every pair k (pa[k], pb[k]), side by side on an executor: (k, [a, b]), for one
-		 * action: the broadcast it needs is destroyed once {@code job} has run.
+		 * action: the broadcast it needs is destroyed once {@code job} has run (after a failed one, unpersisted only).
 		 */
 		private <T> T byPair(final int[] pa, final int[] pb, final java.util.function.Function<JavaPairRDD<Integer,
 			FeatureBlock[]>, T> job)
@@ -164,8 +164,9 @@ public final class SparkMatching implements MatchingBackend {
 			final Broadcast<int[][]> pairs = sc.broadcast(pairsOf);
 			final int[] a = pa.clone();
 			final int partitions = Math.max(1, Math.min(pa.length, sc.defaultParallelism() * 4));
+			final T result;
 			try {
-				return action(() -> job.apply(features.flatMapToPair(t -> {
+				result = action(() -> job.apply(features.flatMapToPair(t -> {
 					final List<Tuple2<Integer, FeatureBlock>> out = new ArrayList<>();
 					for (final int k : pairs.value()[t._1]) out.add(new Tuple2<>(k, t._2));
 					return out.iterator();
@@ -175,9 +176,15 @@ public final class SparkMatching implements MatchingBackend {
 					return new Tuple2<>(g._1, ab);
 				})));
 			}
-			finally {
-				pairs.destroy();
+			catch (final RuntimeException | Error e) {
+				// a failed job's stages may still be submitted by Spark's scheduler after the action has thrown:
+				// destroying the broadcast now made it log a trace ("used after it was destroyed"); drop only the
+				// executors' copies and leave the rest to Spark's cleaner
+				pairs.unpersist(false);
+				throw e;
 			}
+			pairs.destroy();
+			return result;
 		}
 
 		@Override
